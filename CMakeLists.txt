@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "build type" FORCE)
+endif()
+
+option(SWARMNAV_WERROR "treat warnings as errors" OFF)
+option(SWARMNAV_BUILD_TESTS "build the GoogleTest suite" ON)
+option(SWARMNAV_BUILD_BENCH "build the Google Benchmark programs" ON)
+
+# every dependency of the project is found here, once (DESIGN §2)
+include(cmake/dependencies.cmake)
+
+# warnings for our own targets only
+add_library(swarmnav_warnings INTERFACE)
+target_compile_options(swarmnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${SWARMNAV_WERROR}>:-Werror>)
+
+set(SWARMNAV_WORLDS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/worlds)
+
+add_subdirectory(src/core)
+add_subdirectory(src/learn)
+add_subdirectory(src/io)
+add_subdirectory(src/experiment)
+add_subdirectory(src/cli)
+
+if(SWARMNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWARMNAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,28 @@
+# The project's dependencies, all from Debian 12 packages (scripts/packages.txt).
+# Physics and rendering targets arrive with their issues; their libraries are
+# found now so that a machine missing one fails at configure time, not later.
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+# Bullet, single precision: never define BT_USE_DOUBLE_PRECISION (a mismatch crashes)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+# OSMesa alone: linking libGL beside it turns every GL call into a no-op
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+if(SWARMNAV_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(SWARMNAV_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+foreach(flag IN LISTS BULLET_CFLAGS)
+  if(flag MATCHES "BT_USE_DOUBLE_PRECISION")
+    message(FATAL_ERROR "pkg-config bullet is the double-precision build; install libbullet-dev, not bullet-float64")
+  endif()
+endforeach()
+message(STATUS "swarmnav deps: bullet ${BULLET_VERSION}, osmesa ${OSMESA_VERSION}, eigen ${Eigen3_VERSION}, assimp ${assimp_VERSION}")

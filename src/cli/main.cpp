@@ -1,0 +1,39 @@
+// swarmnav: the command line. Exit status 0 ok, 2 bad input, 1 internal failure.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "io/input_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace swarmnav;
+  CLI::App app{"swarmnav: swarm and pheromone reinforcement learning for robot path search"};
+  app.set_version_flag("--version", std::string("swarmnav ") + SWARMNAV_VERSION);
+  app.require_subcommand(1);
+  cli::Action action;
+  cli::add_run(app, action);
+  cli::add_solve(app, action);
+  cli::add_check_world(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see swarmnav --help)\n";
+    return cli::kBadInput;
+  }
+  try {
+    return action ? action() : cli::kOk;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << '\n';
+    return cli::kInternalError;
+  }
+}

@@ -1,0 +1,67 @@
+// swarmnav solve / check-world: BFS facts about a world file
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/grid_model.hpp"
+#include "core/optimum.hpp"
+#include "io/world_json.hpp"
+
+namespace swarmnav::cli {
+
+namespace {
+// shortest-path counts of several goal cells, added without wrapping
+std::uint64_t total_paths(const std::vector<GoalOptimum>& optima) {
+  std::uint64_t total = 0;
+  for (const auto& o : optima) total = o.paths > UINT64_MAX - total ? UINT64_MAX : total + o.paths;
+  return total;
+}
+}  // namespace
+
+void add_solve(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("solve", "print the optimal path length and the number of shortest paths (JSON)");
+  auto world = std::make_shared<std::string>();
+  auto agents = std::make_shared<int>(1);
+  cmd->add_option("--world", *world, "world file")->required();
+  cmd->add_option("--agents", *agents, "agents (matters with agents_block)")->check(CLI::Range(1, 64));
+  cmd->callback([&action, world, agents] {
+    action = [world, agents] {
+      const WorldDef w = load_world(*world);
+      const GridModel model = GridModel::build(w);
+      const auto optima = optimal_makespans(model, *agents);
+      nlohmann::ordered_json j;
+      j["world"] = w.name;
+      j["optimal_length"] = mean_length(optima);
+      j["shortest_paths"] = total_paths(optima);
+      nlohmann::ordered_json goals = nlohmann::ordered_json::array();
+      for (const auto& o : optima) {
+        const Cell c = model.grid.cell(o.goal);
+        goals.push_back({{"goal", {c.x, c.y}}, {"length", o.length}, {"shortest_paths", o.paths}});
+      }
+      j["goals"] = goals;
+      std::cout << j.dump(2) << '\n';
+      return kOk;
+    };
+  });
+}
+
+void add_check_world(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("check-world", "validate a world file and print a one-line summary");
+  auto world = std::make_shared<std::string>();
+  cmd->add_option("file", *world, "world file")->required();
+  cmd->callback([&action, world] {
+    action = [world] {
+      const WorldDef w = load_world(*world);
+      const GridModel model = GridModel::build(w);
+      const auto optima = optimal_makespans(model, 1);
+      std::cout << w.name << ": ok, " << w.size << "×" << w.size << ", " << w.obstacles.size() << " fixed and "
+                << w.moving_obstacles.size() << " moving obstacles, goal "
+                << (w.goal_moves() ? std::to_string(w.goal.band.size()) + "-cell band" : to_string(w.goal.cell))
+                << ", optimal length " << mean_length(optima) << " (" << total_paths(optima) << " shortest paths)\n";
+      return kOk;
+    };
+  });
+}
+
+}  // namespace swarmnav::cli

@@ -1,0 +1,11 @@
+# core: cells, worlds, the exact cell model, BFS and Q-iteration; the standard library only
+add_library(swarmnav_core
+  grid_env.cpp
+  grid_model.cpp
+  optimum.cpp
+  q_iteration.cpp
+  shortest_path.cpp
+  world_def.cpp)
+target_include_directories(swarmnav_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swarmnav_core PRIVATE swarmnav_warnings)
+add_library(swarmnav::core ALIAS swarmnav_core)

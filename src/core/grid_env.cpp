@@ -1,0 +1,116 @@
+#include "core/grid_env.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace swarmnav {
+
+GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run)
+    : model_(&model),
+      start_cells_(model.start_cells(agents)),
+      goal_rng_(stream_rng(seed, run, stream::goal)) {
+  if (start_cells_.empty()) throw std::invalid_argument("the world has no room for " + std::to_string(agents) + " agents");
+  cells_.assign(agents, 0);
+  searching_.assign(agents, 0);
+  agents_at_.assign(model.state_count(), 0);
+  obstacle_at_.assign(model.state_count(), 0);
+  for (std::size_t j = 0; j < model.mover_starts.size(); ++j)
+    mover_rng_.push_back(stream_rng(seed, run, stream::obstacle(static_cast<int>(j))));
+  goal_ = model.goal_cells.front();
+}
+
+void GridEnv::start_attempt() {
+  std::fill(agents_at_.begin(), agents_at_.end(), std::uint16_t{0});
+  for (int c : movers_) obstacle_at_[c] = 0;
+  movers_ = model_->mover_starts;
+  for (int c : movers_) obstacle_at_[c] = 1;
+  for (int i = 0; i < agent_count(); ++i) {
+    cells_[i] = start_cells_[i];
+    searching_[i] = 1;
+    ++agents_at_[cells_[i]];
+  }
+  searching_count_ = agent_count();
+  steps_ = 0;
+}
+
+void GridEnv::reset() {
+  frozen_ = false;
+  start_attempt();
+  // a moving goal is drawn uniformly from its band at every attempt (validation keeps
+  // obstacle start cells out of the band, so every band cell is free here)
+  const auto& band = model_->goal_cells;
+  if (model_->goal_motion != GoalMotion::fixed)
+    goal_ = band[goal_rng_.below(static_cast<std::uint32_t>(band.size()))];
+}
+
+void GridEnv::reset_frozen(int goal_cell) {
+  frozen_ = true;
+  start_attempt();
+  goal_ = goal_cell;
+}
+
+void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out) {
+  const GridModel& m = *model_;
+  // one agent per cell: moves resolve in agent order against cells held or just taken,
+  // and a refused move costs a plain step (it is not a collision); swaps are refused
+  // because the partner still holds its cell when the first of the two moves
+  for (int i = 0; i < agent_count(); ++i) {
+    if (!searching_[i]) continue;
+    AgentStep& o = out[i];
+    o.arrived = false;
+    const int from = cells_[i];
+    const int to = m.next[from * kActionCount + static_cast<int>(actions[i])];
+    o.cell = from;
+    if (to == kNoCell || obstacle_at_[to]) {
+      o.reward = m.rewards.collision;
+      continue;
+    }
+    o.reward = m.rewards.step;
+    if (agents_at_[to] != 0) continue;
+    --agents_at_[from];
+    ++agents_at_[to];
+    cells_[i] = o.cell = to;
+    if (to == goal_) arrive(i, o);
+  }
+}
+
+void GridEnv::move_obstacles() {
+  const GridModel& m = *model_;
+  // each obstacle in turn moves to a random free 4-neighbour inside its region, or stays;
+  // never onto an agent, the goal or another obstacle
+  for (std::size_t j = 0; j < movers_.size(); ++j) {
+    const int from = movers_[j];
+    int options[kActionCount];
+    std::uint32_t count = 0;
+    for (int a = 0; a < kActionCount; ++a) {
+      const int to = m.next[from * kActionCount + a];
+      if (to == kNoCell || obstacle_at_[to] || agents_at_[to] || to == goal_) continue;
+      if (!m.in_region(static_cast<int>(j), to)) continue;
+      options[count++] = to;
+    }
+    if (count == 0) continue;
+    const int to = options[mover_rng_[j].below(count)];
+    obstacle_at_[from] = 0;
+    obstacle_at_[to] = 1;
+    movers_[j] = to;
+  }
+}
+
+void GridEnv::move_goal() {
+  // a goal that moves every step is drawn again from the band cells that hold neither an
+  // obstacle nor a searching agent (an agent is never put onto the goal)
+  const auto& band = model_->goal_cells;
+  int options_count = 0;
+  for (int c : band) options_count += (!obstacle_at_[c] && !agents_at_[c]);
+  if (options_count == 0) return;
+  int pick = static_cast<int>(goal_rng_.below(static_cast<std::uint32_t>(options_count)));
+  for (int c : band) {
+    if (obstacle_at_[c] || agents_at_[c]) continue;
+    if (pick-- == 0) {
+      goal_ = c;
+      return;
+    }
+  }
+}
+
+}  // namespace swarmnav

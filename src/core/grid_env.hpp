@@ -1,0 +1,105 @@
+// GridEnv: the changing data of the exact cell model (DESIGN §3).
+// One step: every searching agent moves at once against the current obstacles and is
+// rewarded; then each moving obstacle moves; then a goal that moves every step moves.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/grid_model.hpp"
+#include "core/rng.hpp"
+
+namespace swarmnav {
+
+// what one agent sees after a step
+struct AgentStep {
+  int cell = 0;          // its state: the cell it is in
+  double reward = 0.0;
+  bool arrived = false;  // it entered the goal on this step
+};
+
+class GridEnv {
+ public:
+  // the env of run `run` of an experiment seeded with `seed`; the model must outlive it
+  GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run);
+
+  // a new attempt: agents and obstacles on their start cells, a moving goal drawn anew
+  void reset();
+  // a greedy evaluation: obstacles frozen at their start cells, the goal pinned to `goal_cell`
+  void reset_frozen(int goal_cell);
+
+  // actions[i] of every agent still searching; out[i] is written for those agents only
+  void step(std::span<const Action> actions, std::span<AgentStep> out);
+
+  int agent_count() const { return static_cast<int>(cells_.size()); }
+  int state_count() const { return model_->state_count(); }
+  int cell(int agent) const { return cells_[agent]; }
+  bool searching(int agent) const { return searching_[agent] != 0; }
+  int searching_count() const { return searching_count_; }
+  int goal() const { return goal_; }
+  int steps() const { return steps_; }
+  const std::vector<int>& obstacle_cells() const { return movers_; }
+  const GridModel& model() const { return *model_; }
+
+ private:
+  void start_attempt();
+  void move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out);
+  void move_obstacles();
+  void move_goal();
+  void arrive(int agent, AgentStep& out);
+
+  const GridModel* model_;
+  std::vector<int> start_cells_;
+  std::vector<int> cells_;
+  std::vector<std::uint8_t> searching_;
+  std::vector<std::uint16_t> agents_at_;   // searching agents per cell
+  std::vector<std::uint8_t> obstacle_at_;  // moving obstacles per cell
+  std::vector<int> movers_;
+  std::vector<Rng> mover_rng_;
+  Rng goal_rng_;
+  int goal_ = 0;
+  int steps_ = 0;
+  int searching_count_ = 0;
+  bool frozen_ = false;
+};
+
+inline void GridEnv::arrive(int agent, AgentStep& out) {
+  out.reward = model_->rewards.goal;
+  out.arrived = true;
+  searching_[agent] = 0;
+  --searching_count_;
+  --agents_at_[cells_[agent]];  // an agent that arrives leaves the grid
+}
+
+inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
+  const GridModel& m = *model_;
+  ++steps_;
+  if (m.agents_block) {
+    move_agents_blocking(actions, out);
+  } else {
+    // shared cells: every agent moves against the obstacles as they were at the step's start
+    for (int i = 0; i < agent_count(); ++i) {
+      if (!searching_[i]) continue;
+      AgentStep& o = out[i];
+      o.arrived = false;
+      const int from = cells_[i];
+      const int to = m.next[from * kActionCount + static_cast<int>(actions[i])];
+      if (to == kNoCell || obstacle_at_[to]) {
+        o.cell = from;
+        o.reward = m.rewards.collision;
+        continue;
+      }
+      --agents_at_[from];
+      ++agents_at_[to];
+      cells_[i] = o.cell = to;
+      if (to == goal_) arrive(i, o);
+      else o.reward = m.rewards.step;
+    }
+  }
+  if (frozen_) return;
+  if (!movers_.empty()) move_obstacles();
+  if (m.goal_motion == GoalMotion::per_step) move_goal();
+}
+
+}  // namespace swarmnav

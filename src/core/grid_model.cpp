@@ -1,0 +1,63 @@
+#include "core/grid_model.hpp"
+
+#include <algorithm>
+
+#include "core/shortest_path.hpp"
+
+namespace swarmnav {
+
+GridModel GridModel::build(const WorldDef& world) {
+  GridModel m;
+  m.grid = world.grid();
+  m.rewards = world.rewards;
+  m.goal_motion = world.goal.motion;
+  m.agents_block = world.agents_block;
+  m.start = m.grid.index(world.start);
+  for (Cell c : swarmnav::goal_cells(world)) m.goal_cells.push_back(m.grid.index(c));
+
+  m.fixed_blocked.assign(m.grid.cell_count(), 0);
+  for (Cell c : world.obstacles) m.fixed_blocked[m.grid.index(c)] = 1;
+
+  // the static transition table: walls and fixed obstacles never change
+  m.next.assign(static_cast<std::size_t>(m.grid.cell_count()) * kActionCount, kNoCell);
+  for (int i = 0; i < m.grid.cell_count(); ++i) {
+    for (Action a : kActions) {
+      const Cell to = moved(m.grid.cell(i), a);
+      if (m.grid.contains(to) && !m.fixed_blocked[m.grid.index(to)])
+        m.next[i * kActionCount + static_cast<int>(a)] = m.grid.index(to);
+    }
+  }
+
+  for (const MovingObstacleDef& mover : world.moving_obstacles) {
+    m.mover_starts.push_back(m.grid.index(mover.start));
+    std::vector<int> region;
+    for (Cell c : mover.region) region.push_back(m.grid.index(c));
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+    m.mover_region.push_back(std::move(region));
+  }
+  return m;
+}
+
+bool GridModel::in_region(int mover, int cell) const {
+  const auto& region = mover_region[mover];
+  return std::binary_search(region.begin(), region.end(), cell);
+}
+
+std::vector<int> GridModel::start_cells(int agents) const {
+  if (agents <= 0) return {};
+  if (!agents_block) return std::vector<int>(agents, start);
+  // BFS from the start over cells free of obstacles; goal cells are never start cells
+  BlockMask blocked = fixed_blocked;
+  for (int c : mover_starts) blocked[c] = 1;
+  std::vector<int> cells;
+  for (Cell c : bfs_order(grid, blocked, grid.cell(start))) {
+    const int i = grid.index(c);
+    if (std::find(goal_cells.begin(), goal_cells.end(), i) != goal_cells.end()) continue;
+    cells.push_back(i);
+    if (static_cast<int>(cells.size()) == agents) return cells;
+  }
+  return {};
+}
+
+}  // namespace swarmnav

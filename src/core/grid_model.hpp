@@ -1,0 +1,37 @@
+// GridModel: the constant part of the exact cell model, built once from a WorldDef
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/cell.hpp"
+#include "core/world_def.hpp"
+
+namespace swarmnav {
+
+inline constexpr int kNoCell = -1;
+
+struct GridModel {
+  Grid grid;
+  Rewards rewards;
+  GoalMotion goal_motion = GoalMotion::fixed;
+  bool agents_block = false;
+  int start = 0;                 // cell index
+  std::vector<int> goal_cells;   // the fixed goal, or the band
+  std::vector<int> next;         // [cell * 4 + action]: target cell, kNoCell for a wall or fixed obstacle
+  std::vector<std::uint8_t> fixed_blocked;
+  std::vector<int> mover_starts;              // moving obstacle start cells
+  std::vector<std::vector<int>> mover_region; // sorted cell indices of each region
+
+  // a validated world in, the model out
+  static GridModel build(const WorldDef& world);
+
+  int state_count() const { return grid.cell_count(); }
+  bool has_movers() const { return !mover_starts.empty(); }
+  bool in_region(int mover, int cell) const;
+  // the cells `agents` agents start on: all on the start cell, or with agents_block the first
+  // cells in BFS order from the start (DESIGN §4); empty if the world cannot hold them
+  std::vector<int> start_cells(int agents) const;
+};
+
+}  // namespace swarmnav

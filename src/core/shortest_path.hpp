@@ -1,0 +1,29 @@
+// breadth-first search on the cell grid: distances, optimal lengths, shortest-path counts
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/cell.hpp"
+
+namespace swarmnav {
+
+inline constexpr int kUnreachable = -1;
+
+// blocked[i] != 0 marks cell index i as impassable
+using BlockMask = std::vector<std::uint8_t>;
+
+// steps from `from` to every cell (kUnreachable where no path exists)
+std::vector<int> bfs_distances(const Grid& grid, const BlockMask& blocked, Cell from);
+
+// the cells reachable from `from`, in BFS order with neighbours taken in action order
+std::vector<Cell> bfs_order(const Grid& grid, const BlockMask& blocked, Cell from);
+
+struct ShortestPaths {
+  int length = kUnreachable;  // steps of a shortest path
+  std::uint64_t count = 0;    // how many there are, saturating at 2^64 - 1
+};
+
+ShortestPaths shortest_paths(const Grid& grid, const BlockMask& blocked, Cell from, Cell to);
+
+}  // namespace swarmnav

@@ -1,0 +1,132 @@
+#include "core/world_def.hpp"
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "core/shortest_path.hpp"
+
+namespace swarmnav {
+
+namespace {
+
+std::string outside(Cell c, int n) {
+  return "cell " + to_string(c) + " is outside the " + std::to_string(n) + "×" + std::to_string(n) + " grid";
+}
+
+std::string indexed(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+using CellSet = std::set<std::pair<int, int>>;
+bool holds(const CellSet& set, Cell c) { return set.count({c.x, c.y}) != 0; }
+
+std::optional<FieldError> check_goal(const WorldDef& w) {
+  const Grid grid = w.grid();
+  if (w.goal.motion == GoalMotion::fixed) {
+    if (!grid.contains(w.goal.cell)) return FieldError{"goal", outside(w.goal.cell, w.size)};
+    if (w.goal.cell == w.start) return FieldError{"goal", "the goal is on the start cell " + to_string(w.start)};
+    return std::nullopt;
+  }
+  if (w.goal.band.empty()) return FieldError{"goal.band", "a moving goal needs at least one band cell"};
+  CellSet seen;
+  for (std::size_t i = 0; i < w.goal.band.size(); ++i) {
+    const Cell c = w.goal.band[i];
+    if (!grid.contains(c)) return FieldError{indexed("goal.band", i), outside(c, w.size)};
+    if (!seen.insert({c.x, c.y}).second) return FieldError{indexed("goal.band", i), "duplicate cell " + to_string(c)};
+    if (c == w.start) return FieldError{indexed("goal.band", i), "the band holds the start cell " + to_string(c)};
+  }
+  return std::nullopt;
+}
+
+// fixed obstacles: in range, distinct, not on the start or on any goal cell
+std::optional<FieldError> check_obstacles(const WorldDef& w, const CellSet& goals, CellSet& fixed) {
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+    const Cell c = w.obstacles[i];
+    const std::string field = indexed("obstacles", i);
+    if (!w.grid().contains(c)) return FieldError{field, outside(c, w.size)};
+    if (!fixed.insert({c.x, c.y}).second) return FieldError{field, "duplicate obstacle at " + to_string(c)};
+    if (c == w.start) return FieldError{field, "obstacle on the start cell " + to_string(c)};
+    if (holds(goals, c)) return FieldError{field, "obstacle on the goal cell " + to_string(c)};
+  }
+  return std::nullopt;
+}
+
+// moving obstacles: a region inside the grid that holds a free start cell
+std::optional<FieldError> check_moving(const WorldDef& w, const CellSet& goals, const CellSet& fixed) {
+  CellSet starts;
+  for (std::size_t i = 0; i < w.moving_obstacles.size(); ++i) {
+    const MovingObstacleDef& m = w.moving_obstacles[i];
+    const std::string field = indexed("moving_obstacles", i);
+    if (m.region.empty()) return FieldError{field + ".region", "the region holds no cell"};
+    CellSet region;
+    for (std::size_t k = 0; k < m.region.size(); ++k) {
+      const Cell c = m.region[k];
+      if (!w.grid().contains(c)) return FieldError{indexed(field + ".region", k), "the region leaves the grid: " + outside(c, w.size)};
+      region.insert({c.x, c.y});
+    }
+    const Cell s = m.start;
+    if (!w.grid().contains(s)) return FieldError{field + ".start", outside(s, w.size)};
+    if (!holds(region, s)) return FieldError{field + ".start", "start " + to_string(s) + " is not inside the region"};
+    if (s == w.start) return FieldError{field + ".start", "obstacle on the start cell " + to_string(s)};
+    if (holds(goals, s)) return FieldError{field + ".start", "obstacle on the goal cell " + to_string(s)};
+    if (holds(fixed, s)) return FieldError{field + ".start", "starts on the fixed obstacle at " + to_string(s)};
+    if (!starts.insert({s.x, s.y}).second) return FieldError{field + ".start", "two moving obstacles start at " + to_string(s)};
+  }
+  return std::nullopt;
+}
+
+std::optional<FieldError> check_parameters(const WorldDef& w) {
+  if (!std::isfinite(w.cell_size) || w.cell_size <= 0.0)
+    return FieldError{"cell_size", "must be a finite number > 0 (got " + std::to_string(w.cell_size) + ")"};
+  const std::pair<const char*, double> rewards[] = {
+      {"rewards.goal", w.rewards.goal}, {"rewards.collision", w.rewards.collision}, {"rewards.step", w.rewards.step}};
+  for (const auto& [field, value] : rewards)
+    if (!std::isfinite(value)) return FieldError{field, "must be a finite number"};
+  return std::nullopt;
+}
+
+}  // namespace
+
+WorldDef default_world(int size) {
+  WorldDef w;
+  w.size = size;
+  w.goal.cell = {size - 1, size - 1};
+  return w;
+}
+
+std::vector<Cell> goal_cells(const WorldDef& world) {
+  if (world.goal.motion == GoalMotion::fixed) return {world.goal.cell};
+  return world.goal.band;
+}
+
+std::string to_string(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+
+std::optional<FieldError> validate(const WorldDef& w) {
+  if (w.size < kMinGridSize || w.size > kMaxGridSize)
+    return FieldError{"size", "must be between " + std::to_string(kMinGridSize) + " and " + std::to_string(kMaxGridSize) +
+                                  " (got " + std::to_string(w.size) + ")"};
+  if (!w.grid().contains(w.start)) return FieldError{"start", outside(w.start, w.size)};
+  if (auto e = check_goal(w)) return e;
+  CellSet goals;
+  for (Cell c : goal_cells(w)) goals.insert({c.x, c.y});
+  CellSet fixed;
+  if (auto e = check_obstacles(w, goals, fixed)) return e;
+  if (auto e = check_moving(w, goals, fixed)) return e;
+  if (auto e = check_parameters(w)) return e;
+
+  // every goal cell must be reachable with the moving obstacles at their start cells
+  const Grid grid = w.grid();
+  BlockMask blocked(grid.cell_count(), 0);
+  for (Cell c : w.obstacles) blocked[grid.index(c)] = 1;
+  for (const auto& m : w.moving_obstacles) blocked[grid.index(m.start)] = 1;
+  const std::vector<int> dist = bfs_distances(grid, blocked, w.start);
+  const std::vector<Cell> targets = goal_cells(w);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (dist[grid.index(targets[i])] != kUnreachable) continue;
+    const std::string field = w.goal_moves() ? indexed("goal.band", i) : "goal";
+    return FieldError{field, "goal " + to_string(targets[i]) + " cannot be reached from the start " + to_string(w.start) +
+                                 " (moving obstacles at their start cells)"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace swarmnav

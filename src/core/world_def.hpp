@@ -1,0 +1,64 @@
+// WorldDef: the plain, validated description of a cell world (DESIGN §1, §3)
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cell.hpp"
+#include "core/field_error.hpp"
+
+namespace swarmnav {
+
+inline constexpr int kMinGridSize = 2;
+inline constexpr int kMaxGridSize = 1000;
+
+// a moving obstacle glides between 4-neighbours inside its region
+struct MovingObstacleDef {
+  Cell start;
+  std::vector<Cell> region;  // the cells it may occupy; holds start
+};
+
+enum class GoalMotion { fixed, per_attempt, per_step };
+
+struct GoalDef {
+  GoalMotion motion = GoalMotion::fixed;
+  Cell cell{9, 9};          // the goal when fixed
+  std::vector<Cell> band;   // where a moving goal is drawn from
+};
+
+struct Rewards {
+  double goal = 100.0;        // on entering the goal
+  double collision = -100.0;  // a move into a wall or obstacle; the agent stays
+  double step = -1.0;         // every other move
+};
+
+struct WorldDef {
+  std::string name = "world";
+  std::string description;
+  int size = 10;
+  Cell start{0, 0};
+  GoalDef goal;
+  std::vector<Cell> obstacles;
+  std::vector<MovingObstacleDef> moving_obstacles;
+  bool agents_block = false;  // one agent per cell (DESIGN §4) instead of shared cells
+  double cell_size = 0.5;     // metres, for the physical twin
+  Rewards rewards;
+
+  Grid grid() const { return Grid{size}; }
+  bool goal_moves() const { return goal.motion != GoalMotion::fixed; }
+};
+
+// a world with the defaults of the thesis: 10×10, start bottom-left, goal top-right
+WorldDef default_world(int size = 10);
+
+// checks everything a world must satisfy (cells in range, no duplicates, nothing on the
+// start or goal, regions inside the grid, goals reachable, finite positive parameters)
+std::optional<FieldError> validate(const WorldDef& world);
+
+// the cells a goal can be on: the fixed cell, or the band's cells that hold no fixed obstacle
+std::vector<Cell> goal_cells(const WorldDef& world);
+
+std::string to_string(Cell c);
+
+}  // namespace swarmnav

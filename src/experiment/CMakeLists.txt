@@ -1,0 +1,7 @@
+# experiment: runs of learners on worlds, spread over threads, summarised
+add_library(swarmnav_experiment
+  experiment.cpp
+  parallel.cpp)
+target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::core Threads::Threads
+  PRIVATE swarmnav_warnings)
+add_library(swarmnav::experiment ALIAS swarmnav_experiment)

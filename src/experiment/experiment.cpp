@@ -1,0 +1,66 @@
+#include "experiment/experiment.hpp"
+
+#include <chrono>
+
+#include "core/grid_env.hpp"
+#include "core/optimum.hpp"
+#include "experiment/parallel.hpp"
+#include "io/input_error.hpp"
+#include "learn/evaluate.hpp"
+#include "learn/metrics.hpp"
+#include "learn/trainer.hpp"
+
+namespace swarmnav {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run) {
+  const auto t0 = Clock::now();
+  const RunPlan& plan = params.plan;
+  const auto run_index = static_cast<std::uint64_t>(run);
+  GridEnv env(model, plan.agents, plan.seed, run_index);
+  Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
+  RunLog log;
+  trainer.train(env, plan.attempts, plan.max_steps, log);
+  log.greedy = greedy_makespans(env, trainer.tables(), plan.max_steps);
+  log.seconds = seconds_since(t0);
+  return log;
+}
+
+ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                          int threads) {
+  const auto t0 = Clock::now();
+  const RunPlan& plan = params.plan;
+  std::vector<const AlgorithmDef*> algos;
+  if (auto e = resolve_algorithms(plan.algo, plan.agents, algos)) throw InputError("--algo", *e);
+  const GridModel model = GridModel::build(world);
+  if (model.start_cells(plan.agents).empty())
+    throw InputError(world_source, "agents_block", "no room for " + std::to_string(plan.agents) + " agents");
+
+  // every (algorithm, run) pair is one job; each writes only its own slot
+  const std::size_t runs = static_cast<std::size_t>(plan.runs);
+  std::vector<RunLog> logs(algos.size() * runs);
+  parallel_for(logs.size(), threads, [&](std::size_t job) {
+    logs[job] = run_on_grid(model, *algos[job / runs], params, static_cast<int>(job % runs));
+  });
+
+  ResultsDoc doc;
+  doc.world = &world;
+  doc.world_source = world_source;
+  doc.params = &params;
+  doc.optima = optimal_makespans(model, plan.agents);
+  std::vector<int> optimal;
+  for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
+  for (std::size_t a = 0; a < algos.size(); ++a) {
+    const std::span<const RunLog> mine(&logs[a * runs], runs);
+    doc.algorithms.push_back({summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine)});
+  }
+  doc.threads = resolve_threads(threads);
+  doc.wall_seconds = seconds_since(t0);
+  return doc;
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,25 @@
+// one experiment: every chosen algorithm trained for `runs` independent runs on one world,
+// the runs spread over threads; the results do not depend on the thread count
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/grid_model.hpp"
+#include "core/world_def.hpp"
+#include "io/results.hpp"
+#include "learn/algorithm.hpp"
+#include "learn/params.hpp"
+#include "learn/run_log.hpp"
+
+namespace swarmnav {
+
+// one run of one algorithm on the cell model: training, then the greedy evaluation
+RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run);
+
+// the whole experiment; throws InputError for an unknown algorithm or a world without room
+// for the agents (source names the world file)
+ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                          int threads);
+
+}  // namespace swarmnav

@@ -1,0 +1,15 @@
+# io: JSON <-> worlds and experiment specs (errors name the field), result files, atomic writes
+file(READ ${SWARMNAV_WORLDS_DIR}/case-1a.json SWARMNAV_DEFAULT_WORLD)
+configure_file(embedded_world.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARMNAV_WORLDS_DIR}/case-1a.json)
+
+add_library(swarmnav_io
+  atomic_file.cpp
+  json_reader.cpp
+  results.cpp
+  spec_json.cpp
+  world_json.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp)
+target_link_libraries(swarmnav_io PUBLIC swarmnav::learn nlohmann_json::nlohmann_json PRIVATE swarmnav_warnings)
+target_compile_definitions(swarmnav_io PRIVATE SWARMNAV_VERSION="${PROJECT_VERSION}")
+add_library(swarmnav::io ALIAS swarmnav_io)

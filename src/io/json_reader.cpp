@@ -1,0 +1,109 @@
+#include "io/json_reader.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace swarmnav::json_read {
+
+namespace {
+std::string type_name(const json& v) {
+  if (v.is_number_integer()) return "an integer";
+  if (v.is_number()) return "a number";
+  return std::string("a ") + v.type_name();
+}
+std::string path_of(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+}  // namespace
+
+json parse(std::string_view text, const std::string& source) {
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // the byte offset as a line and a column
+    const std::size_t at = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < at; ++i) {
+      if (text[i] == '\n') line += 1, column = 1;
+      else ++column;
+    }
+    std::string why = e.what();
+    if (const auto p = why.find("syntax error"); p != std::string::npos) why = why.substr(p);
+    const bool truncated = at >= text.size() || why.find("end of input") != std::string::npos;
+    throw InputError(source, "", "line " + std::to_string(line) + ", column " + std::to_string(column) + ": not valid JSON" +
+                                     (truncated ? " (truncated?)" : "") + ": " + why);
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read the file");
+  return text.str();
+}
+
+Object::Object(const Field& f) : value_(f.value), path_(f.path), source_(f.source) {
+  if (!value_.is_object()) f.fail("expected an object, got " + type_name(value_));
+}
+
+Field Object::required(std::string_view key) {
+  if (!value_.contains(key)) throw InputError(source_, path_of(path_, key), "missing (required)");
+  return field(key);
+}
+
+Field Object::field(std::string_view key) {
+  taken_.insert(std::string(key));
+  return {value_.find(key).value(), path_of(path_, key), source_};
+}
+
+void Object::finish() const {
+  for (const auto& [key, value] : value_.items())
+    if (!taken_.count(key)) throw InputError(source_, path_of(path_, key), "unknown key");
+}
+
+std::int64_t integer(const Field& f, std::int64_t lo, std::int64_t hi) {
+  if (!f.value.is_number_integer()) f.fail("expected an integer, got " + type_name(f.value));
+  if (f.value.is_number_unsigned() && f.value.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+    f.fail("must be at most " + std::to_string(hi) + " (got " + f.value.dump() + ")");
+  const auto v = f.value.get<std::int64_t>();
+  if (v < lo || v > hi)
+    f.fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + std::to_string(v) + ")");
+  return v;
+}
+
+std::uint64_t unsigned_integer(const Field& f) {
+  if (!f.value.is_number_integer() || (!f.value.is_number_unsigned() && f.value.get<std::int64_t>() < 0))
+    f.fail("expected an integer >= 0, got " + f.value.dump());
+  return f.value.get<std::uint64_t>();
+}
+
+double number(const Field& f) {
+  if (!f.value.is_number()) f.fail("expected a number, got " + type_name(f.value));
+  return f.value.get<double>();
+}
+
+bool boolean(const Field& f) {
+  if (!f.value.is_boolean()) f.fail("expected true or false, got " + type_name(f.value));
+  return f.value.get<bool>();
+}
+
+std::string string(const Field& f) {
+  if (!f.value.is_string()) f.fail("expected a string, got " + type_name(f.value));
+  return f.value.get<std::string>();
+}
+
+const json& array(const Field& f) {
+  if (!f.value.is_array()) f.fail("expected an array, got " + type_name(f.value));
+  return f.value;
+}
+
+Cell cell(const Field& f) {
+  if (!f.value.is_array() || f.value.size() != 2) f.fail("expected a cell [x, y], got " + f.value.dump());
+  constexpr std::int64_t big = std::numeric_limits<int>::max() / 2;
+  return {static_cast<int>(integer(f.at(0), -big, big)), static_cast<int>(integer(f.at(1), -big, big))};
+}
+
+}  // namespace swarmnav::json_read

@@ -1,0 +1,102 @@
+#include "io/results.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/spec_json.hpp"
+
+namespace swarmnav {
+
+namespace {
+using ordered = nlohmann::ordered_json;
+
+ordered cell_json(const Grid& grid, int index) {
+  const Cell c = grid.cell(index);
+  return ordered::array({c.x, c.y});
+}
+
+// numbers are rounded to 12 significant digits in summaries so that they read well
+ordered rounded(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return std::strtod(buf, nullptr);
+}
+}  // namespace
+
+std::string format_number(double value) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
+}
+
+std::string curves_csv(const ResultsDoc& doc) {
+  std::string out = "attempt,algorithm,mean,std,min,max\n";
+  for (const AlgorithmResult& a : doc.algorithms) {
+    for (std::size_t k = 0; k < a.curve.size(); ++k) {
+      const CurvePoint& p = a.curve[k];
+      out += std::to_string(k + 1) + ',' + a.summary.name + ',' + format_number(p.mean) + ',' + format_number(p.std) + ',' +
+             std::to_string(p.min) + ',' + std::to_string(p.max) + '\n';
+    }
+  }
+  return out;
+}
+
+std::string summary_json(const ResultsDoc& doc) {
+  const WorldDef& w = *doc.world;
+  const Grid grid = w.grid();
+  ordered j;
+  j["swarmnav_version"] = SWARMNAV_VERSION;
+  j["world"] = {{"name", w.name}, {"source", doc.world_source}, {"size", w.size},
+                {"fixed_obstacles", w.obstacles.size()}, {"moving_obstacles", w.moving_obstacles.size()},
+                {"goal_moves", w.goal.motion == GoalMotion::fixed ? "fixed"
+                               : w.goal.motion == GoalMotion::per_attempt ? "per_attempt" : "per_step"},
+                {"agents_block", w.agents_block}};
+  j["optimal_length"] = rounded(mean_length(doc.optima));
+  ordered per_goal = ordered::array();
+  for (const GoalOptimum& o : doc.optima)
+    per_goal.push_back({{"goal", cell_json(grid, o.goal)}, {"length", o.length}, {"shortest_paths", o.paths}});
+  j["optimal_lengths"] = per_goal;
+  j["parameters"] = params_to_json(*doc.params);
+  ordered algos = ordered::object();
+  for (const AlgorithmResult& a : doc.algorithms) {
+    const AlgorithmSummary& s = a.summary;
+    algos[s.name] = {{"greedy_length_mean", rounded(s.greedy_length_mean)},
+                     {"optimal_fraction", rounded(s.optimal_fraction)},
+                     {"converged_length", rounded(s.converged_length)},
+                     {"attempts_to_converge", s.attempts_to_converge ? ordered(*s.attempts_to_converge) : ordered(nullptr)},
+                     {"first_attempt_mean", rounded(s.first_attempt_mean)},
+                     {"agent_steps", s.agent_steps}};
+  }
+  j["algorithms"] = algos;
+  return j.dump(2) + "\n";
+}
+
+std::string timing_json(const ResultsDoc& doc) {
+  ordered j;
+  j["wall_seconds"] = rounded(doc.wall_seconds);
+  j["threads"] = doc.threads;
+  ordered algos = ordered::object();
+  const int runs = doc.params->plan.runs;
+  for (const AlgorithmResult& a : doc.algorithms) {
+    const AlgorithmSummary& s = a.summary;
+    algos[s.name] = {{"seconds", rounded(s.seconds)},
+                     {"seconds_per_run", rounded(s.seconds / runs)},
+                     {"agent_steps_per_second", rounded(s.seconds > 0 ? static_cast<double>(s.agent_steps) / s.seconds : 0.0)}};
+  }
+  j["algorithms"] = algos;
+  return j.dump(2) + "\n";
+}
+
+void write_results(const std::string& dir, const ResultsDoc& doc) {
+  write_file_atomic(dir + "/curves.csv", curves_csv(doc));
+  write_file_atomic(dir + "/timing.json", timing_json(doc));
+  write_file_atomic(dir + "/summary.json", summary_json(doc));
+}
+
+}  // namespace swarmnav

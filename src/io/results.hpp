@@ -1,0 +1,40 @@
+// result files of a run (DESIGN §5): curves.csv and summary.json (byte-identical for the
+// same seed) and timing.json (wall-clock figures, the one file that is not)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/optimum.hpp"
+#include "core/world_def.hpp"
+#include "learn/metrics.hpp"
+#include "learn/params.hpp"
+
+namespace swarmnav {
+
+struct AlgorithmResult {
+  AlgorithmSummary summary;
+  std::vector<CurvePoint> curve;
+};
+
+struct ResultsDoc {
+  const WorldDef* world = nullptr;
+  std::string world_source;  // the file it came from
+  std::vector<GoalOptimum> optima;
+  const ExperimentParams* params = nullptr;
+  std::vector<AlgorithmResult> algorithms;
+  double wall_seconds = 0.0;
+  int threads = 1;
+};
+
+std::string curves_csv(const ResultsDoc& doc);
+std::string summary_json(const ResultsDoc& doc);
+std::string timing_json(const ResultsDoc& doc);
+
+// writes the three files into `dir` atomically, summary.json last
+void write_results(const std::string& dir, const ResultsDoc& doc);
+
+// shortest text that reads back as the same double (locale-free)
+std::string format_number(double value);
+
+}  // namespace swarmnav

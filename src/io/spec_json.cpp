@@ -1,0 +1,140 @@
+#include "io/spec_json.hpp"
+
+#include <charconv>
+#include <cstdlib>
+#include <limits>
+#include <type_traits>
+
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+
+namespace swarmnav {
+
+namespace {
+
+template <class T>
+constexpr bool kIsEnum = std::is_enum_v<T>;
+
+template <class E>
+std::string enum_choices() {
+  std::string s;
+  for (const auto& [name, value] : EnumNames<E>::values) s += (s.empty() ? "" : " | ") + std::string(name);
+  return s;
+}
+
+template <class E>
+bool enum_from(std::string_view text, E& out) {
+  for (const auto& [name, value] : EnumNames<E>::values)
+    if (name == text) return out = value, true;
+  return false;
+}
+
+template <class E>
+std::string_view enum_name(E value) {
+  for (const auto& [name, v] : EnumNames<E>::values)
+    if (v == value) return name;
+  return "?";
+}
+
+// one parameter from its text form (for --set); false with `why` on failure
+template <class T>
+bool from_text(std::string_view text, T& out, std::string& why) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    out = std::string(text);
+    return true;
+  } else if constexpr (kIsEnum<T>) {
+    if (enum_from(text, out)) return true;
+    why = "expected " + enum_choices<T>() + ", got '" + std::string(text) + "'";
+    return false;
+  } else if constexpr (std::is_integral_v<T>) {
+    T v{};
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) return out = v, true;
+    why = ec == std::errc::result_out_of_range ? "out of range: '" + std::string(text) + "'"
+                                               : "expected an integer, got '" + std::string(text) + "'";
+    return false;
+  } else {
+    const std::string s(text);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (!s.empty() && end == s.c_str() + s.size()) return out = v, true;
+    why = "expected a number, got '" + s + "'";
+    return false;
+  }
+}
+
+// one parameter from JSON (for spec files)
+template <class T>
+void from_json(const json_read::Field& f, T& out) {
+  using namespace json_read;
+  if constexpr (std::is_same_v<T, std::string>) out = string(f);
+  else if constexpr (kIsEnum<T>) {
+    if (!enum_from(string(f), out)) f.fail("expected " + enum_choices<T>() + ", got " + f.value.dump());
+  } else if constexpr (std::is_same_v<T, std::uint64_t>) out = unsigned_integer(f);
+  else if constexpr (std::is_integral_v<T>) out = static_cast<T>(integer(f, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
+  else out = number(f);
+}
+
+template <class T>
+nlohmann::ordered_json to_json(const T& value) {
+  if constexpr (kIsEnum<T>) return std::string(enum_name(value));
+  else return value;
+}
+
+}  // namespace
+
+void ParamSet::apply_spec_file(const std::string& path) { apply_spec(json_read::read_text(path), path); }
+
+void ParamSet::apply_spec(std::string_view text, const std::string& source_name) {
+  const nlohmann::json root = json_read::parse(text, source_name);
+  json_read::Object o(json_read::Field{root, "", source_name});
+  visit_params(params, [&](std::string_view name, auto& field, std::string_view) {
+    if (!o.has(name)) return;
+    from_json(o.field(name), field);
+    source[std::string(name)] = source_name;
+  });
+  o.finish();
+}
+
+void ParamSet::apply_setting(std::string_view assignment, const std::string& origin) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError(origin, "", "expected name=value, got '" + std::string(assignment) + "'");
+  const std::string_view key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  bool known = false;
+  visit_params(params, [&](std::string_view name, auto& field, std::string_view) {
+    if (name != key) return;
+    known = true;
+    std::string why;
+    if (!from_text(text, field, why)) throw InputError(origin, std::string(key), why);
+    source[std::string(key)] = origin;
+  });
+  if (!known) throw InputError(origin, std::string(key), "unknown parameter (see swarmnav run --help-params)");
+}
+
+void ParamSet::check() const {
+  const auto e = validate(params);
+  if (!e) return;
+  // the field may be a schedule's part ("epsilon_decay"): its own source, else the default
+  const auto it = source.find(e->field);
+  throw InputError(it == source.end() ? "parameters" : it->second, *e);
+}
+
+nlohmann::ordered_json params_to_json(const ExperimentParams& params) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  visit_params(params, [&](std::string_view name, const auto& field, std::string_view) { out[std::string(name)] = to_json(field); });
+  return out;
+}
+
+std::string params_help() {
+  const ExperimentParams defaults;
+  std::string text;
+  visit_params(defaults, [&](std::string_view name, const auto& field, std::string_view help) {
+    std::string line = "  " + std::string(name);
+    line.resize(std::max<std::size_t>(line.size() + 1, 30), ' ');
+    text += line + to_json(field).dump() + "  " + std::string(help) + "\n";
+  });
+  return text;
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,34 @@
+// experiment specs: a flat JSON object of parameters (the names of learn/params.hpp), and
+// --set name=value overrides; both are checked, and errors name where the value came from
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "learn/params.hpp"
+
+namespace swarmnav {
+
+struct ParamSet {
+  ExperimentParams params;
+  std::map<std::string, std::string, std::less<>> source;  // parameter -> file or flag that set it
+
+  // applies a spec file; throws InputError naming the file and the key
+  void apply_spec_file(const std::string& path);
+  void apply_spec(std::string_view text, const std::string& source_name);
+  // applies "name=value"; `origin` names the flag in errors (e.g. "--set" or "--runs")
+  void apply_setting(std::string_view assignment, const std::string& origin);
+  // validates the whole set; throws InputError naming the source of the bad parameter
+  void check() const;
+};
+
+// every parameter, in declaration order, for summary.json
+nlohmann::ordered_json params_to_json(const ExperimentParams& params);
+
+// the list of parameters with their defaults and meanings (for --help and README)
+std::string params_help();
+
+}  // namespace swarmnav

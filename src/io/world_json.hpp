@@ -1,0 +1,20 @@
+// world files: JSON -> validated WorldDef (format in README "World files")
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "core/world_def.hpp"
+
+namespace swarmnav {
+
+// reads and validates a world file; throws InputError naming the file and the field
+WorldDef load_world(const std::string& path);
+// the same from text; `source` names it in errors
+WorldDef parse_world(std::string_view text, const std::string& source);
+
+// the thesis case I(a), compiled into the program: the default world of `swarmnav run`
+std::string_view embedded_default_world();
+inline constexpr const char* kEmbeddedWorldSource = "<embedded case-1a>";
+
+}  // namespace swarmnav

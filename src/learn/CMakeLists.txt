@@ -1,0 +1,7 @@
+# learn: Q tables, exploration, TD targets, the algorithm registry, Trainer<Env>, metrics
+add_library(swarmnav_learn
+  algorithm.cpp
+  metrics.cpp
+  params.cpp)
+target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE swarmnav_warnings)
+add_library(swarmnav::learn ALIAS swarmnav_learn)

@@ -1,0 +1,82 @@
+#include "learn/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmnav {
+
+std::vector<CurvePoint> makespan_curve(std::span<const RunLog> runs) {
+  if (runs.empty()) return {};
+  const std::size_t attempts = runs.front().makespan.size();
+  std::vector<CurvePoint> curve(attempts);
+  const double n = static_cast<double>(runs.size());
+  for (std::size_t k = 0; k < attempts; ++k) {
+    // two passes in run order: the same bytes whatever thread ran which run
+    CurvePoint& p = curve[k];
+    double sum = 0.0;
+    p.min = p.max = runs.front().makespan[k];
+    for (const RunLog& r : runs) {
+      const int v = r.makespan[k];
+      sum += v;
+      p.min = std::min(p.min, v);
+      p.max = std::max(p.max, v);
+    }
+    p.mean = sum / n;
+    double squares = 0.0;
+    for (const RunLog& r : runs) squares += (r.makespan[k] - p.mean) * (r.makespan[k] - p.mean);
+    p.std = runs.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+  }
+  return curve;
+}
+
+double converged_length(std::span<const CurvePoint> curve) {
+  if (curve.empty()) return 0.0;
+  const std::size_t window = std::min<std::size_t>(kConvergedWindow, curve.size());
+  double sum = 0.0;
+  for (std::size_t k = curve.size() - window; k < curve.size(); ++k) sum += curve[k].mean;
+  return sum / static_cast<double>(window);
+}
+
+std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, double converged) {
+  if (curve.empty()) return std::nullopt;
+  const std::size_t window = std::min<std::size_t>(kSettleWindow, curve.size());
+  const double tolerance = std::max(0.1 * converged, 2.0);
+  // the moving averages of the windows that start at 0 .. size - window, walked backwards
+  const std::size_t last = curve.size() - window;
+  double sum = 0.0;
+  for (std::size_t k = last; k < curve.size(); ++k) sum += curve[k].mean;
+  std::optional<int> settled;
+  for (std::size_t start = last + 1; start-- > 0;) {
+    if (start < last) sum += curve[start].mean - curve[start + window].mean;
+    if (std::abs(sum / static_cast<double>(window) - converged) > tolerance) break;
+    settled = static_cast<int>(start) + 1;
+  }
+  return settled;
+}
+
+AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal) {
+  AlgorithmSummary s;
+  s.name = std::move(name);
+  const std::vector<CurvePoint> curve = makespan_curve(runs);
+  s.converged_length = converged_length(curve);
+  s.attempts_to_converge = attempts_to_converge(curve, s.converged_length);
+  s.first_attempt_mean = curve.empty() ? 0.0 : curve.front().mean;
+  double greedy_sum = 0.0;
+  std::int64_t pairs = 0, optimal_pairs = 0;
+  for (const RunLog& r : runs) {
+    s.agent_steps += r.agent_steps;
+    s.seconds += r.seconds;
+    for (std::size_t g = 0; g < r.greedy.size(); ++g) {
+      greedy_sum += r.greedy[g];
+      ++pairs;
+      optimal_pairs += (g < optimal.size() && r.greedy[g] == optimal[g]);
+    }
+  }
+  if (pairs > 0) {
+    s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
+    s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);
+  }
+  return s;
+}
+
+}  // namespace swarmnav

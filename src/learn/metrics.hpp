@@ -1,0 +1,48 @@
+// metrics over the runs of one algorithm (DESIGN §3 "Measures")
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "learn/run_log.hpp"
+
+namespace swarmnav {
+
+// steps to reach the goal at one attempt, over runs (std is the sample deviation, n - 1)
+struct CurvePoint {
+  double mean = 0.0;
+  double std = 0.0;
+  int min = 0;
+  int max = 0;
+};
+
+inline constexpr int kConvergedWindow = 100;  // converged length: mean of the last 100 attempts
+inline constexpr int kSettleWindow = 50;      // attempts_to_converge: 50-attempt moving average
+
+struct AlgorithmSummary {
+  std::string name;
+  double greedy_length_mean = 0.0;  // over runs and goal cells; a policy that never arrives counts as the cap
+  double optimal_fraction = 0.0;    // (run, goal cell) pairs whose greedy makespan is optimal
+  double converged_length = 0.0;
+  std::optional<int> attempts_to_converge;  // 1-based; none if the tail never settles
+  double first_attempt_mean = 0.0;
+  std::int64_t agent_steps = 0;
+  double seconds = 0.0;  // sum of the runs' compute times (timing.json)
+};
+
+// the makespan curve: one point per attempt
+std::vector<CurvePoint> makespan_curve(std::span<const RunLog> runs);
+
+double converged_length(std::span<const CurvePoint> curve);
+
+// the first attempt from which every 50-attempt forward moving average of the mean curve
+// stays within max(10 %, 2 steps) of the converged length
+std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, double converged);
+
+// optimal[g]: the optimal makespan for goal cell g, in the order of RunLog::greedy
+AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal);
+
+}  // namespace swarmnav

@@ -1,0 +1,70 @@
+#include "learn/params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmnav {
+
+double Schedule::at(int attempt) const {
+  switch (kind) {
+    case ScheduleKind::constant: return start;
+    case ScheduleKind::linear: {
+      if (attempts <= 0 || attempt >= attempts) return final_value;
+      const double t = static_cast<double>(attempt) / attempts;
+      return start + (final_value - start) * t;
+    }
+    case ScheduleKind::exponential: return std::max(final_value, start * std::pow(decay, attempt));
+  }
+  return start;
+}
+
+namespace {
+
+std::optional<FieldError> count_in(const char* name, long long value, long long max) {
+  if (value < 1 || value > max)
+    return FieldError{name, "must be an integer in [1, " + std::to_string(max) + "] (got " + std::to_string(value) + ")"};
+  return std::nullopt;
+}
+
+std::optional<FieldError> real_in(const char* name, double value, double lo, double hi, bool open_hi = false) {
+  const bool ok = std::isfinite(value) && value >= lo && (open_hi ? value < hi : value <= hi);
+  if (!ok)
+    return FieldError{name, "must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + (open_hi ? ")" : "]") +
+                                " (got " + std::to_string(value) + ")"};
+  return std::nullopt;
+}
+
+std::optional<FieldError> check_schedule(const std::string& name, const Schedule& s, double hi) {
+  if (auto e = real_in(name.c_str(), s.start, 0.0, hi)) return e;
+  if (auto e = real_in((name + "_final").c_str(), s.final_value, 0.0, hi)) return e;
+  if (auto e = real_in((name + "_decay").c_str(), s.decay, 0.0, 1.0)) return e;
+  if (s.decay <= 0.0) return FieldError{name + "_decay", "must be > 0"};
+  if (auto e = count_in((name + "_decay_attempts").c_str(), s.attempts, kMaxAttempts)) return e;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<FieldError> validate(const ExperimentParams& p) {
+  if (p.plan.algo.empty()) return FieldError{"algo", "must name an algorithm or be all"};
+  if (auto e = count_in("agents", p.plan.agents, kMaxAgents)) return e;
+  if (auto e = count_in("runs", p.plan.runs, kMaxRuns)) return e;
+  if (auto e = count_in("attempts", p.plan.attempts, kMaxAttempts)) return e;
+  if (auto e = count_in("max_steps", p.plan.max_steps, kMaxSteps)) return e;
+  const std::int64_t logged = static_cast<std::int64_t>(p.plan.runs) * p.plan.attempts * (p.plan.agents + 1);
+  if (logged > kMaxLoggedAttempts)
+    return FieldError{"runs", "runs × attempts × (agents + 1) = " + std::to_string(logged) + " exceeds the limit " +
+                                  std::to_string(kMaxLoggedAttempts) + " of logged attempt lengths"};
+  const LearnParams& l = p.learn;
+  if (auto e = real_in("alpha", l.alpha, 0.0, 1.0)) return e;
+  if (l.alpha <= 0.0) return FieldError{"alpha", "must be > 0"};
+  if (auto e = real_in("gamma", l.gamma, 0.0, 1.0, true)) return e;
+  if (auto e = real_in("q_init", l.q_init, -1e9, 1e9)) return e;
+  if (auto e = check_schedule("epsilon", l.epsilon, 1.0)) return e;
+  if (auto e = check_schedule("temperature", l.temperature, 1e9)) return e;
+  if (l.exploration == Exploration::boltzmann && (l.temperature.start <= 0.0 || l.temperature.final_value <= 0.0))
+    return FieldError{"temperature", "Boltzmann exploration needs a temperature > 0 at every attempt"};
+  return std::nullopt;
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,111 @@
+// every parameter of an experiment, with its default and its meaning (DESIGN §3: none is
+// hidden in code). io reads and echoes them through visit_params, so this list is the one
+// place a parameter is declared.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "core/field_error.hpp"
+
+namespace swarmnav {
+
+enum class ScheduleKind { constant, linear, exponential };
+enum class Exploration { epsilon_greedy, boltzmann };
+enum class AlphaSchedule { constant, visits };
+
+// a value that may decay with the attempt index (0-based)
+struct Schedule {
+  ScheduleKind kind = ScheduleKind::constant;
+  double start = 0.1;
+  double final_value = 0.0;  // linear: reached after `attempts`; exponential: the floor
+  double decay = 0.999;      // exponential: factor per attempt
+  int attempts = 2500;       // linear: attempts to go from start to final_value
+
+  double at(int attempt) const;
+};
+
+struct LearnParams {
+  double alpha = 0.1;
+  AlphaSchedule alpha_schedule = AlphaSchedule::constant;
+  double gamma = 0.9;
+  Exploration exploration = Exploration::epsilon_greedy;
+  Schedule epsilon{ScheduleKind::exponential, 0.1, 0.0, 0.999, 2500};
+  Schedule temperature{ScheduleKind::constant, 1.0, 0.05, 0.999, 2500};
+  double q_init = 0.0;
+};
+
+struct RunPlan {
+  std::string algo = "all";  // a name, a comma-separated list, or "all"
+  int agents = 1;
+  int runs = 100;
+  int attempts = 2500;
+  int max_steps = 5000;
+  std::uint64_t seed = 1;
+};
+
+struct ExperimentParams {
+  RunPlan plan;
+  LearnParams learn;
+};
+
+// limits that keep a run's memory and time sane; inputs beyond them are refused
+inline constexpr int kMaxAgents = 64;
+inline constexpr int kMaxRuns = 100'000;
+inline constexpr int kMaxAttempts = 10'000'000;
+inline constexpr int kMaxSteps = 100'000'000;
+inline constexpr std::int64_t kMaxLoggedAttempts = 1LL << 28;  // runs × attempts × (agents + 1)
+
+// the first parameter out of range, named as in the spec
+std::optional<FieldError> validate(const ExperimentParams& params);
+
+// names of enum values, as written in specs and summaries
+template <class E>
+struct EnumNames;
+template <>
+struct EnumNames<ScheduleKind> {
+  static constexpr std::array<std::pair<std::string_view, ScheduleKind>, 3> values{
+      {{"constant", ScheduleKind::constant}, {"linear", ScheduleKind::linear}, {"exponential", ScheduleKind::exponential}}};
+};
+template <>
+struct EnumNames<Exploration> {
+  static constexpr std::array<std::pair<std::string_view, Exploration>, 2> values{
+      {{"epsilon_greedy", Exploration::epsilon_greedy}, {"boltzmann", Exploration::boltzmann}}};
+};
+template <>
+struct EnumNames<AlphaSchedule> {
+  static constexpr std::array<std::pair<std::string_view, AlphaSchedule>, 2> values{
+      {{"constant", AlphaSchedule::constant}, {"visits", AlphaSchedule::visits}}};
+};
+
+// calls visit(name, field, help) for every parameter, in the order summaries echo them
+template <class Params, class Visit>
+void visit_params(Params& p, Visit&& visit) {
+  visit("algo", p.plan.algo, "algorithm name, comma-separated names, or all");
+  visit("agents", p.plan.agents, "agents learning at once (independent learners)");
+  visit("runs", p.plan.runs, "independent runs averaged into every curve");
+  visit("attempts", p.plan.attempts, "attempts (episodes) per run, learning carried over");
+  visit("max_steps", p.plan.max_steps, "step cap of one attempt");
+  visit("seed", p.plan.seed, "base seed; run r, stream k uses splitmix64(seed, r, k)");
+  visit("alpha", p.learn.alpha, "learning rate (alpha_schedule = constant)");
+  visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
+  visit("gamma", p.learn.gamma, "discount factor");
+  visit("q_init", p.learn.q_init, "initial value of every Q entry");
+  visit("exploration", p.learn.exploration, "epsilon_greedy | boltzmann");
+  visit("epsilon", p.learn.epsilon.start, "exploration probability at attempt 0");
+  visit("epsilon_schedule", p.learn.epsilon.kind, "constant | linear | exponential");
+  visit("epsilon_final", p.learn.epsilon.final_value, "linear: value reached; exponential: floor");
+  visit("epsilon_decay", p.learn.epsilon.decay, "exponential: factor per attempt");
+  visit("epsilon_decay_attempts", p.learn.epsilon.attempts, "linear: attempts to reach epsilon_final");
+  visit("temperature", p.learn.temperature.start, "Boltzmann temperature at attempt 0");
+  visit("temperature_schedule", p.learn.temperature.kind, "constant | linear | exponential");
+  visit("temperature_final", p.learn.temperature.final_value, "linear: value reached; exponential: floor");
+  visit("temperature_decay", p.learn.temperature.decay, "exponential: factor per attempt");
+  visit("temperature_decay_attempts", p.learn.temperature.attempts, "linear: attempts to reach temperature_final");
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,18 @@
+// RunLog: what one run (a "simulation" of the thesis) leaves behind
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace swarmnav {
+
+struct RunLog {
+  int agents = 1;
+  std::vector<int> makespan;       // per attempt: step of the last arrival, the cap if one never arrived
+  std::vector<int> agent_length;   // [attempt * agents + i]: steps of agent i, the cap if it never arrived
+  std::int64_t agent_steps = 0;    // moves made by all agents over all attempts
+  std::vector<int> greedy;         // greedy makespan after training, one per goal cell
+  double seconds = 0.0;            // compute time of this run (timing.json only)
+};
+
+}  // namespace swarmnav
