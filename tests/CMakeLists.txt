@@ -7,3 +7,23 @@ function(swarmnav_test name)
   target_compile_definitions(${name} PRIVATE SWARMNAV_WORLDS_DIR="${SWARMNAV_WORLDS_DIR}")
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${SWARMNAV_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
+
+swarmnav_test(core_tests
+  core/grid_env_test.cpp
+  core/q_iteration_test.cpp
+  core/rng_test.cpp
+  core/shortest_path_test.cpp
+  core/world_def_test.cpp)
+swarmnav_test(learn_tests
+  learn/exploration_test.cpp
+  learn/metrics_test.cpp
+  learn/params_test.cpp
+  learn/trainer_test.cpp)
+swarmnav_test(io_tests
+  io/world_json_test.cpp
+  io/spec_json_test.cpp)
+swarmnav_test(experiment_tests
+  experiment/experiment_test.cpp)
+swarmnav_test(cli_tests
+  cli/cli_test.cpp)
+add_dependencies(cli_tests swarmnav)

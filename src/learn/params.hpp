@@ -34,7 +34,7 @@ struct LearnParams {
   AlphaSchedule alpha_schedule = AlphaSchedule::constant;
   double gamma = 0.9;
   Exploration exploration = Exploration::epsilon_greedy;
-  Schedule epsilon{ScheduleKind::exponential, 0.1, 0.0, 0.999, 2500};
+  Schedule epsilon{ScheduleKind::linear, 0.3, 0.01, 0.999, 2000};  // README: why
   Schedule temperature{ScheduleKind::constant, 1.0, 0.05, 0.999, 2500};
   double q_init = 0.0;
 };
