@@ -27,3 +27,6 @@ swarmnav_test(experiment_tests
 swarmnav_test(cli_tests
   cli/cli_test.cpp)
 add_dependencies(cli_tests swarmnav)
+
+# the thesis worlds checked by an independent (Python) BFS and path count
+add_test(NAME worlds_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_worlds.py ${SWARMNAV_WORLDS_DIR})

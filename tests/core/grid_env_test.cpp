@@ -1,0 +1,176 @@
+#include "core/grid_env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <vector>
+
+#include "test_worlds.hpp"
+
+using namespace swarmnav;
+
+namespace {
+
+// steps one agent and returns what it saw
+AgentStep step1(GridEnv& env, Action a) {
+  AgentStep out;
+  env.step(std::span<const Action>(&a, 1), std::span<AgentStep>(&out, 1));
+  return out;
+}
+
+WorldDef small_world() {
+  // 4×4, obstacle at (1, 0), goal (3, 3)
+  WorldDef w = default_world(4);
+  w.obstacles = {{1, 0}};
+  return w;
+}
+
+}  // namespace
+
+TEST(GridEnv, RewardsForStepWallObstacleAndGoal) {
+  const GridModel m = GridModel::build(small_world());
+  GridEnv env(m, 1, 1, 0);
+  env.reset();
+  const Grid g = m.grid;
+  // a wall: stay, -100
+  AgentStep o = step1(env, Action::left);
+  EXPECT_EQ(o.reward, -100.0);
+  EXPECT_EQ(o.cell, g.index({0, 0}));
+  // an obstacle: stay, -100
+  o = step1(env, Action::right);
+  EXPECT_EQ(o.reward, -100.0);
+  EXPECT_EQ(o.cell, g.index({0, 0}));
+  // a free cell: move, -1
+  o = step1(env, Action::up);
+  EXPECT_EQ(o.reward, -1.0);
+  EXPECT_EQ(o.cell, g.index({0, 1}));
+  EXPECT_FALSE(o.arrived);
+  // walk to (3, 2) and then enter the goal: +100, the attempt is over
+  for (Action a : {Action::up, Action::right, Action::right, Action::right}) step1(env, a);
+  EXPECT_EQ(env.cell(0), g.index({3, 2}));
+  o = step1(env, Action::up);
+  EXPECT_EQ(o.reward, 100.0);
+  EXPECT_TRUE(o.arrived);
+  EXPECT_EQ(env.searching_count(), 0);
+  EXPECT_EQ(env.steps(), 8);
+}
+
+TEST(GridEnv, EveryWallOfTheBorderRefusesTheMove) {
+  const GridModel m = GridModel::build(default_world(3));
+  for (int i = 0; i < m.state_count(); ++i) {
+    const Cell c = m.grid.cell(i);
+    for (Action a : kActions) {
+      const bool wall = !m.grid.contains(moved(c, a));
+      EXPECT_EQ(m.next[i * kActionCount + static_cast<int>(a)] == kNoCell, wall);
+    }
+  }
+}
+
+TEST(GridEnv, AgentsMoveAtOnceAndMayShareCells) {
+  const GridModel m = GridModel::build(default_world(5));
+  GridEnv env(m, 2, 1, 0);
+  env.reset();
+  const std::vector<Action> actions = {Action::up, Action::up};
+  std::vector<AgentStep> out(2);
+  env.step(actions, out);
+  EXPECT_EQ(env.cell(0), env.cell(1));
+  EXPECT_EQ(env.cell(0), m.grid.index({0, 1}));
+  EXPECT_EQ(env.steps(), 1);
+}
+
+TEST(GridEnv, AgentsBlockStartApartAndRefuseOccupiedCells) {
+  WorldDef w = default_world(5);
+  w.agents_block = true;
+  const GridModel m = GridModel::build(w);
+  GridEnv env(m, 2, 1, 0);
+  env.reset();
+  // BFS order from the corner: (0,0), then (0,1) (up comes first)
+  EXPECT_EQ(env.cell(0), m.grid.index({0, 0}));
+  EXPECT_EQ(env.cell(1), m.grid.index({0, 1}));
+  // agent 0 moves up into agent 1's cell: refused with a plain step cost, not a collision
+  std::vector<Action> actions = {Action::up, Action::right};
+  std::vector<AgentStep> out(2);
+  env.step(actions, out);
+  EXPECT_EQ(out[0].reward, -1.0);
+  EXPECT_EQ(out[0].cell, m.grid.index({0, 0}));
+  EXPECT_EQ(out[1].cell, m.grid.index({1, 1}));
+  // swap attempt: 0 goes right into (1,0)? free; 1 goes down into (1,0) just taken: refused
+  actions = {Action::right, Action::down};
+  env.step(actions, out);
+  EXPECT_EQ(out[0].cell, m.grid.index({1, 0}));
+  EXPECT_EQ(out[1].cell, m.grid.index({1, 1}));
+  EXPECT_EQ(out[1].reward, -1.0);
+  // a true swap: 0 at (1,0) up into (1,1) while 1 goes down into (1,0): both refused
+  actions = {Action::up, Action::down};
+  env.step(actions, out);
+  EXPECT_EQ(env.cell(0), m.grid.index({1, 0}));
+  EXPECT_EQ(env.cell(1), m.grid.index({1, 1}));
+}
+
+TEST(GridEnv, MovingObstaclesMoveToNeighboursInsideTheirRegion) {
+  const WorldDef w = fixtures::thesis_world("case-2b");
+  const GridModel m = GridModel::build(w);
+  GridEnv env(m, 1, 3, 0);
+  env.reset();
+  std::vector<int> before = env.obstacle_cells();
+  int moves = 0;
+  for (int t = 0; t < 2000; ++t) {
+    step1(env, static_cast<Action>(t % 4));
+    if (env.searching_count() == 0) env.reset(), before = env.obstacle_cells();
+    const std::vector<int>& now = env.obstacle_cells();
+    std::set<int> distinct(now.begin(), now.end());
+    ASSERT_EQ(distinct.size(), now.size()) << "two obstacles share a cell";
+    for (std::size_t j = 0; j < now.size(); ++j) {
+      ASSERT_TRUE(m.in_region(static_cast<int>(j), now[j])) << "obstacle " << j << " left its region";
+      const int d = manhattan(m.grid.cell(before[j]), m.grid.cell(now[j]));
+      ASSERT_LE(d, 1) << "obstacle " << j << " jumped";
+      moves += d;
+      ASSERT_NE(now[j], env.cell(0)) << "an obstacle moved onto the agent";
+      ASSERT_FALSE(m.fixed_blocked[now[j]]);
+    }
+    before = now;
+  }
+  // they do move: with 3 obstacles free to move nearly every step, far more than 1000 moves
+  EXPECT_GT(moves, 3000);
+}
+
+TEST(GridEnv, MovingGoalIsDrawnFromTheBandEveryAttempt) {
+  const WorldDef w = fixtures::thesis_world("case-3a");
+  const GridModel m = GridModel::build(w);
+  GridEnv env(m, 1, 5, 0);
+  std::set<int> seen;
+  for (int k = 0; k < 400; ++k) {
+    env.reset();
+    const Cell goal = m.grid.cell(env.goal());
+    ASSERT_GE(goal.y, 8);
+    seen.insert(env.goal());
+  }
+  // 400 uniform draws from 20 cells miss one with probability 20 (19/20)^400 < 1e-7
+  EXPECT_EQ(seen.size(), 20u);
+}
+
+TEST(GridEnv, PerStepGoalMovesWithinTheBand) {
+  WorldDef w = fixtures::thesis_world("case-3a");
+  w.goal.motion = GoalMotion::per_step;
+  const GridModel m = GridModel::build(w);
+  GridEnv env(m, 1, 5, 0);
+  env.reset();
+  std::set<int> seen;
+  for (int t = 0; t < 100 && env.searching_count() > 0; ++t) {
+    step1(env, Action::right);
+    ASSERT_GE(m.grid.cell(env.goal()).y, 8);
+    seen.insert(env.goal());
+  }
+  EXPECT_GT(seen.size(), 5u);
+}
+
+TEST(GridEnv, FrozenResetPinsTheGoalAndStopsObstacles) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-4a"));
+  GridEnv env(m, 1, 5, 0);
+  const int goal = m.goal_cells[3];
+  env.reset_frozen(goal);
+  for (int t = 0; t < 50; ++t) step1(env, Action::down);
+  EXPECT_EQ(env.goal(), goal);
+  EXPECT_EQ(env.obstacle_cells(), m.mover_starts);
+}

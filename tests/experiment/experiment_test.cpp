@@ -1,0 +1,65 @@
+#include "experiment/experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../core/test_worlds.hpp"
+#include "experiment/parallel.hpp"
+#include "io/input_error.hpp"
+#include "io/results.hpp"
+
+using namespace swarmnav;
+
+namespace {
+ExperimentParams small(int runs = 6, int attempts = 300) {
+  ExperimentParams p;
+  p.plan.runs = runs;
+  p.plan.attempts = attempts;
+  return p;
+}
+}  // namespace
+
+TEST(Experiment, ResultsDoNotDependOnTheThreadCount) {
+  const WorldDef w = fixtures::thesis_world("case-2b");
+  const ExperimentParams p = small();
+  const ResultsDoc one = run_experiment(w, "case-2b", p, 1);
+  const ResultsDoc two = run_experiment(w, "case-2b", p, 2);
+  const ResultsDoc five = run_experiment(w, "case-2b", p, 5);
+  EXPECT_EQ(curves_csv(one), curves_csv(two));
+  EXPECT_EQ(summary_json(one), summary_json(two));
+  EXPECT_EQ(curves_csv(one), curves_csv(five));
+}
+
+TEST(Experiment, DifferentSeedsGiveDifferentCurves) {
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  ExperimentParams p = small();
+  const std::string a = curves_csv(run_experiment(w, "w", p, 2));
+  p.plan.seed = 2;
+  EXPECT_NE(a, curves_csv(run_experiment(w, "w", p, 2)));
+}
+
+TEST(Experiment, AgentStepsAreSummedOverRuns) {
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  const ExperimentParams p = small(3, 50);
+  const ResultsDoc doc = run_experiment(w, "w", p, 2);
+  const GridModel m = GridModel::build(w);
+  std::int64_t expected = 0;
+  for (int run = 0; run < 3; ++run) expected += run_on_grid(m, *find_algorithm("q"), p, run).agent_steps;
+  EXPECT_EQ(doc.algorithms[0].summary.name, "q");
+  EXPECT_EQ(doc.algorithms[0].summary.agent_steps, expected);
+}
+
+TEST(Experiment, UnknownAlgorithmIsBadInput) {
+  ExperimentParams p = small();
+  p.plan.algo = "q,nosuch";
+  EXPECT_THROW(run_experiment(fixtures::thesis_world("case-1a"), "w", p, 1), InputError);
+}
+
+TEST(Parallel, EveryJobRunsOnceAndErrorsSurface) {
+  std::vector<int> hits(1000, 0);
+  parallel_for(hits.size(), 2, [&](std::size_t i) { ++hits[i]; });
+  EXPECT_EQ(std::count(hits.begin(), hits.end(), 1), 1000);
+  EXPECT_THROW(parallel_for(10, 2, [](std::size_t i) {
+                 if (i == 7) throw std::runtime_error("boom");
+               }),
+               std::runtime_error);
+}

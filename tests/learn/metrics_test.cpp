@@ -1,0 +1,57 @@
+#include "learn/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace swarmnav;
+
+namespace {
+RunLog log_of(std::vector<int> makespan, std::vector<int> greedy = {}) {
+  RunLog r;
+  r.makespan = std::move(makespan);
+  r.greedy = std::move(greedy);
+  return r;
+}
+}  // namespace
+
+TEST(Metrics, CurveStatisticsByHand) {
+  const std::vector<RunLog> runs = {log_of({10, 4}), log_of({20, 4}), log_of({30, 7})};
+  const auto curve = makespan_curve(runs);
+  ASSERT_EQ(curve.size(), 2u);
+  EXPECT_DOUBLE_EQ(curve[0].mean, 20.0);
+  EXPECT_DOUBLE_EQ(curve[0].std, 10.0);  // sample deviation of 10, 20, 30
+  EXPECT_EQ(curve[0].min, 10);
+  EXPECT_EQ(curve[0].max, 30);
+  EXPECT_DOUBLE_EQ(curve[1].mean, 5.0);
+  EXPECT_DOUBLE_EQ(curve[1].std, std::sqrt(3.0));
+}
+
+TEST(Metrics, ConvergedLengthAndSettlingAttempt) {
+  // 300 attempts: 100 at 500 steps, then 200 at 20: converged 20; the first 50-window
+  // within max(2, 10 %) = 2 of 20 starts at attempt 101
+  std::vector<int> m(300, 20);
+  for (int k = 0; k < 100; ++k) m[k] = 500;
+  const std::vector<RunLog> runs = {log_of(m)};
+  const auto curve = makespan_curve(runs);
+  EXPECT_DOUBLE_EQ(converged_length(curve), 20.0);
+  EXPECT_EQ(attempts_to_converge(curve, 20.0), 101);
+  // one late outlier pushes the settling point past it: window average 20 + 100/50 = 22 is
+  // still within tolerance, 20 + 150/50 = 23 is not
+  m[200] = 120;
+  EXPECT_EQ(attempts_to_converge(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0), 101);
+  // windows starting at 0-based 151..200 hold it: the settling point is 0-based 201
+  m[200] = 170;
+  EXPECT_EQ(attempts_to_converge(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0), 202);
+  // an outlier in the very last window: the tail never settles
+  m[299] = 170;
+  EXPECT_FALSE(attempts_to_converge(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0).has_value());
+}
+
+TEST(Metrics, SummaryCountsOptimalPairs) {
+  const std::vector<RunLog> runs = {log_of({30}, {18, 20}), log_of({40}, {18, 25})};
+  const auto s = summarize("q", runs, std::vector<int>{18, 20});
+  EXPECT_DOUBLE_EQ(s.greedy_length_mean, (18 + 20 + 18 + 25) / 4.0);
+  EXPECT_DOUBLE_EQ(s.optimal_fraction, 3.0 / 4.0);
+  EXPECT_DOUBLE_EQ(s.first_attempt_mean, 35.0);
+}

@@ -1,0 +1,98 @@
+#include "learn/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "../core/test_worlds.hpp"
+#include "core/optimum.hpp"
+#include "core/q_iteration.hpp"
+#include "learn/evaluate.hpp"
+
+using namespace swarmnav;
+
+namespace {
+
+struct Trained {
+  RunLog log;
+  std::vector<QTable> tables;
+};
+
+Trained train(const GridModel& m, const char* algo, int run, int agents = 1, LearnParams params = {}) {
+  const ExperimentParams defaults;
+  GridEnv env(m, agents, 1, static_cast<std::uint64_t>(run));
+  Trainer<GridEnv> t(*find_algorithm(algo), params, agents, m.state_count(), 1, static_cast<std::uint64_t>(run));
+  Trained out;
+  t.train(env, defaults.plan.attempts, defaults.plan.max_steps, out.log);
+  out.log.greedy = greedy_makespans(env, t.tables(), defaults.plan.max_steps);
+  out.tables.assign(t.tables().begin(), t.tables().end());
+  return out;
+}
+
+}  // namespace
+
+TEST(Trainer, FirstAttemptsAreRandomWalksAndTrainingReachesTheOptimum) {
+  // the thesis's training: 2500 attempts, cap 5000, 100 runs; greedy 18 in >= 95 % of runs
+  for (const char* world : {"case-1a", "case-1b", "case-1c"}) {
+    const GridModel m = GridModel::build(fixtures::thesis_world(world));
+    for (const char* algo : {"q", "sarsa"}) {
+      int optimal = 0;
+      double first = 0.0;
+      for (int run = 0; run < 100; ++run) {
+        const Trained t = train(m, algo, run);
+        first += t.log.makespan[0];
+        optimal += t.log.greedy[0] == 18;
+      }
+      // an untrained agent wanders: hundreds of steps, not the 18 of a trained one
+      EXPECT_GT(first / 100.0, 150.0) << world << " " << algo;
+      EXPECT_GE(optimal, 95) << world << " " << algo;
+    }
+  }
+}
+
+TEST(Trainer, QLearningGreedyActionsAreOptimalByQIteration) {
+  // along Q-learning's greedy path every action is one of Q-iteration's optimal actions
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-1b"));
+  const int goal = m.goal_cells[0];
+  const auto star = q_iteration(m, goal, LearnParams{}.gamma);
+  ASSERT_TRUE(star.converged);
+  for (int run = 0; run < 10; ++run) {
+    const Trained t = train(m, "q", run);
+    ASSERT_EQ(t.log.greedy[0], 18);
+    int s = m.start;
+    while (s != goal) {
+      const Action a = greedy_action(t.tables[0].row(s));
+      const double* best = &star.q[s * kActionCount];
+      EXPECT_NEAR(best[static_cast<int>(a)], *std::max_element(best, best + kActionCount), 1e-9);
+      s = m.next[s * kActionCount + static_cast<int>(a)];
+    }
+  }
+}
+
+TEST(Trainer, SameSeedSameTablesOtherRunOtherTables) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-2a"));
+  const Trained a = train(m, "sarsa", 3, 2), b = train(m, "sarsa", 3, 2), c = train(m, "sarsa", 4, 2);
+  EXPECT_EQ(a.tables[1].q, b.tables[1].q);
+  EXPECT_EQ(a.log.makespan, b.log.makespan);
+  EXPECT_NE(a.tables[1].q, c.tables[1].q);
+}
+
+TEST(Trainer, MultiAgentMakespanIsTheLastArrival) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
+  const Trained t = train(m, "q", 0, 4);
+  for (std::size_t k = 0; k < t.log.makespan.size(); ++k) {
+    const auto first = t.log.agent_length.begin() + static_cast<std::ptrdiff_t>(k * 4);
+    ASSERT_EQ(t.log.makespan[k], *std::max_element(first, first + 4));
+  }
+  EXPECT_EQ(t.log.greedy[0], 18);
+}
+
+TEST(Trainer, VisitsScheduleCountsEveryUpdate) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
+  LearnParams p;
+  p.alpha_schedule = AlphaSchedule::visits;
+  const Trained t = train(m, "q", 0, 1, p);
+  std::int64_t visits = 0;
+  for (auto v : t.tables[0].visits) visits += v;
+  EXPECT_EQ(visits, t.log.agent_steps);
+}
