@@ -62,6 +62,7 @@ int run(const RunOptions& o) {
   for (const auto& [name, value] : o.flags)
     if (value) set.apply_setting(name + "=" + *value, "--" + (name == "max_steps" ? std::string("max-steps") : name));
   set.check();
+  check_experiment(world, source, set.params);
   const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
   prepare_output_dir(dir, "--out");
 

@@ -30,15 +30,22 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
   return log;
 }
 
+void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params) {
+  std::vector<const AlgorithmDef*> algos;
+  if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
+  if (GridModel::build(world).start_cells(params.plan.agents).empty())
+    throw InputError(world_source, "agents_block",
+                     "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
+}
+
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                           int threads) {
   const auto t0 = Clock::now();
   const RunPlan& plan = params.plan;
+  check_experiment(world, world_source, params);
   std::vector<const AlgorithmDef*> algos;
-  if (auto e = resolve_algorithms(plan.algo, plan.agents, algos)) throw InputError("--algo", *e);
+  resolve_algorithms(plan.algo, plan.agents, algos);
   const GridModel model = GridModel::build(world);
-  if (model.start_cells(plan.agents).empty())
-    throw InputError(world_source, "agents_block", "no room for " + std::to_string(plan.agents) + " agents");
 
   // every (algorithm, run) pair is one job; each writes only its own slot
   const std::size_t runs = static_cast<std::size_t>(plan.runs);

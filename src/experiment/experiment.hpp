@@ -17,7 +17,11 @@ namespace swarmnav {
 // one run of one algorithm on the cell model: training, then the greedy evaluation
 RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run);
 
-// the whole experiment; throws InputError for an unknown algorithm or a world without room
+// what only the world and the parameters together can refuse (an unknown algorithm, a world
+// without room for the agents); throws InputError naming `world_source` or the parameter
+void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params);
+
+// the whole experiment (check_experiment first); throws InputError for an unknown algorithm or a world without room
 // for the agents (source names the world file)
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                           int threads);

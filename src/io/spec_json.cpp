@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <limits>
 #include <type_traits>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "learn/algorithm.hpp"
 
 namespace swarmnav {
 
@@ -113,7 +115,9 @@ void ParamSet::apply_setting(std::string_view assignment, const std::string& ori
 }
 
 void ParamSet::check() const {
-  const auto e = validate(params);
+  auto e = validate(params);
+  std::vector<const AlgorithmDef*> algos;
+  if (!e) e = resolve_algorithms(params.plan.algo, params.plan.agents, algos);
   if (!e) return;
   // the field may be a schedule's part ("epsilon_decay"): its own source, else the default
   const auto it = source.find(e->field);

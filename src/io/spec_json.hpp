@@ -21,7 +21,8 @@ struct ParamSet {
   void apply_spec(std::string_view text, const std::string& source_name);
   // applies "name=value"; `origin` names the flag in errors (e.g. "--set" or "--runs")
   void apply_setting(std::string_view assignment, const std::string& origin);
-  // validates the whole set; throws InputError naming the source of the bad parameter
+  // validates the whole set, algorithm names included; throws InputError naming the source
+  // of the bad parameter
   void check() const;
 };
 

@@ -1,1 +1,463 @@
-// placeholder: being written
+// the swarmnav binary end to end: exit status, one-line errors, result files, determinism
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+// single quotes keep the shell from touching the path
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string world(const std::string& name) { return std::string(SWARMNAV_WORLDS_DIR) + "/" + name + ".json"; }
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(line);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  return parts;
+}
+
+// every test gets a fresh directory under /tmp, and the binary runs with it as cwd
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* bin = std::getenv("SWARMNAV_BIN");
+    ASSERT_NE(bin, nullptr) << "SWARMNAV_BIN must hold the path of the swarmnav binary";
+    bin_ = bin;
+    ASSERT_TRUE(fs::exists(bin_)) << bin_;
+    std::string tmpl = "/tmp/swarmnav-cli-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
+  }
+
+  Outcome run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = "cd " + quoted(dir_.string()) + " && " + quoted(bin_) + " " + args + " >" +
+                            quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    Outcome o;
+    o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    o.out = read_file(out);
+    o.err = read_file(err);
+    fs::remove(out);
+    fs::remove(err);
+    return o;
+  }
+
+  // bad input: status 2, nothing on stdout, one "error: " line naming each of `names`, and
+  // the --out directory never made
+  void expect_bad_input(const std::string& args, const std::vector<std::string>& names) const {
+    SCOPED_TRACE(args);
+    const fs::path out = dir_ / "out";
+    const Outcome o = run(args + " --out " + quoted(out.string()));
+    EXPECT_EQ(o.status, 2);
+    EXPECT_EQ(o.out, "");
+    EXPECT_THAT(o.err, StartsWith("error: "));
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_TRUE(!o.err.empty() && o.err.back() == '\n') << o.err;
+    for (const std::string& name : names) EXPECT_THAT(o.err, HasSubstr(name));
+    EXPECT_FALSE(fs::exists(out)) << "bad input created " << out;
+  }
+
+  fs::path put(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    write_file(p, text);
+    return p;
+  }
+
+  std::string bin_;
+  fs::path dir_;
+};
+
+// small enough to keep the whole suite fast
+const std::string kSmallRun = " --runs 2 --attempts 20 --max-steps 500 --quiet";
+
+}  // namespace
+
+// ---- version and help ----
+
+TEST_F(Cli, Version) {
+  const Outcome o = run("--version");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_THAT(o.out, HasSubstr("swarmnav 0.1.0"));
+}
+
+TEST_F(Cli, SubcommandHelpExitsZero) {
+  for (const char* cmd : {"run", "solve", "check-world"}) {
+    const Outcome o = run(std::string(cmd) + " --help");
+    EXPECT_EQ(o.status, 0) << cmd;
+    EXPECT_THAT(o.out, HasSubstr("Usage")) << cmd;
+  }
+}
+
+TEST_F(Cli, HelpParamsListsTheParameters) {
+  const Outcome o = run("run --help-params");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_THAT(o.out, HasSubstr("epsilon_schedule"));
+  EXPECT_THAT(o.out, HasSubstr("max_steps"));
+}
+
+TEST_F(Cli, NoSubcommandIsBadInput) {
+  const Outcome o = run("");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.err, StartsWith("error: "));
+}
+
+// ---- check-world and solve ----
+
+TEST_F(Cli, CheckWorldCase1c) {
+  const Outcome o = run("check-world " + quoted(world("case-1c")));
+  EXPECT_EQ(o.status, 0);
+  ASSERT_EQ(lines_of(o.out).size(), 1u) << o.out;
+  EXPECT_THAT(o.out, HasSubstr("optimal length 18"));
+  EXPECT_THAT(o.out, HasSubstr("2 shortest paths"));
+  EXPECT_THAT(o.out, HasSubstr("14 fixed"));
+  EXPECT_EQ(o.err, "");
+}
+
+TEST_F(Cli, CheckWorldEveryShippedWorld) {
+  for (const char* name : {"case-1a", "case-1b", "case-1c", "case-2a", "case-2b", "case-3a", "case-3b", "case-3c", "case-4a",
+                           "case-4b"}) {
+    const Outcome o = run("check-world " + quoted(world(name)));
+    EXPECT_EQ(o.status, 0) << name << ": " << o.err;
+    EXPECT_THAT(o.out, StartsWith(std::string(name) + ": ok")) << name;
+  }
+}
+
+TEST_F(Cli, SolveCase1c) {
+  const Outcome o = run("solve --world " + quoted(world("case-1c")));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("world"), "case-1c");
+  EXPECT_DOUBLE_EQ(j.at("optimal_length").get<double>(), 18.0);
+  EXPECT_EQ(j.at("shortest_paths").get<std::uint64_t>(), 2u);
+}
+
+TEST_F(Cli, SolveEmptyWorldCountsBinomialPaths) {
+  // 9 rights and 9 ups in any order: C(18, 9) = 48620
+  const fs::path w = put("empty.json", R"({"name": "empty", "size": 10})");
+  const Outcome o = run("solve --world " + quoted(w.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_DOUBLE_EQ(j.at("optimal_length").get<double>(), 18.0);
+  EXPECT_EQ(j.at("shortest_paths").get<std::uint64_t>(), 48620u);
+}
+
+TEST_F(Cli, SolveSmallWorldWithAWall) {
+  // 3×3, (1,1) blocked: only the two border routes of length 4 remain
+  const fs::path w = put("wall.json", R"({"name": "w", "size": 3, "obstacles": [[1, 1]]})");
+  const Outcome o = run("solve --world " + quoted(w.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_DOUBLE_EQ(j.at("optimal_length").get<double>(), 4.0);
+  EXPECT_EQ(j.at("shortest_paths").get<std::uint64_t>(), 2u);
+}
+
+// ---- bad input ----
+
+TEST_F(Cli, BrokenWorldFiles) {
+  struct Case {
+    const char* file;
+    const char* text;
+    const char* field;
+  };
+  const Case cases[] = {
+      {"notjson.json", "{\"name\": \"a\",\n \"size\": ", "line 2, column"},
+      {"unknown.json", R"({"name": "a", "size": 10, "colour": "red"})", "colour: unknown key"},
+      {"range.json", R"({"name": "a", "size": 10, "obstacles": [[1, 1], [10, 2]]})", "obstacles[1]: "},
+      {"unreachable.json", R"({"name": "a", "size": 10, "obstacles": [[8, 9], [9, 8]]})", "goal: "},
+  };
+  for (const Case& c : cases) {
+    const fs::path p = put(c.file, c.text);
+    expect_bad_input("run --world " + quoted(p.string()) + kSmallRun, {p.string() + ": ", c.field});
+    // the other commands read worlds the same way
+    for (const std::string cmd : {"check-world ", "solve --world "}) {
+      const Outcome o = run(cmd + quoted(p.string()));
+      EXPECT_EQ(o.status, 2) << cmd << c.file;
+      EXPECT_EQ(o.out, "") << cmd << c.file;
+      EXPECT_THAT(o.err, StartsWith("error: " + p.string() + ": ")) << cmd << c.file;
+      EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    }
+  }
+}
+
+TEST_F(Cli, MissingWorldFile) {
+  const std::string p = (dir_ / "nope.json").string();
+  expect_bad_input("run --world " + quoted(p) + kSmallRun, {p + ": "});
+}
+
+TEST_F(Cli, NegativeRuns) { expect_bad_input("run --world " + quoted(world("case-1a")) + " --runs -3 --attempts 5 --quiet", {"--runs: runs: "}); }
+
+TEST_F(Cli, NonNumericRuns) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --runs abc --attempts 5 --quiet", {"--runs: runs: ", "abc"});
+}
+
+TEST_F(Cli, SetAlphaOutOfRange) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --set alpha=2" + kSmallRun, {"--set: alpha: "});
+}
+
+TEST_F(Cli, SetUnknownParameter) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --set nope=1" + kSmallRun, {"--set: nope: "});
+}
+
+// the algorithm name is checked before --out is created
+TEST_F(Cli, UnknownAlgorithm) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --algo nosuch" + kSmallRun, {"--algo: ", "nosuch"});
+}
+
+// the room for the agents is checked before --out is created
+TEST_F(Cli, NoRoomForTheAgents) {
+  // a 2×2 grid holds the goal and 3 other cells: 5 blocking agents cannot start apart
+  const fs::path w = put("tiny.json", R"({"name": "tiny", "size": 2, "agents_block": true})");
+  expect_bad_input("run --world " + quoted(w.string()) + " --agents 5" + kSmallRun, {w.string() + ": agents_block: "});
+}
+
+// an unknown algorithm is blamed on where the name came from, a --set or a spec file
+TEST_F(Cli, UnknownAlgorithmNamesItsSource) {
+  const fs::path spec = put("spec.json", R"({"algo": "nosuch"})");
+  const Outcome from_spec = run("run --world " + quoted(world("case-1a")) + " --spec " + quoted(spec.string()) + kSmallRun);
+  EXPECT_EQ(from_spec.status, 2);
+  EXPECT_THAT(from_spec.err, StartsWith("error: " + spec.string() + ": algo: "));
+  const Outcome from_set = run("run --world " + quoted(world("case-1a")) + " --set algo=nosuch" + kSmallRun);
+  EXPECT_EQ(from_set.status, 2);
+  EXPECT_THAT(from_set.err, StartsWith("error: --set: algo: "));
+}
+
+TEST_F(Cli, NegativeThreads) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --threads -1" + kSmallRun, {"--threads"});
+}
+
+TEST_F(Cli, ZeroAgents) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --agents 0" + kSmallRun, {"--agents: agents: "});
+}
+
+TEST_F(Cli, SpecWithUnknownKey) {
+  const fs::path spec = put("spec.json", R"({"runs": 2, "bogus": 1})");
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --spec " + quoted(spec.string()) + kSmallRun,
+                   {spec.string() + ": bogus: "});
+}
+
+TEST_F(Cli, OutIsARegularFile) {
+  const fs::path file = put("taken", "keep me\n");
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + kSmallRun + " --out " + quoted(file.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.out, "");
+  EXPECT_THAT(o.err, StartsWith("error: --out: "));
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_TRUE(fs::is_regular_file(file));
+  EXPECT_EQ(read_file(file), "keep me\n");
+  // nothing was written beside it either
+  for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename(), "taken") << e.path();
+}
+
+// ---- a real run ----
+
+TEST_F(Cli, RunWritesTheThreeFiles) {
+  const fs::path out = dir_ / "res";
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + " --runs 4 --attempts 200 --seed 7 --out " +
+                        quoted(out.string()) + " --quiet");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, "");  // --quiet
+  EXPECT_EQ(o.err, "");
+
+  // no temporaries left behind, just the three files
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "summary.json", "timing.json"}));
+  for (const std::string& n : names) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;
+
+  // curves.csv: one row per attempt per algorithm, attempts 1..200 in order
+  const std::vector<std::string> rows = lines_of(read_file(out / "curves.csv"));
+  ASSERT_EQ(rows.size(), 1u + 2u * 200u);
+  EXPECT_EQ(rows[0], "attempt,algorithm,mean,std,min,max");
+  std::map<std::string, int> count;
+  std::map<std::string, double> step_sum;
+  std::map<std::string, double> first_mean;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::vector<std::string> f = split(rows[i], ',');
+    ASSERT_EQ(f.size(), 6u) << rows[i];
+    const std::string& algo = f[1];
+    count[algo] += 1;
+    EXPECT_EQ(std::stoi(f[0]), count[algo]) << rows[i];
+    const double mean = std::stod(f[2]), sd = std::stod(f[3]);
+    const int lo = std::stoi(f[4]), hi = std::stoi(f[5]);
+    // no attempt can beat the 18-step optimum, nor exceed the 5000-step cap
+    EXPECT_GE(lo, 18) << rows[i];
+    EXPECT_LE(hi, 5000) << rows[i];
+    EXPECT_LE(lo, mean) << rows[i];
+    EXPECT_LE(mean, hi) << rows[i];
+    EXPECT_GE(sd, 0.0) << rows[i];
+    step_sum[algo] += mean * 4;
+    if (count[algo] == 1) first_mean[algo] = mean;
+  }
+  EXPECT_EQ(count, (std::map<std::string, int>{{"q", 200}, {"sarsa", 200}}));
+
+  // summary.json
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_DOUBLE_EQ(s.at("optimal_length").get<double>(), 18.0);
+  const nlohmann::json& p = s.at("parameters");
+  EXPECT_EQ(p.at("runs"), 4);
+  EXPECT_EQ(p.at("attempts"), 200);
+  EXPECT_EQ(p.at("seed"), 7);
+  EXPECT_EQ(p.at("algo"), "all");
+  EXPECT_EQ(p.at("max_steps"), 5000);
+  const nlohmann::json& algos = s.at("algorithms");
+  ASSERT_EQ(algos.size(), 2u);
+  for (const char* name : {"q", "sarsa"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(algos.contains(name));
+    const nlohmann::json& a = algos.at(name);
+    for (const char* key : {"greedy_length_mean", "optimal_fraction", "converged_length", "attempts_to_converge", "agent_steps"})
+      EXPECT_TRUE(a.contains(key)) << key;
+    const double frac = a.at("optimal_fraction").get<double>();
+    EXPECT_GE(frac, 0.0);
+    EXPECT_LE(frac, 1.0);
+    EXPECT_GE(a.at("greedy_length_mean").get<double>(), 18.0);
+    EXPECT_GE(a.at("converged_length").get<double>(), 18.0);
+    // one agent: every training step is one row step, summed over 4 runs
+    EXPECT_EQ(a.at("agent_steps").get<long long>(), std::llround(step_sum[name]));
+    EXPECT_DOUBLE_EQ(a.at("first_attempt_mean").get<double>(), first_mean[name]);
+  }
+
+  // timing.json: wall-clock figures per algorithm
+  const nlohmann::json t = nlohmann::json::parse(read_file(out / "timing.json"));
+  for (const char* name : {"q", "sarsa"}) {
+    SCOPED_TRACE(name);
+    const nlohmann::json& a = t.at("algorithms").at(name);
+    const double secs = a.at("seconds").get<double>(), per_run = a.at("seconds_per_run").get<double>();
+    EXPECT_GE(secs, 0.0);
+    EXPECT_NEAR(per_run, secs / 4, 1e-9 + 1e-9 * secs);
+  }
+}
+
+TEST_F(Cli, RunWithoutQuietPrintsATable) {
+  const fs::path out = dir_ / "res";
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + " --runs 2 --attempts 20 --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("case-1a"));
+  EXPECT_THAT(o.out, HasSubstr("sarsa"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+TEST_F(Cli, RunOneAlgorithmWritesOnlyIt) {
+  const fs::path out = dir_ / "res";
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + " --algo q" + kSmallRun + " --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(s.at("algorithms").size(), 1u);
+  EXPECT_TRUE(s.at("algorithms").contains("q"));
+  EXPECT_EQ(lines_of(read_file(out / "curves.csv")).size(), 1u + 20u);
+}
+
+TEST_F(Cli, SpecAndFlagsReachTheSummary) {
+  // the flag is applied after the spec file and wins
+  const fs::path spec = put("spec.json", R"({"runs": 3, "gamma": 0.5, "attempts": 30})");
+  const fs::path out = dir_ / "res";
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + " --spec " + quoted(spec.string()) +
+                        " --runs 2 --set alpha=0.2 --quiet --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json p = nlohmann::json::parse(read_file(out / "summary.json")).at("parameters");
+  EXPECT_EQ(p.at("runs"), 2);
+  EXPECT_EQ(p.at("attempts"), 30);
+  EXPECT_EQ(p.at("gamma"), 0.5);
+  EXPECT_EQ(p.at("alpha"), 0.2);
+}
+
+// ---- determinism ----
+
+TEST_F(Cli, SameCommandGivesTheSameBytes) {
+  const std::string base = "run --world " + quoted(world("case-2a")) + " --runs 3 --attempts 60 --seed 7 --quiet --out ";
+  ASSERT_EQ(run(base + quoted((dir_ / "a").string())).status, 0);
+  ASSERT_EQ(run(base + quoted((dir_ / "b").string())).status, 0);
+  EXPECT_EQ(read_file(dir_ / "a" / "curves.csv"), read_file(dir_ / "b" / "curves.csv"));
+  EXPECT_EQ(read_file(dir_ / "a" / "summary.json"), read_file(dir_ / "b" / "summary.json"));
+  EXPECT_FALSE(read_file(dir_ / "a" / "curves.csv").empty());
+}
+
+TEST_F(Cli, ThreadCountDoesNotChangeTheBytes) {
+  const std::string base = "run --world " + quoted(world("case-1b")) + " --runs 5 --attempts 60 --seed 3 --quiet --out ";
+  ASSERT_EQ(run(base + quoted((dir_ / "t1").string()) + " --threads 1").status, 0);
+  ASSERT_EQ(run(base + quoted((dir_ / "t2").string()) + " --threads 2").status, 0);
+  EXPECT_EQ(read_file(dir_ / "t1" / "curves.csv"), read_file(dir_ / "t2" / "curves.csv"));
+  EXPECT_EQ(read_file(dir_ / "t1" / "summary.json"), read_file(dir_ / "t2" / "summary.json"));
+  // timing.json is the one file that records the thread count
+  const nlohmann::json t1 = nlohmann::json::parse(read_file(dir_ / "t1" / "timing.json"));
+  const nlohmann::json t2 = nlohmann::json::parse(read_file(dir_ / "t2" / "timing.json"));
+  EXPECT_EQ(t1.at("threads"), 1);
+  EXPECT_EQ(t2.at("threads"), 2);
+}
+
+TEST_F(Cli, DifferentSeedsGiveDifferentCurves) {
+  const std::string base = "run --world " + quoted(world("case-1a")) + " --runs 3 --attempts 60 --quiet --out ";
+  ASSERT_EQ(run(base + quoted((dir_ / "s7").string()) + " --seed 7").status, 0);
+  ASSERT_EQ(run(base + quoted((dir_ / "s8").string()) + " --seed 8").status, 0);
+  EXPECT_NE(read_file(dir_ / "s7" / "curves.csv"), read_file(dir_ / "s8" / "curves.csv"));
+}
+
+TEST_F(Cli, ExistingOutDirectoryIsReused) {
+  // a second run into the same directory replaces the files whole
+  const fs::path out = dir_ / "res";
+  ASSERT_EQ(run("run --world " + quoted(world("case-1a")) + kSmallRun + " --seed 1 --out " + quoted(out.string())).status, 0);
+  ASSERT_EQ(run("run --world " + quoted(world("case-1a")) + kSmallRun + " --seed 2 --out " + quoted(out.string())).status, 0);
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(s.at("parameters").at("seed"), 2);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 3u);
+}
