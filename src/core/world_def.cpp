@@ -98,7 +98,15 @@ std::vector<Cell> goal_cells(const WorldDef& world) {
   return world.goal.band;
 }
 
-std::string to_string(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+std::string to_string(Cell c) {
+  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "(" + std::to_string(...)
+  std::string s = "(";
+  s += std::to_string(c.x);
+  s += ", ";
+  s += std::to_string(c.y);
+  s += ')';
+  return s;
+}
 
 std::optional<FieldError> validate(const WorldDef& w) {
   if (w.size < kMinGridSize || w.size > kMaxGridSize)

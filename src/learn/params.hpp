@@ -32,7 +32,7 @@ struct Schedule {
 struct LearnParams {
   double alpha = 0.1;
   AlphaSchedule alpha_schedule = AlphaSchedule::constant;
-  double gamma = 0.9;
+  double gamma = 0.99;
   Exploration exploration = Exploration::epsilon_greedy;
   Schedule epsilon{ScheduleKind::linear, 0.3, 0.01, 0.999, 2000};  // README: why
   Schedule temperature{ScheduleKind::constant, 1.0, 0.05, 0.999, 2500};
