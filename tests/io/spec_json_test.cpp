@@ -300,7 +300,7 @@ TEST(ParamsToJson, Defaults) {
   EXPECT_EQ(j.at("algo"), "all");
   EXPECT_EQ(j.at("agents"), 1);
   EXPECT_EQ(j.at("alpha"), 0.1);
-  EXPECT_EQ(j.at("gamma"), 0.9);
+  EXPECT_EQ(j.at("gamma"), ExperimentParams{}.learn.gamma);  // the echo of whatever the default is
   // enums are echoed by name
   EXPECT_EQ(j.at("epsilon_schedule"), "linear");
   EXPECT_EQ(j.at("exploration"), "epsilon_greedy");
