@@ -59,14 +59,10 @@ void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<Ag
     AgentStep& o = out[i];
     o.arrived = false;
     const int from = cells_[i];
-    const int to = m.next[from * kActionCount + static_cast<int>(actions[i])];
+    const int to = target(from, actions[i]);
     o.cell = from;
-    if (to == kNoCell || obstacle_at_[to]) {
-      o.reward = m.rewards.collision;
-      continue;
-    }
-    o.reward = m.rewards.step;
-    if (agents_at_[to] != 0) continue;
+    o.reward = to == kNoCell ? m.rewards.collision : m.rewards.step;
+    if (to == kNoCell || agents_at_[to] != 0) continue;
     --agents_at_[from];
     ++agents_at_[to];
     cells_[i] = o.cell = to;

@@ -43,6 +43,11 @@ class GridEnv {
   const GridModel& model() const { return *model_; }
 
  private:
+  // the cell an action leads to, or kNoCell for a wall, a fixed or a moving obstacle
+  int target(int from, Action a) const {
+    const int to = model_->next[from * kActionCount + static_cast<int>(a)];
+    return to == kNoCell || obstacle_at_[to] ? kNoCell : to;
+  }
   void start_attempt();
   void move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out);
   void move_obstacles();
@@ -84,8 +89,8 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
       AgentStep& o = out[i];
       o.arrived = false;
       const int from = cells_[i];
-      const int to = m.next[from * kActionCount + static_cast<int>(actions[i])];
-      if (to == kNoCell || obstacle_at_[to]) {
+      const int to = target(from, actions[i]);
+      if (to == kNoCell) {
         o.cell = from;
         o.reward = m.rewards.collision;
         continue;
