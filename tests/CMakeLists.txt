@@ -30,3 +30,11 @@ add_dependencies(cli_tests swarmnav)
 
 # the thesis worlds checked by an independent (Python) BFS and path count
 add_test(NAME worlds_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_worlds.py ${SWARMNAV_WORLDS_DIR})
+
+# every shipped experiment spec is accepted
+file(GLOB SWARMNAV_SPECS ${PROJECT_SOURCE_DIR}/experiments/*.json)
+foreach(spec IN LISTS SWARMNAV_SPECS)
+  get_filename_component(stem ${spec} NAME_WE)
+  add_test(NAME spec_${stem} COMMAND swarmnav run --spec ${spec} --runs 2 --attempts 20 --quiet
+    --out ${CMAKE_CURRENT_BINARY_DIR}/spec_${stem})
+endforeach()
