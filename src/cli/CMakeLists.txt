@@ -1,7 +1,11 @@
-# cli: the swarmnav command
-add_executable(swarmnav
-  main.cpp
+# cli: the subcommands (a library, so that tests and other front ends can reuse them) and
+# the swarmnav executable
+add_library(swarmnav_cli
   run_command.cpp
   world_commands.cpp)
-target_link_libraries(swarmnav PRIVATE swarmnav::experiment swarmnav::io CLI11::CLI11 swarmnav_warnings)
+target_link_libraries(swarmnav_cli PUBLIC swarmnav::experiment swarmnav::io CLI11::CLI11 PRIVATE swarmnav_warnings)
+add_library(swarmnav::cli ALIAS swarmnav_cli)
+
+add_executable(swarmnav main.cpp)
+target_link_libraries(swarmnav PRIVATE swarmnav::cli swarmnav_warnings)
 target_compile_definitions(swarmnav PRIVATE SWARMNAV_VERSION="${PROJECT_VERSION}")
