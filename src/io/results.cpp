@@ -71,7 +71,8 @@ std::string summary_json(const ResultsDoc& doc) {
                      {"converged_length", rounded(s.converged_length)},
                      {"attempts_to_converge", s.attempts_to_converge ? ordered(*s.attempts_to_converge) : ordered(nullptr)},
                      {"first_attempt_mean", rounded(s.first_attempt_mean)},
-                     {"agent_steps", s.agent_steps}};
+                     {"agent_steps", s.agent_steps},
+                     {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)}};
   }
   j["algorithms"] = algos;
   return j.dump(2) + "\n";

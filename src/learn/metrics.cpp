@@ -61,17 +61,21 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
   s.converged_length = converged_length(curve);
   s.attempts_to_converge = attempts_to_converge(curve, s.converged_length);
   s.first_attempt_mean = curve.empty() ? 0.0 : curve.front().mean;
-  double greedy_sum = 0.0;
+  double greedy_sum = 0.0, cohesion_sum = 0.0;
+  std::int64_t cohesion_steps = 0;
   std::int64_t pairs = 0, optimal_pairs = 0;
   for (const RunLog& r : runs) {
     s.agent_steps += r.agent_steps;
     s.seconds += r.seconds;
+    cohesion_sum += r.cohesion_sum;
+    cohesion_steps += r.cohesion_steps;
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
       greedy_sum += r.greedy[g];
       ++pairs;
       optimal_pairs += (g < optimal.size() && r.greedy[g] == optimal[g]);
     }
   }
+  if (cohesion_steps > 0) s.cohesion = cohesion_sum / static_cast<double>(cohesion_steps);
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
     s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);

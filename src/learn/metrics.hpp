@@ -30,6 +30,7 @@ struct AlgorithmSummary {
   std::optional<int> attempts_to_converge;  // 1-based; none if the tail never settles
   double first_attempt_mean = 0.0;
   std::int64_t agent_steps = 0;
+  std::optional<double> cohesion;  // multi-agent: mean pairwise distance of searching agents per step
   double seconds = 0.0;  // sum of the runs' compute times (timing.json)
 };
 

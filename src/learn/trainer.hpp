@@ -51,6 +51,8 @@ class Trainer {
     for (int k = 0; k < attempts; ++k)
       log.makespan[k] = attempt(env, k, max_steps, std::span<int>(&log.agent_length[static_cast<std::size_t>(k) * n], n),
                                 log.agent_steps);
+    log.cohesion_sum = cohesion_sum_;
+    log.cohesion_steps = cohesion_steps_;
   }
 
   std::span<const QTable> tables() const { return tables_; }
@@ -60,6 +62,24 @@ class Trainer {
   double rate(QTable& t, int k) {
     if (params_.alpha_schedule == AlphaSchedule::constant) return params_.alpha;
     return 1.0 / (1.0 + static_cast<double>(t.visits[k]++));
+  }
+
+  // cohesion (DESIGN §3): the mean pairwise Manhattan distance of the agents still searching
+  void add_cohesion(const Env& env) {
+    const Grid grid = env.model().grid;
+    int pairs = 0;
+    long long distance = 0;
+    for (int i = 0; i < env.agent_count(); ++i) {
+      if (!env.searching(i)) continue;
+      for (int j = i + 1; j < env.agent_count(); ++j) {
+        if (!env.searching(j)) continue;
+        distance += manhattan(grid.cell(env.cell(i)), grid.cell(env.cell(j)));
+        ++pairs;
+      }
+    }
+    if (pairs == 0) return;
+    cohesion_sum_ += static_cast<double>(distance) / pairs;
+    ++cohesion_steps_;
   }
 
   template <TdTarget target>
@@ -81,6 +101,7 @@ class Trainer {
           if (was_searching_[i]) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
       }
       env.step(action_, out_);
+      if (n > 1) add_cohesion(env);
       for (int i = 0; i < n; ++i) {
         if (!was_searching_[i]) continue;
         ++agent_steps;
@@ -114,6 +135,8 @@ class Trainer {
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
   std::vector<std::uint8_t> was_searching_;
+  double cohesion_sum_ = 0.0;
+  std::int64_t cohesion_steps_ = 0;
 };
 
 }  // namespace swarmnav

@@ -55,3 +55,13 @@ TEST(Metrics, SummaryCountsOptimalPairs) {
   EXPECT_DOUBLE_EQ(s.optimal_fraction, 3.0 / 4.0);
   EXPECT_DOUBLE_EQ(s.first_attempt_mean, 35.0);
 }
+
+TEST(Metrics, CohesionIsTheStepWeightedMeanOverRuns) {
+  RunLog a = log_of({10}), b = log_of({10});
+  a.cohesion_sum = 30.0, a.cohesion_steps = 10;  // 3 per step
+  b.cohesion_sum = 10.0, b.cohesion_steps = 30;  // 1/3 per step
+  const auto s = summarize("q", std::vector<RunLog>{a, b}, std::vector<int>{});
+  ASSERT_TRUE(s.cohesion.has_value());
+  EXPECT_DOUBLE_EQ(*s.cohesion, 40.0 / 40.0);
+  EXPECT_FALSE(summarize("q", std::vector<RunLog>{log_of({10})}, std::vector<int>{}).cohesion.has_value());
+}

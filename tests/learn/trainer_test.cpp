@@ -96,3 +96,16 @@ TEST(Trainer, VisitsScheduleCountsEveryUpdate) {
   for (auto v : t.tables[0].visits) visits += v;
   EXPECT_EQ(visits, t.log.agent_steps);
 }
+
+TEST(Trainer, CohesionOnlyWithTwoAgentsOrMore) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
+  EXPECT_EQ(train(m, "q", 0, 1).log.cohesion_steps, 0);
+  const Trained two = train(m, "q", 0, 2);
+  ASSERT_GT(two.log.cohesion_steps, 0);
+  // a mean pairwise distance on a 10×10 grid lies in [0, 18]
+  const double mean = two.log.cohesion_sum / static_cast<double>(two.log.cohesion_steps);
+  EXPECT_GE(mean, 0.0);
+  EXPECT_LE(mean, 18.0);
+  // both agents start together and explore apart: the mean is clearly above zero
+  EXPECT_GT(mean, 0.5);
+}
