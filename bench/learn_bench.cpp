@@ -34,13 +34,20 @@ void train_run(benchmark::State& state, const char* algo_name, const char* world
   state.counters["steps_per_run"] = benchmark::Counter(static_cast<double>(steps) / static_cast<double>(state.iterations()));
 }
 
-void BM_Q(benchmark::State& s) { train_run(s, "q", "case-1a.json"); }
-void BM_Sarsa(benchmark::State& s) { train_run(s, "sarsa", "case-1a.json"); }
-
 }  // namespace
 
-// args: agents, attempts per run (the thesis's 2500)
-BENCHMARK(BM_Q)->Args({1, 2500})->Args({2, 2500})->Args({4, 2500})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Sarsa)->Args({1, 2500})->Args({2, 2500})->Args({4, 2500})->Unit(benchmark::kMillisecond);
+// every algorithm, with args: agents, attempts per run (the thesis's 2500)
+#define SWARMNAV_BENCH(fn, algo, min_agents)                                  \
+  void fn(benchmark::State& s) { train_run(s, algo, "case-1a.json"); }      \
+  BENCHMARK(fn)->ArgsProduct({min_agents == 1 ? std::vector<std::int64_t>{1, 2, 4} : std::vector<std::int64_t>{2, 4}, {2500}}) \
+      ->Unit(benchmark::kMillisecond)
+SWARMNAV_BENCH(BM_Q, "q", 1);
+SWARMNAV_BENCH(BM_Sarsa, "sarsa", 1);
+SWARMNAV_BENCH(BM_PheQ, "phe-q", 1);
+SWARMNAV_BENCH(BM_PheSarsa, "phe-sarsa", 1);
+SWARMNAV_BENCH(BM_QSwarm, "q-swarm", 2);
+SWARMNAV_BENCH(BM_SarsaSwarm, "sarsa-swarm", 2);
+SWARMNAV_BENCH(BM_PheQSwarm, "phe-q-swarm", 2);
+SWARMNAV_BENCH(BM_PheSarsaSwarm, "phe-sarsa-swarm", 2);
 
 BENCHMARK_MAIN();

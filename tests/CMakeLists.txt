@@ -16,6 +16,9 @@ swarmnav_test(core_tests
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
   learn/exploration_test.cpp
+  learn/loop_free_path_test.cpp
+  learn/pheromone_test.cpp
+  learn/swarm_test.cpp
   learn/metrics_test.cpp
   learn/params_test.cpp
   learn/trainer_test.cpp)
@@ -23,7 +26,8 @@ swarmnav_test(io_tests
   io/world_json_test.cpp
   io/spec_json_test.cpp)
 swarmnav_test(experiment_tests
-  experiment/experiment_test.cpp)
+  experiment/experiment_test.cpp
+  experiment/hybrid_test.cpp)
 swarmnav_test(cli_tests
   cli/cli_test.cpp)
 add_dependencies(cli_tests swarmnav)

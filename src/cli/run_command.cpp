@@ -27,6 +27,7 @@ struct RunOptions {
       {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}};
   int threads = 0;
   std::string out;
+  std::string swarm_preset;
   bool quiet = false;
   bool help_params = false;
 };
@@ -36,15 +37,16 @@ void print_table(const ResultsDoc& doc, const std::string& dir) {
   std::printf("%s: %d agent%s, %d runs × %d attempts (cap %d), optimal length %.2f\n", doc.world->name.c_str(),
               plan.agents, plan.agents == 1 ? "" : "s", plan.runs, plan.attempts, plan.max_steps,
               mean_length(doc.optima));
-  std::printf("%-12s %10s %9s %10s %9s %11s %9s\n", "algorithm", "greedy", "optimal", "converged", "settles",
+  std::printf("%-16s %10s %9s %10s %9s %11s %9s\n", "algorithm", "greedy", "optimal", "converged", "settles",
               "first try", "seconds");
   for (const AlgorithmResult& a : doc.algorithms) {
     const AlgorithmSummary& s = a.summary;
     const std::string settles = s.attempts_to_converge ? std::to_string(*s.attempts_to_converge) : "never";
-    std::printf("%-12s %10.2f %8.1f%% %10.2f %9s %11.1f %9.2f\n", s.name.c_str(), s.greedy_length_mean,
+    std::printf("%-16s %10.2f %8.1f%% %10.2f %9s %11.1f %9.2f\n", s.name.c_str(), s.greedy_length_mean,
                 100.0 * s.optimal_fraction, s.converged_length, settles.c_str(), s.first_attempt_mean, s.seconds);
   }
-  std::printf("results: %s/curves.csv, %s/summary.json, %s/timing.json\n", dir.c_str(), dir.c_str(), dir.c_str());
+  std::printf("results: %s/curves.csv%s, %s/summary.json, %s/timing.json\n", dir.c_str(),
+              plan.agents > 1 ? (", " + dir + "/agent_curves.csv").c_str() : "", dir.c_str(), dir.c_str());
 }
 
 int run(const RunOptions& o) {
@@ -57,6 +59,7 @@ int run(const RunOptions& o) {
   const std::string source = embedded ? kEmbeddedWorldSource : o.world;
   const WorldDef world = embedded ? parse_world(embedded_default_world(), source) : load_world(o.world);
   ParamSet set;
+  if (!o.swarm_preset.empty()) set.apply_swarm_preset(o.swarm_preset, "--swarm-preset");
   if (!o.spec.empty()) set.apply_spec_file(o.spec);
   for (const std::string& s : o.settings) set.apply_setting(s, "--set");
   for (const auto& [name, value] : o.flags)
@@ -89,6 +92,7 @@ void add_run(CLI::App& app, Action& action) {
   cmd->add_option("--seed", f[5].second, "base seed (default 1)");
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_option("--out", o->out, "output directory (default results/<world name>)");
+  cmd->add_option("--swarm-preset", o->swarm_preset, "swarm settings: default | literature (applied first)");
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->add_flag("--help-params", o->help_params, "list every parameter with its default and exit");
   cmd->callback([&action, o] { action = [o] { return run(*o); }; });

@@ -63,7 +63,10 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
   for (std::size_t a = 0; a < algos.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
-    doc.algorithms.push_back({summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine)});
+    AlgorithmResult result{summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine), {}};
+    if (plan.agents > 1)
+      for (int i = 0; i < plan.agents; ++i) result.agent_curves.push_back(agent_curve(mine, i));
+    doc.algorithms.push_back(std::move(result));
   }
   doc.threads = resolve_threads(threads);
   doc.wall_seconds = seconds_since(t0);

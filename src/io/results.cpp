@@ -47,6 +47,18 @@ std::string curves_csv(const ResultsDoc& doc) {
   return out;
 }
 
+std::string agent_curves_csv(const ResultsDoc& doc) {
+  std::string out = "attempt,algorithm,agent,mean,std,min,max\n";
+  for (const AlgorithmResult& a : doc.algorithms)
+    for (std::size_t i = 0; i < a.agent_curves.size(); ++i)
+      for (std::size_t k = 0; k < a.agent_curves[i].size(); ++k) {
+        const CurvePoint& p = a.agent_curves[i][k];
+        out += std::to_string(k + 1) + ',' + a.summary.name + ',' + std::to_string(i + 1) + ',' + format_number(p.mean) + ',' +
+               format_number(p.std) + ',' + std::to_string(p.min) + ',' + std::to_string(p.max) + '\n';
+      }
+  return out;
+}
+
 std::string summary_json(const ResultsDoc& doc) {
   const WorldDef& w = *doc.world;
   const Grid grid = w.grid();
@@ -66,13 +78,17 @@ std::string summary_json(const ResultsDoc& doc) {
   ordered algos = ordered::object();
   for (const AlgorithmResult& a : doc.algorithms) {
     const AlgorithmSummary& s = a.summary;
+    ordered per_agent = ordered::array();
+    for (double v : s.agent_converged_lengths) per_agent.push_back(rounded(v));
     algos[s.name] = {{"greedy_length_mean", rounded(s.greedy_length_mean)},
                      {"optimal_fraction", rounded(s.optimal_fraction)},
                      {"converged_length", rounded(s.converged_length)},
                      {"attempts_to_converge", s.attempts_to_converge ? ordered(*s.attempts_to_converge) : ordered(nullptr)},
                      {"first_attempt_mean", rounded(s.first_attempt_mean)},
                      {"agent_steps", s.agent_steps},
-                     {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)}};
+                     {"q_abs_max", rounded(s.q_abs_max)},
+                     {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)},
+                     {"agent_converged_lengths", per_agent}};
   }
   j["algorithms"] = algos;
   return j.dump(2) + "\n";
@@ -96,6 +112,10 @@ std::string timing_json(const ResultsDoc& doc) {
 
 void write_results(const std::string& dir, const ResultsDoc& doc) {
   write_file_atomic(dir + "/curves.csv", curves_csv(doc));
+  // one run's files only: a single-agent run into a directory of an earlier multi-agent one
+  // must not leave that run's agent curves beside its own
+  if (doc.params->plan.agents > 1) write_file_atomic(dir + "/agent_curves.csv", agent_curves_csv(doc));
+  else std::remove((dir + "/agent_curves.csv").c_str());
   write_file_atomic(dir + "/timing.json", timing_json(doc));
   write_file_atomic(dir + "/summary.json", summary_json(doc));
 }

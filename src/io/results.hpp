@@ -14,7 +14,8 @@ namespace swarmnav {
 
 struct AlgorithmResult {
   AlgorithmSummary summary;
-  std::vector<CurvePoint> curve;
+  std::vector<CurvePoint> curve;                     // makespan
+  std::vector<std::vector<CurvePoint>> agent_curves; // multi-agent: one per agent
 };
 
 struct ResultsDoc {
@@ -28,10 +29,13 @@ struct ResultsDoc {
 };
 
 std::string curves_csv(const ResultsDoc& doc);
+// multi-agent runs: attempt,algorithm,agent,mean,std,min,max (agents numbered from 1)
+std::string agent_curves_csv(const ResultsDoc& doc);
 std::string summary_json(const ResultsDoc& doc);
 std::string timing_json(const ResultsDoc& doc);
 
-// writes the three files into `dir` atomically, summary.json last
+// writes the files into `dir` atomically (agent_curves.csv only with two agents or more),
+// summary.json last
 void write_results(const std::string& dir, const ResultsDoc& doc);
 
 // shortest text that reads back as the same double (locale-free)

@@ -114,6 +114,14 @@ void ParamSet::apply_setting(std::string_view assignment, const std::string& ori
   if (!known) throw InputError(origin, std::string(key), "unknown parameter (see swarmnav run --help-params)");
 }
 
+void ParamSet::apply_swarm_preset(const std::string& name, const std::string& origin) {
+  if (name == "literature") params.learn.swarm = literature_swarm();
+  else if (name == "default") params.learn.swarm = SwarmParams{};
+  else throw InputError(origin, "", "unknown swarm preset '" + name + "' (known: default, literature)");
+  for (const char* key : {"swarm_every", "swarm_w", "swarm_c1", "swarm_c2", "swarm_d", "swarm_score", "swarm_draw"})
+    source[key] = origin;
+}
+
 void ParamSet::check() const {
   auto e = validate(params);
   std::vector<const AlgorithmDef*> algos;

@@ -21,6 +21,9 @@ struct ParamSet {
   void apply_spec(std::string_view text, const std::string& source_name);
   // applies "name=value"; `origin` names the flag in errors (e.g. "--set" or "--runs")
   void apply_setting(std::string_view assignment, const std::string& origin);
+  // the swarm settings of a named preset: "default" or "literature" (W 0, C1 = C2 = 2.2,
+  // R per entry, E of the exploring attempt, d 0.999, every 5 attempts)
+  void apply_swarm_preset(const std::string& name, const std::string& origin);
   // validates the whole set, algorithm names included; throws InputError naming the source
   // of the bad parameter
   void check() const;

@@ -2,6 +2,8 @@
 add_library(swarmnav_learn
   algorithm.cpp
   metrics.cpp
+  pheromone.cpp
+  swarm.cpp
   params.cpp)
 target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE swarmnav_warnings)
 add_library(swarmnav::learn ALIAS swarmnav_learn)

@@ -5,9 +5,18 @@
 namespace swarmnav {
 
 namespace {
-constexpr std::array<AlgorithmDef, 2> kAlgorithms{{
-    {"q", "Q-learning", TdTarget::q_max, 1},
-    {"sarsa", "SARSA", TdTarget::sarsa, 1},
+using T = TdTarget;
+constexpr std::array<AlgorithmDef, 10> kAlgorithms{{
+    {"q", "Q-learning", T::q_max, false, false, 1},
+    {"sarsa", "SARSA", T::sarsa, false, false, 1},
+    {"phe-q", "Phe-Q", T::q_max, true, false, 1},
+    {"phe-sarsa", "Phe-SARSA", T::sarsa, true, false, 1},
+    {"q-swarm", "Q-Swarm", T::q_max, false, true, 2},
+    {"sarsa-swarm", "SARSA-Swarm", T::sarsa, false, true, 2},
+    {"phe-q-swarm", "Phe-Q-Swarm", T::q_max, true, true, 2},
+    {"phe-sarsa-swarm", "Phe-SARSA-Swarm", T::sarsa, true, true, 2},
+    {"ffq", "Friend-Q", T::q_max, false, false, 2, 2, JointLearner::friend_q},
+    {"foe-q", "Foe-Q", T::q_max, false, false, 2, 2, JointLearner::foe_q},
 }};
 
 std::string known_names() {
@@ -29,7 +38,7 @@ std::optional<FieldError> resolve_algorithms(std::string_view spec, int agents, 
   out.clear();
   if (spec == "all") {
     for (const auto& a : kAlgorithms)
-      if (agents >= a.min_agents) out.push_back(&a);
+      if (a.joint == JointLearner::none && agents >= a.min_agents && agents <= a.max_agents) out.push_back(&a);
     return std::nullopt;
   }
   while (!spec.empty()) {
@@ -38,8 +47,12 @@ std::optional<FieldError> resolve_algorithms(std::string_view spec, int agents, 
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
     const AlgorithmDef* a = find_algorithm(name);
     if (!a) return FieldError{"algo", "unknown algorithm '" + std::string(name) + "' (known: " + known_names() + ")"};
-    if (agents < a->min_agents)
-      return FieldError{"algo", std::string(a->name) + " needs at least " + std::to_string(a->min_agents) + " agents"};
+    if (agents < a->min_agents || agents > a->max_agents) {
+      const std::string range = a->min_agents == a->max_agents ? "exactly " + std::to_string(a->min_agents)
+                                : a->max_agents >= (1 << 30)   ? "at least " + std::to_string(a->min_agents)
+                                                               : std::to_string(a->min_agents) + " to " + std::to_string(a->max_agents);
+      return FieldError{"algo", std::string(a->name) + " needs " + range + " agents (got " + std::to_string(agents) + ")"};
+    }
     for (const AlgorithmDef* seen : out)
       if (seen == a) return FieldError{"algo", "algorithm '" + std::string(name) + "' is listed twice"};
     out.push_back(a);

@@ -1,5 +1,6 @@
-// the algorithm registry: an algorithm is a TD target composed with optional mechanisms
-// (the pheromone belief and the swarm exchange arrive with the hybrid-learner issue)
+// the algorithm registry: an algorithm is a TD target composed with two optional mechanisms,
+// the pheromone belief (Phe-*) and the swarm exchange (*-Swarm); joint-action learners
+// (Friend-Q, Foe-Q) are registered beside them and run by name only
 #pragma once
 
 #include <optional>
@@ -17,11 +18,17 @@ enum class TdTarget {
   sarsa,  // r + gamma Q(s', a'), a' taken next    (SARSA, thesis 3.24)
 };
 
+enum class JointLearner { none, friend_q, foe_q };
+
 struct AlgorithmDef {
   std::string_view name;
   std::string_view title;  // for tables and legends
   TdTarget target = TdTarget::q_max;
+  bool pheromone = false;  // the belief term xi B(s', a') in the target
+  bool swarm = false;      // the PSO exchange of Q tables between agents
   int min_agents = 1;
+  int max_agents = 1 << 30;
+  JointLearner joint = JointLearner::none;  // not part of "all"
 };
 
 // every registered algorithm, in the order tables list them
@@ -29,7 +36,8 @@ std::span<const AlgorithmDef> all_algorithms();
 const AlgorithmDef* find_algorithm(std::string_view name);
 
 // "all", one name or a comma-separated list -> the algorithms to run for `agents` agents;
-// an unknown name or one that needs more agents is an error on field "algo"
+// "all" is every independent learner that fits; an unknown name or one that does not fit
+// the agent count is an error on field "algo"
 std::optional<FieldError> resolve_algorithms(std::string_view spec, int agents, std::vector<const AlgorithmDef*>& out);
 
 }  // namespace swarmnav

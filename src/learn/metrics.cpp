@@ -5,28 +5,42 @@
 
 namespace swarmnav {
 
-std::vector<CurvePoint> makespan_curve(std::span<const RunLog> runs) {
-  if (runs.empty()) return {};
-  const std::size_t attempts = runs.front().makespan.size();
-  std::vector<CurvePoint> curve(attempts);
+namespace {
+// one point per attempt of the values value(run, attempt), over runs; two passes in run
+// order, so the bytes do not depend on which thread ran which run
+template <class Value>
+std::vector<CurvePoint> curve_of(std::span<const RunLog> runs, std::size_t attempts, Value value) {
+  std::vector<CurvePoint> curve(runs.empty() ? 0 : attempts);
   const double n = static_cast<double>(runs.size());
-  for (std::size_t k = 0; k < attempts; ++k) {
-    // two passes in run order: the same bytes whatever thread ran which run
+  for (std::size_t k = 0; k < curve.size(); ++k) {
     CurvePoint& p = curve[k];
     double sum = 0.0;
-    p.min = p.max = runs.front().makespan[k];
+    p.min = p.max = value(runs.front(), k);
     for (const RunLog& r : runs) {
-      const int v = r.makespan[k];
+      const int v = value(r, k);
       sum += v;
       p.min = std::min(p.min, v);
       p.max = std::max(p.max, v);
     }
     p.mean = sum / n;
     double squares = 0.0;
-    for (const RunLog& r : runs) squares += (r.makespan[k] - p.mean) * (r.makespan[k] - p.mean);
+    for (const RunLog& r : runs) squares += (value(r, k) - p.mean) * (value(r, k) - p.mean);
     p.std = runs.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
   }
   return curve;
+}
+}  // namespace
+
+std::vector<CurvePoint> makespan_curve(std::span<const RunLog> runs) {
+  if (runs.empty()) return {};
+  return curve_of(runs, runs.front().makespan.size(), [](const RunLog& r, std::size_t k) { return r.makespan[k]; });
+}
+
+std::vector<CurvePoint> agent_curve(std::span<const RunLog> runs, int agent) {
+  if (runs.empty()) return {};
+  const auto n = static_cast<std::size_t>(runs.front().agents);
+  return curve_of(runs, runs.front().makespan.size(),
+                  [&](const RunLog& r, std::size_t k) { return r.agent_length[k * n + static_cast<std::size_t>(agent)]; });
 }
 
 double converged_length(std::span<const CurvePoint> curve) {
@@ -67,6 +81,7 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
   for (const RunLog& r : runs) {
     s.agent_steps += r.agent_steps;
     s.seconds += r.seconds;
+    s.q_abs_max = std::max(s.q_abs_max, r.q_abs_max);
     cohesion_sum += r.cohesion_sum;
     cohesion_steps += r.cohesion_steps;
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
@@ -75,6 +90,9 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
       optimal_pairs += (g < optimal.size() && r.greedy[g] == optimal[g]);
     }
   }
+  if (!runs.empty())
+    for (int i = 0; i < runs.front().agents && runs.front().agents > 1; ++i)
+      s.agent_converged_lengths.push_back(converged_length(agent_curve(runs, i)));
   if (cohesion_steps > 0) s.cohesion = cohesion_sum / static_cast<double>(cohesion_steps);
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);

@@ -30,12 +30,16 @@ struct AlgorithmSummary {
   std::optional<int> attempts_to_converge;  // 1-based; none if the tail never settles
   double first_attempt_mean = 0.0;
   std::int64_t agent_steps = 0;
+  std::vector<double> agent_converged_lengths;  // multi-agent: each agent's converged length
+  double q_abs_max = 0.0;          // largest |Q| of any table at the end of any run (divergence shows here)
   std::optional<double> cohesion;  // multi-agent: mean pairwise distance of searching agents per step
   double seconds = 0.0;  // sum of the runs' compute times (timing.json)
 };
 
 // the makespan curve: one point per attempt
 std::vector<CurvePoint> makespan_curve(std::span<const RunLog> runs);
+// steps of one agent at each attempt (the cap where it did not arrive)
+std::vector<CurvePoint> agent_curve(std::span<const RunLog> runs, int agent);
 
 double converged_length(std::span<const CurvePoint> curve);
 

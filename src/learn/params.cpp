@@ -64,6 +64,23 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (auto e = check_schedule("temperature", l.temperature, 1e9)) return e;
   if (l.exploration == Exploration::boltzmann && (l.temperature.start <= 0.0 || l.temperature.final_value <= 0.0))
     return FieldError{"temperature", "Boltzmann exploration needs a temperature > 0 at every attempt"};
+  const PheromoneParams& f = l.pheromone;
+  if (auto e = real_in("phe_max", f.max, 0.0, 1e9)) return e;
+  if (f.max <= 0.0) return FieldError{"phe_max", "must be > 0"};
+  if (auto e = real_in("phe_search", f.search, 0.0, 1e9)) return e;
+  if (auto e = real_in("phe_nest", f.nest, 0.0, 1e9)) return e;
+  if (auto e = real_in("phe_evaporation", f.evaporation, 0.0, 1.0)) return e;
+  if (auto e = real_in("phe_diffusion", f.diffusion, 0.0, 1.0)) return e;
+  if (auto e = real_in("xi_max", l.xi.max, 0.0, 1e6)) return e;
+  if (auto e = real_in("xi_midpoint", l.xi.midpoint, -1e9, 1e9)) return e;
+  if (auto e = real_in("xi_width", l.xi.width, 0.0, 1e9)) return e;
+  if (l.xi.width <= 0.0) return FieldError{"xi_width", "must be > 0"};
+  const SwarmParams& w = l.swarm;
+  if (auto e = count_in("swarm_every", w.every, kMaxAttempts)) return e;
+  if (auto e = real_in("swarm_w", w.w, -10.0, 10.0)) return e;
+  if (auto e = real_in("swarm_c1", w.c1, 0.0, 100.0)) return e;
+  if (auto e = real_in("swarm_c2", w.c2, 0.0, 100.0)) return e;
+  if (auto e = real_in("swarm_d", w.d, 0.0, 1.0)) return e;
   return std::nullopt;
 }
 

@@ -11,12 +11,15 @@
 #include <utility>
 
 #include "core/field_error.hpp"
+#include "learn/pheromone.hpp"
+#include "learn/swarm.hpp"
 
 namespace swarmnav {
 
 enum class ScheduleKind { constant, linear, exponential };
 enum class Exploration { epsilon_greedy, boltzmann };
 enum class AlphaSchedule { constant, visits };
+enum class XiBasis { attempts, arrivals };  // what the sigmoid of xi counts
 
 // a value that may decay with the attempt index (0-based)
 struct Schedule {
@@ -37,6 +40,13 @@ struct LearnParams {
   Schedule epsilon{ScheduleKind::linear, 0.3, 0.01, 0.999, 2000};  // README: why
   Schedule temperature{ScheduleKind::constant, 1.0, 0.05, 0.999, 2500};
   double q_init = 0.0;
+  // Phe-Q / Phe-SARSA (README: why these defaults)
+  PheromoneParams pheromone;
+  XiSchedule xi;
+  XiBasis xi_of = XiBasis::attempts;
+  AlphaSchedule phe_alpha_schedule = AlphaSchedule::constant;
+  // Q-Swarm / SARSA-Swarm
+  SwarmParams swarm;
 };
 
 struct RunPlan {
@@ -77,6 +87,21 @@ struct EnumNames<Exploration> {
       {{"epsilon_greedy", Exploration::epsilon_greedy}, {"boltzmann", Exploration::boltzmann}}};
 };
 template <>
+struct EnumNames<XiBasis> {
+  static constexpr std::array<std::pair<std::string_view, XiBasis>, 2> values{
+      {{"attempts", XiBasis::attempts}, {"arrivals", XiBasis::arrivals}}};
+};
+template <>
+struct EnumNames<SwarmScore> {
+  static constexpr std::array<std::pair<std::string_view, SwarmScore>, 2> values{
+      {{"greedy", SwarmScore::greedy}, {"attempt", SwarmScore::attempt}}};
+};
+template <>
+struct EnumNames<SwarmDraw> {
+  static constexpr std::array<std::pair<std::string_view, SwarmDraw>, 2> values{
+      {{"per_exchange", SwarmDraw::per_exchange}, {"per_entry", SwarmDraw::per_entry}}};
+};
+template <>
 struct EnumNames<AlphaSchedule> {
   static constexpr std::array<std::pair<std::string_view, AlphaSchedule>, 2> values{
       {{"constant", AlphaSchedule::constant}, {"visits", AlphaSchedule::visits}}};
@@ -106,6 +131,23 @@ void visit_params(Params& p, Visit&& visit) {
   visit("temperature_final", p.learn.temperature.final_value, "linear: value reached; exponential: floor");
   visit("temperature_decay", p.learn.temperature.decay, "exponential: factor per attempt");
   visit("temperature_decay_attempts", p.learn.temperature.attempts, "linear: attempts to reach temperature_final");
+  visit("phe_max", p.learn.pheromone.max, "pheromone saturation Phi_max");
+  visit("phe_search", p.learn.pheromone.search, "phi_s: deposit on each cell entered while searching");
+  visit("phe_nest", p.learn.pheromone.nest, "phi_n: deposit on each cell of the loop-free path home");
+  visit("phe_evaporation", p.learn.pheromone.evaporation, "fraction of pheromone lost per step");
+  visit("phe_diffusion", p.learn.pheromone.diffusion, "fraction a cell shares with its free neighbours per step");
+  visit("phe_alpha_schedule", p.learn.phe_alpha_schedule, "Phe-*: constant (alpha) | visits: 1/(1 + visits(s,a)) as in the thesis");
+  visit("xi_max", p.learn.xi.max, "weight of the belief: xi = xi_max / (1 + exp(-(x - xi_midpoint) / xi_width))");
+  visit("xi_midpoint", p.learn.xi.midpoint, "x at which xi is half its maximum");
+  visit("xi_width", p.learn.xi.width, "width of the sigmoid of xi");
+  visit("xi_of", p.learn.xi_of, "x counts attempts | arrivals (successful arrivals so far)");
+  visit("swarm_every", p.learn.swarm.every, "attempts between swarm exchanges");
+  visit("swarm_w", p.learn.swarm.w, "inertia W of the velocity");
+  visit("swarm_c1", p.learn.swarm.c1, "C1, pull towards the personal best");
+  visit("swarm_c2", p.learn.swarm.c2, "C2, pull towards the global best");
+  visit("swarm_d", p.learn.swarm.d, "d of the score E = sum r_k d^(N-k)");
+  visit("swarm_score", p.learn.swarm.score, "greedy (a greedy rollout) | attempt (the exploring attempt)");
+  visit("swarm_draw", p.learn.swarm.draw, "R1, R2: per_exchange | per_entry");
 }
 
 }  // namespace swarmnav

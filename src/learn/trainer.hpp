@@ -1,11 +1,14 @@
 // Trainer<Env>: independent tabular learners, one Q table and one random stream per agent,
-// driven through any env with GridEnv's step contract:
-//   reset(); step(actions, out); agent_count(); state_count(); cell(i); searching(i);
-//   searching_count(); steps()
+// composed from a TD target (Q-max or SARSA), an optional pheromone belief shared by the
+// agents, and an optional swarm exchange of Q tables. Any env with GridEnv's contract works:
+//   reset(); reset_frozen(goal); step(actions, out); agent_count(); state_count(); cell(i);
+//   searching(i); searching_count(); steps(); goal(); model()
 #pragma once
 
-#include <array>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -13,9 +16,12 @@
 #include "core/rng.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/exploration.hpp"
+#include "learn/loop_free_path.hpp"
 #include "learn/params.hpp"
+#include "learn/pheromone.hpp"
 #include "learn/q_table.hpp"
 #include "learn/run_log.hpp"
+#include "learn/swarm.hpp"
 
 namespace swarmnav {
 
@@ -24,22 +30,31 @@ class Trainer {
  public:
   Trainer(const AlgorithmDef& algo, const LearnParams& params, int agents, int states, std::uint64_t seed,
           std::uint64_t run)
-      : algo_(algo), params_(params) {
-    const bool count_visits = params.alpha_schedule == AlphaSchedule::visits;
+      : algo_(algo), params_(params), alpha_schedule_(algo.pheromone ? params.phe_alpha_schedule : params.alpha_schedule) {
     for (int i = 0; i < agents; ++i) {
-      tables_.emplace_back(states, params.q_init, count_visits);
+      tables_.emplace_back(states, params.q_init, alpha_schedule_ == AlphaSchedule::visits);
       rngs_.push_back(stream_rng(seed, run, stream::agent(i)));
+      paths_.emplace_back(states);
     }
     state_.resize(agents);
     action_.resize(agents);
     out_.resize(agents);
     was_searching_.resize(agents);
+    score_.resize(agents);
+    if (algo.swarm) swarm_.emplace(agents, states, params.swarm);
+    score_attempts_ = algo.swarm && params.swarm.score == SwarmScore::attempt;
   }
 
   // one attempt from reset to the last arrival or the cap; lengths[i] gets agent i's steps
   int attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
-    return algo_.target == TdTarget::sarsa ? run_attempt<TdTarget::sarsa>(env, index, max_steps, lengths, agent_steps)
-                                           : run_attempt<TdTarget::q_max>(env, index, max_steps, lengths, agent_steps);
+    if (algo_.pheromone && !field_) field_.emplace(env.model().grid, env.model().fixed_blocked, params_.pheromone);
+    const bool sarsa = algo_.target == TdTarget::sarsa;
+    const int steps = algo_.pheromone ? (sarsa ? run_attempt<TdTarget::sarsa, true>(env, index, max_steps, lengths, agent_steps)
+                                               : run_attempt<TdTarget::q_max, true>(env, index, max_steps, lengths, agent_steps))
+                                      : (sarsa ? run_attempt<TdTarget::sarsa, false>(env, index, max_steps, lengths, agent_steps)
+                                               : run_attempt<TdTarget::q_max, false>(env, index, max_steps, lengths, agent_steps));
+    if (swarm_ && (index + 1) % params_.swarm.every == 0) exchange(env, max_steps);
+    return steps;
   }
 
   // a whole run: `attempts` attempts with learning carried over
@@ -51,17 +66,125 @@ class Trainer {
     for (int k = 0; k < attempts; ++k)
       log.makespan[k] = attempt(env, k, max_steps, std::span<int>(&log.agent_length[static_cast<std::size_t>(k) * n], n),
                                 log.agent_steps);
+    for (const QTable& t : tables_)
+      for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
     log.cohesion_sum = cohesion_sum_;
     log.cohesion_steps = cohesion_steps_;
   }
 
   std::span<const QTable> tables() const { return tables_; }
   std::span<QTable> tables() { return tables_; }
+  const PheromoneField* field() const { return field_ ? &*field_ : nullptr; }
+  const Swarm* swarm() const { return swarm_ ? &*swarm_ : nullptr; }
 
  private:
   double rate(QTable& t, int k) {
-    if (params_.alpha_schedule == AlphaSchedule::constant) return params_.alpha;
+    if (alpha_schedule_ == AlphaSchedule::constant) return params_.alpha;
     return 1.0 / (1.0 + static_cast<double>(t.visits[k]++));
+  }
+
+  // the bootstrap value of s' for the target: max_a' (Q + xi B) or Q(s', a') + xi B(s', a')
+  template <TdTarget target, bool phe>
+  double bootstrap(const QTable& t, int s, Action next, double xi) const {
+    const double* row = t.row(s);
+    if constexpr (!phe) {
+      if constexpr (target == TdTarget::sarsa) return row[static_cast<int>(next)];
+      else return max_value(row);
+    } else if constexpr (target == TdTarget::sarsa) {
+      return row[static_cast<int>(next)] + xi * field_->belief(s, next);
+    } else {
+      double best = row[0] + xi * field_->belief(s, Action::up);
+      for (int a = 1; a < kActionCount; ++a) {
+        const double v = row[a] + xi * field_->belief(s, static_cast<Action>(a));
+        best = v > best ? v : best;
+      }
+      return best;
+    }
+  }
+
+  template <TdTarget target, bool phe>
+  int run_attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
+    const int n = static_cast<int>(tables_.size());
+    const Explorer x = Explorer::at_attempt(params_, index);
+    const double gamma = params_.gamma, d = params_.swarm.d;
+    [[maybe_unused]] const double xi =
+        phe ? params_.xi.at(params_.xi_of == XiBasis::attempts ? index : static_cast<double>(arrivals_)) : 0.0;
+    env.reset();
+    for (int i = 0; i < n; ++i) {
+      state_[i] = env.cell(i);
+      lengths[i] = max_steps;
+      score_[i] = {};
+      if constexpr (phe) paths_[i].restart(state_[i]);
+      // SARSA chooses its first action before the first step (thesis Algorithm 3.5)
+      if constexpr (target == TdTarget::sarsa) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
+    }
+    while (env.searching_count() > 0 && env.steps() < max_steps) {
+      for (int i = 0; i < n; ++i) {
+        was_searching_[i] = env.searching(i);
+        if constexpr (target == TdTarget::q_max)
+          if (was_searching_[i]) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
+      }
+      env.step(action_, out_);
+      if (n > 1) add_cohesion(env);
+      for (int i = 0; i < n; ++i) {
+        if (!was_searching_[i]) continue;
+        ++agent_steps;
+        QTable& t = tables_[i];
+        const AgentStep& o = out_[i];
+        if (score_attempts_) score_[i].add(o.reward, d);
+        if constexpr (phe) lay_trail(i, o);
+        // the bootstrap term: none at the goal, else the max (Q) or the next action (SARSA)
+        double boot = 0.0;
+        [[maybe_unused]] Action next = Action::up;
+        if (o.arrived) {
+          lengths[i] = env.steps();
+          ++arrivals_;
+        } else {
+          if constexpr (target == TdTarget::sarsa) next = select_action(t.row(o.cell), x, rngs_[i]);
+          boot = bootstrap<target, phe>(t, o.cell, next, xi);
+        }
+        const int k = state_[i] * kActionCount + static_cast<int>(action_[i]);
+        t.q[k] += rate(t, k) * (o.reward + gamma * boot - t.q[k]);
+        if constexpr (target == TdTarget::sarsa) action_[i] = next;
+        state_[i] = o.cell;
+      }
+      if constexpr (phe) field_->step();
+    }
+    return env.searching_count() == 0 ? env.steps() : max_steps;
+  }
+
+  // phi_s on the cell entered; on arrival phi_n along the loop-free path home, at once
+  void lay_trail(int i, const AgentStep& o) {
+    if (o.cell == state_[i]) return;  // refused moves enter nothing
+    field_->deposit(o.cell, params_.pheromone.search);
+    paths_[i].enter(o.cell);
+    if (o.arrived)
+      for (int c : paths_[i].cells()) field_->deposit(c, params_.pheromone.nest);
+  }
+
+  // scores every agent (its attempt, or a greedy rollout of its table) and exchanges
+  void exchange(Env& env, int max_steps) {
+    if (params_.swarm.score == SwarmScore::greedy) greedy_scores(env, max_steps);
+    std::vector<double> scores(score_.size());
+    for (std::size_t i = 0; i < scores.size(); ++i) scores[i] = score_[i].value;
+    swarm_->exchange(tables_, scores, rngs_);
+  }
+
+  // every agent's greedy policy from the start, obstacles frozen, towards the current goal
+  void greedy_scores(Env& env, int max_steps) {
+    const int n = static_cast<int>(tables_.size());
+    const int horizon = !env.model().agents_block && env.state_count() < max_steps ? env.state_count() : max_steps;
+    env.reset_frozen(env.goal());
+    for (auto& s : score_) s = {};
+    while (env.searching_count() > 0 && env.steps() < horizon) {
+      for (int i = 0; i < n; ++i) {
+        was_searching_[i] = env.searching(i);
+        if (was_searching_[i]) action_[i] = greedy_action(tables_[i].row(env.cell(i)));
+      }
+      env.step(action_, out_);
+      for (int i = 0; i < n; ++i)
+        if (was_searching_[i]) score_[i].add(out_[i].reward, params_.swarm.d);
+    }
   }
 
   // cohesion (DESIGN §3): the mean pairwise Manhattan distance of the agents still searching
@@ -82,59 +205,21 @@ class Trainer {
     ++cohesion_steps_;
   }
 
-  template <TdTarget target>
-  int run_attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
-    const int n = static_cast<int>(tables_.size());
-    const Explorer x = Explorer::at_attempt(params_, index);
-    const double gamma = params_.gamma;
-    env.reset();
-    for (int i = 0; i < n; ++i) {
-      state_[i] = env.cell(i);
-      lengths[i] = max_steps;
-      // SARSA chooses its first action before the first step (thesis Algorithm 3.5)
-      if constexpr (target == TdTarget::sarsa) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
-    }
-    while (env.searching_count() > 0 && env.steps() < max_steps) {
-      for (int i = 0; i < n; ++i) {
-        was_searching_[i] = env.searching(i);
-        if constexpr (target == TdTarget::q_max)
-          if (was_searching_[i]) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
-      }
-      env.step(action_, out_);
-      if (n > 1) add_cohesion(env);
-      for (int i = 0; i < n; ++i) {
-        if (!was_searching_[i]) continue;
-        ++agent_steps;
-        QTable& t = tables_[i];
-        const AgentStep& o = out_[i];
-        // the bootstrap term: none at the goal, else the max (Q) or the next action (SARSA)
-        double bootstrap = 0.0;
-        [[maybe_unused]] Action next = Action::up;
-        if (o.arrived) {
-          lengths[i] = env.steps();
-        } else if constexpr (target == TdTarget::sarsa) {
-          next = select_action(t.row(o.cell), x, rngs_[i]);
-          bootstrap = t.at(o.cell, next);
-        } else {
-          bootstrap = max_value(t.row(o.cell));
-        }
-        const int k = state_[i] * kActionCount + static_cast<int>(action_[i]);
-        t.q[k] += rate(t, k) * (o.reward + gamma * bootstrap - t.q[k]);
-        if constexpr (target == TdTarget::sarsa) action_[i] = next;
-        state_[i] = o.cell;
-      }
-    }
-    return env.searching_count() == 0 ? env.steps() : max_steps;
-  }
-
   AlgorithmDef algo_;
   LearnParams params_;
+  AlphaSchedule alpha_schedule_;
   std::vector<QTable> tables_;
   std::vector<Rng> rngs_;
+  std::vector<LoopFreePath> paths_;
   std::vector<int> state_;
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
   std::vector<std::uint8_t> was_searching_;
+  std::vector<Score> score_;
+  std::optional<PheromoneField> field_;
+  std::optional<Swarm> swarm_;
+  bool score_attempts_ = false;
+  std::int64_t arrivals_ = 0;
   double cohesion_sum_ = 0.0;
   std::int64_t cohesion_steps_ = 0;
 };

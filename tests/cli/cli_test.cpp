@@ -321,7 +321,8 @@ TEST_F(Cli, RunWritesTheThreeFiles) {
 
   // curves.csv: one row per attempt per algorithm, attempts 1..200 in order
   const std::vector<std::string> rows = lines_of(read_file(out / "curves.csv"));
-  ASSERT_EQ(rows.size(), 1u + 2u * 200u);
+  // --algo all with one agent: the four learners that need no partner
+  ASSERT_EQ(rows.size(), 1u + 4u * 200u);
   EXPECT_EQ(rows[0], "attempt,algorithm,mean,std,min,max");
   std::map<std::string, int> count;
   std::map<std::string, double> step_sum;
@@ -343,7 +344,7 @@ TEST_F(Cli, RunWritesTheThreeFiles) {
     step_sum[algo] += mean * 4;
     if (count[algo] == 1) first_mean[algo] = mean;
   }
-  EXPECT_EQ(count, (std::map<std::string, int>{{"q", 200}, {"sarsa", 200}}));
+  EXPECT_EQ(count, (std::map<std::string, int>{{"q", 200}, {"sarsa", 200}, {"phe-q", 200}, {"phe-sarsa", 200}}));
 
   // summary.json
   const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
@@ -355,8 +356,8 @@ TEST_F(Cli, RunWritesTheThreeFiles) {
   EXPECT_EQ(p.at("algo"), "all");
   EXPECT_EQ(p.at("max_steps"), 5000);
   const nlohmann::json& algos = s.at("algorithms");
-  ASSERT_EQ(algos.size(), 2u);
-  for (const char* name : {"q", "sarsa"}) {
+  ASSERT_EQ(algos.size(), 4u);
+  for (const char* name : {"q", "sarsa", "phe-q", "phe-sarsa"}) {
     SCOPED_TRACE(name);
     ASSERT_TRUE(algos.contains(name));
     const nlohmann::json& a = algos.at(name);

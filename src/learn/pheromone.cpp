@@ -1,0 +1,72 @@
+#include "learn/pheromone.hpp"
+
+#include <cmath>
+
+namespace swarmnav {
+
+PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p)
+    : grid_(grid), width_(grid.n + 2), max_(p.max), keep_(1.0 - p.evaporation),
+      share_((1.0 - p.evaporation) * p.diffusion / 4.0) {
+  const std::size_t cells = static_cast<std::size_t>(width_) * width_;
+  level_.assign(cells, 0.0);
+  next_.assign(cells, 0.0);
+  self_.assign(cells, 0.0);
+  free_.assign(cells, 0);
+  gain_.assign(cells, 0.0);
+  for (int i = 0; i < grid.cell_count(); ++i) free_[padded(i)] = !blocked[i];
+  const int offsets[kActionCount] = {width_, -width_, -1, 1};  // up, down, left, right
+  for (int i = 0; i < grid.cell_count(); ++i) {
+    const int c = padded(i);
+    if (!free_[c]) continue;
+    int k = 0;
+    for (int off : offsets) k += free_[c + off];
+    self_[c] = keep_ * (1.0 - p.diffusion * k / 4.0);
+    gain_[c] = share_;
+  }
+  // the neighbourhoods N_a, for every cell and action (blocked cells included: they are states)
+  hood_start_.push_back(0);
+  for (int i = 0; i < grid.cell_count(); ++i) {
+    const Cell s = grid.cell(i);
+    for (Action a : kActions) {
+      const Cell t = moved(s, a);
+      int count = 0;
+      const Cell around[5] = {t, moved(t, Action::up), moved(t, Action::down), moved(t, Action::left),
+                              moved(t, Action::right)};
+      for (Cell c : around) {
+        if (!grid.contains(c) || blocked[grid.index(c)]) continue;
+        hood_.push_back(padded(grid.index(c)));
+        ++count;
+      }
+      hood_start_.push_back(static_cast<int>(hood_.size()));
+      hood_scale_.push_back(count == 0 ? 0.0 : 1.0 / (count * p.max));
+    }
+  }
+}
+
+void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0); }
+
+void PheromoneField::step() {
+  // a 5-point stencil over the padded grid; blocked cells have self_ = 0 and stay empty,
+  // and the ring around the grid never receives anything
+  const int w = width_;
+  for (int y = 1; y <= grid_.n; ++y) {
+    const int row = y * w;
+    for (int c = row + 1; c <= row + grid_.n; ++c) {
+      // branch-free so that the compiler vectorises it: blocked cells have both factors 0
+      const double in = level_[c - 1] + level_[c + 1] + level_[c - w] + level_[c + w];
+      const double v = self_[c] * level_[c] + gain_[c] * in;
+      next_[c] = v < max_ ? v : max_;
+    }
+  }
+  level_.swap(next_);
+}
+
+double PheromoneField::total() const {
+  double sum = 0.0;
+  for (double v : level_) sum += v;
+  return sum;
+}
+
+double XiSchedule::at(double x) const { return max / (1.0 + std::exp(-(x - midpoint) / width)); }
+
+}  // namespace swarmnav

@@ -1,0 +1,71 @@
+// the pheromone field of Phe-Q / Phe-SARSA (thesis §5.3, DESIGN §3): one field per run,
+// shared by all agents. Deposits aggregate up to saturation; every step the field evaporates
+// and diffuses to the 4 neighbours; walls and fixed obstacles hold none.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/cell.hpp"
+
+namespace swarmnav {
+
+struct PheromoneParams {
+  double max = 100.0;          // saturation Phi_max
+  double search = 1.0;         // phi_s, deposited on each cell entered on the way to the goal
+  double nest = 10.0;          // phi_n, deposited on each cell of the loop-free path home
+  double evaporation = 0.01;   // fraction lost per step
+  double diffusion = 0.05;     // fraction a cell shares with its free neighbours per step
+};
+
+class PheromoneField {
+ public:
+  // blocked[i] != 0: a fixed obstacle, which never holds pheromone
+  PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& params);
+
+  void clear();
+  // aggregation capped at saturation
+  void deposit(int cell, double amount) {
+    double& p = level_[padded(cell)];
+    p = p + amount > max_ ? max_ : p + amount;
+  }
+  // one step of evaporation and diffusion: a cell keeps (1 - e)(1 - d k/4) of its own
+  // pheromone and gets (1 - e) d/4 of each of its k free neighbours'; the result is capped
+  void step();
+
+  // belief B(s, a) = sum of Phi over N_a / (|N_a| Phi_max), N_a = the cell a leads to and its
+  // neighbours, counting only cells inside the grid that are not fixed obstacles (thesis 5.1)
+  double belief(int cell, Action a) const {
+    const int k = cell * kActionCount + static_cast<int>(a);
+    double sum = 0.0;
+    for (int j = hood_start_[k]; j < hood_start_[k + 1]; ++j) sum += level_[hood_[j]];
+    return sum * hood_scale_[k];
+  }
+
+  double level(int cell) const { return level_[padded(cell)]; }
+  double total() const;
+  const Grid& grid() const { return grid_; }
+
+ private:
+  int padded(int cell) const { return (cell / grid_.n + 1) * width_ + cell % grid_.n + 1; }
+
+  Grid grid_;
+  int width_;                       // n + 2: a ring of blocked cells makes the walls
+  double max_, keep_, share_;       // saturation; (1 - e); (1 - e) d / 4
+  std::vector<double> level_, next_;
+  std::vector<double> self_;        // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
+  std::vector<double> gain_;        // per padded cell: (1 - e) d / 4, 0 where blocked
+  std::vector<std::uint8_t> free_;  // per padded cell
+  std::vector<int> hood_start_, hood_;  // N_a of every (cell, action), as padded indices
+  std::vector<double> hood_scale_;      // 1 / (|N_a| Phi_max), 0 when N_a is empty
+};
+
+// xi, the weight of the belief: a sigmoid of the attempt index (or of arrivals so far)
+struct XiSchedule {
+  double max = 1.0;
+  double midpoint = 200.0;
+  double width = 50.0;
+  double at(double x) const;
+};
+
+}  // namespace swarmnav

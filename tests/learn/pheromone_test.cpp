@@ -1,0 +1,106 @@
+#include "learn/pheromone.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace swarmnav;
+
+namespace {
+PheromoneParams params(double evaporation, double diffusion) {
+  PheromoneParams p;
+  p.evaporation = evaporation;
+  p.diffusion = diffusion;
+  return p;
+}
+std::vector<std::uint8_t> none(const Grid& g) { return std::vector<std::uint8_t>(g.cell_count(), 0); }
+}  // namespace
+
+TEST(Pheromone, DepositAggregatesUpToSaturation) {
+  const Grid g{3};
+  PheromoneField f(g, none(g), params(0.0, 0.0));
+  f.deposit(4, 60.0);
+  f.deposit(4, 30.0);
+  EXPECT_DOUBLE_EQ(f.level(4), 90.0);
+  f.deposit(4, 30.0);
+  EXPECT_DOUBLE_EQ(f.level(4), 100.0);  // Phi_max
+}
+
+TEST(Pheromone, EvaporationAloneByHand) {
+  const Grid g{3};
+  PheromoneField f(g, none(g), params(0.1, 0.0));
+  f.deposit(4, 50.0);
+  f.step();
+  EXPECT_DOUBLE_EQ(f.level(4), 45.0);
+  f.step();
+  EXPECT_NEAR(f.level(4), 40.5, 1e-12);
+}
+
+TEST(Pheromone, DiffusionByHandOnAThreeByThree) {
+  // centre (1,1) holds 40, d = 0.2: it keeps 40 (1 - 0.2 * 4/4) = 32 and gives 40 * 0.2/4 = 2
+  // to each of its four neighbours; corners get nothing in one step
+  const Grid g{3};
+  PheromoneField f(g, none(g), params(0.0, 0.2));
+  f.deposit(g.index({1, 1}), 40.0);
+  f.step();
+  EXPECT_DOUBLE_EQ(f.level(g.index({1, 1})), 32.0);
+  for (Cell c : {Cell{0, 1}, Cell{2, 1}, Cell{1, 0}, Cell{1, 2}}) EXPECT_DOUBLE_EQ(f.level(g.index(c)), 2.0);
+  EXPECT_DOUBLE_EQ(f.level(g.index({0, 0})), 0.0);
+  // a corner has two free neighbours: 10 there keeps 10 (1 - 0.2 * 2/4) = 9
+  PheromoneField corner(g, none(g), params(0.0, 0.2));
+  corner.deposit(g.index({0, 0}), 10.0);
+  corner.step();
+  EXPECT_DOUBLE_EQ(corner.level(g.index({0, 0})), 9.0);
+  EXPECT_DOUBLE_EQ(corner.level(g.index({1, 0})), 0.5);
+}
+
+TEST(Pheromone, DiffusionConservesMassApartFromEvaporationAndSkipsObstacles) {
+  const Grid g{6};
+  std::vector<std::uint8_t> blocked = none(g);
+  blocked[g.index({2, 2})] = blocked[g.index({3, 2})] = blocked[g.index({2, 3})] = 1;
+  PheromoneField f(g, blocked, params(0.05, 0.3));
+  f.deposit(g.index({3, 3}), 20.0);
+  f.deposit(g.index({1, 2}), 15.0);
+  f.deposit(g.index({0, 0}), 5.0);
+  double mass = f.total();
+  EXPECT_DOUBLE_EQ(mass, 40.0);
+  for (int t = 0; t < 200; ++t) {
+    f.step();
+    mass *= 0.95;
+    ASSERT_NEAR(f.total(), mass, 1e-9 * 40.0);
+    for (Cell c : {Cell{2, 2}, Cell{3, 2}, Cell{2, 3}}) ASSERT_EQ(f.level(g.index(c)), 0.0);
+  }
+}
+
+TEST(Pheromone, BeliefByHandAndInRange) {
+  // 3×3, obstacle at (2,1); from (0,1) action right leads to (1,1): N_a = (1,1) and its
+  // neighbours (1,2), (1,0), (0,1), but not the obstacle (2,1): 4 cells
+  const Grid g{3};
+  std::vector<std::uint8_t> blocked = none(g);
+  blocked[g.index({2, 1})] = 1;
+  PheromoneField f(g, blocked, params(0.0, 0.0));
+  f.deposit(g.index({1, 1}), 40.0);
+  f.deposit(g.index({1, 2}), 20.0);
+  f.deposit(g.index({0, 0}), 100.0);  // not in N_a
+  EXPECT_DOUBLE_EQ(f.belief(g.index({0, 1}), Action::right), (40.0 + 20.0) / (4 * 100.0));
+  // a move into the left wall from (0,1): the target is outside, its in-grid neighbour is (0,1)
+  EXPECT_DOUBLE_EQ(f.belief(g.index({0, 1}), Action::left), 0.0);
+  // saturate everything: every belief is exactly 1
+  for (int i = 0; i < g.cell_count(); ++i)
+    if (!blocked[i]) f.deposit(i, 100.0);
+  for (int i = 0; i < g.cell_count(); ++i)
+    for (Action a : kActions) {
+      const double b = f.belief(i, a);
+      EXPECT_GE(b, 0.0);
+      EXPECT_LE(b, 1.0 + 1e-12);
+    }
+  EXPECT_DOUBLE_EQ(f.belief(g.index({0, 1}), Action::right), 1.0);
+}
+
+TEST(Pheromone, XiIsASigmoidOfTheAttempt) {
+  const XiSchedule xi{2.0, 100.0, 25.0};
+  EXPECT_DOUBLE_EQ(xi.at(100.0), 1.0);
+  EXPECT_NEAR(xi.at(0.0), 2.0 / (1.0 + std::exp(4.0)), 1e-12);
+  EXPECT_NEAR(xi.at(1e6), 2.0, 1e-12);
+  EXPECT_LT(xi.at(50.0), xi.at(150.0));
+}
