@@ -5,14 +5,14 @@
 namespace swarmnav {
 
 PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p)
-    : grid_(grid), width_(grid.n + 2), max_(p.max), keep_(1.0 - p.evaporation),
-      share_((1.0 - p.evaporation) * p.diffusion / 4.0) {
+    : grid_(grid), width_(grid.n + 2), max_(static_cast<float>(p.max)) {
+  const double keep = 1.0 - p.evaporation, share = keep * p.diffusion / 4.0;
   const std::size_t cells = static_cast<std::size_t>(width_) * width_;
-  level_.assign(cells, 0.0);
-  next_.assign(cells, 0.0);
-  self_.assign(cells, 0.0);
+  level_.assign(cells, 0.0f);
+  next_.assign(cells, 0.0f);
+  self_.assign(cells, 0.0f);
   free_.assign(cells, 0);
-  gain_.assign(cells, 0.0);
+  gain_.assign(cells, 0.0f);
   for (int i = 0; i < grid.cell_count(); ++i) free_[padded(i)] = !blocked[i];
   const int offsets[kActionCount] = {width_, -width_, -1, 1};  // up, down, left, right
   for (int i = 0; i < grid.cell_count(); ++i) {
@@ -20,8 +20,8 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
     if (!free_[c]) continue;
     int k = 0;
     for (int off : offsets) k += free_[c + off];
-    self_[c] = keep_ * (1.0 - p.diffusion * k / 4.0);
-    gain_[c] = share_;
+    self_[c] = static_cast<float>(keep * (1.0 - p.diffusion * k / 4.0));
+    gain_[c] = static_cast<float>(share);
   }
   // the neighbourhoods N_a, for every cell and action (blocked cells included: they are states)
   hood_start_.push_back(0);
@@ -43,7 +43,7 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
   }
 }
 
-void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0); }
+void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0f); }
 
 void PheromoneField::step() {
   // a 5-point stencil over the padded grid; blocked cells have self_ = 0 and stay empty,
@@ -53,8 +53,8 @@ void PheromoneField::step() {
     const int row = y * w;
     for (int c = row + 1; c <= row + grid_.n; ++c) {
       // branch-free so that the compiler vectorises it: blocked cells have both factors 0
-      const double in = level_[c - 1] + level_[c + 1] + level_[c - w] + level_[c + w];
-      const double v = self_[c] * level_[c] + gain_[c] * in;
+      const float in = level_[c - 1] + level_[c + 1] + level_[c - w] + level_[c + w];
+      const float v = self_[c] * level_[c] + gain_[c] * in;
       next_[c] = v < max_ ? v : max_;
     }
   }
@@ -63,7 +63,7 @@ void PheromoneField::step() {
 
 double PheromoneField::total() const {
   double sum = 0.0;
-  for (double v : level_) sum += v;
+  for (float v : level_) sum += v;
   return sum;
 }
 

@@ -26,8 +26,9 @@ class PheromoneField {
   void clear();
   // aggregation capped at saturation
   void deposit(int cell, double amount) {
-    double& p = level_[padded(cell)];
-    p = p + amount > max_ ? max_ : p + amount;
+    float& p = level_[padded(cell)];
+    const float v = p + static_cast<float>(amount);
+    p = v > max_ ? max_ : v;
   }
   // one step of evaporation and diffusion: a cell keeps (1 - e)(1 - d k/4) of its own
   // pheromone and gets (1 - e) d/4 of each of its k free neighbours'; the result is capped
@@ -37,12 +38,12 @@ class PheromoneField {
   // neighbours, counting only cells inside the grid that are not fixed obstacles (thesis 5.1)
   double belief(int cell, Action a) const {
     const int k = cell * kActionCount + static_cast<int>(a);
-    double sum = 0.0;
+    float sum = 0.0f;
     for (int j = hood_start_[k]; j < hood_start_[k + 1]; ++j) sum += level_[hood_[j]];
-    return sum * hood_scale_[k];
+    return static_cast<double>(sum) * hood_scale_[k];
   }
 
-  double level(int cell) const { return level_[padded(cell)]; }
+  double level(int cell) const { return static_cast<double>(level_[padded(cell)]); }
   double total() const;
   const Grid& grid() const { return grid_; }
 
@@ -51,10 +52,12 @@ class PheromoneField {
 
   Grid grid_;
   int width_;                       // n + 2: a ring of blocked cells makes the walls
-  double max_, keep_, share_;       // saturation; (1 - e); (1 - e) d / 4
-  std::vector<double> level_, next_;
-  std::vector<double> self_;        // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
-  std::vector<double> gain_;        // per padded cell: (1 - e) d / 4, 0 where blocked
+  // single precision: the stencil then runs four cells per SIMD instruction, and a level in
+  // [0, 100] needs no more than float's 7 digits
+  float max_;
+  std::vector<float> level_, next_;
+  std::vector<float> self_;         // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
+  std::vector<float> gain_;         // per padded cell: (1 - e) d / 4, 0 where blocked
   std::vector<std::uint8_t> free_;  // per padded cell
   std::vector<int> hood_start_, hood_;  // N_a of every (cell, action), as padded indices
   std::vector<double> hood_scale_;      // 1 / (|N_a| Phi_max), 0 when N_a is empty

@@ -67,7 +67,8 @@ TEST(Pheromone, DiffusionConservesMassApartFromEvaporationAndSkipsObstacles) {
   for (int t = 0; t < 200; ++t) {
     f.step();
     mass *= 0.95;
-    ASSERT_NEAR(f.total(), mass, 1e-9 * 40.0);
+    // single-precision levels: a relative error of a few 1e-6 after 200 steps
+    ASSERT_NEAR(f.total(), mass, 1e-5 * 40.0);
     for (Cell c : {Cell{2, 2}, Cell{3, 2}, Cell{2, 3}}) ASSERT_EQ(f.level(g.index(c)), 0.0);
   }
 }
