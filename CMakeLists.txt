@@ -15,6 +15,10 @@ option(SWARMNAV_BUILD_BENCH "build the Google Benchmark programs" ON)
 # every dependency of the project is found here, once (DESIGN §2)
 include(cmake/dependencies.cmake)
 
+# the same bytes on every machine: no fused multiply-add contraction (-march or aarch64 would
+# otherwise fuse a + b*c differently and break exact ties between Q values)
+add_compile_options(-ffp-contract=off)
+
 # warnings for our own targets only
 add_library(swarmnav_warnings INTERFACE)
 target_compile_options(swarmnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -65,9 +65,9 @@ int run(const RunOptions& o) {
   for (const auto& [name, value] : o.flags)
     if (value) set.apply_setting(name + "=" + *value, "--" + (name == "max_steps" ? std::string("max-steps") : name));
   set.check();
-  check_experiment(world, source, set.params);
+  check_experiment(world, source, set.params, o.threads);
   const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
-  prepare_output_dir(dir, "--out");
+  prepare_output_dir(dir, "--out", kResultFiles);
 
   const ResultsDoc doc = run_experiment(world, source, set.params, o.threads);
   write_results(dir, doc);

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "core/grid_model.hpp"
 #include "core/optimum.hpp"
+#include "io/input_error.hpp"
 #include "io/world_json.hpp"
 
 namespace swarmnav::cli {
@@ -29,6 +30,8 @@ void add_solve(CLI::App& app, Action& action) {
     action = [world, agents] {
       const WorldDef w = load_world(*world);
       const GridModel model = GridModel::build(w);
+      if (model.start_cells(*agents).empty())
+        throw InputError(*world, "agents_block", "no room for " + std::to_string(*agents) + " agents, one per free cell");
       const auto optima = optimal_makespans(model, *agents);
       nlohmann::ordered_json j;
       j["world"] = w.name;

@@ -20,7 +20,9 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
 }
 
 void GridEnv::start_attempt() {
-  std::fill(agents_at_.begin(), agents_at_.end(), std::uint16_t{0});
+  // only cells of searching agents hold a count (arrived agents have left the grid)
+  for (int i = 0; i < agent_count(); ++i)
+    if (searching_[i]) agents_at_[cells_[i]] = 0;
   for (int c : movers_) obstacle_at_[c] = 0;
   movers_ = model_->mover_starts;
   for (int c : movers_) obstacle_at_[c] = 1;

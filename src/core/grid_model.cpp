@@ -39,11 +39,6 @@ GridModel GridModel::build(const WorldDef& world) {
   return m;
 }
 
-bool GridModel::in_region(int mover, int cell) const {
-  const auto& region = mover_region[mover];
-  return std::binary_search(region.begin(), region.end(), cell);
-}
-
 std::vector<int> GridModel::start_cells(int agents) const {
   if (agents <= 0) return {};
   if (!agents_block) return std::vector<int>(agents, start);

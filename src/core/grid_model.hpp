@@ -1,6 +1,7 @@
 // GridModel: the constant part of the exact cell model, built once from a WorldDef
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -28,7 +29,10 @@ struct GridModel {
 
   int state_count() const { return grid.cell_count(); }
   bool has_movers() const { return !mover_starts.empty(); }
-  bool in_region(int mover, int cell) const;
+  bool in_region(int mover, int cell) const {
+    const auto& region = mover_region[mover];
+    return std::binary_search(region.begin(), region.end(), cell);
+  }
   // the cells `agents` agents start on: all on the start cell, or with agents_block the first
   // cells in BFS order from the start (DESIGN §4); empty if the world cannot hold them
   std::vector<int> start_cells(int agents) const;

@@ -9,17 +9,20 @@ namespace swarmnav {
 std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents) {
   BlockMask blocked = model.fixed_blocked;
   for (int c : model.mover_starts) blocked[c] = 1;
-  const std::vector<int> starts = model.start_cells(agents);
+  std::vector<int> starts = model.start_cells(agents);
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   std::vector<GoalOptimum> optima;
-  for (int goal : model.goal_cells) {
-    GoalOptimum o{goal, 0, 0};
-    // the makespan is at least the longest of the agents' own shortest paths
-    for (int s : starts) {
-      const ShortestPaths p = shortest_paths(model.grid, blocked, model.grid.cell(s), model.grid.cell(goal));
+  for (int goal : model.goal_cells) optima.push_back({goal, 0, 0});
+  // one sweep per distinct start cell; the makespan is at least the longest of the agents'
+  // own shortest paths
+  for (int s : starts) {
+    const ShortestPathTree tree = shortest_path_tree(model.grid, blocked, model.grid.cell(s));
+    for (GoalOptimum& o : optima) {
+      const ShortestPaths p = tree.to(o.goal);
       o.length = std::max(o.length, p.length);
       if (s == model.start) o.paths = p.count;
     }
-    optima.push_back(o);
   }
   return optima;
 }

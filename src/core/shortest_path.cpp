@@ -58,10 +58,12 @@ std::vector<Cell> bfs_order(const Grid& grid, const BlockMask& blocked, Cell fro
 
 ShortestPaths shortest_paths(const Grid& grid, const BlockMask& blocked, Cell from, Cell to) {
   if (!grid.contains(to)) return {};
-  const Sweep s = sweep(grid, blocked, from);
-  const int j = grid.index(to);
-  if (s.dist[j] == kUnreachable) return {};
-  return {s.dist[j], s.count[j]};
+  return shortest_path_tree(grid, blocked, from).to(grid.index(to));
+}
+
+ShortestPathTree shortest_path_tree(const Grid& grid, const BlockMask& blocked, Cell from) {
+  Sweep s = sweep(grid, blocked, from);
+  return {std::move(s.dist), std::move(s.count)};
 }
 
 }  // namespace swarmnav

@@ -26,4 +26,12 @@ struct ShortestPaths {
 
 ShortestPaths shortest_paths(const Grid& grid, const BlockMask& blocked, Cell from, Cell to);
 
+// one BFS from `from` read off for every target cell (one sweep however many goals)
+struct ShortestPathTree {
+  std::vector<int> dist;             // kUnreachable where no path exists
+  std::vector<std::uint64_t> count;  // shortest paths, saturating
+  ShortestPaths to(int cell) const { return dist[cell] == kUnreachable ? ShortestPaths{} : ShortestPaths{dist[cell], count[cell]}; }
+};
+ShortestPathTree shortest_path_tree(const Grid& grid, const BlockMask& blocked, Cell from);
+
 }  // namespace swarmnav

@@ -79,8 +79,10 @@ std::optional<FieldError> check_parameters(const WorldDef& w) {
     return FieldError{"cell_size", "must be a finite number > 0 (got " + std::to_string(w.cell_size) + ")"};
   const std::pair<const char*, double> rewards[] = {
       {"rewards.goal", w.rewards.goal}, {"rewards.collision", w.rewards.collision}, {"rewards.step", w.rewards.step}};
+  // bounded so that no sum of discounted rewards can overflow to infinity (and then NaN)
   for (const auto& [field, value] : rewards)
-    if (!std::isfinite(value)) return FieldError{field, "must be a finite number"};
+    if (!std::isfinite(value) || std::abs(value) > kMaxReward)
+      return FieldError{field, "must be a number in [-1e6, 1e6] (got " + std::to_string(value) + ")"};
   return std::nullopt;
 }
 

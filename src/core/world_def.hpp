@@ -12,6 +12,7 @@ namespace swarmnav {
 
 inline constexpr int kMinGridSize = 2;
 inline constexpr int kMaxGridSize = 1000;
+inline constexpr double kMaxReward = 1e6;  // |reward| bound: Q values stay far from overflow
 
 // a moving obstacle glides between 4-neighbours inside its region
 struct MovingObstacleDef {

@@ -1,5 +1,6 @@
 #include "experiment/experiment.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/grid_env.hpp"
@@ -25,24 +26,48 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
   Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
   RunLog log;
   trainer.train(env, plan.attempts, plan.max_steps, log);
-  log.greedy = greedy_makespans(env, trainer.tables(), plan.max_steps);
+  greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
   log.seconds = seconds_since(t0);
   return log;
 }
 
-void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params) {
+std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads) {
+  std::vector<const AlgorithmDef*> algos;
+  resolve_algorithms(params.plan.algo, params.plan.agents, algos);
+  const std::uint64_t states = static_cast<std::uint64_t>(world.size) * static_cast<std::uint64_t>(world.size);
+  const std::uint64_t agents = static_cast<std::uint64_t>(params.plan.agents);
+  const std::uint64_t runs = static_cast<std::uint64_t>(params.plan.runs);
+  // one job: per agent a Q table (8 B), visit counts (4 B), swarm P and V tables (16 B) for
+  // each of the 4 actions, and a path index (4 B) per state; the env's and field's arrays
+  const std::uint64_t per_job = agents * states * (kActionCount * (8 + 4 + 16) + 4) + states * 20;
+  const std::uint64_t jobs = algos.size() * runs;
+  const std::uint64_t in_flight = std::min<std::uint64_t>(jobs, static_cast<std::uint64_t>(resolve_threads(threads)));
+  // the logs of every run of every algorithm are held until the end
+  const std::uint64_t logs = jobs * static_cast<std::uint64_t>(params.plan.attempts) * (agents + 1) * 4;
+  // and the text of curves.csv (and agent_curves.csv): about 64 B a row
+  const std::uint64_t text = algos.size() * static_cast<std::uint64_t>(params.plan.attempts) * (agents > 1 ? agents + 1 : 1) * 64;
+  return in_flight * per_job + logs + text;
+}
+
+void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                      int threads) {
   std::vector<const AlgorithmDef*> algos;
   if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
   if (GridModel::build(world).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
+  const std::uint64_t bytes = estimated_bytes(world, params, threads);
+  if (bytes > kMaxExperimentBytes)
+    throw InputError("parameters", "runs",
+                     "this experiment would need about " + std::to_string((bytes >> 20) + 1) + " MiB, more than the limit of " +
+                         std::to_string(kMaxExperimentBytes >> 20) + " MiB (fewer runs, attempts, agents or threads)");
 }
 
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                           int threads) {
   const auto t0 = Clock::now();
   const RunPlan& plan = params.plan;
-  check_experiment(world, world_source, params);
+  check_experiment(world, world_source, params, threads);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(plan.algo, plan.agents, algos);
   const GridModel model = GridModel::build(world);

@@ -2,6 +2,7 @@
 // the runs spread over threads; the results do not depend on the thread count
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,16 @@ namespace swarmnav {
 // one run of one algorithm on the cell model: training, then the greedy evaluation
 RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run);
 
+inline constexpr std::uint64_t kMaxExperimentBytes = 8ULL << 30;
+
+// the memory an experiment needs at most: the tables of the runs in flight and every log
+std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads);
+
 // what only the world and the parameters together can refuse (an unknown algorithm, a world
-// without room for the agents); throws InputError naming `world_source` or the parameter
-void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params);
+// without room for the agents, more memory than kMaxExperimentBytes); throws InputError
+// naming `world_source` or the parameter
+void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                      int threads = 0);
 
 // the whole experiment (check_experiment first); throws InputError for an unknown algorithm or a world without room
 // for the agents (source names the world file)

@@ -19,7 +19,10 @@ namespace {
 }
 }  // namespace
 
-void write_file_atomic(const std::string& path, std::string_view content) {
+namespace {
+
+// writes content to a fresh temporary beside `path` and returns its name
+std::string stage(const std::string& path, std::string_view content) {
   // the temporary lives in the same directory, so rename() stays on one file system
   std::string tmp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(tmp.data());
@@ -41,13 +44,41 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     ::unlink(tmp.c_str());
     fail(path, "cannot flush");
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    ::unlink(tmp.c_str());
-    fail(path, "cannot rename into place");
+  return tmp;
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  write_files_atomic({{path, std::string(content)}});
+}
+
+void write_files_atomic(const std::vector<FileContent>& files) {
+  // a target that is a directory (or anything but a file) would fail half way through
+  for (const FileContent& f : files) {
+    std::error_code ec;
+    if (std::filesystem::exists(f.path, ec) && !std::filesystem::is_regular_file(f.path, ec)) {
+      errno = EISDIR;
+      fail(f.path, "exists and is not a regular file");
+    }
+  }
+  std::vector<std::string> staged;
+  try {
+    for (const FileContent& f : files) staged.push_back(stage(f.path, f.content));
+  } catch (...) {
+    for (const std::string& tmp : staged) ::unlink(tmp.c_str());
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (::rename(staged[i].c_str(), files[i].path.c_str()) == 0) continue;
+    const int error = errno;
+    for (std::size_t j = i; j < staged.size(); ++j) ::unlink(staged[j].c_str());
+    errno = error;
+    fail(files[i].path, "cannot rename into place");
   }
 }
 
-void prepare_output_dir(const std::string& dir, const std::string& flag) {
+void prepare_output_dir(const std::string& dir, const std::string& flag, const std::vector<std::string>& names) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
@@ -55,6 +86,11 @@ void prepare_output_dir(const std::string& dir, const std::string& flag) {
   fs::create_directories(dir, ec);
   if (ec) throw InputError(flag, "", "cannot create '" + dir + "': " + ec.message());
   if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag, "", "'" + dir + "' is not writable");
+  for (const std::string& name : names) {
+    const fs::path target = fs::path(dir) / name;
+    if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
+      throw InputError(flag, "", "'" + target.string() + "' exists and is not a regular file");
+  }
 }
 
 }  // namespace swarmnav

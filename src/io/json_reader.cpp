@@ -1,5 +1,6 @@
 #include "io/json_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -10,10 +11,29 @@ namespace {
 std::string type_name(const json& v) {
   if (v.is_number_integer()) return "an integer";
   if (v.is_number()) return "a number";
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
   return std::string("a ") + v.type_name();
 }
+// a key as it may appear in a one-line message: printable or JSON-quoted
+std::string printable(std::string_view key) {
+  for (unsigned char ch : key)
+    if (ch < 0x20 || ch == 0x7f || ch == '"') return json(std::string(key)).dump();
+  return std::string(key);
+}
 std::string path_of(const std::string& parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+  return parent.empty() ? printable(key) : parent + "." + printable(key);
+}
+// a value in a message: scalars in full (strings JSON-quoted, short), containers by type, so
+// that a deeply nested or huge value neither recurses nor floods the line
+std::string shown(const json& v) {
+  if (v.is_structured()) {
+    bool flat = v.size() <= 8;
+    for (const json& e : v) flat = flat && e.is_primitive();
+    if (!flat) return std::string(v.is_array() ? "an array" : "an object") + " of " + std::to_string(v.size()) + " items";
+  }
+  std::string s = v.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
 }  // namespace
 
@@ -37,6 +57,11 @@ json parse(std::string_view text, const std::string& source) {
 }
 
 std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "", std::filesystem::exists(path, ec) ? "not a regular file" : "cannot open the file");
+  if (std::filesystem::file_size(path, ec) > kMaxInputBytes)
+    throw InputError(path, "", "larger than the limit of " + std::to_string(kMaxInputBytes >> 20) + " MiB for an input file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the file");
   std::ostringstream text;
@@ -67,7 +92,7 @@ void Object::finish() const {
 std::int64_t integer(const Field& f, std::int64_t lo, std::int64_t hi) {
   if (!f.value.is_number_integer()) f.fail("expected an integer, got " + type_name(f.value));
   if (f.value.is_number_unsigned() && f.value.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
-    f.fail("must be at most " + std::to_string(hi) + " (got " + f.value.dump() + ")");
+    f.fail("must be at most " + std::to_string(hi) + " (got " + shown(f.value) + ")");
   const auto v = f.value.get<std::int64_t>();
   if (v < lo || v > hi)
     f.fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " + std::to_string(v) + ")");
@@ -76,7 +101,7 @@ std::int64_t integer(const Field& f, std::int64_t lo, std::int64_t hi) {
 
 std::uint64_t unsigned_integer(const Field& f) {
   if (!f.value.is_number_integer() || (!f.value.is_number_unsigned() && f.value.get<std::int64_t>() < 0))
-    f.fail("expected an integer >= 0, got " + f.value.dump());
+    f.fail("expected an integer >= 0, got " + shown(f.value));
   return f.value.get<std::uint64_t>();
 }
 
@@ -101,7 +126,7 @@ const json& array(const Field& f) {
 }
 
 Cell cell(const Field& f) {
-  if (!f.value.is_array() || f.value.size() != 2) f.fail("expected a cell [x, y], got " + f.value.dump());
+  if (!f.value.is_array() || f.value.size() != 2) f.fail("expected a cell [x, y], got " + shown(f.value));
   constexpr std::int64_t big = std::numeric_limits<int>::max() / 2;
   return {static_cast<int>(integer(f.at(0), -big, big)), static_cast<int>(integer(f.at(1), -big, big))};
 }

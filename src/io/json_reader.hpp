@@ -18,7 +18,8 @@ using nlohmann::json;
 
 // parses text, turning a syntax error into "source: line L, column C: ..."
 json parse(std::string_view text, const std::string& source);
-// reads a whole file first ("source: cannot read ..." if it cannot)
+inline constexpr std::uintmax_t kMaxInputBytes = 64u << 20;  // world, spec and model files
+// reads a whole regular file of at most kMaxInputBytes ("source: cannot read ..." if it cannot)
 std::string read_text(const std::string& path);
 
 struct Field {

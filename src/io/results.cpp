@@ -111,13 +111,14 @@ std::string timing_json(const ResultsDoc& doc) {
 }
 
 void write_results(const std::string& dir, const ResultsDoc& doc) {
-  write_file_atomic(dir + "/curves.csv", curves_csv(doc));
-  // one run's files only: a single-agent run into a directory of an earlier multi-agent one
-  // must not leave that run's agent curves beside its own
-  if (doc.params->plan.agents > 1) write_file_atomic(dir + "/agent_curves.csv", agent_curves_csv(doc));
-  else std::remove((dir + "/agent_curves.csv").c_str());
-  write_file_atomic(dir + "/timing.json", timing_json(doc));
-  write_file_atomic(dir + "/summary.json", summary_json(doc));
+  std::vector<FileContent> files{{dir + "/curves.csv", curves_csv(doc)}};
+  if (doc.params->plan.agents > 1) files.push_back({dir + "/agent_curves.csv", agent_curves_csv(doc)});
+  files.push_back({dir + "/timing.json", timing_json(doc)});
+  files.push_back({dir + "/summary.json", summary_json(doc)});
+  write_files_atomic(files);
+  // one run's files only: a single-agent run into the directory of an earlier multi-agent
+  // one must not leave that run's agent curves beside its own
+  if (doc.params->plan.agents == 1) std::remove((dir + "/agent_curves.csv").c_str());
 }
 
 }  // namespace swarmnav

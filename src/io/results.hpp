@@ -38,6 +38,9 @@ std::string timing_json(const ResultsDoc& doc);
 // summary.json last
 void write_results(const std::string& dir, const ResultsDoc& doc);
 
+// the names write_results may write
+inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "timing.json", "summary.json"};
+
 // shortest text that reads back as the same double (locale-free)
 std::string format_number(double value);
 

@@ -46,21 +46,21 @@ bool from_text(std::string_view text, T& out, std::string& why) {
     return true;
   } else if constexpr (kIsEnum<T>) {
     if (enum_from(text, out)) return true;
-    why = "expected " + enum_choices<T>() + ", got '" + std::string(text) + "'";
+    why = "expected " + enum_choices<T>() + ", got '" + printable(text) + "'";
     return false;
   } else if constexpr (std::is_integral_v<T>) {
     T v{};
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) return out = v, true;
-    why = ec == std::errc::result_out_of_range ? "out of range: '" + std::string(text) + "'"
-                                               : "expected an integer, got '" + std::string(text) + "'";
+    why = ec == std::errc::result_out_of_range ? "out of range: '" + printable(text) + "'"
+                                               : "expected an integer, got '" + printable(text) + "'";
     return false;
   } else {
     const std::string s(text);
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
     if (!s.empty() && end == s.c_str() + s.size()) return out = v, true;
-    why = "expected a number, got '" + s + "'";
+    why = "expected a number, got '" + printable(s) + "'";
     return false;
   }
 }
@@ -101,17 +101,17 @@ void ParamSet::apply_spec(std::string_view text, const std::string& source_name)
 void ParamSet::apply_setting(std::string_view assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    throw InputError(origin, "", "expected name=value, got '" + std::string(assignment) + "'");
+    throw InputError(origin, "", "expected name=value, got '" + printable(assignment) + "'");
   const std::string_view key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   bool known = false;
   visit_params(params, [&](std::string_view name, auto& field, std::string_view) {
     if (name != key) return;
     known = true;
     std::string why;
-    if (!from_text(text, field, why)) throw InputError(origin, std::string(key), why);
+    if (!from_text(text, field, why)) throw InputError(origin, printable(key), why);
     source[std::string(key)] = origin;
   });
-  if (!known) throw InputError(origin, std::string(key), "unknown parameter (see swarmnav run --help-params)");
+  if (!known) throw InputError(origin, printable(key), "unknown parameter (see swarmnav run --help-params)");
 }
 
 void ParamSet::apply_swarm_preset(const std::string& name, const std::string& origin) {

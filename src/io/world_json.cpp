@@ -75,6 +75,11 @@ WorldDef parse_world(std::string_view text, const std::string& source) {
   Object o(Field{root, "", source});
   const std::string name = string(o.required("name"));
   if (name.empty()) o.field("name").fail("must not be empty");
+  // the name becomes the default output directory and is printed on one line
+  for (unsigned char ch : name)
+    if (ch < 0x20 || ch == 0x7f || ch == '/' || ch == '\\')
+      o.field("name").fail("must be printable and hold no '/' or '\\'");
+  if (name == "." || name == "..") o.field("name").fail("must not be '.' or '..'");
   WorldDef w = default_world(static_cast<int>(integer(o.required("size"), kMinGridSize, kMaxGridSize)));
   w.name = name;
   if (o.has("description")) w.description = string(o.field("description"));
@@ -86,7 +91,15 @@ WorldDef parse_world(std::string_view text, const std::string& source) {
   }
   if (o.has("moving_obstacles")) {
     const Field list = o.field("moving_obstacles");
-    for (std::size_t i = 0; i < array(list).size(); ++i) w.moving_obstacles.push_back(read_mover(list.at(i)));
+    // regions are expanded to cells: all of them together may hold at most 4 N² cells
+    const std::size_t limit = 4 * static_cast<std::size_t>(w.size) * static_cast<std::size_t>(w.size);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < array(list).size(); ++i) {
+      w.moving_obstacles.push_back(read_mover(list.at(i)));
+      total += w.moving_obstacles.back().region.size();
+      if (total > limit)
+        list.at(i).fail("the regions hold more than " + std::to_string(limit) + " cells in all (4 × size²)");
+    }
   }
   if (o.has("agents_block")) w.agents_block = boolean(o.field("agents_block"));
   if (o.has("cell_size")) w.cell_size = number(o.field("cell_size"));

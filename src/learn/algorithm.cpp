@@ -6,7 +6,8 @@ namespace swarmnav {
 
 namespace {
 using T = TdTarget;
-constexpr std::array<AlgorithmDef, 10> kAlgorithms{{
+// Friend-Q and Foe-Q (JointLearner) are not registered until their joint-action trainer exists
+constexpr std::array<AlgorithmDef, 8> kAlgorithms{{
     {"q", "Q-learning", T::q_max, false, false, 1},
     {"sarsa", "SARSA", T::sarsa, false, false, 1},
     {"phe-q", "Phe-Q", T::q_max, true, false, 1},
@@ -15,8 +16,6 @@ constexpr std::array<AlgorithmDef, 10> kAlgorithms{{
     {"sarsa-swarm", "SARSA-Swarm", T::sarsa, false, true, 2},
     {"phe-q-swarm", "Phe-Q-Swarm", T::q_max, true, true, 2},
     {"phe-sarsa-swarm", "Phe-SARSA-Swarm", T::sarsa, true, true, 2},
-    {"ffq", "Friend-Q", T::q_max, false, false, 2, 2, JointLearner::friend_q},
-    {"foe-q", "Foe-Q", T::q_max, false, false, 2, 2, JointLearner::foe_q},
 }};
 
 std::string known_names() {
@@ -46,7 +45,7 @@ std::optional<FieldError> resolve_algorithms(std::string_view spec, int agents, 
     const std::string_view name = spec.substr(0, comma);
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
     const AlgorithmDef* a = find_algorithm(name);
-    if (!a) return FieldError{"algo", "unknown algorithm '" + std::string(name) + "' (known: " + known_names() + ")"};
+    if (!a) return FieldError{"algo", "unknown algorithm '" + printable(name) + "' (known: " + known_names() + ")"};
     if (agents < a->min_agents || agents > a->max_agents) {
       const std::string range = a->min_agents == a->max_agents ? "exactly " + std::to_string(a->min_agents)
                                 : a->max_agents >= (1 << 30)   ? "at least " + std::to_string(a->min_agents)

@@ -7,12 +7,18 @@
 
 #include "core/grid_env.hpp"
 #include "learn/q_table.hpp"
+#include "learn/run_log.hpp"
 
 namespace swarmnav {
 
-// the makespan of the greedy joint policy towards `goal_cell`; `max_steps` if an agent never arrives
+struct GreedyWalk {
+  int length = 0;        // the makespan; `max_steps` if an agent never arrives
+  bool arrived = false;  // every agent arrived (a cap equal to the optimum is not optimal)
+};
+
+// the greedy joint policy towards `goal_cell`
 template <class Env>
-int greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int max_steps) {
+GreedyWalk greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int max_steps) {
   const int n = env.agent_count();
   env.reset_frozen(goal_cell);
   // with shared cells the agents do not interact and each greedy walk is deterministic, so a
@@ -26,15 +32,20 @@ int greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int
       if (env.searching(i)) actions[i] = greedy_action(tables[i].row(env.cell(i)));
     env.step(actions, out);
   }
-  return env.searching_count() == 0 ? env.steps() : max_steps;
+  const bool arrived = env.searching_count() == 0;
+  return {arrived ? env.steps() : max_steps, arrived};
 }
 
-// one greedy makespan per goal cell of the model (one cell when the goal is fixed)
+// one greedy walk per goal cell of the model (one cell when the goal is fixed), into the log
 template <class Env>
-std::vector<int> greedy_makespans(Env& env, std::span<const QTable> tables, int max_steps) {
-  std::vector<int> lengths;
-  for (int goal : env.model().goal_cells) lengths.push_back(greedy_makespan(env, tables, goal, max_steps));
-  return lengths;
+void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log) {
+  log.greedy.clear();
+  log.greedy_arrived.clear();
+  for (int goal : env.model().goal_cells) {
+    const GreedyWalk w = greedy_makespan(env, tables, goal, max_steps);
+    log.greedy.push_back(w.length);
+    log.greedy_arrived.push_back(w.arrived);
+  }
 }
 
 }  // namespace swarmnav

@@ -29,6 +29,7 @@ inline Action greedy_random_ties(const double* row, Rng& rng) {
   std::uint32_t count = 0;
   for (int a = 0; a < kActionCount; ++a)
     if (row[a] == best) ties[count++] = a;
+  if (count == 0) return Action::up;  // a NaN row (inputs are bounded so that none arises)
   return static_cast<Action>(count == 1 ? ties[0] : ties[rng.below(count)]);
 }
 

@@ -87,7 +87,8 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
       greedy_sum += r.greedy[g];
       ++pairs;
-      optimal_pairs += (g < optimal.size() && r.greedy[g] == optimal[g]);
+      const bool arrived = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
+      optimal_pairs += (arrived && g < optimal.size() && r.greedy[g] == optimal[g]);
     }
   }
   if (!runs.empty())

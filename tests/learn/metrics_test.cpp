@@ -65,3 +65,11 @@ TEST(Metrics, CohesionIsTheStepWeightedMeanOverRuns) {
   EXPECT_DOUBLE_EQ(*s.cohesion, 40.0 / 40.0);
   EXPECT_FALSE(summarize("q", std::vector<RunLog>{log_of({10})}, std::vector<int>{}).cohesion.has_value());
 }
+
+TEST(Metrics, AGreedyWalkCutAtACapEqualToTheOptimumIsNotOptimal) {
+  RunLog r = log_of({18}, {18});
+  r.greedy_arrived = {0};
+  EXPECT_DOUBLE_EQ(summarize("q", std::vector<RunLog>{r}, std::vector<int>{18}).optimal_fraction, 0.0);
+  r.greedy_arrived = {1};
+  EXPECT_DOUBLE_EQ(summarize("q", std::vector<RunLog>{r}, std::vector<int>{18}).optimal_fraction, 1.0);
+}

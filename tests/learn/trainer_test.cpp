@@ -24,7 +24,7 @@ Trained train(const GridModel& m, const char* algo, int run, int agents = 1, Lea
   Trainer<GridEnv> t(*find_algorithm(algo), params, agents, m.state_count(), 1, static_cast<std::uint64_t>(run));
   Trained out;
   t.train(env, defaults.plan.attempts, defaults.plan.max_steps, out.log);
-  out.log.greedy = greedy_makespans(env, t.tables(), defaults.plan.max_steps);
+  greedy_evaluation(env, t.tables(), defaults.plan.max_steps, out.log);
   out.tables.assign(t.tables().begin(), t.tables().end());
   return out;
 }
