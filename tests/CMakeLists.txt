@@ -26,6 +26,7 @@ swarmnav_test(io_tests
   io/world_json_test.cpp
   io/spec_json_test.cpp)
 swarmnav_test(experiment_tests
+  experiment/determinism_test.cpp
   experiment/experiment_test.cpp
   experiment/hybrid_test.cpp)
 swarmnav_test(cli_tests
@@ -42,3 +43,6 @@ foreach(spec IN LISTS SWARMNAV_SPECS)
   add_test(NAME spec_${stem} COMMAND swarmnav run --spec ${spec} --runs 2 --attempts 20 --quiet
     --out ${CMAKE_CURRENT_BINARY_DIR}/spec_${stem})
 endforeach()
+
+# the direction of dependence of DESIGN §2 on every #include (header-only crossings too)
+add_test(NAME layering_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layering.py ${PROJECT_SOURCE_DIR}/src)

@@ -208,6 +208,9 @@ TEST_F(Cli, SolveSmallWorldWithAWall) {
 // ---- bad input ----
 
 TEST_F(Cli, BrokenWorldFiles) {
+  // a cell nested 100000 deep: neither the parser nor the message may recurse on it
+  const std::string nested = std::string(R"({"name": "a", "size": 10, "start": )") + std::string(100000, '[') +
+                             std::string(100000, ']') + "}";
   struct Case {
     const char* file;
     const char* text;
@@ -218,6 +221,19 @@ TEST_F(Cli, BrokenWorldFiles) {
       {"unknown.json", R"({"name": "a", "size": 10, "colour": "red"})", "colour: unknown key"},
       {"range.json", R"({"name": "a", "size": 10, "obstacles": [[1, 1], [10, 2]]})", "obstacles[1]: "},
       {"unreachable.json", R"({"name": "a", "size": 10, "obstacles": [[8, 9], [9, 8]]})", "goal: "},
+      // hostile inputs found in review: each is refused on one line, nothing crashes
+      {"rewards.json", R"({"name": "a", "size": 10, "rewards": {"collision": -1e308, "step": -1e308}})",
+       "rewards.collision: "},
+      {"slash.json", R"({"name": "../../escaped", "size": 10})", "name: "},
+      {"newline.json", "{\"name\": \"a\", \"size\": 10, \"a\\nb\": 1}", "unknown key"},
+      {"nested.json", nested.c_str(), "start: "},
+      {"regions.json", R"({"name": "a", "size": 10, "moving_obstacles": [)"
+                       R"({"start": [5, 5], "region": {"min": [0, 0], "max": [9, 9]}},)"
+                       R"({"start": [5, 6], "region": {"min": [0, 0], "max": [9, 9]}},)"
+                       R"({"start": [5, 7], "region": {"min": [0, 0], "max": [9, 9]}},)"
+                       R"({"start": [5, 8], "region": {"min": [0, 0], "max": [9, 9]}},)"
+                       R"({"start": [6, 5], "region": {"min": [0, 0], "max": [9, 9]}}]})",
+       "moving_obstacles[4]: "},
   };
   for (const Case& c : cases) {
     const fs::path p = put(c.file, c.text);
@@ -231,6 +247,38 @@ TEST_F(Cli, BrokenWorldFiles) {
       EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
     }
   }
+}
+
+TEST_F(Cli, SpecialFilesAreNotRead) {
+  // a device would be read forever; a directory is not a world either
+  expect_bad_input("run --world /dev/zero" + std::string(kSmallRun), {"/dev/zero: not a regular file"});
+  expect_bad_input("run --world " + quoted(dir_.string()) + kSmallRun, {dir_.string() + ": not a regular file"});
+}
+
+TEST_F(Cli, ControlCharactersInFlagsStayOnOneLine) {
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --set \"$(printf 'algo=q\\nboom')\"" + kSmallRun, {"--set: algo: "});
+}
+
+TEST_F(Cli, SolveRefusesAWorldWithoutRoom) {
+  const fs::path w = put("blk3.json", R"({"name": "blk3", "size": 3, "agents_block": true})");
+  const Outcome o = run("solve --world " + quoted(w.string()) + " --agents 9");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.err, StartsWith("error: " + w.string() + ": agents_block: "));
+}
+
+TEST_F(Cli, AbsurdMemoryIsRefusedBeforeAllocating) {
+  const fs::path w = put("k.json", R"({"name": "k", "size": 1000})");
+  expect_bad_input("run --world " + quoted(w.string()) + " --agents 64 --runs 2 --attempts 1 --max-steps 10",
+                   {"MiB", "limit"});
+}
+
+TEST_F(Cli, ResultNameTakenByADirectoryIsRefused) {
+  const fs::path out = dir_ / "res";
+  fs::create_directories(out / "summary.json");
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + kSmallRun + " --out " + quoted(out.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.err, HasSubstr("summary.json"));
+  EXPECT_FALSE(fs::exists(out / "curves.csv"));
 }
 
 TEST_F(Cli, MissingWorldFile) {

@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""The direction of dependence of DESIGN §2, checked on every #include of src/.
+
+Target links enforce it for libraries; this also catches a header-only include across the
+line (core and learn must never see Bullet, GL, assimp or JSON headers)."""
+import pathlib
+import re
+import sys
+
+# module -> the project modules and third-party include prefixes it may use
+ALLOWED = {
+    "core": ({"core"}, set()),
+    "learn": ({"core", "learn"}, set()),
+    "io": ({"core", "learn", "io"}, {"nlohmann/"}),
+    "physics": ({"core", "physics"}, {"btBulletDynamicsCommon", "BulletDynamics/", "BulletCollision/", "LinearMath/", "Eigen/"}),
+    "render": ({"core", "render"}, {"GL/", "assimp/", "cairo", "png", "Eigen/"}),
+    "experiment": ({"core", "learn", "io", "physics", "render", "experiment"}, set()),
+    "cli": ({"core", "learn", "io", "physics", "render", "experiment", "cli"}, {"CLI/", "nlohmann/"}),
+}
+THIRD_PARTY = ("nlohmann/", "CLI/", "GL/", "assimp/", "btBullet", "Bullet", "LinearMath/", "Eigen/", "cairo", "png",
+               "glpk", "benchmark/", "gtest/")
+MODULES = set(ALLOWED)
+
+root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent / "src")
+bad = []
+for path in sorted(root.rglob("*")):
+    if path.suffix not in {".hpp", ".cpp", ".h", ".in"}:
+        continue
+    module = path.relative_to(root).parts[0]
+    own, third = ALLOWED.get(module, (set(), set()))
+    for n, line in enumerate(path.read_text().splitlines(), 1):
+        m = re.match(r'\s*#\s*include\s*[<"]([^>"]+)[>"]', line)
+        if not m:
+            continue
+        inc = m.group(1)
+        head = inc.split("/")[0]
+        if head in MODULES and "/" in inc:
+            if head not in own:
+                bad.append(f"{path}:{n}: {module} may not include {inc}")
+        elif inc.startswith(THIRD_PARTY) and not inc.startswith(tuple(third)):
+            bad.append(f"{path}:{n}: {module} may not include {inc}")
+for b in bad:
+    print(b)
+print("layering: ok" if not bad else f"layering: {len(bad)} violation(s)")
+sys.exit(1 if bad else 0)
