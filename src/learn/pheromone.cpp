@@ -46,17 +46,17 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
 void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0f); }
 
 void PheromoneField::step() {
-  // a 5-point stencil over the padded grid; blocked cells have self_ = 0 and stay empty,
-  // and the ring around the grid never receives anything
+  // a 5-point stencil over one contiguous run of the padded grid, from the first interior
+  // cell to the last: the ring cells inside the run have both factors 0 and stay empty, as do
+  // blocked cells, and one long loop vectorises better than n short ones
   const int w = width_;
-  for (int y = 1; y <= grid_.n; ++y) {
-    const int row = y * w;
-    for (int c = row + 1; c <= row + grid_.n; ++c) {
-      // branch-free so that the compiler vectorises it: blocked cells have both factors 0
-      const float in = level_[c - 1] + level_[c + 1] + level_[c - w] + level_[c + w];
-      const float v = self_[c] * level_[c] + gain_[c] * in;
-      next_[c] = v < max_ ? v : max_;
-    }
+  const int first = w + 1, last = grid_.n * w + grid_.n;
+  const float* in = level_.data();
+  float* out = next_.data();
+  for (int c = first; c <= last; ++c) {
+    const float around = in[c - 1] + in[c + 1] + in[c - w] + in[c + w];
+    const float v = self_[c] * in[c] + gain_[c] * around;
+    out[c] = v < max_ ? v : max_;
   }
   level_.swap(next_);
 }

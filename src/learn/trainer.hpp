@@ -37,6 +37,8 @@ class Trainer {
       paths_.emplace_back(states);
     }
     state_.resize(agents);
+    coord_x_.resize(agents);
+    coord_y_.resize(agents);
     action_.resize(agents);
     out_.resize(agents);
     was_searching_.resize(agents);
@@ -189,19 +191,18 @@ class Trainer {
 
   // cohesion (DESIGN §3): the mean pairwise Manhattan distance of the agents still searching
   void add_cohesion(const Env& env) {
-    const Grid grid = env.model().grid;
-    int pairs = 0;
-    long long distance = 0;
+    const int side = env.model().grid.n;
+    int m = 0;
     for (int i = 0; i < env.agent_count(); ++i) {
       if (!env.searching(i)) continue;
-      for (int j = i + 1; j < env.agent_count(); ++j) {
-        if (!env.searching(j)) continue;
-        distance += manhattan(grid.cell(env.cell(i)), grid.cell(env.cell(j)));
-        ++pairs;
-      }
+      coord_x_[m] = env.cell(i) % side;  // coordinates once per agent, not once per pair
+      coord_y_[m++] = env.cell(i) / side;
     }
-    if (pairs == 0) return;
-    cohesion_sum_ += static_cast<double>(distance) / pairs;
+    if (m < 2) return;
+    long long distance = 0;
+    for (int i = 0; i < m; ++i)
+      for (int j = i + 1; j < m; ++j) distance += std::abs(coord_x_[i] - coord_x_[j]) + std::abs(coord_y_[i] - coord_y_[j]);
+    cohesion_sum_ += static_cast<double>(distance) / (m * (m - 1) / 2);
     ++cohesion_steps_;
   }
 
@@ -212,6 +213,7 @@ class Trainer {
   std::vector<Rng> rngs_;
   std::vector<LoopFreePath> paths_;
   std::vector<int> state_;
+  std::vector<int> coord_x_, coord_y_;
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
   std::vector<std::uint8_t> was_searching_;
