@@ -19,7 +19,10 @@ install_packages() {
     { "${sudo[@]}" apt-get update && "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; }
 }
 
+# build [TARGET] [cmake -D options...]: everything, or one target ("all" for everything)
 build() {
+  local target="${1:-all}"
+  shift || true
   cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-  cmake --build "$build_dir" -j"$(nproc)"
+  cmake --build "$build_dir" -j"$(nproc)" --target "$target"
 }

@@ -8,6 +8,7 @@
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 #include "learn/evaluate.hpp"
+#include "learn/friend_q.hpp"
 #include "learn/metrics.hpp"
 #include "learn/trainer.hpp"
 
@@ -23,10 +24,16 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
   GridEnv env(model, plan.agents, plan.seed, run_index);
-  Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
   RunLog log;
-  trainer.train(env, plan.attempts, plan.max_steps, log);
-  greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
+  if (algo.joint == JointLearner::friend_q) {
+    FriendQTrainer<GridEnv> trainer(params.learn, model.state_count(), plan.seed, run_index);
+    trainer.train(env, plan.attempts, plan.max_steps, log);
+    evaluate_policy(env, trainer.policy(), plan.max_steps, log);
+  } else {
+    Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
+    trainer.train(env, plan.attempts, plan.max_steps, log);
+    greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
+  }
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -39,7 +46,9 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
   const std::uint64_t runs = static_cast<std::uint64_t>(params.plan.runs);
   // one job: per agent a Q table (8 B), visit counts (4 B), swarm P and V tables (16 B) for
   // each of the 4 actions, and a path index (4 B) per state; the env's and field's arrays
-  const std::uint64_t per_job = agents * states * (kActionCount * (8 + 4 + 16) + 4) + states * 20;
+  std::uint64_t per_job = agents * states * (kActionCount * (8 + 4 + 16) + 4) + states * 20;
+  for (const AlgorithmDef* a : algos)  // joint learners: a table over joint states and actions
+    if (a->joint != JointLearner::none) per_job = std::max(per_job, agents * states * states * kJointActions * 8);
   const std::uint64_t jobs = algos.size() * runs;
   const std::uint64_t in_flight = std::min<std::uint64_t>(jobs, static_cast<std::uint64_t>(resolve_threads(threads)));
   // the logs of every run of every algorithm are held until the end

@@ -6,8 +6,8 @@ namespace swarmnav {
 
 namespace {
 using T = TdTarget;
-// Friend-Q and Foe-Q (JointLearner) are not registered until their joint-action trainer exists
-constexpr std::array<AlgorithmDef, 8> kAlgorithms{{
+// Foe-Q (JointLearner::foe_q) is not registered until its trainer exists
+constexpr std::array<AlgorithmDef, 9> kAlgorithms{{
     {"q", "Q-learning", T::q_max, false, false, 1},
     {"sarsa", "SARSA", T::sarsa, false, false, 1},
     {"phe-q", "Phe-Q", T::q_max, true, false, 1},
@@ -16,6 +16,7 @@ constexpr std::array<AlgorithmDef, 8> kAlgorithms{{
     {"sarsa-swarm", "SARSA-Swarm", T::sarsa, false, true, 2},
     {"phe-q-swarm", "Phe-Q-Swarm", T::q_max, true, true, 2},
     {"phe-sarsa-swarm", "Phe-SARSA-Swarm", T::sarsa, true, true, 2},
+    {"ffq", "Friend-Q", T::q_max, false, false, 2, 2, JointLearner::friend_q},
 }};
 
 std::string known_names() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "core/grid_env.hpp"
@@ -16,36 +17,55 @@ struct GreedyWalk {
   bool arrived = false;  // every agent arrived (a cap equal to the optimum is not optimal)
 };
 
-// the greedy joint policy towards `goal_cell`
-template <class Env>
-GreedyWalk greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int max_steps) {
+// independent learners: each agent's greedy action in its own table
+struct TablePolicy {
+  std::span<const QTable> tables;
+  template <class Env>
+  void operator()(const Env& env, std::span<Action> actions) const {
+    for (int i = 0; i < env.agent_count(); ++i)
+      if (env.searching(i)) actions[i] = greedy_action(tables[i].row(env.cell(i)));
+  }
+};
+
+// the walk of `policy` (a callable filling the actions of the searching agents) to `goal_cell`
+template <class Env, class Policy>
+GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_steps) {
   const int n = env.agent_count();
   env.reset_frozen(goal_cell);
-  // with shared cells the agents do not interact and each greedy walk is deterministic, so a
-  // walk longer than the number of cells repeats a cell forever: stop there
-  const bool independent = !env.model().agents_block;
+  // with shared cells and independent tables each greedy walk is deterministic and on its own,
+  // so a walk longer than the number of cells repeats a cell forever: stop there
+  const bool independent = !env.model().agents_block && std::is_same_v<Policy, TablePolicy>;
   const int horizon = independent && env.state_count() < max_steps ? env.state_count() : max_steps;
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
   while (env.searching_count() > 0 && env.steps() < horizon) {
-    for (int i = 0; i < n; ++i)
-      if (env.searching(i)) actions[i] = greedy_action(tables[i].row(env.cell(i)));
+    policy(env, std::span<Action>(actions));
     env.step(actions, out);
   }
   const bool arrived = env.searching_count() == 0;
   return {arrived ? env.steps() : max_steps, arrived};
 }
 
-// one greedy walk per goal cell of the model (one cell when the goal is fixed), into the log
 template <class Env>
-void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log) {
+GreedyWalk greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int max_steps) {
+  return greedy_walk(env, TablePolicy{tables}, goal_cell, max_steps);
+}
+
+// one greedy walk per goal cell of the model (one cell when the goal is fixed), into the log
+template <class Env, class Policy>
+void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log) {
   log.greedy.clear();
   log.greedy_arrived.clear();
   for (int goal : env.model().goal_cells) {
-    const GreedyWalk w = greedy_makespan(env, tables, goal, max_steps);
+    const GreedyWalk w = greedy_walk(env, policy, goal, max_steps);
     log.greedy.push_back(w.length);
     log.greedy_arrived.push_back(w.arrived);
   }
+}
+
+template <class Env>
+void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log) {
+  evaluate_policy(env, TablePolicy{tables}, max_steps, log);
 }
 
 }  // namespace swarmnav

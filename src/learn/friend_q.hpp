@@ -1,0 +1,119 @@
+// Friend-Q (Littman's Friend-or-Foe Q with every agent a friend; thesis §4.2.1) for two
+// agents: each agent i learns Q_i on the joint state (s0, s1) and joint action (a0, a1),
+//   Q_i(s, a) <- Q_i(s, a) + alpha [r_i + gamma max_a' Q_i(s', a') - Q_i(s, a)]   (eq. 4.1)
+// and plays its own part of the joint action that maximises its table
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/grid_env.hpp"
+#include "core/rng.hpp"
+#include "learn/exploration.hpp"
+#include "learn/params.hpp"
+#include "learn/run_log.hpp"
+
+namespace swarmnav {
+
+inline constexpr int kJointActions = kActionCount * kActionCount;
+
+// one agent's table over joint states and joint actions: [(s0 * S + s1) * 16 + a0 * 4 + a1]
+struct JointTable {
+  int states = 0;  // S, cells per agent
+  std::vector<double> q;
+  JointTable(int cells, double init) : states(cells), q(static_cast<std::size_t>(cells) * cells * kJointActions, init) {}
+  double* row(int s0, int s1) { return &q[(static_cast<std::size_t>(s0) * states + s1) * kJointActions]; }
+  const double* row(int s0, int s1) const { return &q[(static_cast<std::size_t>(s0) * states + s1) * kJointActions]; }
+};
+
+// the best joint action of a row (ties: lowest index, or at random with `rng`)
+int best_joint(const double* row, Rng* rng);
+
+template <class Env>
+class FriendQTrainer {
+ public:
+  FriendQTrainer(const LearnParams& params, int states, std::uint64_t seed, std::uint64_t run) : params_(params) {
+    for (int i = 0; i < 2; ++i) {
+      tables_.emplace_back(states, params.q_init);
+      rngs_.push_back(stream_rng(seed, run, stream::agent(i)));
+    }
+  }
+
+  int attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
+    const Explorer x = Explorer::at_attempt(params_, index);
+    env.reset();
+    lengths[0] = lengths[1] = max_steps;
+    int s[2] = {env.cell(0), env.cell(1)};
+    Action actions[2] = {Action::up, Action::up};
+    AgentStep out[2];
+    while (env.searching_count() > 0 && env.steps() < max_steps) {
+      const bool searching[2] = {env.searching(0), env.searching(1)};
+      // each agent: its part of its table's best joint action, or a random one with prob. epsilon
+      for (int i = 0; i < 2; ++i) {
+        if (!searching[i]) continue;
+        const int joint = best_joint(tables_[i].row(s[0], s[1]), &rngs_[i]);
+        actions[i] = rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount))
+                                                      : static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
+      }
+      env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
+      // an agent that has arrived takes no part: its action is recorded as up
+      const int a = static_cast<int>(searching[0] ? actions[0] : Action::up) * kActionCount +
+                    static_cast<int>(searching[1] ? actions[1] : Action::up);
+      const int next[2] = {searching[0] ? out[0].cell : s[0], searching[1] ? out[1].cell : s[1]};
+      for (int i = 0; i < 2; ++i) {
+        if (!searching[i]) continue;
+        ++agent_steps;
+        double target = out[i].reward;
+        if (out[i].arrived) lengths[i] = env.steps();
+        else target += params_.gamma * max_joint(tables_[i].row(next[0], next[1]));
+        double& q = tables_[i].row(s[0], s[1])[a];
+        q += params_.alpha * (target - q);
+      }
+      s[0] = next[0];
+      s[1] = next[1];
+    }
+    return env.searching_count() == 0 ? env.steps() : max_steps;
+  }
+
+  void train(Env& env, int attempts, int max_steps, RunLog& log) {
+    log.agents = 2;
+    log.makespan.resize(attempts);
+    log.agent_length.resize(static_cast<std::size_t>(attempts) * 2);
+    for (int k = 0; k < attempts; ++k)
+      log.makespan[k] = attempt(env, k, max_steps, std::span<int>(&log.agent_length[static_cast<std::size_t>(k) * 2], 2),
+                                log.agent_steps);
+    for (const JointTable& t : tables_)
+      for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
+  }
+
+  // the greedy joint policy for evaluation: ties to the lowest joint action
+  struct Policy {
+    const FriendQTrainer* trainer;
+    template <class E>
+    void operator()(const E& env, std::span<Action> actions) const {
+      for (int i = 0; i < 2; ++i) {
+        if (!env.searching(i)) continue;
+        const int joint = best_joint(trainer->tables_[i].row(env.cell(0), env.cell(1)), nullptr);
+        actions[i] = static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
+      }
+    }
+  };
+  Policy policy() const { return {this}; }
+  const std::vector<JointTable>& tables() const { return tables_; }
+
+ private:
+  static double max_joint(const double* row) {
+    double m = row[0];
+    for (int a = 1; a < kJointActions; ++a) m = row[a] > m ? row[a] : m;
+    return m;
+  }
+
+  LearnParams params_;
+  std::vector<JointTable> tables_;
+  std::vector<Rng> rngs_;
+};
+
+}  // namespace swarmnav
