@@ -16,6 +16,7 @@ swarmnav_test(core_tests
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
   learn/exploration_test.cpp
+  learn/friend_q_test.cpp
   learn/loop_free_path_test.cpp
   learn/pheromone_test.cpp
   learn/swarm_test.cpp
