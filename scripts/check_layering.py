@@ -10,7 +10,7 @@ import sys
 # module -> the project modules and third-party include prefixes it may use
 ALLOWED = {
     "core": ({"core"}, set()),
-    "learn": ({"core", "learn"}, set()),
+    "learn": ({"core", "learn"}, {"glpk.h"}),
     "io": ({"core", "learn", "io"}, {"nlohmann/"}),
     "physics": ({"core", "physics"}, {"btBulletDynamicsCommon", "BulletDynamics/", "BulletCollision/", "LinearMath/", "Eigen/"}),
     "render": ({"core", "render"}, {"GL/", "assimp/", "cairo", "png", "Eigen/"}),

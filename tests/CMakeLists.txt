@@ -17,7 +17,9 @@ swarmnav_test(core_tests
 swarmnav_test(learn_tests
   learn/exploration_test.cpp
   learn/friend_q_test.cpp
+  learn/foe_q_test.cpp
   learn/loop_free_path_test.cpp
+  learn/matrix_game_test.cpp
   learn/pheromone_test.cpp
   learn/swarm_test.cpp
   learn/metrics_test.cpp

@@ -8,6 +8,7 @@
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 #include "learn/evaluate.hpp"
+#include "learn/foe_q.hpp"
 #include "learn/friend_q.hpp"
 #include "learn/metrics.hpp"
 #include "learn/trainer.hpp"
@@ -25,7 +26,11 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
   const auto run_index = static_cast<std::uint64_t>(run);
   GridEnv env(model, plan.agents, plan.seed, run_index);
   RunLog log;
-  if (algo.joint == JointLearner::friend_q) {
+  if (algo.joint == JointLearner::foe_q) {
+    FoeQTrainer<GridEnv> trainer(params.learn, model.state_count(), plan.seed, run_index);
+    trainer.train(env, plan.attempts, plan.max_steps, log);
+    trainer.evaluate(env, plan.max_steps, log);
+  } else if (algo.joint == JointLearner::friend_q) {
     FriendQTrainer<GridEnv> trainer(params.learn, model.state_count(), plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log);
     evaluate_policy(env, trainer.policy(), plan.max_steps, log);

@@ -1,10 +1,12 @@
 # learn: Q tables, exploration, TD targets, the algorithm registry, Trainer<Env>, metrics
 add_library(swarmnav_learn
   algorithm.cpp
+  foe_q.cpp
   friend_q.cpp
+  matrix_game.cpp
   metrics.cpp
   pheromone.cpp
   swarm.cpp
   params.cpp)
-target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE swarmnav_warnings)
+target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE glpk::glpk swarmnav_warnings)
 add_library(swarmnav::learn ALIAS swarmnav_learn)

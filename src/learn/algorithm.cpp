@@ -6,8 +6,7 @@ namespace swarmnav {
 
 namespace {
 using T = TdTarget;
-// Foe-Q (JointLearner::foe_q) is not registered until its trainer exists
-constexpr std::array<AlgorithmDef, 9> kAlgorithms{{
+constexpr std::array<AlgorithmDef, 10> kAlgorithms{{
     {"q", "Q-learning", T::q_max, false, false, 1},
     {"sarsa", "SARSA", T::sarsa, false, false, 1},
     {"phe-q", "Phe-Q", T::q_max, true, false, 1},
@@ -17,6 +16,7 @@ constexpr std::array<AlgorithmDef, 9> kAlgorithms{{
     {"phe-q-swarm", "Phe-Q-Swarm", T::q_max, true, true, 2},
     {"phe-sarsa-swarm", "Phe-SARSA-Swarm", T::sarsa, true, true, 2},
     {"ffq", "Friend-Q", T::q_max, false, false, 2, 2, JointLearner::friend_q},
+    {"foe-q", "Foe-Q", T::q_max, false, false, 2, 2, JointLearner::foe_q},
 }};
 
 std::string known_names() {

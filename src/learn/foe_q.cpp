@@ -1,0 +1,32 @@
+#include "learn/foe_q.hpp"
+
+namespace swarmnav {
+
+const StageGames::Game& StageGames::at(int s0, int s1) {
+  Game& g = solved_[index(s0, s1)];
+  if (g.fresh) return g;
+  const double* row = q_->row(s0, s1);
+  const MatrixGameSolution s = solve_matrix_game(std::span<const double>(row, kJointActions), kActionCount, kActionCount);
+  g.value = s.value;
+  for (int a = 0; a < kActionCount; ++a) g.pi[a] = s.row[a], g.sigma[a] = s.column[a];
+  g.fresh = true;
+  return g;
+}
+
+Action sample(const double* p, Rng& rng) {
+  double u = rng.uniform01();
+  for (int a = 0; a < kActionCount - 1; ++a) {
+    if (u < p[a]) return static_cast<Action>(a);
+    u -= p[a];
+  }
+  return static_cast<Action>(kActionCount - 1);
+}
+
+Action most_likely(const double* p) {
+  int best = 0;
+  for (int a = 1; a < kActionCount; ++a)
+    if (p[a] > p[best] + 1e-12) best = a;
+  return static_cast<Action>(best);
+}
+
+}  // namespace swarmnav

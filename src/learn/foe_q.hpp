@@ -1,0 +1,126 @@
+// Foe-Q (Littman's Friend-or-Foe Q with the other agent a foe; thesis §4.2.1, eq. 4.2) for two
+// agents: agent 0 searches for the goal; agent 1 is an adversary paid -r_0, so it tries to
+// block. One table Q(s, a0, a1) on the joint state; each stage game is solved exactly:
+//   V(s) = max_pi min_a1 sum_a0 pi(a0) Q(s, a0, a1)
+//   Q(s, a) <- Q(s, a) + alpha [r_0 + gamma V(s') - Q(s, a)]
+// Agent 0 plays pi(s), the adversary its minimax strategy of the same game, both with
+// epsilon-exploration. An attempt ends when agent 0 arrives (or at the cap).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/grid_env.hpp"
+#include "core/rng.hpp"
+#include "learn/evaluate.hpp"
+#include "learn/exploration.hpp"
+#include "learn/friend_q.hpp"
+#include "learn/matrix_game.hpp"
+#include "learn/params.hpp"
+#include "learn/run_log.hpp"
+
+namespace swarmnav {
+
+// the solved stage game of every joint state, recomputed only after its Q row changed
+class StageGames {
+ public:
+  explicit StageGames(const JointTable& q) : q_(&q), solved_(q.q.size() / kJointActions) {}
+  struct Game {
+    bool fresh = false;
+    double value = 0.0;
+    double pi[kActionCount] = {};     // agent 0
+    double sigma[kActionCount] = {};  // the adversary
+  };
+  const Game& at(int s0, int s1);
+  void touch(int s0, int s1) { solved_[index(s0, s1)].fresh = false; }
+
+ private:
+  std::size_t index(int s0, int s1) const { return static_cast<std::size_t>(s0) * q_->states + s1; }
+  const JointTable* q_;
+  std::vector<Game> solved_;
+};
+
+// a draw from a mixed strategy; ties of the greedy pick go to the lowest action
+Action sample(const double* p, Rng& rng);
+Action most_likely(const double* p);
+
+template <class Env>
+class FoeQTrainer {
+ public:
+  FoeQTrainer(const LearnParams& params, int states, std::uint64_t seed, std::uint64_t run)
+      : params_(params), table_(states, params.q_init), games_(table_) {
+    for (int i = 0; i < 2; ++i) rngs_.push_back(stream_rng(seed, run, stream::agent(i)));
+  }
+
+  int attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
+    const Explorer x = Explorer::at_attempt(params_, index);
+    env.reset();
+    lengths[0] = lengths[1] = max_steps;
+    Action actions[2] = {Action::up, Action::up};
+    AgentStep out[2];
+    while (env.searching(0) && env.steps() < max_steps) {
+      const int s0 = env.cell(0), s1 = env.cell(1);
+      const bool adversary = env.searching(1);
+      const auto& game = games_.at(s0, s1);
+      for (int i = 0; i < 2; ++i) {
+        const double* p = i == 0 ? game.pi : game.sigma;
+        actions[i] = rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount)) : sample(p, rngs_[i]);
+      }
+      if (!adversary) actions[1] = Action::up;  // an adversary on the goal has left the grid
+      env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
+      agent_steps += adversary ? 2 : 1;
+      if (adversary && out[1].arrived) lengths[1] = env.steps();
+      double target = out[0].reward;
+      if (out[0].arrived) lengths[0] = env.steps();
+      else target += params_.gamma * games_.at(env.cell(0), env.cell(1)).value;
+      double& q = table_.row(s0, s1)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])];
+      q += params_.alpha * (target - q);
+      games_.touch(s0, s1);
+    }
+    return env.searching(0) ? max_steps : env.steps();
+  }
+
+  void train(Env& env, int attempts, int max_steps, RunLog& log) {
+    log.agents = 2;
+    log.makespan.resize(attempts);
+    log.agent_length.resize(static_cast<std::size_t>(attempts) * 2);
+    for (int k = 0; k < attempts; ++k)
+      log.makespan[k] = attempt(env, k, max_steps, std::span<int>(&log.agent_length[static_cast<std::size_t>(k) * 2], 2),
+                                log.agent_steps);
+    for (double v : table_.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
+  }
+
+  // evaluation: both play their most likely action; the walk ends when agent 0 arrives
+  void evaluate(Env& env, int max_steps, RunLog& log) {
+    log.greedy.clear();
+    log.greedy_arrived.clear();
+    for (int goal : env.model().goal_cells) {
+      env.reset_frozen(goal);
+      Action actions[2];
+      AgentStep out[2];
+      while (env.searching(0) && env.steps() < max_steps) {
+        const auto& game = games_.at(env.cell(0), env.cell(1));
+        actions[0] = most_likely(game.pi);
+        actions[1] = env.searching(1) ? most_likely(game.sigma) : Action::up;
+        env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
+      }
+      log.greedy.push_back(env.searching(0) ? max_steps : env.steps());
+      log.greedy_arrived.push_back(!env.searching(0));
+    }
+  }
+
+  // the minimax value of a joint state under the learned table
+  double value(int s0, int s1) { return games_.at(s0, s1).value; }
+  const JointTable& table() const { return table_; }
+
+ private:
+  LearnParams params_;
+  JointTable table_;
+  StageGames games_;
+  std::vector<Rng> rngs_;
+};
+
+}  // namespace swarmnav

@@ -1,0 +1,21 @@
+// the minimax solution of a two-player zero-sum matrix game (the stage game of Foe-Q),
+// solved exactly as a linear program with GLPK:
+//   max v  s.t.  sum_a pi(a) M(a, o) >= v for every o,  sum_a pi(a) = 1,  pi >= 0
+// and the column player's dual strategy from the mirrored program
+#pragma once
+
+#include <span>
+#include <vector>
+
+namespace swarmnav {
+
+struct MatrixGameSolution {
+  double value = 0.0;              // what the row player can guarantee
+  std::vector<double> row;         // its mixed strategy pi over the rows
+  std::vector<double> column;      // the column player's minimax strategy over the columns
+};
+
+// `payoff` is rows × columns, row-major, paid to the row player (who maximises)
+MatrixGameSolution solve_matrix_game(std::span<const double> payoff, int rows, int columns);
+
+}  // namespace swarmnav
