@@ -28,6 +28,7 @@ struct RunOptions {
   int threads = 0;
   std::string out;
   std::string swarm_preset;
+  int pheromone_every = 0;
   bool quiet = false;
   bool help_params = false;
 };
@@ -65,11 +66,11 @@ int run(const RunOptions& o) {
   for (const auto& [name, value] : o.flags)
     if (value) set.apply_setting(name + "=" + *value, "--" + (name == "max_steps" ? std::string("max-steps") : name));
   set.check();
-  check_experiment(world, source, set.params, o.threads);
+  check_experiment(world, source, set.params, o.threads, RecordOptions{o.pheromone_every});
   const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
   prepare_output_dir(dir, "--out", kResultFiles);
 
-  const ResultsDoc doc = run_experiment(world, source, set.params, o.threads);
+  const ResultsDoc doc = run_experiment(world, source, set.params, o.threads, RecordOptions{o.pheromone_every});
   write_results(dir, doc);
   if (!o.quiet) print_table(doc, dir);
   return kOk;
@@ -93,6 +94,9 @@ void add_run(CLI::App& app, Action& action) {
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_option("--out", o->out, "output directory (default results/<world name>)");
   cmd->add_option("--swarm-preset", o->swarm_preset, "swarm settings: default | literature (applied first)");
+  cmd->add_option("--pheromone-every", o->pheromone_every,
+                  "Phe-*: write run 0's pheromone field after every k-th attempt to pheromone.csv")
+      ->check(CLI::Range(0, 10'000'000));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->add_flag("--help-params", o->help_params, "list every parameter with its default and exit");
   cmd->callback([&action, o] { action = [o] { return run(*o); }; });

@@ -20,7 +20,8 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run) {
+RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
+                   const RecordOptions& record) {
   const auto t0 = Clock::now();
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
@@ -36,14 +37,15 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
     evaluate_policy(env, trainer.policy(), plan.max_steps, log);
   } else {
     Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log);
+    trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0);
     greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
   }
   log.seconds = seconds_since(t0);
   return log;
 }
 
-std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads) {
+std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads,
+                              const RecordOptions& record) {
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
   const std::uint64_t states = static_cast<std::uint64_t>(world.size) * static_cast<std::uint64_t>(world.size);
@@ -60,17 +62,22 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
   const std::uint64_t logs = jobs * static_cast<std::uint64_t>(params.plan.attempts) * (agents + 1) * 4;
   // and the text of curves.csv (and agent_curves.csv): about 64 B a row
   const std::uint64_t text = algos.size() * static_cast<std::uint64_t>(params.plan.attempts) * (agents > 1 ? agents + 1 : 1) * 64;
-  return in_flight * per_job + logs + text;
+  // recorded fields: 4 B a cell held, about 24 B a cell of CSV text
+  std::uint64_t fields = 0;
+  if (record.pheromone_every > 0)
+    for (const AlgorithmDef* a : algos)
+      if (a->pheromone) fields += static_cast<std::uint64_t>(params.plan.attempts / record.pheromone_every) * states * 28;
+  return in_flight * per_job + logs + text + fields;
 }
 
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                      int threads) {
+                      int threads, const RecordOptions& record) {
   std::vector<const AlgorithmDef*> algos;
   if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
   if (GridModel::build(world).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
-  const std::uint64_t bytes = estimated_bytes(world, params, threads);
+  const std::uint64_t bytes = estimated_bytes(world, params, threads, record);
   if (bytes > kMaxExperimentBytes)
     throw InputError("parameters", "runs",
                      "this experiment would need about " + std::to_string((bytes >> 20) + 1) + " MiB, more than the limit of " +
@@ -78,10 +85,10 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
 }
 
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                          int threads) {
+                          int threads, const RecordOptions& record) {
   const auto t0 = Clock::now();
   const RunPlan& plan = params.plan;
-  check_experiment(world, world_source, params, threads);
+  check_experiment(world, world_source, params, threads, record);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(plan.algo, plan.agents, algos);
   const GridModel model = GridModel::build(world);
@@ -90,7 +97,7 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
   std::vector<RunLog> logs(algos.size() * runs);
   parallel_for(logs.size(), threads, [&](std::size_t job) {
-    logs[job] = run_on_grid(model, *algos[job / runs], params, static_cast<int>(job % runs));
+    logs[job] = run_on_grid(model, *algos[job / runs], params, static_cast<int>(job % runs), record);
   });
 
   ResultsDoc doc;
@@ -102,7 +109,8 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
   for (std::size_t a = 0; a < algos.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
-    AlgorithmResult result{summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine), {}};
+    AlgorithmResult result{summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine), {},
+                           std::move(logs[a * runs].pheromone)};
     if (plan.agents > 1)
       for (int i = 0; i < plan.agents; ++i) result.agent_curves.push_back(agent_curve(mine, i));
     doc.algorithms.push_back(std::move(result));

@@ -15,23 +15,29 @@
 
 namespace swarmnav {
 
+// what to record beyond the curves (outputs only: results do not depend on it)
+struct RecordOptions {
+  int pheromone_every = 0;  // Phe-* algorithms: run 0's field after every k-th attempt (0: never)
+};
+
 // one run of one algorithm on the cell model: training, then the greedy evaluation
-RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run);
+RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
+                   const RecordOptions& record = {});
 
 inline constexpr std::uint64_t kMaxExperimentBytes = 8ULL << 30;
 
-// the memory an experiment needs at most: the tables of the runs in flight and every log
-std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads);
+// the memory an experiment needs at most: the tables of the runs in flight, every log, the text
+std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads,
+                              const RecordOptions& record);
 
 // what only the world and the parameters together can refuse (an unknown algorithm, a world
 // without room for the agents, more memory than kMaxExperimentBytes); throws InputError
 // naming `world_source` or the parameter
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                      int threads = 0);
+                      int threads, const RecordOptions& record);
 
-// the whole experiment (check_experiment first); throws InputError for an unknown algorithm or a world without room
-// for the agents (source names the world file)
+// the whole experiment (check_experiment first)
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                          int threads);
+                          int threads, const RecordOptions& record = {});
 
 }  // namespace swarmnav

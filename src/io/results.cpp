@@ -59,6 +59,19 @@ std::string agent_curves_csv(const ResultsDoc& doc) {
   return out;
 }
 
+std::string pheromone_csv(const ResultsDoc& doc) {
+  const Grid grid = doc.world->grid();
+  std::string out = "algorithm,attempt,x,y,level\n";
+  for (const AlgorithmResult& a : doc.algorithms)
+    for (const FieldSnapshot& f : a.pheromone)
+      for (int i = 0; i < static_cast<int>(f.level.size()); ++i) {
+        const Cell c = grid.cell(i);
+        out += a.summary.name + ',' + std::to_string(f.attempt) + ',' + std::to_string(c.x) + ',' + std::to_string(c.y) + ',' +
+               format_number(static_cast<double>(f.level[i])) + '\n';
+      }
+  return out;
+}
+
 std::string summary_json(const ResultsDoc& doc) {
   const WorldDef& w = *doc.world;
   const Grid grid = w.grid();
@@ -113,12 +126,16 @@ std::string timing_json(const ResultsDoc& doc) {
 void write_results(const std::string& dir, const ResultsDoc& doc) {
   std::vector<FileContent> files{{dir + "/curves.csv", curves_csv(doc)}};
   if (doc.params->plan.agents > 1) files.push_back({dir + "/agent_curves.csv", agent_curves_csv(doc)});
+  bool fields = false;
+  for (const AlgorithmResult& a : doc.algorithms) fields = fields || !a.pheromone.empty();
+  if (fields) files.push_back({dir + "/pheromone.csv", pheromone_csv(doc)});
   files.push_back({dir + "/timing.json", timing_json(doc)});
   files.push_back({dir + "/summary.json", summary_json(doc)});
   write_files_atomic(files);
   // one run's files only: a single-agent run into the directory of an earlier multi-agent
   // one must not leave that run's agent curves beside its own
   if (doc.params->plan.agents == 1) std::remove((dir + "/agent_curves.csv").c_str());
+  if (!fields) std::remove((dir + "/pheromone.csv").c_str());
 }
 
 }  // namespace swarmnav

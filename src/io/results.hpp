@@ -16,6 +16,7 @@ struct AlgorithmResult {
   AlgorithmSummary summary;
   std::vector<CurvePoint> curve;                     // makespan
   std::vector<std::vector<CurvePoint>> agent_curves; // multi-agent: one per agent
+  std::vector<FieldSnapshot> pheromone;              // run 0's field, when recorded
 };
 
 struct ResultsDoc {
@@ -31,6 +32,8 @@ struct ResultsDoc {
 std::string curves_csv(const ResultsDoc& doc);
 // multi-agent runs: attempt,algorithm,agent,mean,std,min,max (agents numbered from 1)
 std::string agent_curves_csv(const ResultsDoc& doc);
+// recorded pheromone fields: algorithm,attempt,x,y,level
+std::string pheromone_csv(const ResultsDoc& doc);
 std::string summary_json(const ResultsDoc& doc);
 std::string timing_json(const ResultsDoc& doc);
 
@@ -39,7 +42,8 @@ std::string timing_json(const ResultsDoc& doc);
 void write_results(const std::string& dir, const ResultsDoc& doc);
 
 // the names write_results may write
-inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "timing.json", "summary.json"};
+inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "pheromone.csv", "timing.json",
+                                                  "summary.json"};
 
 // shortest text that reads back as the same double (locale-free)
 std::string format_number(double value);

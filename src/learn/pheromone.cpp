@@ -67,6 +67,12 @@ double PheromoneField::total() const {
   return sum;
 }
 
+std::vector<float> PheromoneField::levels() const {
+  std::vector<float> out(grid_.cell_count());
+  for (int i = 0; i < grid_.cell_count(); ++i) out[i] = level_[padded(i)];
+  return out;
+}
+
 double XiSchedule::at(double x) const { return max / (1.0 + std::exp(-(x - midpoint) / width)); }
 
 }  // namespace swarmnav

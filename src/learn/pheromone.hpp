@@ -45,6 +45,7 @@ class PheromoneField {
 
   double level(int cell) const { return static_cast<double>(level_[padded(cell)]); }
   double total() const;
+  std::vector<float> levels() const;  // one per cell, row-major from the bottom row
   const Grid& grid() const { return grid_; }
 
  private:

@@ -6,6 +6,12 @@
 
 namespace swarmnav {
 
+// the pheromone field after one attempt, one level per cell (row-major from the bottom row)
+struct FieldSnapshot {
+  int attempt = 0;  // 1-based
+  std::vector<float> level;
+};
+
 struct RunLog {
   int agents = 1;
   std::vector<int> makespan;       // per attempt: step of the last arrival, the cap if one never arrived
@@ -16,6 +22,7 @@ struct RunLog {
   double q_abs_max = 0.0;          // largest |Q| over the agents' tables after training
   double cohesion_sum = 0.0;       // sum over steps of the mean pairwise Manhattan distance
   std::int64_t cohesion_steps = 0; //   between agents still searching (steps with two or more)
+  std::vector<FieldSnapshot> pheromone;  // on request: the field every few attempts
   double seconds = 0.0;            // compute time of this run (timing.json only)
 };
 

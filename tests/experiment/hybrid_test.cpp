@@ -24,7 +24,7 @@ TEST(Hybrid, EveryAlgorithmReachesTheOptimumOnCaseOneA) {
 TEST(Hybrid, SwarmNeedsTwoAgents) {
   ExperimentParams p;
   p.plan.algo = "q-swarm";
-  EXPECT_THROW(check_experiment(fixtures::thesis_world("case-1a"), "w", p), InputError);
+  EXPECT_THROW(check_experiment(fixtures::thesis_world("case-1a"), "w", p, 1, {}), InputError);
   p.plan.algo = "all";
   std::vector<const AlgorithmDef*> algos;
   ASSERT_FALSE(resolve_algorithms("all", 1, algos).has_value());
@@ -82,4 +82,49 @@ TEST(Hybrid, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(curves_csv(one), curves_csv(two));
   EXPECT_EQ(agent_curves_csv(one), agent_curves_csv(two));
   EXPECT_EQ(summary_json(one), summary_json(two));
+}
+
+TEST(Hybrid, EveryThesisCaseRunsEveryAlgorithmForOneTwoAndFourAgents) {
+  // issue 3 point 5 at small sizes: every case, every agent count, --algo all
+  for (const char* name : {"case-1a", "case-1b", "case-1c", "case-2a", "case-2b", "case-3a", "case-3b", "case-3c",
+                           "case-4a", "case-4b"}) {
+    const WorldDef w = fixtures::thesis_world(name);
+    for (int agents : {1, 2, 4}) {
+      ExperimentParams p;
+      p.plan.agents = agents;
+      p.plan.runs = 2;
+      p.plan.attempts = 30;
+      p.plan.max_steps = 400;
+      const ResultsDoc doc = run_experiment(w, name, p, 0);
+      ASSERT_EQ(doc.algorithms.size(), agents == 1 ? 4u : 8u) << name;
+      for (const AlgorithmResult& a : doc.algorithms) {
+        EXPECT_EQ(a.curve.size(), 30u) << name << " " << a.summary.name;
+        EXPECT_EQ(a.agent_curves.size(), agents > 1 ? static_cast<std::size_t>(agents) : 0u);
+        EXPECT_GT(a.summary.agent_steps, 0);
+        EXPECT_EQ(a.summary.agent_converged_lengths.size(), agents > 1 ? static_cast<std::size_t>(agents) : 0u);
+      }
+    }
+  }
+}
+
+TEST(Hybrid, PheromoneFieldsAreRecordedOnRequestWithoutChangingResults) {
+  const WorldDef w = fixtures::thesis_world("case-1b");
+  ExperimentParams p;
+  p.plan.runs = 2;
+  p.plan.attempts = 300;
+  const ResultsDoc plain = run_experiment(w, "w", p, 2);
+  const ResultsDoc recorded = run_experiment(w, "w", p, 2, RecordOptions{100});
+  EXPECT_EQ(curves_csv(plain), curves_csv(recorded));
+  const Grid g = w.grid();
+  for (const AlgorithmResult& a : recorded.algorithms) {
+    const bool phe = find_algorithm(a.summary.name)->pheromone;
+    ASSERT_EQ(a.pheromone.size(), phe ? 3u : 0u) << a.summary.name;
+    for (const FieldSnapshot& f : a.pheromone) {
+      ASSERT_EQ(f.level.size(), 100u);
+      for (float v : f.level) ASSERT_TRUE(v >= 0.0f && v <= 100.0f);
+      for (Cell c : w.obstacles) EXPECT_EQ(f.level[g.index(c)], 0.0f);  // obstacles hold none
+      EXPECT_GT(f.level[g.index(w.start)], 0.0f);  // every trail starts at the nest
+    }
+  }
+  EXPECT_NE(pheromone_csv(recorded).find("phe-q,300,"), std::string::npos);
 }
