@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace swarmnav::json_read {
 
@@ -38,8 +39,21 @@ std::string shown(const json& v) {
 }  // namespace
 
 json parse(std::string_view text, const std::string& source) {
+  // a key given twice in one object is refused (nlohmann would silently keep the last)
+  std::vector<std::set<std::string>> keys;
+  std::string duplicate;
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    else if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
+             duplicate.empty())
+      duplicate = parsed.get<std::string>();
+    return true;
+  };
   try {
-    return json::parse(text.begin(), text.end());
+    json value = json::parse(text.begin(), text.end(), check);
+    if (!duplicate.empty()) throw InputError(source, printable(duplicate), "key given twice in one object");
+    return value;
   } catch (const json::parse_error& e) {
     // the byte offset as a line and a column
     const std::size_t at = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());

@@ -85,7 +85,10 @@ class Trainer {
  private:
   double rate(QTable& t, int k) {
     if (alpha_schedule_ == AlphaSchedule::constant) return params_.alpha;
-    return 1.0 / (1.0 + static_cast<double>(t.visits[k]++));
+    std::uint32_t& n = t.visits[k];
+    const double a = 1.0 / (1.0 + static_cast<double>(n));
+    n += n != UINT32_MAX;  // saturate: a wrap would reset the rate to 1
+    return a;
   }
 
   // the bootstrap value of s' for the target: max_a' (Q + xi B) or Q(s', a') + xi B(s', a')

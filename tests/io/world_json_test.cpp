@@ -491,3 +491,10 @@ TEST(WorldErrors, UnknownGoalMotion) {
 TEST(WorldErrors, GoalMotionNotAString) {
   EXPECT_THAT(world_error(world_with(R"("goal": {"band": [[9, 9]], "moves": 1})")), StartsWith("x.json: goal.moves: expected a string"));
 }
+
+TEST(WorldErrors, AKeyGivenTwiceIsRefused) {
+  // JSON parsers often keep the last of two equal keys: a hand-written file would then run a
+  // world its author did not mean
+  EXPECT_THAT(world_error(R"({"name": "a", "size": 4, "size": 1000})"), StartsWith("x.json: size: key given twice"));
+  EXPECT_THAT(world_error(R"({"name": "a", "size": 10, "rewards": {"goal": 1, "goal": 2}})"), HasSubstr("goal: key given twice"));
+}
