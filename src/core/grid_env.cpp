@@ -16,7 +16,18 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
   obstacle_at_.assign(model.state_count(), 0);
   for (std::size_t j = 0; j < model.mover_starts.size(); ++j)
     mover_rng_.push_back(stream_rng(seed, run, stream::obstacle(static_cast<int>(j))));
-  goal_ = model.goal_cells.front();
+  goal_of_ = model.own_goals() ? model.agent_goals : std::vector<int>(agents, 0);
+  set_goal(model.goal_cells.front());
+}
+
+void GridEnv::set_goal(int cell) {
+  goal_ = cell;
+  if (!model_->own_goals()) std::fill(goal_of_.begin(), goal_of_.end(), cell);
+}
+
+bool GridEnv::is_goal(int cell) const {
+  if (!model_->own_goals()) return cell == goal_;
+  return std::find(goal_of_.begin(), goal_of_.end(), cell) != goal_of_.end();
 }
 
 void GridEnv::start_attempt() {
@@ -41,14 +52,13 @@ void GridEnv::reset() {
   // a moving goal is drawn uniformly from its band at every attempt (validation keeps
   // obstacle start cells out of the band, so every band cell is free here)
   const auto& band = model_->goal_cells;
-  if (model_->goal_motion != GoalMotion::fixed)
-    goal_ = band[goal_rng_.below(static_cast<std::uint32_t>(band.size()))];
+  if (model_->goal_motion != GoalMotion::fixed) set_goal(band[goal_rng_.below(static_cast<std::uint32_t>(band.size()))]);
 }
 
 void GridEnv::reset_frozen(int goal_cell) {
   frozen_ = true;
   start_attempt();
-  goal_ = goal_cell;
+  if (!model_->own_goals()) set_goal(goal_cell);
 }
 
 void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out) {
@@ -68,7 +78,7 @@ void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<Ag
     --agents_at_[from];
     ++agents_at_[to];
     cells_[i] = o.cell = to;
-    if (to == goal_) arrive(i, o);
+    if (to == goal_of_[i]) arrive(i, o);
   }
 }
 
@@ -82,7 +92,7 @@ void GridEnv::move_obstacles() {
     std::uint32_t count = 0;
     for (int a = 0; a < kActionCount; ++a) {
       const int to = m.next[from * kActionCount + a];
-      if (to == kNoCell || obstacle_at_[to] || agents_at_[to] || to == goal_) continue;
+      if (to == kNoCell || obstacle_at_[to] || agents_at_[to] || is_goal(to)) continue;
       if (!m.in_region(static_cast<int>(j), to)) continue;
       options[count++] = to;
     }
@@ -105,7 +115,7 @@ void GridEnv::move_goal() {
   for (int c : band) {
     if (obstacle_at_[c] || agents_at_[c]) continue;
     if (pick-- == 0) {
-      goal_ = c;
+      set_goal(c);
       return;
     }
   }

@@ -27,6 +27,7 @@ class GridEnv {
   // a new attempt: agents and obstacles on their start cells, a moving goal drawn anew
   void reset();
   // a greedy evaluation: obstacles frozen at their start cells, the goal pinned to `goal_cell`
+  // (with the agents' own goals, each seeks its own and `goal_cell` is ignored)
   void reset_frozen(int goal_cell);
 
   // actions[i] of every agent still searching; out[i] is written for those agents only
@@ -38,6 +39,7 @@ class GridEnv {
   bool searching(int agent) const { return searching_[agent] != 0; }
   int searching_count() const { return searching_count_; }
   int goal() const { return goal_; }
+  int goal_of(int agent) const { return goal_of_[agent]; }
   int steps() const { return steps_; }
   const std::vector<int>& obstacle_cells() const { return movers_; }
   const GridModel& model() const { return *model_; }
@@ -53,6 +55,8 @@ class GridEnv {
   void move_obstacles();
   void move_goal();
   void arrive(int agent, AgentStep& out);
+  void set_goal(int cell);  // the shared goal, for every agent
+  bool is_goal(int cell) const;
 
   const GridModel* model_;
   std::vector<int> start_cells_;
@@ -64,6 +68,7 @@ class GridEnv {
   std::vector<Rng> mover_rng_;
   Rng goal_rng_;
   int goal_ = 0;
+  std::vector<int> goal_of_;  // each agent's goal: the shared one, or its own
   int steps_ = 0;
   int searching_count_ = 0;
   bool frozen_ = false;
@@ -98,7 +103,7 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
       --agents_at_[from];
       ++agents_at_[to];
       cells_[i] = o.cell = to;
-      if (to == goal_) arrive(i, o);
+      if (to == goal_of_[i]) arrive(i, o);
       else o.reward = m.rewards.step;
     }
   }

@@ -13,7 +13,14 @@ GridModel GridModel::build(const WorldDef& world) {
   m.goal_motion = world.goal.motion;
   m.agents_block = world.agents_block;
   m.start = m.grid.index(world.start);
-  for (Cell c : swarmnav::goal_cells(world)) m.goal_cells.push_back(m.grid.index(c));
+  for (const AgentDef& a : world.agents) {
+    m.agent_starts.push_back(m.grid.index(a.start));
+    m.agent_goals.push_back(m.grid.index(a.goal));
+  }
+  // one greedy evaluation per goal cell: with own goals, a single one (every agent to its goal)
+  if (m.own_goals()) m.goal_cells = {m.agent_goals.front()};
+  else
+    for (Cell c : swarmnav::goal_cells(world)) m.goal_cells.push_back(m.grid.index(c));
 
   m.fixed_blocked.assign(m.grid.cell_count(), 0);
   for (Cell c : world.obstacles) m.fixed_blocked[m.grid.index(c)] = 1;
@@ -41,6 +48,7 @@ GridModel GridModel::build(const WorldDef& world) {
 
 std::vector<int> GridModel::start_cells(int agents) const {
   if (agents <= 0) return {};
+  if (own_goals()) return static_cast<int>(agent_starts.size()) == agents ? agent_starts : std::vector<int>{};
   if (!agents_block) return std::vector<int>(agents, start);
   // BFS from the start over cells free of obstacles; goal cells are never start cells
   BlockMask blocked = fixed_blocked;

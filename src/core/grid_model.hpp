@@ -21,6 +21,7 @@ struct GridModel {
   std::vector<int> goal_cells;   // the fixed goal, or the band
   std::vector<int> next;         // [cell * 4 + action]: target cell, kNoCell for a wall or fixed obstacle
   std::vector<std::uint8_t> fixed_blocked;
+  std::vector<int> agent_starts, agent_goals; // worlds whose agents have their own start and goal
   std::vector<int> mover_starts;              // moving obstacle start cells
   std::vector<std::vector<int>> mover_region; // sorted cell indices of each region
 
@@ -29,12 +30,14 @@ struct GridModel {
 
   int state_count() const { return grid.cell_count(); }
   bool has_movers() const { return !mover_starts.empty(); }
+  bool own_goals() const { return !agent_goals.empty(); }
   bool in_region(int mover, int cell) const {
     const auto& region = mover_region[mover];
     return std::binary_search(region.begin(), region.end(), cell);
   }
   // the cells `agents` agents start on: all on the start cell, or with agents_block the first
-  // cells in BFS order from the start (DESIGN §4); empty if the world cannot hold them
+  // cells in BFS order from the start (DESIGN §4), or the world's own agents' starts; empty if
+  // the world cannot hold them (or defines another number of agents)
   std::vector<int> start_cells(int agents) const;
 };
 

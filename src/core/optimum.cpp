@@ -9,6 +9,17 @@ namespace swarmnav {
 std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents) {
   BlockMask blocked = model.fixed_blocked;
   for (int c : model.mover_starts) blocked[c] = 1;
+  if (model.own_goals()) {
+    // every agent to its own goal: the makespan is at least the longest of their own paths
+    GoalOptimum o{model.goal_cells.front(), 0, 0};
+    for (std::size_t i = 0; i < model.agent_starts.size(); ++i) {
+      const ShortestPaths p = shortest_paths(model.grid, blocked, model.grid.cell(model.agent_starts[i]),
+                                             model.grid.cell(model.agent_goals[i]));
+      o.length = std::max(o.length, p.length);
+      if (i == 0) o.paths = p.count;
+    }
+    return {o};
+  }
   std::vector<int> starts = model.start_cells(agents);
   std::sort(starts.begin(), starts.end());
   starts.erase(std::unique(starts.begin(), starts.end()), starts.end());

@@ -44,7 +44,7 @@ std::optional<FieldError> check_obstacles(const WorldDef& w, const CellSet& goal
     const std::string field = indexed("obstacles", i);
     if (!w.grid().contains(c)) return FieldError{field, outside(c, w.size)};
     if (!fixed.insert({c.x, c.y}).second) return FieldError{field, "duplicate obstacle at " + to_string(c)};
-    if (c == w.start) return FieldError{field, "obstacle on the start cell " + to_string(c)};
+    if (c == w.start && !w.own_goals()) return FieldError{field, "obstacle on the start cell " + to_string(c)};
     if (holds(goals, c)) return FieldError{field, "obstacle on the goal cell " + to_string(c)};
   }
   return std::nullopt;
@@ -66,10 +66,28 @@ std::optional<FieldError> check_moving(const WorldDef& w, const CellSet& goals, 
     const Cell s = m.start;
     if (!w.grid().contains(s)) return FieldError{field + ".start", outside(s, w.size)};
     if (!holds(region, s)) return FieldError{field + ".start", "start " + to_string(s) + " is not inside the region"};
-    if (s == w.start) return FieldError{field + ".start", "obstacle on the start cell " + to_string(s)};
+    if (s == w.start && !w.own_goals()) return FieldError{field + ".start", "obstacle on the start cell " + to_string(s)};
     if (holds(goals, s)) return FieldError{field + ".start", "obstacle on the goal cell " + to_string(s)};
     if (holds(fixed, s)) return FieldError{field + ".start", "starts on the fixed obstacle at " + to_string(s)};
     if (!starts.insert({s.x, s.y}).second) return FieldError{field + ".start", "two moving obstacles start at " + to_string(s)};
+  }
+  return std::nullopt;
+}
+
+// agents with their own start and goal: in range, starts distinct, never on their own goal
+std::optional<FieldError> check_agents(const WorldDef& w) {
+  if (!w.own_goals()) return std::nullopt;
+  if (w.goal_moves()) return FieldError{"agents", "agents with their own goals need no moving goal"};
+  if (static_cast<int>(w.agents.size()) > 64) return FieldError{"agents", "at most 64 agents"};
+  CellSet starts;
+  for (std::size_t i = 0; i < w.agents.size(); ++i) {
+    const AgentDef& a = w.agents[i];
+    const std::string field = indexed("agents", i);
+    if (!w.grid().contains(a.start)) return FieldError{field + ".start", outside(a.start, w.size)};
+    if (!w.grid().contains(a.goal)) return FieldError{field + ".goal", outside(a.goal, w.size)};
+    if (a.start == a.goal) return FieldError{field + ".goal", "the goal is the agent's start " + to_string(a.start)};
+    if (!starts.insert({a.start.x, a.start.y}).second && w.agents_block)
+      return FieldError{field + ".start", "two blocking agents start on " + to_string(a.start)};
   }
   return std::nullopt;
 }
@@ -96,6 +114,11 @@ WorldDef default_world(int size) {
 }
 
 std::vector<Cell> goal_cells(const WorldDef& world) {
+  if (world.own_goals()) {
+    std::vector<Cell> goals;
+    for (const AgentDef& a : world.agents) goals.push_back(a.goal);
+    return goals;
+  }
   if (world.goal.motion == GoalMotion::fixed) return {world.goal.cell};
   return world.goal.band;
 }
@@ -116,6 +139,7 @@ std::optional<FieldError> validate(const WorldDef& w) {
                                   " (got " + std::to_string(w.size) + ")"};
   if (!w.grid().contains(w.start)) return FieldError{"start", outside(w.start, w.size)};
   if (auto e = check_goal(w)) return e;
+  if (auto e = check_agents(w)) return e;
   CellSet goals;
   for (Cell c : goal_cells(w)) goals.insert({c.x, c.y});
   CellSet fixed;
@@ -128,6 +152,15 @@ std::optional<FieldError> validate(const WorldDef& w) {
   BlockMask blocked(grid.cell_count(), 0);
   for (Cell c : w.obstacles) blocked[grid.index(c)] = 1;
   for (const auto& m : w.moving_obstacles) blocked[grid.index(m.start)] = 1;
+  for (std::size_t i = 0; i < w.agents.size(); ++i) {
+    const AgentDef& a = w.agents[i];
+    if (blocked[grid.index(a.start)])
+      return FieldError{indexed("agents", i) + ".start", "an obstacle is on the start " + to_string(a.start)};
+    if (bfs_distances(grid, blocked, a.start)[grid.index(a.goal)] == kUnreachable)
+      return FieldError{indexed("agents", i) + ".goal", "goal " + to_string(a.goal) + " cannot be reached from the start " +
+                                                            to_string(a.start) + " (moving obstacles at their start cells)"};
+  }
+  if (w.own_goals()) return std::nullopt;
   const std::vector<int> dist = bfs_distances(grid, blocked, w.start);
   const std::vector<Cell> targets = goal_cells(w);
   for (std::size_t i = 0; i < targets.size(); ++i) {

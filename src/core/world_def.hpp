@@ -28,6 +28,12 @@ struct GoalDef {
   std::vector<Cell> band;   // where a moving goal is drawn from
 };
 
+// an agent with a start and a goal of its own (worlds that set "agents")
+struct AgentDef {
+  Cell start;
+  Cell goal;
+};
+
 struct Rewards {
   double goal = 100.0;        // on entering the goal
   double collision = -100.0;  // a move into a wall or obstacle; the agent stays
@@ -42,12 +48,14 @@ struct WorldDef {
   GoalDef goal;
   std::vector<Cell> obstacles;
   std::vector<MovingObstacleDef> moving_obstacles;
+  std::vector<AgentDef> agents;  // empty: every agent starts on `start` and seeks `goal`
   bool agents_block = false;  // one agent per cell (DESIGN §4) instead of shared cells
   double cell_size = 0.5;     // metres, for the physical twin
   Rewards rewards;
 
   Grid grid() const { return Grid{size}; }
   bool goal_moves() const { return goal.motion != GoalMotion::fixed; }
+  bool own_goals() const { return !agents.empty(); }
 };
 
 // a world with the defaults of the thesis: 10×10, start bottom-left, goal top-right
@@ -57,7 +65,7 @@ WorldDef default_world(int size = 10);
 // start or goal, regions inside the grid, goals reachable, finite positive parameters)
 std::optional<FieldError> validate(const WorldDef& world);
 
-// the cells a goal can be on: the fixed cell, or the band's cells that hold no fixed obstacle
+// the cells a goal can be on: the fixed cell, the band, or every agent's own goal
 std::vector<Cell> goal_cells(const WorldDef& world);
 
 std::string to_string(Cell c);

@@ -74,6 +74,10 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
                       int threads, const RecordOptions& record) {
   std::vector<const AlgorithmDef*> algos;
   if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
+  if (world.own_goals() && static_cast<int>(world.agents.size()) != params.plan.agents)
+    throw InputError(world_source, "agents",
+                     "the world defines " + std::to_string(world.agents.size()) + " agents; run it with --agents " +
+                         std::to_string(world.agents.size()) + " (got " + std::to_string(params.plan.agents) + ")");
   if (GridModel::build(world).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");

@@ -101,6 +101,19 @@ WorldDef parse_world(std::string_view text, const std::string& source) {
         list.at(i).fail("the regions hold more than " + std::to_string(limit) + " cells in all (4 × size²)");
     }
   }
+  if (o.has("agents")) {
+    const Field list = o.field("agents");
+    if (o.has("goal") || o.has("start")) list.fail("give each agent its start and goal, or one start and goal, not both");
+    if (array(list).empty()) list.fail("must list at least one agent");
+    for (std::size_t i = 0; i < array(list).size(); ++i) {
+      Object a(list.at(i));
+      AgentDef def;
+      def.start = cell(a.required("start"));
+      def.goal = cell(a.required("goal"));
+      a.finish();
+      w.agents.push_back(def);
+    }
+  }
   if (o.has("agents_block")) w.agents_block = boolean(o.field("agents_block"));
   if (o.has("cell_size")) w.cell_size = number(o.field("cell_size"));
   if (o.has("rewards")) w.rewards = read_rewards(o.field("rewards"));

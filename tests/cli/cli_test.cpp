@@ -510,3 +510,11 @@ TEST_F(Cli, ExistingOutDirectoryIsReused) {
   }
   EXPECT_EQ(files, 3u);
 }
+
+TEST_F(Cli, AWorldWithItsOwnAgentsFixesTheirNumber) {
+  expect_bad_input("run --world " + quoted(world("corridor-headon")) + " --agents 3" + kSmallRun,
+                   {"corridor-headon.json: agents: the world defines 2 agents"});
+  const Outcome o = run("run --world " + quoted(world("corridor-headon")) + " --agents 2 --algo ffq" + kSmallRun +
+                        " --out " + quoted((dir_ / "ho").string()));
+  EXPECT_EQ(o.status, 0) << o.err;
+}

@@ -498,3 +498,23 @@ TEST(WorldErrors, AKeyGivenTwiceIsRefused) {
   EXPECT_THAT(world_error(R"({"name": "a", "size": 4, "size": 1000})"), StartsWith("x.json: size: key given twice"));
   EXPECT_THAT(world_error(R"({"name": "a", "size": 10, "rewards": {"goal": 1, "goal": 2}})"), HasSubstr("goal: key given twice"));
 }
+
+TEST(ParseWorld, AgentsWithTheirOwnStartsAndGoals) {
+  const WorldDef w = parse_world(R"({"name": "h", "size": 5, "agents_block": true,
+    "agents": [{"start": [0, 0], "goal": [4, 0]}, {"start": [4, 0], "goal": [0, 0]}]})", "x.json");
+  ASSERT_EQ(w.agents.size(), 2u);
+  EXPECT_EQ(w.agents[1].start, (Cell{4, 0}));
+  EXPECT_EQ(w.agents[1].goal, (Cell{0, 0}));
+  EXPECT_THAT(world_error(R"({"name": "h", "size": 5, "goal": [1, 1], "agents": [{"start": [0, 0], "goal": [4, 0]}]})"),
+              StartsWith("x.json: agents: "));
+  EXPECT_THAT(world_error(R"({"name": "h", "size": 5, "agents": [{"start": [0, 0], "goal": [0, 0]}]})"),
+              StartsWith("x.json: agents[0].goal: "));
+  EXPECT_THAT(world_error(R"({"name": "h", "size": 5, "agents": [{"start": [0, 0], "goal": [9, 0]}]})"),
+              StartsWith("x.json: agents[0].goal: "));
+  EXPECT_THAT(world_error(R"({"name": "h", "size": 5, "agents": [{"start": [0, 0]}]})"),
+              StartsWith("x.json: agents[0].goal: missing"));
+  EXPECT_THAT(world_error(R"({"name": "h", "size": 5, "agents_block": true,
+    "agents": [{"start": [0, 0], "goal": [4, 0]}, {"start": [0, 0], "goal": [4, 4]}]})"), StartsWith("x.json: agents[1].start: "));
+  EXPECT_THAT(world_error(R"({"name": "h", "size": 5, "obstacles": [[4, 0]], "agents": [{"start": [0, 0], "goal": [4, 0]}]})"),
+              StartsWith("x.json: obstacles[0]: "));
+}
