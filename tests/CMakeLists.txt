@@ -4,7 +4,8 @@ set(SWARMNAV_TEST_ENV "SWARMNAV_BIN=$<TARGET_FILE:swarmnav>;SWARMNAV_WORLDS=${SW
 function(swarmnav_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE swarmnav::experiment GTest::gtest_main swarmnav_warnings)
-  target_compile_definitions(${name} PRIVATE SWARMNAV_WORLDS_DIR="${SWARMNAV_WORLDS_DIR}")
+  target_compile_definitions(${name} PRIVATE SWARMNAV_WORLDS_DIR="${SWARMNAV_WORLDS_DIR}"
+    SWARMNAV_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${SWARMNAV_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -25,7 +26,12 @@ swarmnav_test(learn_tests
   learn/metrics_test.cpp
   learn/params_test.cpp
   learn/trainer_test.cpp)
+swarmnav_test(physics_tests
+  physics/primitive_test.cpp)
+target_link_libraries(physics_tests PRIVATE swarmnav::physics)
+
 swarmnav_test(io_tests
+  io/robot_json_test.cpp
   io/world_json_test.cpp
   io/spec_json_test.cpp)
 swarmnav_test(experiment_tests

@@ -4,6 +4,7 @@ add_library(swarmnav_core
   grid_model.cpp
   optimum.cpp
   q_iteration.cpp
+  robot_def.cpp
   shortest_path.cpp
   world_def.cpp)
 target_include_directories(swarmnav_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

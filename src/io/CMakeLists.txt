@@ -7,6 +7,7 @@ add_library(swarmnav_io
   atomic_file.cpp
   json_reader.cpp
   results.cpp
+  robot_json.cpp
   spec_json.cpp
   world_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp)

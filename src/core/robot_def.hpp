@@ -1,0 +1,41 @@
+// RobotDef: a differential-drive robot as plain numbers (DESIGN §2, §4); io reads it from
+// models/*.json, physics builds its bodies from it
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/field_error.hpp"
+
+namespace swarmnav {
+
+struct RobotDef {
+  std::string name = "robot";
+  // chassis: a box (metres, kilograms); its bottom sits `clearance` above the floor
+  double chassis_length = 0.138;
+  double chassis_width = 0.178;
+  double chassis_height = 0.192;
+  double chassis_mass = 0.82;
+  double clearance = 0.01;
+  // two driven wheels on one axle through the chassis centre
+  double wheel_radius = 0.033;
+  double wheel_width = 0.018;
+  double wheel_mass = 0.03;
+  double track = 0.160;           // distance between the wheel centres
+  double wheel_friction = 1.2;
+  // a ball caster under the rear of the chassis
+  double caster_radius = 0.01;
+  double caster_friction = 0.02;
+  // motor limits of the real robot
+  double max_speed = 0.22;        // m/s
+  double max_turn_rate = 2.84;    // rad/s
+  double max_wheel_torque = 0.5;  // N m
+  std::string mesh;               // drawing only (rendering issue), relative to the model file
+
+  // the footprint's half diagonal: the radius a slot must offer
+  double footprint_radius() const;
+};
+
+std::optional<FieldError> validate(const RobotDef& robot);
+
+}  // namespace swarmnav

@@ -1,0 +1,44 @@
+#include "io/robot_json.hpp"
+
+#include "io/json_reader.hpp"
+
+namespace swarmnav {
+
+namespace {
+using namespace json_read;
+
+// an object of numbers: each key present sets its field, unknown keys are refused
+void read_numbers(const Field& f, std::initializer_list<std::pair<const char*, double*>> keys) {
+  Object o(f);
+  for (const auto& [key, out] : keys)
+    if (o.has(key)) *out = number(o.field(key));
+  o.finish();
+}
+}  // namespace
+
+RobotDef parse_robot(std::string_view text, const std::string& source) {
+  const json root = json_read::parse(text, source);
+  Object o(Field{root, "", source});
+  RobotDef r;
+  r.name = string(o.required("name"));
+  if (r.name.empty()) o.field("name").fail("must not be empty");
+  if (o.has("description")) string(o.field("description"));
+  if (o.has("chassis"))
+    read_numbers(o.field("chassis"), {{"length", &r.chassis_length}, {"width", &r.chassis_width}, {"height", &r.chassis_height},
+                                      {"mass", &r.chassis_mass}, {"clearance", &r.clearance}});
+  if (o.has("wheel"))
+    read_numbers(o.field("wheel"), {{"radius", &r.wheel_radius}, {"width", &r.wheel_width}, {"mass", &r.wheel_mass},
+                                    {"track", &r.track}, {"friction", &r.wheel_friction}});
+  if (o.has("caster")) read_numbers(o.field("caster"), {{"radius", &r.caster_radius}, {"friction", &r.caster_friction}});
+  if (o.has("motor"))
+    read_numbers(o.field("motor"), {{"max_speed", &r.max_speed}, {"max_turn_rate", &r.max_turn_rate},
+                                    {"max_wheel_torque", &r.max_wheel_torque}});
+  if (o.has("mesh")) r.mesh = string(o.field("mesh"));
+  o.finish();
+  if (auto e = validate(r)) throw InputError(source, *e);
+  return r;
+}
+
+RobotDef load_robot(const std::string& path) { return parse_robot(json_read::read_text(path), path); }
+
+}  // namespace swarmnav

@@ -1,0 +1,7 @@
+# physics: the Bullet twin of a cell world, differential-drive robots, motion primitives
+add_library(swarmnav_physics
+  arena.cpp
+  diff_drive.cpp
+  primitive.cpp)
+target_link_libraries(swarmnav_physics PUBLIC swarmnav::core PRIVATE PkgConfig::BULLET swarmnav_warnings)
+add_library(swarmnav::physics ALIAS swarmnav_physics)

@@ -1,0 +1,112 @@
+#include "physics/arena.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+
+namespace swarmnav::physics {
+
+Arena::Arena(const WorldDef& world, unsigned solver_seed)
+    : size_(world.size), cell_(world.cell_size),
+      config_(std::make_unique<btDefaultCollisionConfiguration>()),
+      dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
+      broadphase_(std::make_unique<btDbvtBroadphase>()),
+      solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
+      world_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get())) {
+  solver_->setRandSeed(solver_seed);
+  world_->setGravity(btVector3(0, 0, -9.81f));
+  const double extent = size_ * cell_;
+  const double t = 0.05;  // wall thickness
+  // the floor: a thick box whose top is z = 0
+  add_box(extent / 2, extent / 2, -0.05, extent / 2 + t, extent / 2 + t, 0.05, 0.0, BodyKind::floor);
+  // four walls just outside the grid
+  const double h = kWallHeight / 2;
+  add_box(extent / 2, -t / 2, h, extent / 2 + t, t / 2, h, 0.0, BodyKind::wall);
+  add_box(extent / 2, extent + t / 2, h, extent / 2 + t, t / 2, h, 0.0, BodyKind::wall);
+  add_box(-t / 2, extent / 2, h, t / 2, extent / 2, h, 0.0, BodyKind::wall);
+  add_box(extent + t / 2, extent / 2, h, t / 2, extent / 2, h, 0.0, BodyKind::wall);
+  // a fixed obstacle fills its cell
+  for (Cell c : world.obstacles) add_box(centre_x(c.x), centre_y(c.y), h, cell_ / 2, cell_ / 2, h, 0.0, BodyKind::obstacle);
+  // a moving obstacle is a kinematic box a little smaller than its cell, so it can glide past
+  for (const MovingObstacleDef& m : world.moving_obstacles) {
+    btRigidBody* body = add_box(centre_x(m.start.x), centre_y(m.start.y), h, 0.45 * cell_, 0.45 * cell_, h, 0.0, BodyKind::mover);
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    movers_.push_back(body);
+    glides_.push_back({centre_x(m.start.x), centre_y(m.start.y), centre_x(m.start.x), centre_y(m.start.y), 0.0, 0.0});
+  }
+}
+
+Arena::~Arena() {
+  // constraints and robots are removed by their owners first; here the static world
+  for (auto& body : bodies_) world_->removeRigidBody(body.get());
+  for (auto& body : bodies_) delete body->getMotionState();
+}
+
+btRigidBody* Arena::add_box(double x, double y, double z, double hx, double hy, double hz, double mass, BodyKind kind) {
+  shapes_.push_back(std::make_unique<btBoxShape>(btVector3(btScalar(hx), btScalar(hy), btScalar(hz))));
+  btTransform at;
+  at.setIdentity();
+  at.setOrigin(btVector3(btScalar(x), btScalar(y), btScalar(z)));
+  auto* motion = new btDefaultMotionState(at);
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), motion, shapes_.back().get(), btVector3(0, 0, 0));
+  info.m_friction = 0.8f;
+  bodies_.push_back(std::make_unique<btRigidBody>(info));
+  btRigidBody* body = bodies_.back().get();
+  world_->addRigidBody(body);
+  kinds_.push_back({body, kind});
+  return body;
+}
+
+void Arena::add_static_box(double x, double y, double half_x, double half_y) {
+  add_box(x, y, kWallHeight / 2, half_x, half_y, kWallHeight / 2, 0.0, BodyKind::obstacle);
+}
+
+void Arena::place_mover(int j, Cell at) {
+  Glide& g = glides_[j];
+  g.from_x = g.to_x = centre_x(at.x);
+  g.from_y = g.to_y = centre_y(at.y);
+  g.duration = 0.0;
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(btScalar(g.to_x), btScalar(g.to_y), btScalar(kWallHeight / 2)));
+  movers_[j]->getMotionState()->setWorldTransform(t);
+  movers_[j]->setWorldTransform(t);
+}
+
+void Arena::glide_mover(int j, Cell to, double seconds) {
+  Glide& g = glides_[j];
+  btTransform now;
+  movers_[j]->getMotionState()->getWorldTransform(now);
+  g.from_x = now.getOrigin().x();
+  g.from_y = now.getOrigin().y();
+  g.to_x = centre_x(to.x);
+  g.to_y = centre_y(to.y);
+  g.start = time_;
+  g.duration = seconds;
+}
+
+void Arena::step() {
+  // kinematic movers: a straight glide between cell centres, pushed into the motion state
+  for (std::size_t j = 0; j < movers_.size(); ++j) {
+    const Glide& g = glides_[j];
+    const double u = g.duration <= 0.0 ? 1.0 : std::clamp((time_ + kStep - g.start) / g.duration, 0.0, 1.0);
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(btScalar(g.from_x + u * (g.to_x - g.from_x)), btScalar(g.from_y + u * (g.to_y - g.from_y)),
+                          btScalar(kWallHeight / 2)));
+    movers_[j]->getMotionState()->setWorldTransform(t);
+  }
+  world_->stepSimulation(btScalar(kStep), 1, btScalar(kStep));
+  time_ += kStep;
+}
+
+BodyKind Arena::kind_of(const btCollisionObject* body) const {
+  for (const auto& [b, k] : kinds_)
+    if (b == body) return k;
+  return BodyKind::robot;
+}
+
+void Arena::register_robot_body(const btCollisionObject* body) { kinds_.push_back({body, BodyKind::robot}); }
+
+}  // namespace swarmnav::physics

@@ -1,0 +1,78 @@
+// Arena: the Bullet twin of a cell world (DESIGN §4): a floor, four walls, a static box per
+// fixed obstacle and a kinematic box per moving obstacle. The only module that sees Bullet.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/world_def.hpp"
+
+class btBroadphaseInterface;
+class btCollisionDispatcher;
+class btCollisionObject;
+class btCollisionShape;
+class btDefaultCollisionConfiguration;
+class btDiscreteDynamicsWorld;
+class btRigidBody;
+class btSequentialImpulseConstraintSolver;
+
+namespace swarmnav::physics {
+
+// one fixed physics time step, set here and nowhere else (DESIGN §2)
+inline constexpr double kStepHz = 240.0;
+inline constexpr double kStep = 1.0 / kStepHz;
+inline constexpr double kWallHeight = 0.3;  // metres; obstacles are as tall
+
+// what a body in the arena is, for the contact monitor
+enum class BodyKind { floor, wall, obstacle, mover, robot };
+
+class Arena {
+ public:
+  // a fresh world for one run: the solver is seeded, one thread, fixed step
+  Arena(const WorldDef& world, unsigned solver_seed);
+  ~Arena();
+  Arena(const Arena&) = delete;
+  Arena& operator=(const Arena&) = delete;
+
+  btDiscreteDynamicsWorld& world() { return *world_; }
+  double cell_size() const { return cell_; }
+  int size() const { return size_; }
+  // the centre of cell (x, y) on the floor, in metres
+  double centre_x(int x) const { return (x + 0.5) * cell_; }
+  double centre_y(int y) const { return (y + 0.5) * cell_; }
+
+  // moving obstacle j glides to the centre of cell c over `seconds` (kinematic: it pushes)
+  void glide_mover(int j, Cell to, double seconds);
+  void place_mover(int j, Cell at);
+  // advances kinematic movers and the world by one fixed step
+  void step();
+  double time() const { return time_; }
+
+  // the kind of a collision object (robot bodies are registered by their owner)
+  BodyKind kind_of(const btCollisionObject* body) const;
+  void register_robot_body(const btCollisionObject* body);
+  // adds a box the world file does not know about (tests: the reward comes from contacts)
+  void add_static_box(double x, double y, double half_x, double half_y);
+
+ private:
+  btRigidBody* add_box(double x, double y, double z, double hx, double hy, double hz, double mass, BodyKind kind);
+
+  struct Glide {
+    double from_x, from_y, to_x, to_y, start, duration;
+  };
+  int size_;
+  double cell_;
+  double time_ = 0.0;
+  std::unique_ptr<btDefaultCollisionConfiguration> config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::vector<std::pair<const btCollisionObject*, BodyKind>> kinds_;
+  std::vector<btRigidBody*> movers_;
+  std::vector<Glide> glides_;
+};
+
+}  // namespace swarmnav::physics

@@ -1,0 +1,135 @@
+#include "physics/diff_drive.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmnav::physics {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+btVector3 v3(double x, double y, double z) { return btVector3(btScalar(x), btScalar(y), btScalar(z)); }
+
+std::unique_ptr<btRigidBody> make_body(btCollisionShape* shape, double mass, const btTransform& at, double friction) {
+  btVector3 inertia(0, 0, 0);
+  shape->calculateLocalInertia(btScalar(mass), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), new btDefaultMotionState(at), shape, inertia);
+  info.m_friction = btScalar(friction);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies ignore their motors
+  return body;
+}
+}  // namespace
+
+double wrap_angle(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a < -kPi) a += 2 * kPi;
+  return a;
+}
+
+DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start)
+    : arena_(&arena), def_(def), max_wheel_speed_(def.max_speed / def.wheel_radius) {
+  const double z0 = def.clearance + def.chassis_height / 2;  // chassis centre above the floor
+  // the chassis box and the caster ball under its rear, one rigid body
+  chassis_shape_ = std::make_unique<btCompoundShape>();
+  shapes_.push_back(std::make_unique<btBoxShape>(v3(def.chassis_length / 2, def.chassis_width / 2, def.chassis_height / 2)));
+  btTransform local;
+  local.setIdentity();
+  chassis_shape_->addChildShape(local, shapes_.back().get());
+  shapes_.push_back(std::make_unique<btSphereShape>(btScalar(def.caster_radius)));
+  local.setOrigin(v3(-(def.chassis_length / 2 - def.caster_radius), 0, def.caster_radius - z0));
+  chassis_shape_->addChildShape(local, shapes_.back().get());
+
+  btTransform at;
+  at.setIdentity();
+  at.setOrigin(v3(start.x, start.y, z0));
+  at.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(start.heading)));
+  // the chassis touches the floor only through the caster: its friction is the caster's
+  chassis_ = make_body(chassis_shape_.get(), def.chassis_mass, at, def.caster_friction);
+  arena.world().addRigidBody(chassis_.get());
+  arena.register_robot_body(chassis_.get());
+
+  // wheels: cylinders about the axle (local y), at +-track/2 beside the centre, axle at radius
+  shapes_.push_back(std::make_unique<btCylinderShape>(v3(def.wheel_radius, def.wheel_width / 2, def.wheel_radius)));
+  btCollisionShape* wheel_shape = shapes_.back().get();
+  for (int side = 0; side < 2; ++side) {
+    const double offset = (side == 0 ? 1.0 : -1.0) * def.track / 2;  // left is +y in the robot frame
+    btTransform w = at * btTransform(btQuaternion::getIdentity(), v3(0, offset, def.wheel_radius - z0));
+    wheels_[side] = make_body(wheel_shape, def.wheel_mass, w, def.wheel_friction);
+    arena.world().addRigidBody(wheels_[side].get());
+    arena.register_robot_body(wheels_[side].get());
+    hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(0, offset, def.wheel_radius - z0),
+                                                        v3(0, 0, 0), v3(0, 1, 0), v3(0, 1, 0));
+    arena.world().addConstraint(hinges_[side].get(), true);  // no collisions between the joined bodies
+  }
+  set_wheel_speeds(0, 0);
+}
+
+DiffDriveRobot::~DiffDriveRobot() {
+  for (auto& h : hinges_) arena_->world().removeConstraint(h.get());
+  for (auto& w : wheels_) {
+    arena_->world().removeRigidBody(w.get());
+    delete w->getMotionState();
+  }
+  arena_->world().removeRigidBody(chassis_.get());
+  delete chassis_->getMotionState();
+}
+
+void DiffDriveRobot::set_wheel_speeds(double left, double right) {
+  // rolling forward (+x) turns a wheel about +y, but Bullet's hinge motor drives the chassis
+  // (body A) relative to the wheel (body B): measured, a positive target rolls backwards,
+  // so the target is the negated wheel speed (tested: DiffDrive.PositiveWheelSpeedsDriveForward)
+  const double limit = max_wheel_speed_;
+  const double impulse = def_.max_wheel_torque * kStep;
+  hinges_[0]->enableAngularMotor(true, btScalar(-std::clamp(left, -limit, limit)), btScalar(impulse));
+  hinges_[1]->enableAngularMotor(true, btScalar(-std::clamp(right, -limit, limit)), btScalar(impulse));
+}
+
+void DiffDriveRobot::drive(double speed, double turn_rate) {
+  speed = std::clamp(speed, -def_.max_speed, def_.max_speed);
+  turn_rate = std::clamp(turn_rate, -def_.max_turn_rate, def_.max_turn_rate);
+  const double half = def_.track / 2;
+  set_wheel_speeds((speed - turn_rate * half) / def_.wheel_radius, (speed + turn_rate * half) / def_.wheel_radius);
+}
+
+Pose DiffDriveRobot::pose() const {
+  const btTransform& t = chassis_->getWorldTransform();
+  const btVector3 forward = t.getBasis() * btVector3(1, 0, 0);
+  return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(forward.y()), double(forward.x()))};
+}
+
+double DiffDriveRobot::speed() const {
+  const btVector3 v = chassis_->getLinearVelocity();
+  return std::hypot(double(v.x()), double(v.y()));
+}
+
+double DiffDriveRobot::turn_rate() const { return chassis_->getAngularVelocity().z(); }
+
+bool DiffDriveRobot::owns(const void* body) const {
+  return body == chassis_.get() || body == wheels_[0].get() || body == wheels_[1].get();
+}
+
+void DiffDriveRobot::teleport(Pose at) {
+  const double z0 = def_.clearance + def_.chassis_height / 2;
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(v3(at.x, at.y, z0));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(at.heading)));
+  chassis_->setWorldTransform(t);
+  chassis_->getMotionState()->setWorldTransform(t);
+  for (int side = 0; side < 2; ++side) {
+    const double offset = (side == 0 ? 1.0 : -1.0) * def_.track / 2;
+    const btTransform w = t * btTransform(btQuaternion::getIdentity(), v3(0, offset, def_.wheel_radius - z0));
+    wheels_[side]->setWorldTransform(w);
+    wheels_[side]->getMotionState()->setWorldTransform(w);
+  }
+  for (btRigidBody* b : {chassis_.get(), wheels_[0].get(), wheels_[1].get()}) {
+    b->setLinearVelocity(btVector3(0, 0, 0));
+    b->setAngularVelocity(btVector3(0, 0, 0));
+    b->clearForces();
+  }
+  set_wheel_speeds(0, 0);
+}
+
+}  // namespace swarmnav::physics

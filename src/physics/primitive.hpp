@@ -1,0 +1,42 @@
+// a motion primitive: one cardinal action as a robot executes it (DESIGN §4): turn in place to
+// the heading, drive to the target slot with heading correction, align, settle. Targets are
+// slot positions, never the robot's last pose, so errors do not accumulate.
+#pragma once
+
+#include "physics/diff_drive.hpp"
+
+namespace swarmnav::physics {
+
+struct PrimitiveParams {
+  double turn_gain = 8.0;         // rad/s per rad of heading error
+  double drive_gain = 4.0;        // m/s per m of distance left
+  double steer_gain = 6.0;        // rad/s per rad of bearing error while driving
+  double position_tolerance = 0.002;   // m: driving ends inside it
+  double heading_tolerance = 0.004;    // rad: turning ends inside it (0.23 degrees)
+  double settle_speed = 0.002;    // m/s and rad/s below which the robot is at rest
+  double timeout = 10.0;          // s of simulated time
+};
+
+enum class PrimitiveStatus { running, arrived, timeout };
+
+class MotionPrimitive {
+ public:
+  MotionPrimitive() = default;
+  explicit MotionPrimitive(const PrimitiveParams& p) : params_(p) {}
+
+  // a new target: the slot's position and the action's heading
+  void start(Pose target, double now);
+  // one physics step: commands the wheels; arrived once at rest within tolerance
+  PrimitiveStatus update(DiffDriveRobot& robot, double now);
+  Pose target() const { return target_; }
+
+ private:
+  enum class Phase { turn, drive, align, settle };
+  PrimitiveParams params_;
+  Pose target_;
+  Phase phase_ = Phase::settle;
+  double started_ = 0.0;
+  int still_steps_ = 0;
+};
+
+}  // namespace swarmnav::physics

@@ -1,0 +1,56 @@
+#include "physics/primitive.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/robot_json.hpp"
+
+using namespace swarmnav;
+using namespace swarmnav::physics;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+RobotDef burger() { return load_robot(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json"); }
+
+// runs one primitive to its end; returns the steps it took
+int run(Arena& arena, DiffDriveRobot& robot, MotionPrimitive& m, Pose target) {
+  m.start(target, arena.time());
+  for (int k = 1; k < 100000; ++k) {
+    arena.step();
+    if (m.update(robot, arena.time()) != PrimitiveStatus::running) return k;
+  }
+  return -1;
+}
+}  // namespace
+
+TEST(DiffDrive, PositiveWheelSpeedsDriveForward) {
+  // the trap of hinge motors: a positive target may turn the wheel backwards with one body order
+  Arena arena(default_world(3), 1);
+  DiffDriveRobot robot(arena, burger(), {0.75, 0.75, 0.0});
+  for (int k = 0; k < 240; ++k) {
+    robot.drive(0.1, 0.0);
+    arena.step();
+  }
+  const Pose p = robot.pose();
+  EXPECT_GT(p.x, 0.75 + 0.05);  // one second at up to 0.1 m/s, after the start-up
+  EXPECT_NEAR(p.y, 0.75, 0.01);
+  EXPECT_NEAR(robot.speed(), 0.1, 0.01);
+}
+
+TEST(Primitive, EndsWithinFiveMillimetresAndOneDegreeOfTheSlot) {
+  Arena arena(default_world(3), 1);
+  DiffDriveRobot robot(arena, burger(), {0.75, 0.75, 0.0});
+  MotionPrimitive m;
+  // up, left, down, right around the room and back: each from the previous slot
+  const Pose targets[] = {{0.75, 1.25, kPi / 2}, {0.25, 1.25, kPi}, {0.25, 0.75, -kPi / 2}, {0.75, 0.75, 0.0}};
+  for (const Pose& t : targets) {
+    const int steps = run(arena, robot, m, t);
+    ASSERT_GT(steps, 0);
+    const Pose p = robot.pose();
+    EXPECT_LT(std::hypot(p.x - t.x, p.y - t.y), 0.005) << t.x << "," << t.y;
+    EXPECT_LT(std::abs(wrap_angle(p.heading - t.heading)), kPi / 180) << t.heading;
+    // a 0.5 m move at 0.22 m/s and a turn take some seconds, not more than the timeout
+    EXPECT_LT(steps * kStep, 10.0);
+  }
+}
