@@ -27,6 +27,7 @@ swarmnav_test(learn_tests
   learn/params_test.cpp
   learn/trainer_test.cpp)
 swarmnav_test(physics_tests
+  physics/physics_env_test.cpp
   physics/primitive_test.cpp)
 target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 

@@ -61,6 +61,26 @@ void GridEnv::reset_frozen(int goal_cell) {
   if (!model_->own_goals()) set_goal(goal_cell);
 }
 
+void GridEnv::place_agents(std::span<const int> cells, std::span<const std::uint8_t> arrived) {
+  ++steps_;
+  for (int i = 0; i < agent_count(); ++i) {
+    if (!searching_[i]) continue;
+    --agents_at_[cells_[i]];
+    cells_[i] = cells[i];
+    ++agents_at_[cells_[i]];
+    if (arrived[i]) {
+      AgentStep ignored;
+      arrive(i, ignored);
+    }
+  }
+}
+
+void GridEnv::advance_world() {
+  if (frozen_) return;
+  if (!movers_.empty()) move_obstacles();
+  if (model_->goal_motion == GoalMotion::per_step) move_goal();
+}
+
 void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out) {
   const GridModel& m = *model_;
   // one agent per cell: moves resolve in agent order against cells held or just taken,

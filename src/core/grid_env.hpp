@@ -33,6 +33,11 @@ class GridEnv {
   // actions[i] of every agent still searching; out[i] is written for those agents only
   void step(std::span<const Action> actions, std::span<AgentStep> out);
 
+  // for a physical twin that moves the agents itself: take their cells as measured, mark who
+  // has arrived, then let the obstacles (and a per-step goal) move as after a grid step
+  void place_agents(std::span<const int> cells, std::span<const std::uint8_t> arrived);
+  void advance_world();
+
   int agent_count() const { return static_cast<int>(cells_.size()); }
   int state_count() const { return model_->state_count(); }
   int cell(int agent) const { return cells_[agent]; }
@@ -107,9 +112,7 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
       else o.reward = m.rewards.step;
     }
   }
-  if (frozen_) return;
-  if (!movers_.empty()) move_obstacles();
-  if (m.goal_motion == GoalMotion::per_step) move_goal();
+  advance_world();
 }
 
 }  // namespace swarmnav

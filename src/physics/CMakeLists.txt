@@ -2,6 +2,7 @@
 add_library(swarmnav_physics
   arena.cpp
   diff_drive.cpp
+  physics_env.cpp
   primitive.cpp)
 target_link_libraries(swarmnav_physics PUBLIC swarmnav::core PRIVATE PkgConfig::BULLET swarmnav_warnings)
 add_library(swarmnav::physics ALIAS swarmnav_physics)

@@ -54,7 +54,7 @@ btRigidBody* Arena::add_box(double x, double y, double z, double hx, double hy, 
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   btRigidBody* body = bodies_.back().get();
   world_->addRigidBody(body);
-  kinds_.push_back({body, kind});
+  kinds_.push_back({body, kind, -1});
   return body;
 }
 
@@ -102,11 +102,41 @@ void Arena::step() {
 }
 
 BodyKind Arena::kind_of(const btCollisionObject* body) const {
-  for (const auto& [b, k] : kinds_)
-    if (b == body) return k;
-  return BodyKind::robot;
+  for (const Known& k : kinds_)
+    if (k.body == body) return k.kind;
+  return BodyKind::floor;
 }
 
-void Arena::register_robot_body(const btCollisionObject* body) { kinds_.push_back({body, BodyKind::robot}); }
+int Arena::robot_of(const btCollisionObject* body) const {
+  for (const Known& k : kinds_)
+    if (k.body == body) return k.robot;
+  return -1;
+}
+
+void Arena::register_robot_body(const btCollisionObject* body, int robot) { kinds_.push_back({body, BodyKind::robot, robot}); }
+
+void Arena::collect_contacts(Contacts& out) const {
+  std::fill(out.hit.begin(), out.hit.end(), 0);
+  std::fill(out.touched.begin(), out.touched.end(), 0);
+  for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+    bool penetrating = false;
+    for (int c = 0; c < manifold->getNumContacts() && !penetrating; ++c)
+      penetrating = manifold->getContactPoint(c).getDistance() < 0.0f;
+    if (!penetrating) continue;
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const int ra = robot_of(a), rb = robot_of(b);
+    if (ra >= 0 && rb >= 0) {
+      if (ra != rb) out.touched[ra] = out.touched[rb] = 1;
+      continue;
+    }
+    // a robot against a wall, a fixed or a moving obstacle (the floor does not count)
+    const int robot = ra >= 0 ? ra : rb;
+    const BodyKind other = kind_of(ra >= 0 ? b : a);
+    if (robot >= 0 && (other == BodyKind::wall || other == BodyKind::obstacle || other == BodyKind::mover))
+      out.hit[robot] = 1;
+  }
+}
 
 }  // namespace swarmnav::physics

@@ -2,6 +2,7 @@
 // fixed obstacle and a kinematic box per moving obstacle. The only module that sees Bullet.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -48,9 +49,18 @@ class Arena {
   void step();
   double time() const { return time_; }
 
-  // the kind of a collision object (robot bodies are registered by their owner)
+  // the kind of a collision object (robot bodies are registered by their owner), and for a
+  // robot body the index its owner gave
   BodyKind kind_of(const btCollisionObject* body) const;
-  void register_robot_body(const btCollisionObject* body);
+  int robot_of(const btCollisionObject* body) const;
+  void register_robot_body(const btCollisionObject* body, int robot);
+
+  // the contacts of this step: manifold points with negative distance (DESIGN §4)
+  struct Contacts {
+    std::vector<std::uint8_t> hit;       // robot i touched a wall or an obstacle
+    std::vector<std::uint8_t> touched;   // robot i touched another robot (logged, not penalised)
+  };
+  void collect_contacts(Contacts& out) const;
   // adds a box the world file does not know about (tests: the reward comes from contacts)
   void add_static_box(double x, double y, double half_x, double half_y);
 
@@ -70,7 +80,12 @@ class Arena {
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
-  std::vector<std::pair<const btCollisionObject*, BodyKind>> kinds_;
+  struct Known {
+    const btCollisionObject* body;
+    BodyKind kind;
+    int robot;  // -1 unless kind is robot
+  };
+  std::vector<Known> kinds_;
   std::vector<btRigidBody*> movers_;
   std::vector<Glide> glides_;
 };

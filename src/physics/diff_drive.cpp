@@ -28,7 +28,7 @@ double wrap_angle(double a) {
   return a;
 }
 
-DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start)
+DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index)
     : arena_(&arena), def_(def), max_wheel_speed_(def.max_speed / def.wheel_radius) {
   const double z0 = def.clearance + def.chassis_height / 2;  // chassis centre above the floor
   // the chassis box and the caster ball under its rear, one rigid body
@@ -48,7 +48,7 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start)
   // the chassis touches the floor only through the caster: its friction is the caster's
   chassis_ = make_body(chassis_shape_.get(), def.chassis_mass, at, def.caster_friction);
   arena.world().addRigidBody(chassis_.get());
-  arena.register_robot_body(chassis_.get());
+  arena.register_robot_body(chassis_.get(), index);
 
   // wheels: cylinders about the axle (local y), at +-track/2 beside the centre, axle at radius
   shapes_.push_back(std::make_unique<btCylinderShape>(v3(def.wheel_radius, def.wheel_width / 2, def.wheel_radius)));
@@ -58,7 +58,7 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start)
     btTransform w = at * btTransform(btQuaternion::getIdentity(), v3(0, offset, def.wheel_radius - z0));
     wheels_[side] = make_body(wheel_shape, def.wheel_mass, w, def.wheel_friction);
     arena.world().addRigidBody(wheels_[side].get());
-    arena.register_robot_body(wheels_[side].get());
+    arena.register_robot_body(wheels_[side].get(), index);
     hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(0, offset, def.wheel_radius - z0),
                                                         v3(0, 0, 0), v3(0, 1, 0), v3(0, 1, 0));
     arena.world().addConstraint(hinges_[side].get(), true);  // no collisions between the joined bodies

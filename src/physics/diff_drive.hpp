@@ -22,7 +22,8 @@ struct Pose {
 
 class DiffDriveRobot {
  public:
-  DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start);
+  // `index` names the robot in the arena's contact reports
+  DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index = 0);
   ~DiffDriveRobot();
   DiffDriveRobot(const DiffDriveRobot&) = delete;
   DiffDriveRobot& operator=(const DiffDriveRobot&) = delete;

@@ -5,8 +5,19 @@
 
 namespace swarmnav::physics {
 
-void MotionPrimitive::start(Pose target, double now) {
+namespace {
+// a proportional turn command that never falls into the wheels' friction deadband, and stops
+// inside the tolerance
+double turn_command(double gain, double error, double floor, double tolerance) {
+  if (std::abs(error) < tolerance) return 0.0;
+  const double w = gain * error;
+  return std::abs(w) < floor ? std::copysign(floor, error) : w;
+}
+}  // namespace
+
+void MotionPrimitive::start(Pose target, double now, bool reverse) {
   target_ = target;
+  reverse_ = reverse;
   phase_ = Phase::turn;
   started_ = now;
   still_steps_ = 0;
@@ -22,26 +33,33 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
   const double distance = std::hypot(dx, dy);
   switch (phase_) {
     case Phase::turn: {
+      // backing out: no turn, straight to the drive phase
+      if (reverse_ && distance > 4 * params_.position_tolerance) {
+        phase_ = Phase::drive;
+        break;
+      }
       // face the target slot (or, when already on it, the action's heading)
       const double want = distance > 4 * params_.position_tolerance ? std::atan2(dy, dx) : target_.heading;
       const double e = wrap_angle(want - p.heading);
-      robot.drive(0, params_.turn_gain * e);
+      robot.drive(0, turn_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
       if (std::abs(e) < params_.heading_tolerance && std::abs(robot.turn_rate()) < 0.05)
         phase_ = distance > 4 * params_.position_tolerance ? Phase::drive : Phase::align;
       break;
     }
     case Phase::drive: {
       // forward along the heading, slowing into the slot, steering onto the bearing
+      // (backing up, the same with the tail as the nose)
       const double along = dx * std::cos(p.heading) + dy * std::sin(p.heading);
-      const double bearing = wrap_angle(std::atan2(dy, dx) - p.heading);
+      const double nose = reverse_ && along < 0 ? p.heading + 3.14159265358979323846 : p.heading;
+      const double bearing = wrap_angle(std::atan2(dy, dx) - nose);
       const double steer = distance > 0.02 ? params_.steer_gain * bearing : 0.0;
       robot.drive(params_.drive_gain * along, steer);
-      if (along < params_.position_tolerance) phase_ = Phase::align;
+      if (std::abs(along) < params_.position_tolerance || (!reverse_ && along < 0)) phase_ = Phase::align;
       break;
     }
     case Phase::align: {
       const double e = wrap_angle(target_.heading - p.heading);
-      robot.drive(0, params_.turn_gain * e);
+      robot.drive(0, turn_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
       if (std::abs(e) < params_.heading_tolerance) phase_ = Phase::settle;
       break;
     }

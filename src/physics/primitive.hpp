@@ -12,7 +12,8 @@ struct PrimitiveParams {
   double drive_gain = 4.0;        // m/s per m of distance left
   double steer_gain = 6.0;        // rad/s per rad of bearing error while driving
   double position_tolerance = 0.002;   // m: driving ends inside it
-  double heading_tolerance = 0.004;    // rad: turning ends inside it (0.23 degrees)
+  double heading_tolerance = 0.005;    // rad: turning ends inside it (0.29 degrees)
+  double min_turn_rate = 0.08;    // rad/s: below it the wheels' static friction wins
   double settle_speed = 0.002;    // m/s and rad/s below which the robot is at rest
   double timeout = 10.0;          // s of simulated time
 };
@@ -24,8 +25,9 @@ class MotionPrimitive {
   MotionPrimitive() = default;
   explicit MotionPrimitive(const PrimitiveParams& p) : params_(p) {}
 
-  // a new target: the slot's position and the action's heading
-  void start(Pose target, double now);
+  // a new target: the slot's position and the action's heading; with `reverse`, a target
+  // behind the robot is reached backing up (after a collision, where there is no room to turn)
+  void start(Pose target, double now, bool reverse = false);
   // one physics step: commands the wheels; arrived once at rest within tolerance
   PrimitiveStatus update(DiffDriveRobot& robot, double now);
   Pose target() const { return target_; }
@@ -37,6 +39,7 @@ class MotionPrimitive {
   Phase phase_ = Phase::settle;
   double started_ = 0.0;
   int still_steps_ = 0;
+  bool reverse_ = false;
 };
 
 }  // namespace swarmnav::physics

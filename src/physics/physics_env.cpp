@@ -1,0 +1,143 @@
+#include "physics/physics_env.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmnav::physics {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGlideSeconds = 0.5;  // a moving obstacle's glide to its next cell
+double heading_of(Action a) {
+  switch (a) {
+    case Action::up: return kPi / 2;
+    case Action::down: return -kPi / 2;
+    case Action::left: return kPi;
+    case Action::right: return 0.0;
+  }
+  return 0.0;
+}
+}  // namespace
+
+double slot_side(int robots, double cell_size) {
+  const int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max(1, robots)))));
+  return cell_size / k;
+}
+
+Slot slot_of(int robot, int robots, double cell_size) {
+  const int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max(1, robots)))));
+  const double side = cell_size / k;
+  return {((robot % k) + 0.5) * side - cell_size / 2, ((robot / k) + 0.5) * side - cell_size / 2};
+}
+
+PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents,
+                       std::uint64_t seed, std::uint64_t run, const PrimitiveParams& primitive)
+    : model_(&model),
+      arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
+      shadow_(model, agents, seed, run),
+      primitives_(agents, MotionPrimitive(primitive)) {
+  contacts_.hit.assign(agents, 0);
+  contacts_.touched.assign(agents, 0);
+  const std::vector<int> starts = model.start_cells(agents);
+  for (int i = 0; i < agents; ++i)
+    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, robot, slot_pose(i, starts[i], 0.0), i));
+}
+
+Pose PhysicsEnv::slot_pose(int agent, int cell, double heading) const {
+  const Cell c = model_->grid.cell(cell);
+  const Slot s = slot_of(agent, agent_count(), arena_.cell_size());
+  return {arena_.centre_x(c.x) + s.dx, arena_.centre_y(c.y) + s.dy, heading};
+}
+
+int PhysicsEnv::discretize(Pose p) const {
+  const int n = model_->grid.n;
+  const int x = std::clamp(static_cast<int>(std::floor(p.x / arena_.cell_size())), 0, n - 1);
+  const int y = std::clamp(static_cast<int>(std::floor(p.y / arena_.cell_size())), 0, n - 1);
+  return model_->grid.index({x, y});
+}
+
+void PhysicsEnv::place_robots_at_start() {
+  // a new attempt puts every robot back on its start slot at rest, facing +x
+  for (int i = 0; i < agent_count(); ++i) robots_[i]->teleport(slot_pose(i, shadow_.cell(i), 0.0));
+  for (std::size_t j = 0; j < model_->mover_starts.size(); ++j)
+    arena_.place_mover(static_cast<int>(j), model_->grid.cell(model_->mover_starts[j]));
+}
+
+void PhysicsEnv::reset() {
+  shadow_.reset();
+  place_robots_at_start();
+}
+
+void PhysicsEnv::reset_frozen(int goal_cell) {
+  shadow_.reset_frozen(goal_cell);
+  place_robots_at_start();
+}
+
+void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
+  const int n = agent_count();
+  std::vector<std::uint8_t> active(n, 0), hit(n, 0), done(n, 1);
+  std::vector<int> from(n);
+  // every searching robot starts its primitive towards its slot in the cell its action names
+  // (outside the grid or in an obstacle too: the contact, not the cell model, decides)
+  for (int i = 0; i < n; ++i) {
+    if (!searching(i)) continue;
+    active[i] = 1;
+    done[i] = 0;
+    from[i] = cell(i);
+    const Cell c = model_->grid.cell(from[i]);
+    const Cell to = moved(c, actions[i]);
+    const double heading = heading_of(actions[i]);
+    const Slot s = slot_of(i, n, arena_.cell_size());
+    primitives_[i].start({arena_.centre_x(to.x) + s.dx, arena_.centre_y(to.y) + s.dy, heading}, arena_.time());
+    ++stats_.primitives;
+  }
+  // all primitives run at once, one fixed step at a time, until every one has ended
+  while (std::find(done.begin(), done.end(), 0) != done.end()) {
+    arena_.step();
+    ++stats_.physics_steps;
+    arena_.collect_contacts(contacts_);
+    for (int i = 0; i < n; ++i) {
+      if (done[i]) continue;
+      stats_.robot_contacts += contacts_.touched[i];
+      if (contacts_.hit[i] && !hit[i]) {
+        // a collision: back to the slot of the cell it left, still facing the same way
+        hit[i] = 1;
+        ++stats_.collisions;
+        primitives_[i].start(slot_pose(i, from[i], primitives_[i].target().heading), arena_.time(), true);
+      }
+      const PrimitiveStatus status = primitives_[i].update(*robots_[i], arena_.time());
+      if (status == PrimitiveStatus::running) continue;
+      done[i] = 1;
+      stats_.timeouts += status == PrimitiveStatus::timeout;
+    }
+  }
+  // the learner's state is the discretizer's reading of the real pose
+  std::vector<int> cells(n);
+  std::vector<std::uint8_t> arrived(n, 0);
+  for (int i = 0; i < n; ++i) {
+    cells[i] = active[i] ? discretize(robots_[i]->pose()) : cell(i);
+    if (!active[i]) continue;
+    AgentStep& o = out[i];
+    o.cell = cells[i];
+    arrived[i] = !hit[i] && cells[i] == shadow_.goal_of(i);
+    o.arrived = arrived[i] != 0;
+    o.reward = hit[i] ? model_->rewards.collision : o.arrived ? model_->rewards.goal : model_->rewards.step;
+  }
+  shadow_.place_agents(cells, arrived);
+  shadow_.advance_world();
+  glide_obstacles();
+}
+
+void PhysicsEnv::glide_obstacles() {
+  if (model_->mover_starts.empty()) return;
+  const std::vector<int>& now = shadow_.obstacle_cells();
+  for (std::size_t j = 0; j < now.size(); ++j) arena_.glide_mover(static_cast<int>(j), model_->grid.cell(now[j]), kGlideSeconds);
+  // the robots hold still while the obstacles glide (never onto a robot's cell)
+  for (int k = 0; k < static_cast<int>(kGlideSeconds * kStepHz) + 1; ++k) {
+    for (auto& r : robots_) r->drive(0, 0);
+    arena_.step();
+    ++stats_.physics_steps;
+  }
+}
+
+}  // namespace swarmnav::physics

@@ -1,0 +1,77 @@
+// PhysicsEnv: the cell world executed by differential-drive robots, with GridEnv's step
+// contract (DESIGN §1). All robots run their primitives at once; the state each learner gets
+// is the discretizer's reading of its robot's real pose; a contact with a wall or an obstacle
+// during a primitive is the collision (-100) and the robot drives back to its slot in the cell
+// it left. Obstacles and a moving goal follow the cell model (a GridEnv kept in sync).
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/grid_env.hpp"
+#include "core/robot_def.hpp"
+#include "physics/arena.hpp"
+#include "physics/diff_drive.hpp"
+#include "physics/primitive.hpp"
+
+namespace swarmnav::physics {
+
+struct PhysicsStats {
+  std::int64_t primitives = 0;
+  std::int64_t collisions = 0;      // robot against wall or obstacle
+  std::int64_t robot_contacts = 0;  // robot against robot (not penalised)
+  std::int64_t timeouts = 0;
+  std::int64_t physics_steps = 0;
+};
+
+// the slot of robot i of n in a cell: a ceil(sqrt(n))^2 lattice, its centre for a lone robot
+struct Slot {
+  double dx, dy;  // offset from the cell centre, metres
+};
+Slot slot_of(int robot, int robots, double cell_size);
+// the side of a slot square, for the size check of DESIGN §4
+double slot_side(int robots, double cell_size);
+
+class PhysicsEnv {
+ public:
+  PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents, std::uint64_t seed,
+             std::uint64_t run, const PrimitiveParams& primitive = {});
+
+  void reset();
+  void reset_frozen(int goal_cell);
+  void step(std::span<const Action> actions, std::span<AgentStep> out);
+
+  // the cell-model view, exactly as GridEnv's
+  int agent_count() const { return shadow_.agent_count(); }
+  int state_count() const { return shadow_.state_count(); }
+  int cell(int agent) const { return shadow_.cell(agent); }
+  bool searching(int agent) const { return shadow_.searching(agent); }
+  int searching_count() const { return shadow_.searching_count(); }
+  int goal() const { return shadow_.goal(); }
+  int steps() const { return shadow_.steps(); }
+  const GridModel& model() const { return shadow_.model(); }
+
+  // the physical view
+  Pose pose(int agent) const { return robots_[agent]->pose(); }
+  const PhysicsStats& stats() const { return stats_; }
+  double sim_time() const { return arena_.time(); }
+  Arena& arena() { return arena_; }
+  // the cell a pose is in (clamped into the grid)
+  int discretize(Pose p) const;
+
+ private:
+  Pose slot_pose(int agent, int cell, double heading) const;
+  void place_robots_at_start();
+  void glide_obstacles();
+
+  const GridModel* model_;
+  Arena arena_;
+  GridEnv shadow_;
+  std::vector<std::unique_ptr<DiffDriveRobot>> robots_;
+  std::vector<MotionPrimitive> primitives_;
+  Arena::Contacts contacts_;
+  PhysicsStats stats_;
+};
+
+}  // namespace swarmnav::physics

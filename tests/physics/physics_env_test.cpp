@@ -1,0 +1,101 @@
+#include "physics/physics_env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "../core/test_worlds.hpp"
+#include "io/robot_json.hpp"
+#include "learn/evaluate.hpp"
+#include "learn/trainer.hpp"
+
+using namespace swarmnav;
+using namespace swarmnav::physics;
+
+namespace {
+RobotDef burger() { return load_robot(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json"); }
+
+AgentStep step1(PhysicsEnv& env, Action a) {
+  AgentStep out;
+  env.step(std::span<const Action>(&a, 1), std::span<AgentStep>(&out, 1));
+  return out;
+}
+}  // namespace
+
+TEST(PhysicsEnv, RewardsComeFromTheRobotsMotionAndContacts) {
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  const GridModel m = GridModel::build(w);
+  PhysicsEnv env(w, m, burger(), 1, 1, 0);
+  env.reset();
+  // a free move: the robot drives into (0,1)
+  AgentStep o = step1(env, Action::up);
+  EXPECT_EQ(o.cell, m.grid.index({0, 1}));
+  EXPECT_EQ(o.reward, -1.0);
+  const Pose p = env.pose(0);
+  EXPECT_NEAR(p.x, 0.25, 0.005);
+  EXPECT_NEAR(p.y, 0.75, 0.005);
+  // into the left wall: a contact, -100, and back in the cell it left
+  o = step1(env, Action::left);
+  EXPECT_EQ(o.reward, -100.0);
+  EXPECT_EQ(o.cell, m.grid.index({0, 1}));
+  EXPECT_EQ(env.stats().collisions, 1);
+  const Pose back = env.pose(0);
+  EXPECT_NEAR(back.x, 0.25, 0.005);
+  EXPECT_NEAR(back.y, 0.75, 0.005);
+}
+
+TEST(PhysicsEnv, ABoxOnlyInTheArenaIsACollision) {
+  // the world file knows nothing of it: the -100 comes from the contact, not from the grid
+  const WorldDef w = default_world(4);
+  const GridModel m = GridModel::build(w);
+  PhysicsEnv env(w, m, burger(), 1, 1, 0);
+  env.reset();
+  env.arena().add_static_box(0.75, 0.25, 0.2, 0.2);  // in cell (1, 0)
+  const AgentStep o = step1(env, Action::right);
+  EXPECT_EQ(o.reward, -100.0);
+  EXPECT_EQ(o.cell, m.grid.index({0, 0}));
+}
+
+TEST(PhysicsEnv, AGridTrainedPolicyDrivesTheOptimalPathWithoutCollisions) {
+  for (const char* name : {"case-1a", "case-1c"}) {
+    const WorldDef w = fixtures::thesis_world(name);
+    const GridModel m = GridModel::build(w);
+    GridEnv grid(m, 1, 1, 0);
+    Trainer<GridEnv> t(*find_algorithm("q"), LearnParams{}, 1, m.state_count(), 1, 0);
+    RunLog log;
+    t.train(grid, 2500, 5000, log);
+    ASSERT_EQ(greedy_makespan(grid, t.tables(), m.goal_cells[0], 5000).length, 18);
+    PhysicsEnv env(w, m, burger(), 1, 1, 0);
+    const GreedyWalk walk = greedy_walk(env, TablePolicy{t.tables()}, m.goal_cells[0], 5000);
+    EXPECT_TRUE(walk.arrived) << name;
+    EXPECT_EQ(walk.length, 18) << name;
+    EXPECT_EQ(env.stats().collisions, 0) << name;
+    EXPECT_EQ(env.stats().timeouts, 0) << name;
+  }
+}
+
+TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
+  // DESIGN §4: fixed step, seeded solver, one thread, no sleeping: the same poses to the bit.
+  // If a change is meant to alter the dynamics, say so in its commit and store the new hash.
+  const WorldDef w = fixtures::thesis_world("case-2a");
+  const GridModel m = GridModel::build(w);
+  PhysicsEnv env(w, m, burger(), 2, 7, 0);
+  env.reset();
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  const Action plan[] = {Action::up, Action::right, Action::left, Action::up, Action::right, Action::down};
+  for (Action a : plan) {
+    const Action both[2] = {a, a};
+    AgentStep out[2];
+    env.step(std::span<const Action>(both, 2), std::span<AgentStep>(out, 2));
+    for (int i = 0; i < 2; ++i) {
+      const Pose p = env.pose(i);
+      for (double v : {p.x, p.y, p.heading}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        for (int b = 0; b < 8; ++b) h = (h ^ ((bits >> (8 * b)) & 0xff)) * 0x100000001b3ULL;
+      }
+    }
+  }
+  EXPECT_EQ(h, 0x78c1d227e58562aeULL) << std::hex << "hash 0x" << h;
+}
