@@ -24,7 +24,7 @@ struct RunOptions {
   // flags are shorthands for --set name=value, applied last; kept as text so that one
   // parser (and one error message) serves the flag, the --set and the spec file
   std::vector<std::pair<std::string, std::optional<std::string>>> flags{
-      {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}};
+      {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}, {"env", {}}, {"robot", {}}};
   int threads = 0;
   std::string out;
   std::string swarm_preset;
@@ -91,6 +91,8 @@ void add_run(CLI::App& app, Action& action) {
   cmd->add_option("--attempts", f[3].second, "attempts per run (default 2500)");
   cmd->add_option("--max-steps", f[4].second, "step cap per attempt (default 5000)");
   cmd->add_option("--seed", f[5].second, "base seed (default 1)");
+  cmd->add_option("--env", f[6].second, "grid (the exact cell model, default) or physics (robots in Bullet)");
+  cmd->add_option("--robot", f[7].second, "physics: robot model file (default: the built-in TurtleBot3 Burger)");
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_option("--out", o->out, "output directory (default results/<world name>)");
   cmd->add_option("--swarm-preset", o->swarm_preset, "swarm settings: default | literature (applied first)");

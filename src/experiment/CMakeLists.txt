@@ -2,6 +2,6 @@
 add_library(swarmnav_experiment
   experiment.cpp
   parallel.cpp)
-target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::core Threads::Threads
+target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::core Threads::Threads
   PRIVATE swarmnav_warnings)
 add_library(swarmnav::experiment ALIAS swarmnav_experiment)

@@ -10,6 +10,8 @@
 #include "learn/evaluate.hpp"
 #include "learn/foe_q.hpp"
 #include "learn/friend_q.hpp"
+#include "io/robot_json.hpp"
+#include "physics/physics_env.hpp"
 #include "learn/metrics.hpp"
 #include "learn/trainer.hpp"
 
@@ -20,26 +22,45 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
-                   const RecordOptions& record) {
-  const auto t0 = Clock::now();
+namespace {
+// training and greedy evaluation of one run on any env with the step contract
+template <class Env>
+void train_and_evaluate(Env& env, const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params,
+                        int run, const RecordOptions& record, RunLog& log) {
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
-  GridEnv env(model, plan.agents, plan.seed, run_index);
-  RunLog log;
   if (algo.joint == JointLearner::foe_q) {
-    FoeQTrainer<GridEnv> trainer(params.learn, model.state_count(), plan.seed, run_index);
+    FoeQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log);
     trainer.evaluate(env, plan.max_steps, log);
   } else if (algo.joint == JointLearner::friend_q) {
-    FriendQTrainer<GridEnv> trainer(params.learn, model.state_count(), plan.seed, run_index);
+    FriendQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log);
     evaluate_policy(env, trainer.policy(), plan.max_steps, log);
   } else {
-    Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
+    Trainer<Env> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0);
     greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
   }
+}
+}  // namespace
+
+RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
+                   const RecordOptions& record) {
+  const auto t0 = Clock::now();
+  GridEnv env(model, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
+  RunLog log;
+  train_and_evaluate(env, model, algo, params, run, record, log);
+  log.seconds = seconds_since(t0);
+  return log;
+}
+
+RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
+                      const ExperimentParams& params, int run, const RecordOptions& record) {
+  const auto t0 = Clock::now();
+  physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
+  RunLog log;
+  train_and_evaluate(env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -81,6 +102,17 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
   if (GridModel::build(world).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
+  if (params.plan.env == EnvKind::physics) {
+    // DESIGN §4: a robot too large for its slot is refused
+    const std::string source = params.plan.robot.empty() ? kEmbeddedRobotSource : params.plan.robot;
+    const RobotDef robot = robot_for(params.plan.robot);
+    const double half = physics::slot_side(params.plan.agents, world.cell_size) / 2;
+    if (robot.footprint_radius() > half)
+      throw InputError(source, "chassis",
+                       "the robot (radius " + std::to_string(robot.footprint_radius()) + " m) does not fit its slot of " +
+                           std::to_string(2 * half) + " m in a " + std::to_string(world.cell_size) + " m cell with " +
+                           std::to_string(params.plan.agents) + " agents");
+  }
   const std::uint64_t bytes = estimated_bytes(world, params, threads, record);
   if (bytes > kMaxExperimentBytes)
     throw InputError("parameters", "runs",
@@ -100,8 +132,13 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   // every (algorithm, run) pair is one job; each writes only its own slot
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
   std::vector<RunLog> logs(algos.size() * runs);
+  const bool physical = plan.env == EnvKind::physics;
+  const RobotDef robot = physical ? robot_for(plan.robot) : RobotDef{};
   parallel_for(logs.size(), threads, [&](std::size_t job) {
-    logs[job] = run_on_grid(model, *algos[job / runs], params, static_cast<int>(job % runs), record);
+    const AlgorithmDef& algo = *algos[job / runs];
+    const int run = static_cast<int>(job % runs);
+    logs[job] = physical ? run_on_physics(world, model, robot, algo, params, run, record)
+                         : run_on_grid(model, algo, params, run, record);
   });
 
   ResultsDoc doc;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/grid_model.hpp"
+#include "core/robot_def.hpp"
 #include "core/world_def.hpp"
 #include "io/results.hpp"
 #include "learn/algorithm.hpp"
@@ -23,6 +24,9 @@ struct RecordOptions {
 // one run of one algorithm on the cell model: training, then the greedy evaluation
 RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
                    const RecordOptions& record = {});
+// the same with robots in Bullet executing every action (DESIGN §4)
+RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
+                      const ExperimentParams& params, int run, const RecordOptions& record = {});
 
 inline constexpr std::uint64_t kMaxExperimentBytes = 8ULL << 30;
 

@@ -41,4 +41,8 @@ RobotDef parse_robot(std::string_view text, const std::string& source) {
 
 RobotDef load_robot(const std::string& path) { return parse_robot(json_read::read_text(path), path); }
 
+RobotDef robot_for(const std::string& path) {
+  return path.empty() ? parse_robot(embedded_default_robot(), kEmbeddedRobotSource) : load_robot(path);
+}
+
 }  // namespace swarmnav

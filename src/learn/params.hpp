@@ -18,6 +18,7 @@ namespace swarmnav {
 
 enum class ScheduleKind { constant, linear, exponential };
 enum class Exploration { epsilon_greedy, boltzmann };
+enum class EnvKind { grid, physics };  // the exact cell model, or robots in Bullet
 enum class AlphaSchedule { constant, visits };
 enum class XiBasis { attempts, arrivals };  // what the sigmoid of xi counts
 
@@ -56,6 +57,8 @@ struct RunPlan {
   int attempts = 2500;
   int max_steps = 5000;
   std::uint64_t seed = 1;
+  EnvKind env = EnvKind::grid;
+  std::string robot;  // physics: a robot model file ("" = the built-in TurtleBot3 Burger)
 };
 
 struct ExperimentParams {
@@ -87,6 +90,11 @@ struct EnumNames<Exploration> {
       {{"epsilon_greedy", Exploration::epsilon_greedy}, {"boltzmann", Exploration::boltzmann}}};
 };
 template <>
+struct EnumNames<EnvKind> {
+  static constexpr std::array<std::pair<std::string_view, EnvKind>, 2> values{
+      {{"grid", EnvKind::grid}, {"physics", EnvKind::physics}}};
+};
+template <>
 struct EnumNames<XiBasis> {
   static constexpr std::array<std::pair<std::string_view, XiBasis>, 2> values{
       {{"attempts", XiBasis::attempts}, {"arrivals", XiBasis::arrivals}}};
@@ -116,6 +124,8 @@ void visit_params(Params& p, Visit&& visit) {
   visit("attempts", p.plan.attempts, "attempts (episodes) per run, learning carried over");
   visit("max_steps", p.plan.max_steps, "step cap of one attempt");
   visit("seed", p.plan.seed, "base seed; run r, stream k uses splitmix64(seed, r, k)");
+  visit("env", p.plan.env, "grid (the exact cell model) | physics (robots in Bullet)");
+  visit("robot", p.plan.robot, "physics: robot model file, empty for the built-in TurtleBot3 Burger");
   visit("alpha", p.learn.alpha, "learning rate (alpha_schedule = constant)");
   visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
   visit("gamma", p.learn.gamma, "discount factor");

@@ -518,3 +518,19 @@ TEST_F(Cli, AWorldWithItsOwnAgentsFixesTheirNumber) {
                         " --out " + quoted((dir_ / "ho").string()));
   EXPECT_EQ(o.status, 0) << o.err;
 }
+
+TEST_F(Cli, RunOnThePhysicsTwin) {
+  // a tiny physics run: the same files as a grid run, "env": "physics" echoed
+  const fs::path out = dir_ / "phys";
+  const Outcome o = run("run --world " + quoted(world("case-1a")) + " --env physics --algo q --runs 1 --attempts 1" +
+                        " --max-steps 12 --quiet --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(s.at("parameters").at("env"), "physics");
+  EXPECT_GT(s.at("algorithms").at("q").at("agent_steps").get<long long>(), 0);
+  // a robot too large for a quadrant slot is refused before anything runs
+  const fs::path big = put("big.json", R"({"name": "big", "chassis": {"length": 0.4, "width": 0.4}})");
+  expect_bad_input("run --world " + quoted(world("case-1a")) + " --env physics --agents 4 --robot " + quoted(big.string()) +
+                       kSmallRun,
+                   {big.string() + ": chassis: "});
+}
