@@ -16,6 +16,7 @@
 #include "core/grid_env.hpp"
 #include "core/rng.hpp"
 #include "learn/evaluate.hpp"
+#include "learn/attempt_loop.hpp"
 #include "learn/exploration.hpp"
 #include "learn/friend_q.hpp"
 #include "learn/matrix_game.hpp"
@@ -84,12 +85,7 @@ class FoeQTrainer {
   }
 
   void train(Env& env, int attempts, int max_steps, RunLog& log) {
-    log.agents = 2;
-    log.makespan.resize(attempts);
-    log.agent_length.resize(static_cast<std::size_t>(attempts) * 2);
-    for (int k = 0; k < attempts; ++k)
-      log.makespan[k] = attempt(env, k, max_steps, std::span<int>(&log.agent_length[static_cast<std::size_t>(k) * 2], 2),
-                                log.agent_steps);
+    run_attempts(*this, env, 2, attempts, max_steps, log);
     for (double v : table_.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
   }
 

@@ -15,6 +15,7 @@
 #include "core/grid_env.hpp"
 #include "core/rng.hpp"
 #include "learn/algorithm.hpp"
+#include "learn/attempt_loop.hpp"
 #include "learn/exploration.hpp"
 #include "learn/loop_free_path.hpp"
 #include "learn/params.hpp"
@@ -62,15 +63,9 @@ class Trainer {
   // a whole run: `attempts` attempts with learning carried over; with `field_every` > 0 and
   // a pheromone field, the field is recorded after every field_every-th attempt
   void train(Env& env, int attempts, int max_steps, RunLog& log, int field_every = 0) {
-    const int n = static_cast<int>(tables_.size());
-    log.agents = n;
-    log.makespan.resize(attempts);
-    log.agent_length.resize(static_cast<std::size_t>(attempts) * n);
-    for (int k = 0; k < attempts; ++k) {
-      log.makespan[k] = attempt(env, k, max_steps, std::span<int>(&log.agent_length[static_cast<std::size_t>(k) * n], n),
-                                log.agent_steps);
+    run_attempts(*this, env, static_cast<int>(tables_.size()), attempts, max_steps, log, [&](int k) {
       if (field_ && field_every > 0 && (k + 1) % field_every == 0) log.pheromone.push_back({k + 1, field_->levels()});
-    }
+    });
     for (const QTable& t : tables_)
       for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
     log.cohesion_sum = cohesion_sum_;
