@@ -38,6 +38,13 @@ class GridEnv {
   void place_agents(std::span<const int> cells, std::span<const std::uint8_t> arrived);
   void advance_world();
 
+  // the cell the cell model gives an agent for an action, ignoring the other agents (exact
+  // with shared cells): what a physical twin's transition is compared with
+  int predict(int agent, Action a) const {
+    const int to = target(cells_[agent], a);
+    return to == kNoCell ? cells_[agent] : to;
+  }
+
   int agent_count() const { return static_cast<int>(cells_.size()); }
   int state_count() const { return model_->state_count(); }
   int cell(int agent) const { return cells_[agent]; }

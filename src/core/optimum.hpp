@@ -11,11 +11,18 @@ namespace swarmnav {
 
 struct GoalOptimum {
   int goal = 0;             // cell index
-  int length = 0;           // optimal makespan (a lower bound with agents_block or moving obstacles)
+  int length = 0;           // optimal makespan: exact, or a lower bound (below)
+  bool exact = true;        // false: the longest of the agents' own shortest paths, a lower bound
   std::uint64_t paths = 0;  // shortest paths from the start cell (saturating)
 };
 
+// exact for shared cells, and for two blocking agents on grids of up to kJointBfsCells cells
+// (a BFS over joint states with DESIGN §4's rules); otherwise a lower bound
 std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents);
+inline constexpr int kJointBfsCells = 2500;
+
+// the optimal makespan of two blocking agents from `starts` to `goals` (kUnreachable if none)
+int joint_makespan(const GridModel& model, const int starts[2], const int goals[2]);
 
 // the mean over goal cells: the `optimal_length` of summaries
 double mean_length(const std::vector<GoalOptimum>& optima);

@@ -85,7 +85,8 @@ std::string summary_json(const ResultsDoc& doc) {
   j["optimal_length"] = rounded(mean_length(doc.optima));
   ordered per_goal = ordered::array();
   for (const GoalOptimum& o : doc.optima)
-    per_goal.push_back({{"goal", cell_json(grid, o.goal)}, {"length", o.length}, {"shortest_paths", o.paths}});
+    per_goal.push_back({{"goal", cell_json(grid, o.goal)}, {"length", o.length}, {"exact", o.exact},
+                        {"shortest_paths", o.paths}});
   j["optimal_lengths"] = per_goal;
   j["parameters"] = params_to_json(*doc.params);
   ordered algos = ordered::object();

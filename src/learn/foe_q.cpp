@@ -2,10 +2,20 @@
 
 namespace swarmnav {
 
-const StageGames::Game& StageGames::at(int s0, int s1) {
+const StageGames::Game& StageGames::at(int s0, int s1, bool adversary_gone) {
   Game& g = solved_[index(s0, s1)];
   if (g.fresh) return g;
   const double* row = q_->row(s0, s1);
+  if (adversary_gone) {
+    // the adversary has left the grid (it counts as playing up): agent 0 alone maximises
+    int best = 0;
+    for (int a = 1; a < kActionCount; ++a)
+      if (row[a * kActionCount] > row[best * kActionCount]) best = a;
+    g.value = row[best * kActionCount];
+    for (int a = 0; a < kActionCount; ++a) g.pi[a] = a == best, g.sigma[a] = a == 0;
+    g.fresh = true;
+    return g;
+  }
   const MatrixGameSolution s = solve_matrix_game(std::span<const double>(row, kJointActions), kActionCount, kActionCount);
   g.value = s.value;
   for (int a = 0; a < kActionCount; ++a) g.pi[a] = s.row[a], g.sigma[a] = s.column[a];

@@ -35,7 +35,8 @@ class StageGames {
     double pi[kActionCount] = {};     // agent 0
     double sigma[kActionCount] = {};  // the adversary
   };
-  const Game& at(int s0, int s1);
+  // the stage game of (s0, s1); with the adversary gone it is no game: V = max_a0 Q(s, a0, up)
+  const Game& at(int s0, int s1, bool adversary_gone = false);
   void touch(int s0, int s1) { solved_[index(s0, s1)].fresh = false; }
 
  private:
@@ -65,7 +66,7 @@ class FoeQTrainer {
     while (env.searching(0) && env.steps() < max_steps) {
       const int s0 = env.cell(0), s1 = env.cell(1);
       const bool adversary = env.searching(1);
-      const auto& game = games_.at(s0, s1);
+      const auto& game = games_.at(s0, s1, !adversary);
       for (int i = 0; i < 2; ++i) {
         const double* p = i == 0 ? game.pi : game.sigma;
         actions[i] = rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount)) : sample(p, rngs_[i]);
@@ -76,7 +77,7 @@ class FoeQTrainer {
       if (adversary && out[1].arrived) lengths[1] = env.steps();
       double target = out[0].reward;
       if (out[0].arrived) lengths[0] = env.steps();
-      else target += params_.gamma * games_.at(env.cell(0), env.cell(1)).value;
+      else target += params_.gamma * games_.at(env.cell(0), env.cell(1), !env.searching(1)).value;
       double& q = table_.row(s0, s1)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])];
       q += params_.alpha * (target - q);
       games_.touch(s0, s1);
@@ -98,7 +99,7 @@ class FoeQTrainer {
       Action actions[2];
       AgentStep out[2];
       while (env.searching(0) && env.steps() < max_steps) {
-        const auto& game = games_.at(env.cell(0), env.cell(1));
+        const auto& game = games_.at(env.cell(0), env.cell(1), !env.searching(1));
         actions[0] = most_likely(game.pi);
         actions[1] = env.searching(1) ? most_likely(game.sigma) : Action::up;
         env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));

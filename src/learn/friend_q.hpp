@@ -30,8 +30,18 @@ struct JointTable {
   const double* row(int s0, int s1) const { return &q[(static_cast<std::size_t>(s0) * states + s1) * kJointActions]; }
 };
 
-// the best joint action of a row (ties: lowest index, or at random with `rng`)
-int best_joint(const double* row, Rng* rng);
+// which joint actions a state offers: an agent that has arrived counts as playing up, so the
+// entries where it plays anything else never change and must not be chosen or maximised over
+struct JointMask {
+  bool gone[2] = {false, false};
+  bool allows(int joint) const {
+    return (!gone[0] || joint / kActionCount == 0) && (!gone[1] || joint % kActionCount == 0);
+  }
+};
+
+// the best allowed joint action of a row (ties: lowest index, or at random with `rng`)
+int best_joint(const double* row, Rng* rng, JointMask mask = {});
+double max_joint(const double* row, JointMask mask = {});
 
 template <class Env>
 class FriendQTrainer {
@@ -52,10 +62,11 @@ class FriendQTrainer {
     AgentStep out[2];
     while (env.searching_count() > 0 && env.steps() < max_steps) {
       const bool searching[2] = {env.searching(0), env.searching(1)};
+      const JointMask now{{!searching[0], !searching[1]}};
       // each agent: its part of its table's best joint action, or a random one with prob. epsilon
       for (int i = 0; i < 2; ++i) {
         if (!searching[i]) continue;
-        const int joint = best_joint(tables_[i].row(s[0], s[1]), &rngs_[i]);
+        const int joint = best_joint(tables_[i].row(s[0], s[1]), &rngs_[i], now);
         actions[i] = rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount))
                                                       : static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
       }
@@ -64,12 +75,13 @@ class FriendQTrainer {
       const int a = static_cast<int>(searching[0] ? actions[0] : Action::up) * kActionCount +
                     static_cast<int>(searching[1] ? actions[1] : Action::up);
       const int next[2] = {searching[0] ? out[0].cell : s[0], searching[1] ? out[1].cell : s[1]};
+      const JointMask after{{!env.searching(0), !env.searching(1)}};
       for (int i = 0; i < 2; ++i) {
         if (!searching[i]) continue;
         ++agent_steps;
         double target = out[i].reward;
         if (out[i].arrived) lengths[i] = env.steps();
-        else target += params_.gamma * max_joint(tables_[i].row(next[0], next[1]));
+        else target += params_.gamma * max_joint(tables_[i].row(next[0], next[1]), after);
         double& q = tables_[i].row(s[0], s[1])[a];
         q += params_.alpha * (target - q);
       }
@@ -92,7 +104,8 @@ class FriendQTrainer {
     void operator()(const E& env, std::span<Action> actions) const {
       for (int i = 0; i < 2; ++i) {
         if (!env.searching(i)) continue;
-        const int joint = best_joint(trainer->tables_[i].row(env.cell(0), env.cell(1)), nullptr);
+        const JointMask mask{{!env.searching(0), !env.searching(1)}};
+        const int joint = best_joint(trainer->tables_[i].row(env.cell(0), env.cell(1)), nullptr, mask);
         actions[i] = static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
       }
     }
@@ -101,12 +114,6 @@ class FriendQTrainer {
   const std::vector<JointTable>& tables() const { return tables_; }
 
  private:
-  static double max_joint(const double* row) {
-    double m = row[0];
-    for (int a = 1; a < kJointActions; ++a) m = row[a] > m ? row[a] : m;
-    return m;
-  }
-
   LearnParams params_;
   std::vector<JointTable> tables_;
   std::vector<Rng> rngs_;

@@ -76,7 +76,7 @@ void PhysicsEnv::reset_frozen(int goal_cell) {
 void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
   const int n = agent_count();
   std::vector<std::uint8_t> active(n, 0), hit(n, 0), done(n, 1);
-  std::vector<int> from(n);
+  std::vector<int> from(n), predicted(n);
   // every searching robot starts its primitive towards its slot in the cell its action names
   // (outside the grid or in an obstacle too: the contact, not the cell model, decides)
   for (int i = 0; i < n; ++i) {
@@ -84,6 +84,7 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
     active[i] = 1;
     done[i] = 0;
     from[i] = cell(i);
+    predicted[i] = shadow_.predict(i, actions[i]);
     const Cell c = model_->grid.cell(from[i]);
     const Cell to = moved(c, actions[i]);
     const double heading = heading_of(actions[i]);
@@ -109,6 +110,13 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
       if (status == PrimitiveStatus::running) continue;
       done[i] = 1;
       stats_.timeouts += status == PrimitiveStatus::timeout;
+      // how close the robot ended to the slot it was driving to
+      const Pose p = robots_[i]->pose(), t = primitives_[i].target();
+      const double dp = std::hypot(p.x - t.x, p.y - t.y), dh = std::abs(wrap_angle(p.heading - t.heading));
+      stats_.position_error_sum += dp;
+      stats_.heading_error_sum += dh;
+      stats_.position_error_max = std::max(stats_.position_error_max, dp);
+      stats_.heading_error_max = std::max(stats_.heading_error_max, dh);
     }
   }
   // the learner's state is the discretizer's reading of the real pose
@@ -117,6 +125,7 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
   for (int i = 0; i < n; ++i) {
     cells[i] = active[i] ? discretize(robots_[i]->pose()) : cell(i);
     if (!active[i]) continue;
+    stats_.agreements += cells[i] == predicted[i];
     AgentStep& o = out[i];
     o.cell = cells[i];
     arrived[i] = !hit[i] && cells[i] == shadow_.goal_of(i);
@@ -126,6 +135,8 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
   shadow_.place_agents(cells, arrived);
   shadow_.advance_world();
   glide_obstacles();
+  if (recording_)
+    for (int i = 0; i < n; ++i) trace_.push_back({i, shadow_.steps(), arena_.time(), robots_[i]->pose()});
 }
 
 void PhysicsEnv::glide_obstacles() {

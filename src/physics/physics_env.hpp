@@ -20,9 +20,20 @@ namespace swarmnav::physics {
 struct PhysicsStats {
   std::int64_t primitives = 0;
   std::int64_t collisions = 0;      // robot against wall or obstacle
-  std::int64_t robot_contacts = 0;  // robot against robot (not penalised)
+  std::int64_t robot_contacts = 0;  // physics steps with a robot touching another (not penalised)
   std::int64_t timeouts = 0;
   std::int64_t physics_steps = 0;
+  std::int64_t agreements = 0;      // primitives whose discretized outcome is the cell model's
+  double position_error_sum = 0.0, position_error_max = 0.0;  // m, at the end of each primitive
+  double heading_error_sum = 0.0, heading_error_max = 0.0;    // rad
+};
+
+// one robot's pose at the end of a primitive (the trace of a run, when recorded)
+struct TracePoint {
+  int agent = 0;
+  int step = 0;       // env step, from 1
+  double time = 0.0;  // simulated seconds
+  Pose pose;
 };
 
 // the slot of robot i of n in a cell: a ceil(sqrt(n))^2 lattice, its centre for a lone robot
@@ -59,6 +70,9 @@ class PhysicsEnv {
   Arena& arena() { return arena_; }
   // the cell a pose is in (clamped into the grid)
   int discretize(Pose p) const;
+  // record every robot's pose after every step
+  void record_trace(bool on) { recording_ = on; }
+  const std::vector<TracePoint>& trace() const { return trace_; }
 
  private:
   Pose slot_pose(int agent, int cell, double heading) const;
@@ -72,6 +86,8 @@ class PhysicsEnv {
   std::vector<MotionPrimitive> primitives_;
   Arena::Contacts contacts_;
   PhysicsStats stats_;
+  bool recording_ = false;
+  std::vector<TracePoint> trace_;
 };
 
 }  // namespace swarmnav::physics

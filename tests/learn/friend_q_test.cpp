@@ -8,6 +8,7 @@
 
 #include "core/grid_env.hpp"
 #include "core/grid_model.hpp"
+#include "core/optimum.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/trainer.hpp"
 
@@ -110,6 +111,10 @@ TEST(FriendQ, PassesInTheBayWhereIndependentLearnersDeadlock) {
   const GridModel m = GridModel::build(w);
   const int optimum = joint_optimum(w, {0, 0}, {4, 0}, {4, 0}, {0, 0});
   ASSERT_GT(optimum, 4);  // the passing costs steps: the paths alone are 4 each
+  // the library's own joint search (core/optimum) agrees with this independent one
+  const auto optima = optimal_makespans(m, 2);
+  EXPECT_EQ(optima[0].length, optimum);
+  EXPECT_TRUE(optima[0].exact);
   const LearnParams p;
   const Outcome friends = count_runs(m, optimum, [&](GridEnv& env, int run, int attempts, int cap, RunLog& log) {
     FriendQTrainer<GridEnv> t(p, m.state_count(), 1, static_cast<std::uint64_t>(run));
