@@ -43,6 +43,7 @@ class Trainer {
     action_.resize(agents);
     out_.resize(agents);
     was_searching_.resize(agents);
+    entered_.resize(agents);
     score_.resize(agents);
     if (algo.swarm) swarm_.emplace(agents, states, params.swarm);
     score_attempts_ = algo.swarm && params.swarm.score == SwarmScore::attempt;
@@ -135,7 +136,6 @@ class Trainer {
         QTable& t = tables_[i];
         const AgentStep& o = out_[i];
         if (score_attempts_) score_[i].add(o.reward, d);
-        if constexpr (phe) lay_trail(i, o);
         // the bootstrap term: none at the goal, else the max (Q) or the next action (SARSA)
         double boot = 0.0;
         [[maybe_unused]] Action next = Action::up;
@@ -149,16 +149,23 @@ class Trainer {
         const int k = state_[i] * kActionCount + static_cast<int>(action_[i]);
         t.q[k] += rate(t, k) * (o.reward + gamma * boot - t.q[k]);
         if constexpr (target == TdTarget::sarsa) action_[i] = next;
+        if constexpr (phe) entered_[i] = o.cell != state_[i];
         state_[i] = o.cell;
       }
-      if constexpr (phe) field_->step();
+      // every agent learnt against the field as the step found it; now they all deposit, then
+      // the field evaporates and diffuses (so no agent sees another's trail of the same step)
+      if constexpr (phe) {
+        for (int i = 0; i < n; ++i)
+          if (was_searching_[i]) lay_trail(i, out_[i]);
+        field_->step();
+      }
     }
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
 
   // phi_s on the cell entered; on arrival phi_n along the loop-free path home, at once
   void lay_trail(int i, const AgentStep& o) {
-    if (o.cell == state_[i]) return;  // refused moves enter nothing
+    if (!entered_[i]) return;  // refused moves enter nothing
     field_->deposit(o.cell, params_.pheromone.search);
     paths_[i].enter(o.cell);
     if (o.arrived)
@@ -217,7 +224,7 @@ class Trainer {
   std::vector<int> coord_x_, coord_y_;
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
-  std::vector<std::uint8_t> was_searching_;
+  std::vector<std::uint8_t> was_searching_, entered_;
   std::vector<Score> score_;
   std::optional<PheromoneField> field_;
   std::optional<Swarm> swarm_;
