@@ -10,6 +10,7 @@
 #include "learn/evaluate.hpp"
 #include "learn/foe_q.hpp"
 #include "learn/friend_q.hpp"
+#include "learn/matrix_game.hpp"
 #include "io/robot_json.hpp"
 #include "physics/physics_env.hpp"
 #include "learn/metrics.hpp"
@@ -33,6 +34,7 @@ void train_and_evaluate(Env& env, const GridModel& model, const AlgorithmDef& al
     FoeQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log);
     trainer.evaluate(env, plan.max_steps, log);
+    release_solver_thread_state();  // the worker thread may end with this job
   } else if (algo.joint == JointLearner::friend_q) {
     FriendQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log);
@@ -102,6 +104,14 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
   if (GridModel::build(world).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
+  // the joint learners implement epsilon-greedy with a constant alpha only: refuse the rest
+  for (const AlgorithmDef* a : algos) {
+    if (a->joint == JointLearner::none) continue;
+    if (params.learn.exploration != Exploration::epsilon_greedy)
+      throw InputError("parameters", "exploration", std::string(a->name) + " supports epsilon_greedy only");
+    if (params.learn.alpha_schedule != AlphaSchedule::constant)
+      throw InputError("parameters", "alpha_schedule", std::string(a->name) + " supports a constant alpha only");
+  }
   if (params.plan.env == EnvKind::physics) {
     // DESIGN §4: a robot too large for its slot is refused
     const std::string source = params.plan.robot.empty() ? kEmbeddedRobotSource : params.plan.robot;
@@ -132,6 +142,10 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   // every (algorithm, run) pair is one job; each writes only its own slot
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
   std::vector<RunLog> logs(algos.size() * runs);
+  // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread
+  bool foe = false;
+  for (const AlgorithmDef* a : algos) foe = foe || a->joint == JointLearner::foe_q;
+  if (foe && !solver_is_thread_safe()) threads = 1;
   const bool physical = plan.env == EnvKind::physics;
   const RobotDef robot = physical ? robot_for(plan.robot) : RobotDef{};
   parallel_for(logs.size(), threads, [&](std::size_t job) {

@@ -56,6 +56,10 @@ double solve(int n, int m, At at, std::vector<double>& x) {
 
 }  // namespace
 
+bool solver_is_thread_safe() { return glp_config("TLS") != nullptr; }
+
+void release_solver_thread_state() { glp_free_env(); }
+
 MatrixGameSolution solve_matrix_game(std::span<const double> payoff, int rows, int columns) {
   if (rows < 1 || columns < 1 || payoff.size() != static_cast<std::size_t>(rows) * columns)
     throw std::invalid_argument("solve_matrix_game: the payoff is not rows × columns");

@@ -18,4 +18,10 @@ struct MatrixGameSolution {
 // `payoff` is rows × columns, row-major, paid to the row player (who maximises)
 MatrixGameSolution solve_matrix_game(std::span<const double> payoff, int rows, int columns);
 
+// GLPK keeps its state per thread only when built with thread-local storage (Debian's 5.0 is);
+// without it, solving from several threads at once would race
+bool solver_is_thread_safe();
+// frees the calling thread's GLPK state (call when a thread is done with the solver)
+void release_solver_thread_state();
+
 }  // namespace swarmnav

@@ -22,14 +22,18 @@ Swarm::Swarm(int agents, int states, const SwarmParams& params)
 
 void Swarm::exchange(std::span<QTable> tables, std::span<const double> scores, std::span<Rng> rngs) {
   const int n = static_cast<int>(tables.size());
-  // personal bests, then the global best; a tie refreshes the best with the newer table
+  // personal bests, then the global best; a tie refreshes a best with the newer table, so the
+  // global best looks only at the personal bests this exchange renewed (the global score is
+  // never below an older one)
+  std::vector<std::uint8_t> renewed(n, 0);
   for (int i = 0; i < n; ++i) {
     if (scores[i] < personal_score_[i]) continue;
     personal_score_[i] = scores[i];
     personal_[i].q = tables[i].q;
+    renewed[i] = 1;
   }
   for (int i = 0; i < n; ++i) {
-    if (personal_score_[i] < global_score_) continue;
+    if (!renewed[i] || personal_score_[i] < global_score_) continue;
     global_score_ = personal_score_[i];
     global_.q = personal_[i].q;
   }

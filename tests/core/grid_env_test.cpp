@@ -174,3 +174,21 @@ TEST(GridEnv, FrozenResetPinsTheGoalAndStopsObstacles) {
   EXPECT_EQ(env.goal(), goal);
   EXPECT_EQ(env.obstacle_cells(), m.mover_starts);
 }
+
+TEST(GridEnv, MovingObstaclesNeverEnterAnyAgentsOwnGoal) {
+  WorldDef w = default_world(4);
+  w.agents = {{{0, 0}, {3, 3}}, {{3, 0}, {1, 2}}};
+  // the region holds agent 1's goal (1, 2)
+  w.moving_obstacles = {{{2, 2}, {{1, 1}, {2, 1}, {1, 2}, {2, 2}}}};
+  ASSERT_FALSE(validate(w).has_value());
+  const GridModel m = GridModel::build(w);
+  GridEnv env(m, 2, 9, 0);
+  env.reset();
+  const std::vector<Action> stay = {Action::down, Action::down};  // both bump the bottom wall
+  std::vector<AgentStep> out(2);
+  for (int t = 0; t < 2000; ++t) {
+    env.step(stay, out);
+    ASSERT_NE(env.obstacle_cells()[0], m.grid.index({1, 2}));
+    ASSERT_NE(env.obstacle_cells()[0], m.grid.index({3, 3}));
+  }
+}

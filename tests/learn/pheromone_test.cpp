@@ -105,3 +105,12 @@ TEST(Pheromone, XiIsASigmoidOfTheAttempt) {
   EXPECT_NEAR(xi.at(1e6), 2.0, 1e-12);
   EXPECT_LT(xi.at(50.0), xi.at(150.0));
 }
+
+TEST(Pheromone, DiffusionIntoASaturatedCellIsCapped) {
+  const Grid g{3};
+  PheromoneField f(g, none(g), params(0.0, 0.5));
+  for (int i = 0; i < g.cell_count(); ++i) f.deposit(i, 100.0);
+  f.step();
+  for (int i = 0; i < g.cell_count(); ++i) EXPECT_LE(f.level(i), 100.0);
+  EXPECT_DOUBLE_EQ(f.level(g.index({1, 1})), 100.0);  // keeps 50, gets 4 x 12.5: 100, not more
+}

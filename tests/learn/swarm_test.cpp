@@ -56,3 +56,19 @@ TEST(Swarm, LiteraturePresetIsTheDocumentedSetting) {
   EXPECT_EQ(p.score, SwarmScore::attempt);
   EXPECT_EQ(p.draw, SwarmDraw::per_entry);
 }
+
+TEST(Swarm, ATiedScoreRefreshesThePersonalAndGlobalBest) {
+  SwarmParams p;
+  Swarm swarm(2, 1, p);
+  std::vector<QTable> q = {QTable(1, 1.0, false), QTable(1, 2.0, false)};
+  std::vector<Rng> rngs = {Rng(1), Rng(2)};
+  swarm.exchange(q, std::vector<double>{3.0, 3.0}, rngs);
+  // both scored 3: agent 1, the later of the tie, is the global best
+  EXPECT_EQ(swarm.global_best().q, swarm.personal_best(1).q);
+  EXPECT_DOUBLE_EQ(swarm.global_score(), 3.0);
+  // agent 0 scores 3 again with another table: the tie takes the newer table
+  for (double& v : q[0].q) v = 42.0;
+  swarm.exchange(q, std::vector<double>{3.0, 1.0}, rngs);
+  for (double v : swarm.personal_best(0).q) EXPECT_DOUBLE_EQ(v, 42.0);
+  for (double v : swarm.global_best().q) EXPECT_DOUBLE_EQ(v, 42.0);
+}

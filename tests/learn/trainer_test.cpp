@@ -109,3 +109,27 @@ TEST(Trainer, CohesionOnlyWithTwoAgentsOrMore) {
   // both agents start together and explore apart: the mean is clearly above zero
   EXPECT_GT(mean, 0.5);
 }
+
+TEST(Trainer, TheTripHomeMarksExactlyTheLoopFreePath) {
+  // a corridor of 5 cells along the bottom row of a 5×5 world (everything else blocked):
+  // however the agent wanders, its loop-free path is the corridor, and with no search deposit,
+  // evaporation or diffusion each corridor cell holds phi_n once after one attempt
+  WorldDef w = default_world(5);
+  w.goal.cell = {4, 0};
+  for (int y = 1; y < 5; ++y)
+    for (int x = 0; x < 5; ++x) w.obstacles.push_back({x, y});
+  const GridModel m = GridModel::build(w);
+  LearnParams p;
+  p.pheromone.search = 0.0;
+  p.pheromone.evaporation = 0.0;
+  p.pheromone.diffusion = 0.0;
+  p.epsilon = {ScheduleKind::constant, 0.5, 0.0, 0.999, 1};  // wander back and forth
+  GridEnv env(m, 1, 3, 0);
+  Trainer<GridEnv> t(*find_algorithm("phe-q"), p, 1, m.state_count(), 3, 0);
+  std::int64_t steps = 0;
+  int length = 0;
+  t.attempt(env, 0, 5000, std::span<int>(&length, 1), steps);
+  ASSERT_GT(steps, 4);  // it did wander
+  for (int x = 0; x < 5; ++x) EXPECT_DOUBLE_EQ(t.field()->level(m.grid.index({x, 0})), p.pheromone.nest) << x;
+  for (Cell c : w.obstacles) EXPECT_EQ(t.field()->level(m.grid.index(c)), 0.0);
+}
