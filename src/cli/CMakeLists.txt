@@ -1,7 +1,9 @@
 # cli: the subcommands (a library, so that tests and other front ends can reuse them) and
 # the swarmnav executable
 add_library(swarmnav_cli
+  inputs.cpp
   run_command.cpp
+  validate_command.cpp
   world_commands.cpp)
 target_link_libraries(swarmnav_cli PUBLIC swarmnav::experiment swarmnav::io CLI11::CLI11 PRIVATE swarmnav_warnings)
 add_library(swarmnav::cli ALIAS swarmnav_cli)

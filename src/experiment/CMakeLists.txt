@@ -1,7 +1,8 @@
 # experiment: runs of learners on worlds, spread over threads, summarised
 add_library(swarmnav_experiment
   experiment.cpp
-  parallel.cpp)
+  parallel.cpp
+  validation.cpp)
 target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::core Threads::Threads
   PRIVATE swarmnav_warnings)
 add_library(swarmnav::experiment ALIAS swarmnav_experiment)

@@ -11,6 +11,7 @@ add_library(swarmnav_io
   results.cpp
   robot_json.cpp
   spec_json.cpp
+  validation.cpp
   world_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp)
 target_link_libraries(swarmnav_io PUBLIC swarmnav::learn nlohmann_json::nlohmann_json PRIVATE swarmnav_warnings)

@@ -534,3 +534,22 @@ TEST_F(Cli, RunOnThePhysicsTwin) {
                        kSmallRun,
                    {big.string() + ": chassis: "});
 }
+
+TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
+  const fs::path out = dir_ / "val";
+  const Outcome o = run("validate --world " + quoted(world("case-1c")) + " --algo sarsa --rollouts 2 --out " +
+                        quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("success 100%"));
+  const nlohmann::json v = nlohmann::json::parse(read_file(out / "validation.json"));
+  EXPECT_EQ(v.at("success_rate"), 1.0);
+  EXPECT_EQ(v.at("collisions"), 0);
+  EXPECT_DOUBLE_EQ(v.at("steps_mean").get<double>(), 18.0);
+  EXPECT_GE(v.at("transition_agreement").get<double>(), 0.99);
+  EXPECT_LT(v.at("pose_error").at("position_max_m").get<double>(), 0.005);
+  EXPECT_LT(v.at("pose_error").at("heading_max_deg").get<double>(), 1.0);
+  // one pose per primitive: 18 per rollout
+  EXPECT_EQ(lines_of(read_file(out / "poses.csv")).size(), 1u + 2u * 18u);
+  // validate takes one independent learner
+  expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo all --rollouts 1", {"--algo: algo: "});
+}

@@ -1,0 +1,38 @@
+#include "cli/inputs.hpp"
+
+#include "io/world_json.hpp"
+
+namespace swarmnav::cli {
+
+void add_input_options(CLI::App* cmd, InputOptions& o) {
+  cmd->add_option("--world", o.world, "world file (default: thesis case I(a), built in)");
+  cmd->add_option("--spec", o.spec, "experiment spec: a JSON object of parameters");
+  cmd->add_option("--set", o.settings, "parameter override name=value (repeatable; see run --help-params)");
+  auto& f = o.flags;
+  cmd->add_option("--algo", f[0].second, "algorithm: q, sarsa, a comma-separated list, or all (default all)");
+  cmd->add_option("--agents", f[1].second, "agents learning at once (default 1)");
+  cmd->add_option("--runs", f[2].second, "independent runs averaged (default 100)");
+  cmd->add_option("--attempts", f[3].second, "attempts per run (default 2500)");
+  cmd->add_option("--max-steps", f[4].second, "step cap per attempt (default 5000)");
+  cmd->add_option("--seed", f[5].second, "base seed (default 1)");
+  cmd->add_option("--env", f[6].second, "grid (the exact cell model, default) or physics (robots in Bullet)");
+  cmd->add_option("--robot", f[7].second, "physics: robot model file (default: the built-in TurtleBot3 Burger)");
+  cmd->add_option("--threads", o.threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--swarm-preset", o.swarm_preset, "swarm settings: default | literature (applied first)");
+}
+
+Inputs read_inputs(const InputOptions& o) {
+  Inputs in;
+  const bool embedded = o.world.empty();
+  in.source = embedded ? kEmbeddedWorldSource : o.world;
+  in.world = embedded ? parse_world(embedded_default_world(), in.source) : load_world(o.world);
+  if (!o.swarm_preset.empty()) in.set.apply_swarm_preset(o.swarm_preset, "--swarm-preset");
+  if (!o.spec.empty()) in.set.apply_spec_file(o.spec);
+  for (const std::string& s : o.settings) in.set.apply_setting(s, "--set");
+  for (const auto& [name, value] : o.flags)
+    if (value) in.set.apply_setting(name + "=" + *value, "--" + (name == "max_steps" ? std::string("max-steps") : name));
+  in.set.check();
+  return in;
+}
+
+}  // namespace swarmnav::cli

@@ -1,0 +1,39 @@
+// the inputs `run` and `validate` share: a world, a spec, --set and the shorthand flags
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/world_def.hpp"
+#include "io/spec_json.hpp"
+
+namespace swarmnav::cli {
+
+struct InputOptions {
+  std::string world;
+  std::string spec;
+  std::vector<std::string> settings;
+  // flags are shorthands for --set name=value, applied last; kept as text so that one
+  // parser (and one error message) serves the flag, the --set and the spec file
+  std::vector<std::pair<std::string, std::optional<std::string>>> flags{
+      {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}, {"env", {}}, {"robot", {}}};
+  int threads = 0;
+  std::string swarm_preset;
+};
+
+void add_input_options(CLI::App* cmd, InputOptions& o);
+
+struct Inputs {
+  WorldDef world;
+  std::string source;  // the world file, or the embedded default
+  ParamSet set;        // applied and checked
+};
+
+// everything read and checked before anything is written; throws InputError
+Inputs read_inputs(const InputOptions& o);
+
+}  // namespace swarmnav::cli

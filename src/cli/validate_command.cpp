@@ -1,0 +1,53 @@
+// swarmnav validate: train on the cell model, drive the greedy policy with the robots
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/inputs.hpp"
+#include "experiment/validation.hpp"
+#include "io/atomic_file.hpp"
+
+namespace swarmnav::cli {
+
+namespace {
+struct ValidateOptions {
+  InputOptions inputs;
+  int rollouts = 10;
+  std::string out;
+  bool quiet = false;
+};
+
+int validate(const ValidateOptions& o) {
+  const Inputs in = read_inputs(o.inputs);
+  const std::string dir = o.out.empty() ? "results/" + in.world.name + "-validation" : o.out;
+  const ExperimentParams& params = in.set.params;
+  check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
+  prepare_output_dir(dir, "--out", kValidationFiles);
+  const ValidationReport r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads);
+  write_validation(dir, in.world, params, r);
+  if (o.quiet) return kOk;
+  std::printf("%s: %s trained on the cell model, driven by %d robot%s, %d rollouts\n", in.world.name.c_str(),
+              r.algorithm.c_str(), params.plan.agents, params.plan.agents == 1 ? "" : "s", r.rollouts);
+  std::printf("success %.0f%%, steps %.2f (cell model %.2f), collisions %lld, timeouts %lld, agreement %.2f%%\n",
+              100.0 * r.successes / r.rollouts, r.steps_mean, r.grid_steps_mean, static_cast<long long>(r.collisions),
+              static_cast<long long>(r.timeouts), r.primitives ? 100.0 * static_cast<double>(r.agreements) / static_cast<double>(r.primitives) : 0.0);
+  std::printf("pose error: %.1f mm mean, %.1f mm max, %.2f deg mean, %.2f deg max; %.0f s simulated\n",
+              1000 * r.position_error_mean, 1000 * r.position_error_max, r.heading_error_mean, r.heading_error_max,
+              r.sim_seconds);
+  std::printf("results: %s/validation.json, %s/poses.csv\n", dir.c_str(), dir.c_str());
+  return kOk;
+}
+}  // namespace
+
+void add_validate(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("validate", "train on the cell model, then drive the greedy policy with the robots");
+  auto o = std::make_shared<ValidateOptions>();
+  add_input_options(cmd, o->inputs);
+  cmd->add_option("--rollouts", o->rollouts, "policies trained (runs 0..K-1) and driven once each (default 10)")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--out", o->out, "output directory (default results/<world name>-validation)");
+  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->callback([&action, o] { action = [o] { return validate(*o); }; });
+}
+
+}  // namespace swarmnav::cli

@@ -1,0 +1,98 @@
+#include "experiment/validation.hpp"
+
+#include <cmath>
+
+#include "core/grid_env.hpp"
+#include "core/grid_model.hpp"
+#include "experiment/experiment.hpp"
+#include "experiment/parallel.hpp"
+#include "io/input_error.hpp"
+#include "io/robot_json.hpp"
+#include "learn/evaluate.hpp"
+#include "learn/trainer.hpp"
+#include "physics/physics_env.hpp"
+
+namespace swarmnav {
+
+namespace {
+struct Rollout {
+  GreedyWalk grid, robots;
+  physics::PhysicsStats stats;
+  double sim_seconds = 0.0;
+  std::vector<physics::TracePoint> trace;
+};
+}  // namespace
+
+void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                      int rollouts, int threads) {
+  std::vector<const AlgorithmDef*> algos;
+  if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
+  if (algos.size() != 1 || algos[0]->joint != JointLearner::none)
+    throw InputError("--algo", "algo", "validate takes one independent learner (not all, ffq or foe-q)");
+  ExperimentParams physical = params;
+  physical.plan.env = EnvKind::physics;
+  physical.plan.runs = rollouts;
+  check_experiment(world, world_source, physical, threads, {});
+}
+
+ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
+                                    const ExperimentParams& params, int rollouts, int threads) {
+  check_validation(world, world_source, params, rollouts, threads);
+  std::vector<const AlgorithmDef*> algos;
+  resolve_algorithms(params.plan.algo, params.plan.agents, algos);
+  const GridModel model = GridModel::build(world);
+  const RobotDef robot = robot_for(params.plan.robot);
+  const AlgorithmDef& algo = *algos[0];
+  const RunPlan& plan = params.plan;
+
+  // each rollout: train on the cell model (run k), then drive the greedy policy with robots
+  std::vector<Rollout> results(static_cast<std::size_t>(rollouts));
+  parallel_for(results.size(), threads, [&](std::size_t k) {
+    const auto run = static_cast<std::uint64_t>(k);
+    GridEnv grid(model, plan.agents, plan.seed, run);
+    Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run);
+    RunLog log;
+    trainer.train(grid, plan.attempts, plan.max_steps, log);
+    Rollout& r = results[k];
+    r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps);
+    physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run);
+    env.record_trace(true);
+    r.robots = greedy_walk(env, TablePolicy{trainer.tables()}, model.goal_cells.front(), plan.max_steps);
+    r.stats = env.stats();
+    r.sim_seconds = env.sim_time();
+    r.trace = env.trace();
+  });
+
+  // gathered in rollout order: the same bytes whatever the thread count
+  ValidationReport report;
+  report.algorithm = std::string(algo.name);
+  report.rollouts = rollouts;
+  double steps = 0.0, grid_steps = 0.0, position = 0.0, heading = 0.0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const Rollout& r = results[k];
+    report.successes += r.robots.arrived;
+    steps += r.robots.length;
+    grid_steps += r.grid.length;
+    report.primitives += r.stats.primitives;
+    report.collisions += r.stats.collisions;
+    report.robot_contact_steps += r.stats.robot_contacts;
+    report.timeouts += r.stats.timeouts;
+    report.agreements += r.stats.agreements;
+    position += r.stats.position_error_sum;
+    heading += r.stats.heading_error_sum;
+    report.position_error_max = std::max(report.position_error_max, r.stats.position_error_max);
+    report.heading_error_max = std::max(report.heading_error_max, r.stats.heading_error_max * 180.0 / M_PI);
+    report.sim_seconds += r.sim_seconds;
+    for (const physics::TracePoint& t : r.trace)
+      report.poses.push_back({static_cast<int>(k), t.agent, t.step, t.time, t.pose.x, t.pose.y, t.pose.heading});
+  }
+  report.steps_mean = steps / rollouts;
+  report.grid_steps_mean = grid_steps / rollouts;
+  if (report.primitives > 0) {
+    report.position_error_mean = position / static_cast<double>(report.primitives);
+    report.heading_error_mean = heading / static_cast<double>(report.primitives) * 180.0 / M_PI;
+  }
+  return report;
+}
+
+}  // namespace swarmnav

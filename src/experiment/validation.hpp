@@ -1,0 +1,21 @@
+// grid -> physics validation (the physics issue): a policy trained on the cell model is
+// executed by the robots; one policy per rollout (run k of the seed), each driven once
+#pragma once
+
+#include <string>
+
+#include "core/world_def.hpp"
+#include "io/validation.hpp"
+#include "learn/params.hpp"
+
+namespace swarmnav {
+
+// plan.algo must name one independent learner, and the robot must fit its slot: InputError
+void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                      int rollouts, int threads);
+
+// check_validation, then the rollouts
+ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
+                                    const ExperimentParams& params, int rollouts, int threads);
+
+}  // namespace swarmnav

@@ -1,0 +1,46 @@
+#include "io/validation.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/results.hpp"
+#include "io/spec_json.hpp"
+
+namespace swarmnav {
+
+std::string validation_json(const WorldDef& world, const ExperimentParams& params, const ValidationReport& r) {
+  nlohmann::ordered_json j;
+  j["world"] = world.name;
+  j["algorithm"] = r.algorithm;
+  j["agents"] = params.plan.agents;
+  j["rollouts"] = r.rollouts;
+  j["success_rate"] = r.rollouts > 0 ? static_cast<double>(r.successes) / r.rollouts : 0.0;
+  j["steps_mean"] = r.steps_mean;
+  j["grid_steps_mean"] = r.grid_steps_mean;
+  j["primitives"] = r.primitives;
+  j["collisions"] = r.collisions;
+  j["robot_contact_steps"] = r.robot_contact_steps;
+  j["timeouts"] = r.timeouts;
+  // the share of primitives whose discretized outcome is the cell model's prediction
+  j["transition_agreement"] = r.primitives > 0 ? static_cast<double>(r.agreements) / static_cast<double>(r.primitives) : 0.0;
+  j["pose_error"] = {{"position_mean_m", r.position_error_mean}, {"position_max_m", r.position_error_max},
+                     {"heading_mean_deg", r.heading_error_mean}, {"heading_max_deg", r.heading_error_max}};
+  j["sim_seconds"] = r.sim_seconds;
+  j["parameters"] = params_to_json(params);
+  return j.dump(2) + "\n";
+}
+
+std::string poses_csv(const ValidationReport& r) {
+  std::string out = "rollout,agent,step,time,x,y,heading\n";
+  for (const PoseRow& p : r.poses)
+    out += std::to_string(p.rollout) + ',' + std::to_string(p.agent + 1) + ',' + std::to_string(p.step) + ',' +
+           format_number(p.time) + ',' + format_number(p.x) + ',' + format_number(p.y) + ',' + format_number(p.heading) + '\n';
+  return out;
+}
+
+void write_validation(const std::string& dir, const WorldDef& world, const ExperimentParams& params,
+                      const ValidationReport& r) {
+  write_files_atomic({{dir + "/poses.csv", poses_csv(r)}, {dir + "/validation.json", validation_json(world, params, r)}});
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,38 @@
+// validation.json and poses.csv of `swarmnav validate`: a grid-trained policy executed by the
+// robots (plain numbers here; the experiment module fills them from the physics)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/world_def.hpp"
+#include "learn/params.hpp"
+
+namespace swarmnav {
+
+struct PoseRow {
+  int rollout = 0, agent = 0, step = 0;
+  double time = 0.0, x = 0.0, y = 0.0, heading = 0.0;
+};
+
+struct ValidationReport {
+  std::string algorithm;
+  int rollouts = 0;
+  int successes = 0;            // rollouts in which every robot reached its goal
+  double steps_mean = 0.0;      // makespan in primitives, the cap where one never arrived
+  double grid_steps_mean = 0.0;  // the greedy makespan of the same policies on the cell model
+  std::int64_t primitives = 0, collisions = 0, robot_contact_steps = 0, timeouts = 0, agreements = 0;
+  double position_error_mean = 0.0, position_error_max = 0.0;  // metres, at the end of primitives
+  double heading_error_mean = 0.0, heading_error_max = 0.0;    // degrees
+  double sim_seconds = 0.0;
+  std::vector<PoseRow> poses;
+};
+
+std::string validation_json(const WorldDef& world, const ExperimentParams& params, const ValidationReport& r);
+std::string poses_csv(const ValidationReport& r);
+inline const std::vector<std::string> kValidationFiles{"validation.json", "poses.csv"};
+void write_validation(const std::string& dir, const WorldDef& world, const ExperimentParams& params,
+                      const ValidationReport& r);
+
+}  // namespace swarmnav
