@@ -99,3 +99,24 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
   }
   EXPECT_EQ(h, 0x78c1d227e58562aeULL) << std::hex << "hash 0x" << h;
 }
+
+TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
+  // the robot in the corner cell drives at its top speed into the left and the bottom wall,
+  // 1000 times: every one is a collision, it always ends back in its cell, inside the arena,
+  // and no pose is ever NaN
+  const WorldDef w = default_world(2);
+  const GridModel m = GridModel::build(w);
+  PhysicsEnv env(w, m, burger(), 1, 1, 0);
+  env.reset();
+  for (int k = 0; k < 1000; ++k) {
+    const AgentStep o = step1(env, k % 2 == 0 ? Action::left : Action::down);
+    const Pose p = env.pose(0);
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.heading)) << k;
+    ASSERT_EQ(o.reward, -100.0) << k;
+    ASSERT_EQ(o.cell, m.grid.index({0, 0})) << k;
+    ASSERT_GT(p.x, 0.0) << k;
+    ASSERT_GT(p.y, 0.0) << k;
+  }
+  EXPECT_EQ(env.stats().collisions, 1000);
+  EXPECT_EQ(env.stats().timeouts, 0);
+}
