@@ -106,6 +106,15 @@ double DiffDriveRobot::speed() const {
 
 double DiffDriveRobot::turn_rate() const { return chassis_->getAngularVelocity().z(); }
 
+void DiffDriveRobot::wheel_speeds(double& left, double& right) const {
+  // the axle in world coordinates is the chassis' local +y; a wheel rolling forward spins
+  // about +y relative to the chassis
+  const btVector3 axle = chassis_->getWorldTransform().getBasis() * btVector3(0, 1, 0);
+  const btVector3 base = chassis_->getAngularVelocity();
+  left = (wheels_[0]->getAngularVelocity() - base).dot(axle);
+  right = (wheels_[1]->getAngularVelocity() - base).dot(axle);
+}
+
 bool DiffDriveRobot::owns(const void* body) const {
   return body == chassis_.get() || body == wheels_[0].get() || body == wheels_[1].get();
 }

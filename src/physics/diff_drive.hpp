@@ -36,6 +36,9 @@ class DiffDriveRobot {
   Pose pose() const;
   double speed() const;       // of the chassis, m/s
   double turn_rate() const;   // about the vertical, rad/s
+  // the wheels' angular speeds relative to the chassis about the axle, rad/s, forward positive
+  // (what wheel encoders measure)
+  void wheel_speeds(double& left, double& right) const;
   const RobotDef& def() const { return def_; }
   bool owns(const void* body) const;
   // puts the robot at rest at `at` (a reset between attempts; never used inside a primitive)

@@ -54,3 +54,42 @@ TEST(Primitive, EndsWithinFiveMillimetresAndOneDegreeOfTheSlot) {
     EXPECT_LT(steps * kStep, 10.0);
   }
 }
+
+TEST(Primitive, TheEngineMovesTheRobotWithinItsLimitsAndTheOdometryAgrees) {
+  // every pose comes from Bullet: no physics step moves the robot farther than its top speed
+  // allows, and dead reckoning from the wheel speeds (what encoders give) follows the pose
+  const RobotDef def = burger();
+  Arena arena(default_world(3), 1);
+  DiffDriveRobot robot(arena, def, {0.75, 0.75, 0.0});
+  // let the bodies settle on the floor first (they start a hair above it)
+  for (int k = 0; k < 240; ++k) arena.step();
+  MotionPrimitive m;
+  Pose odometry = robot.pose();
+  double worst = 0.0;  // the largest step, as a multiple of what the top speed allows
+  const Pose targets[] = {{0.75, 1.25, kPi / 2}, {1.25, 1.25, 0.0}, {1.25, 0.75, -kPi / 2}, {0.75, 0.75, kPi}};
+  for (const Pose& t : targets) {
+    m.start(t, arena.time());
+    for (int k = 0; k < 10000; ++k) {
+      const Pose before = robot.pose();
+      arena.step();
+      const Pose after = robot.pose();
+      worst = std::max(worst, std::hypot(after.x - before.x, after.y - before.y) / (def.max_speed * kStep));
+      double wl = 0, wr = 0;
+      robot.wheel_speeds(wl, wr);
+      const double v = def.wheel_radius * (wl + wr) / 2, w = def.wheel_radius * (wr - wl) / def.track;
+      odometry.x += v * std::cos(odometry.heading) * kStep;
+      odometry.y += v * std::sin(odometry.heading) * kStep;
+      odometry.heading = wrap_angle(odometry.heading + w * kStep);
+      if (m.update(robot, arena.time()) != PrimitiveStatus::running) break;
+    }
+  }
+  // the chassis centre, the pose's point, rocks past the wheels' speed as the robot pitches
+  // when it starts and stops: this model balances its chassis over the axle (the real Burger
+  // carries its axle ahead of the centre; moving it needs the controller retuned). Measured
+  // 1.42: the bound is 1.5, and an engine that teleported or tunnelled would break it
+  EXPECT_LE(worst, 1.5);
+  // after a 2 m loop with four turns, the encoders' estimate is within 3 cm and 3 degrees
+  const Pose p = robot.pose();
+  EXPECT_LT(std::hypot(p.x - odometry.x, p.y - odometry.y), 0.03);
+  EXPECT_LT(std::abs(wrap_angle(p.heading - odometry.heading)), 3 * kPi / 180);
+}
