@@ -60,7 +60,8 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
 RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
                       const ExperimentParams& params, int run, const RecordOptions& record) {
   const auto t0 = Clock::now();
-  physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
+  physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run), {},
+                          params.plan.wheel_noise);
   RunLog log;
   train_and_evaluate(env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);

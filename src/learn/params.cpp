@@ -55,6 +55,7 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (logged > kMaxLoggedAttempts)
     return FieldError{"runs", "runs × attempts × (agents + 1) = " + std::to_string(logged) + " exceeds the limit " +
                                   std::to_string(kMaxLoggedAttempts) + " of logged attempt lengths"};
+  if (auto e = real_in("wheel_noise", p.plan.wheel_noise, 0.0, 0.5)) return e;
   const LearnParams& l = p.learn;
   if (auto e = real_in("alpha", l.alpha, 0.0, 1.0)) return e;
   if (l.alpha <= 0.0) return FieldError{"alpha", "must be > 0"};

@@ -59,6 +59,7 @@ struct RunPlan {
   std::uint64_t seed = 1;
   EnvKind env = EnvKind::grid;
   std::string robot;  // physics: a robot model file ("" = the built-in TurtleBot3 Burger)
+  double wheel_noise = 0.0;  // physics: relative spread of every wheel-speed command (0 = none)
 };
 
 struct ExperimentParams {
@@ -126,6 +127,7 @@ void visit_params(Params& p, Visit&& visit) {
   visit("seed", p.plan.seed, "base seed; run r, stream k uses splitmix64(seed, r, k)");
   visit("env", p.plan.env, "grid (the exact cell model) | physics (robots in Bullet)");
   visit("robot", p.plan.robot, "physics: robot model file, empty for the built-in TurtleBot3 Burger");
+  visit("wheel_noise", p.plan.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
   visit("alpha", p.learn.alpha, "learning rate (alpha_schedule = constant)");
   visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
   visit("gamma", p.learn.gamma, "discount factor");

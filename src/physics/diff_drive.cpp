@@ -82,6 +82,12 @@ void DiffDriveRobot::set_wheel_speeds(double left, double right) {
   // so the target is the negated wheel speed (tested: DiffDrive.PositiveWheelSpeedsDriveForward)
   const double limit = max_wheel_speed_;
   const double impulse = def_.max_wheel_torque * kStep;
+  if (noise_ > 0.0) {
+    // uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
+    const double half = std::sqrt(3.0) * noise_;
+    left *= 1.0 + half * (2.0 * noise_rng_.uniform01() - 1.0);
+    right *= 1.0 + half * (2.0 * noise_rng_.uniform01() - 1.0);
+  }
   hinges_[0]->enableAngularMotor(true, btScalar(-std::clamp(left, -limit, limit)), btScalar(impulse));
   hinges_[1]->enableAngularMotor(true, btScalar(-std::clamp(right, -limit, limit)), btScalar(impulse));
 }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/rng.hpp"
 #include "core/robot_def.hpp"
 #include "physics/arena.hpp"
 
@@ -33,6 +34,13 @@ class DiffDriveRobot {
   // the same from a body velocity: forward m/s and turn rate rad/s, clamped to the robot's own
   void drive(double speed, double turn_rate);
 
+  // seeded wheel-speed noise: every command scaled by 1 + u, u uniform with standard deviation
+  // `spread` (0 turns it off)
+  void set_noise(double spread, Rng rng) {
+    noise_ = spread;
+    noise_rng_ = rng;
+  }
+
   Pose pose() const;
   double speed() const;       // of the chassis, m/s
   double turn_rate() const;   // about the vertical, rad/s
@@ -48,6 +56,8 @@ class DiffDriveRobot {
   Arena* arena_;
   RobotDef def_;
   double max_wheel_speed_;
+  double noise_ = 0.0;
+  Rng noise_rng_;
   std::unique_ptr<btCompoundShape> chassis_shape_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::unique_ptr<btRigidBody> chassis_;

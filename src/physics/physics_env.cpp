@@ -31,7 +31,7 @@ Slot slot_of(int robot, int robots, double cell_size) {
 }
 
 PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents,
-                       std::uint64_t seed, std::uint64_t run, const PrimitiveParams& primitive)
+                       std::uint64_t seed, std::uint64_t run, const PrimitiveParams& primitive, double wheel_noise)
     : model_(&model),
       arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
       shadow_(model, agents, seed, run),
@@ -39,8 +39,10 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
   contacts_.hit.assign(agents, 0);
   contacts_.touched.assign(agents, 0);
   const std::vector<int> starts = model.start_cells(agents);
-  for (int i = 0; i < agents; ++i)
+  for (int i = 0; i < agents; ++i) {
     robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, robot, slot_pose(i, starts[i], 0.0), i));
+    robots_.back()->set_noise(wheel_noise, stream_rng(seed, run, stream::robot(i)));
+  }
 }
 
 Pose PhysicsEnv::slot_pose(int agent, int cell, double heading) const {

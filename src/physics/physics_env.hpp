@@ -47,7 +47,7 @@ double slot_side(int robots, double cell_size);
 class PhysicsEnv {
  public:
   PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents, std::uint64_t seed,
-             std::uint64_t run, const PrimitiveParams& primitive = {});
+             std::uint64_t run, const PrimitiveParams& primitive = {}, double wheel_noise = 0.0);
 
   void reset();
   void reset_frozen(int goal_cell);

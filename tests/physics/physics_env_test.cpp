@@ -120,3 +120,22 @@ TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
   EXPECT_EQ(env.stats().collisions, 1000);
   EXPECT_EQ(env.stats().timeouts, 0);
 }
+
+TEST(PhysicsEnv, WheelNoiseIsSeededAndChangesTheMotion) {
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  const GridModel m = GridModel::build(w);
+  auto final_pose = [&](double noise, std::uint64_t seed) {
+    PhysicsEnv env(w, m, burger(), 1, seed, 0, {}, noise);
+    env.reset();
+    for (Action a : {Action::up, Action::right, Action::up}) step1(env, a);
+    return env.pose(0);
+  };
+  const Pose quiet = final_pose(0.0, 1), a = final_pose(0.3, 1), b = final_pose(0.3, 1), c = final_pose(0.3, 2);
+  EXPECT_EQ(a.x, b.x);  // same seed, same bits
+  EXPECT_EQ(a.heading, b.heading);
+  EXPECT_NE(a.x, quiet.x);  // the noise acts
+  EXPECT_NE(a.x, c.x);      // and depends on the seed
+  // the primitive closes its loop on the pose: still within its tolerance of the slot
+  EXPECT_NEAR(a.x, 0.75, 0.005);
+  EXPECT_NEAR(a.y, 1.25, 0.005);
+}
