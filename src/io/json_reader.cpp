@@ -16,12 +16,6 @@ std::string type_name(const json& v) {
   if (v.is_object()) return "an object";
   return std::string("a ") + v.type_name();
 }
-// a key as it may appear in a one-line message: printable or JSON-quoted
-std::string printable(std::string_view key) {
-  for (unsigned char ch : key)
-    if (ch < 0x20 || ch == 0x7f || ch == '"') return json(std::string(key)).dump();
-  return std::string(key);
-}
 std::string path_of(const std::string& parent, std::string_view key) {
   return parent.empty() ? printable(key) : parent + "." + printable(key);
 }

@@ -27,15 +27,21 @@ struct TablePolicy {
   }
 };
 
+// how long a greedy walk may run: with shared cells and independent tables each agent's walk
+// is deterministic and on its own, so one longer than the number of cells repeats a cell
+// forever; otherwise up to the cap
+template <class Env>
+int greedy_horizon(const Env& env, int max_steps, bool independent_tables) {
+  const bool independent = independent_tables && !env.model().agents_block;
+  return independent && env.state_count() < max_steps ? env.state_count() : max_steps;
+}
+
 // the walk of `policy` (a callable filling the actions of the searching agents) to `goal_cell`
 template <class Env, class Policy>
 GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_steps) {
   const int n = env.agent_count();
   env.reset_frozen(goal_cell);
-  // with shared cells and independent tables each greedy walk is deterministic and on its own,
-  // so a walk longer than the number of cells repeats a cell forever: stop there
-  const bool independent = !env.model().agents_block && std::is_same_v<Policy, TablePolicy>;
-  const int horizon = independent && env.state_count() < max_steps ? env.state_count() : max_steps;
+  const int horizon = greedy_horizon(env, max_steps, std::is_same_v<Policy, TablePolicy>);
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
   while (env.searching_count() > 0 && env.steps() < horizon) {

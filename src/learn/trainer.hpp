@@ -16,6 +16,7 @@
 #include "core/rng.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/attempt_loop.hpp"
+#include "learn/evaluate.hpp"
 #include "learn/exploration.hpp"
 #include "learn/loop_free_path.hpp"
 #include "learn/params.hpp"
@@ -183,7 +184,7 @@ class Trainer {
   // every agent's greedy policy from the start, obstacles frozen, towards the current goal
   void greedy_scores(Env& env, int max_steps) {
     const int n = static_cast<int>(tables_.size());
-    const int horizon = !env.model().agents_block && env.state_count() < max_steps ? env.state_count() : max_steps;
+    const int horizon = greedy_horizon(env, max_steps, true);
     env.reset_frozen(env.goal());
     for (auto& s : score_) s = {};
     while (env.searching_count() > 0 && env.steps() < horizon) {
