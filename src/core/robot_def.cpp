@@ -33,4 +33,10 @@ std::optional<FieldError> validate(const RobotDef& r) {
   return std::nullopt;
 }
 
+RobotDef with_motor_limits(RobotDef robot, const RobotNoise& noise) {
+  if (noise.motor_torque > 0.0) robot.max_wheel_torque = noise.motor_torque;
+  if (noise.motor_speed > 0.0) robot.max_speed = noise.motor_speed;
+  return robot;
+}
+
 }  // namespace swarmnav

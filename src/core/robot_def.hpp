@@ -38,4 +38,20 @@ struct RobotDef {
 
 std::optional<FieldError> validate(const RobotDef& robot);
 
+// where a robot's controller takes its pose from: the engine's true pose (an external tracker,
+// as in a motion-capture lab) or its own wheel odometry, which drifts with slip and noise
+enum class Localization { truth, odometry };
+
+// how a real robot differs from its model file; every draw is seeded per run and per robot
+struct RobotNoise {
+  double wheel_noise = 0.0;   // every wheel-speed command scaled by 1 + u, u uniform, this std
+  double wheel_slip = 0.0;    // each wheel's friction scaled by 1 + u per attempt, u uniform, this std
+  double motor_torque = 0.0;  // N m, overrides the model's max_wheel_torque (0: the model's)
+  double motor_speed = 0.0;   // m/s, overrides the model's max_speed (0: the model's)
+  Localization localization = Localization::truth;
+};
+
+// the robot with the motor-limit overrides applied
+RobotDef with_motor_limits(RobotDef robot, const RobotNoise& noise);
+
 }  // namespace swarmnav

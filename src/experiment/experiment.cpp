@@ -61,7 +61,7 @@ RunLog run_on_physics(const WorldDef& world, const GridModel& model, const Robot
                       const ExperimentParams& params, int run, const RecordOptions& record) {
   const auto t0 = Clock::now();
   physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run), {},
-                          params.plan.wheel_noise);
+                          params.plan.noise);
   RunLog log;
   train_and_evaluate(env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);

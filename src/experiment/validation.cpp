@@ -55,7 +55,7 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     trainer.train(grid, plan.attempts, plan.max_steps, log);
     Rollout& r = results[k];
     r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps);
-    physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.wheel_noise);
+    physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
     env.record_trace(true);
     r.robots = greedy_walk(env, TablePolicy{trainer.tables()}, model.goal_cells.front(), plan.max_steps);
     r.stats = env.stats();

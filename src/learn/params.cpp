@@ -55,7 +55,13 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (logged > kMaxLoggedAttempts)
     return FieldError{"runs", "runs × attempts × (agents + 1) = " + std::to_string(logged) + " exceeds the limit " +
                                   std::to_string(kMaxLoggedAttempts) + " of logged attempt lengths"};
-  if (auto e = real_in("wheel_noise", p.plan.wheel_noise, 0.0, 0.5)) return e;
+  const RobotNoise& noise = p.plan.noise;
+  if (auto e = real_in("wheel_noise", noise.wheel_noise, 0.0, 0.5)) return e;
+  if (auto e = real_in("wheel_slip", noise.wheel_slip, 0.0, 0.5)) return e;
+  if (auto e = real_in("motor_torque", noise.motor_torque, 0.0, 1000.0)) return e;
+  if (auto e = real_in("motor_speed", noise.motor_speed, 0.0, 1000.0)) return e;
+  if (p.plan.env == EnvKind::model && p.plan.model.empty())
+    return FieldError{"model", "env = model needs a transition-model file (--model FILE, from swarmnav calibrate)"};
   const LearnParams& l = p.learn;
   if (auto e = real_in("alpha", l.alpha, 0.0, 1.0)) return e;
   if (l.alpha <= 0.0) return FieldError{"alpha", "must be > 0"};

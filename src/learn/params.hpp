@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/field_error.hpp"
+#include "core/robot_def.hpp"
 #include "learn/pheromone.hpp"
 #include "learn/swarm.hpp"
 
@@ -18,7 +19,7 @@ namespace swarmnav {
 
 enum class ScheduleKind { constant, linear, exponential };
 enum class Exploration { epsilon_greedy, boltzmann };
-enum class EnvKind { grid, physics };  // the exact cell model, or robots in Bullet
+enum class EnvKind { grid, physics, model };  // the exact cell model, robots in Bullet, or a calibrated P(s'|s,a)
 enum class AlphaSchedule { constant, visits };
 enum class XiBasis { attempts, arrivals };  // what the sigmoid of xi counts
 
@@ -59,7 +60,8 @@ struct RunPlan {
   std::uint64_t seed = 1;
   EnvKind env = EnvKind::grid;
   std::string robot;  // physics: a robot model file ("" = the built-in TurtleBot3 Burger)
-  double wheel_noise = 0.0;  // physics: relative spread of every wheel-speed command (0 = none)
+  RobotNoise noise;   // physics: how the robots differ from their model file
+  std::string model;  // model: a transition-model file written by `swarmnav calibrate`
 };
 
 struct ExperimentParams {
@@ -92,8 +94,13 @@ struct EnumNames<Exploration> {
 };
 template <>
 struct EnumNames<EnvKind> {
-  static constexpr std::array<std::pair<std::string_view, EnvKind>, 2> values{
-      {{"grid", EnvKind::grid}, {"physics", EnvKind::physics}}};
+  static constexpr std::array<std::pair<std::string_view, EnvKind>, 3> values{
+      {{"grid", EnvKind::grid}, {"physics", EnvKind::physics}, {"model", EnvKind::model}}};
+};
+template <>
+struct EnumNames<Localization> {
+  static constexpr std::array<std::pair<std::string_view, Localization>, 2> values{
+      {{"truth", Localization::truth}, {"odometry", Localization::odometry}}};
 };
 template <>
 struct EnumNames<XiBasis> {
@@ -125,9 +132,14 @@ void visit_params(Params& p, Visit&& visit) {
   visit("attempts", p.plan.attempts, "attempts (episodes) per run, learning carried over");
   visit("max_steps", p.plan.max_steps, "step cap of one attempt");
   visit("seed", p.plan.seed, "base seed; run r, stream k uses splitmix64(seed, r, k)");
-  visit("env", p.plan.env, "grid (the exact cell model) | physics (robots in Bullet)");
+  visit("env", p.plan.env, "grid (the exact cell model) | physics (robots in Bullet) | model (a calibrated P(s'|s,a))");
   visit("robot", p.plan.robot, "physics: robot model file, empty for the built-in TurtleBot3 Burger");
-  visit("wheel_noise", p.plan.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
+  visit("model", p.plan.model, "model: transition-model file written by swarmnav calibrate");
+  visit("wheel_noise", p.plan.noise.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
+  visit("wheel_slip", p.plan.noise.wheel_slip, "physics: each wheel's friction scaled by 1 + u per attempt, u uniform with this standard deviation");
+  visit("motor_torque", p.plan.noise.motor_torque, "physics: wheel motor torque limit, N m (0: the robot file's)");
+  visit("motor_speed", p.plan.noise.motor_speed, "physics: top speed, m/s (0: the robot file's)");
+  visit("localization", p.plan.noise.localization, "physics: truth (the engine's pose) | odometry (the robot's own estimate)");
   visit("alpha", p.learn.alpha, "learning rate (alpha_schedule = constant)");
   visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
   visit("gamma", p.learn.gamma, "discount factor");

@@ -31,7 +31,7 @@ Slot slot_of(int robot, int robots, double cell_size) {
 }
 
 PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents,
-                       std::uint64_t seed, std::uint64_t run, const PrimitiveParams& primitive, double wheel_noise)
+                       std::uint64_t seed, std::uint64_t run, const PrimitiveParams& primitive, const RobotNoise& noise)
     : model_(&model),
       arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
       shadow_(model, agents, seed, run),
@@ -40,8 +40,8 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
   contacts_.touched.assign(agents, 0);
   const std::vector<int> starts = model.start_cells(agents);
   for (int i = 0; i < agents; ++i) {
-    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, robot, slot_pose(i, starts[i], 0.0), i));
-    robots_.back()->set_noise(wheel_noise, stream_rng(seed, run, stream::robot(i)));
+    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, with_motor_limits(robot, noise), slot_pose(i, starts[i], 0.0), i));
+    robots_.back()->set_noise(noise.wheel_noise, stream_rng(seed, run, stream::robot(i)));
   }
 }
 
@@ -63,6 +63,17 @@ void PhysicsEnv::place_robots_at_start() {
   for (int i = 0; i < agent_count(); ++i) robots_[i]->teleport(slot_pose(i, shadow_.cell(i), 0.0));
   for (std::size_t j = 0; j < model_->mover_starts.size(); ++j)
     arena_.place_mover(static_cast<int>(j), model_->grid.cell(model_->mover_starts[j]));
+}
+
+void PhysicsEnv::place_robot(int agent, int cell, double heading) {
+  robots_[agent]->teleport(slot_pose(agent, cell, heading));
+  std::vector<int> cells(agent_count());
+  std::vector<std::uint8_t> arrived(agent_count(), 0);
+  for (int i = 0; i < agent_count(); ++i) {
+    cells[i] = i == agent ? cell : shadow_.cell(i);
+    arrived[i] = !shadow_.searching(i);
+  }
+  shadow_.place_agents(cells, arrived);
 }
 
 void PhysicsEnv::reset() {

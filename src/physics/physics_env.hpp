@@ -47,7 +47,7 @@ double slot_side(int robots, double cell_size);
 class PhysicsEnv {
  public:
   PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents, std::uint64_t seed,
-             std::uint64_t run, const PrimitiveParams& primitive = {}, double wheel_noise = 0.0);
+             std::uint64_t run, const PrimitiveParams& primitive = {}, const RobotNoise& noise = {});
 
   void reset();
   void reset_frozen(int goal_cell);
@@ -68,6 +68,9 @@ class PhysicsEnv {
   const PhysicsStats& stats() const { return stats_; }
   double sim_time() const { return arena_.time(); }
   Arena& arena() { return arena_; }
+  // puts robot `agent` at rest on its slot in `cell`, facing `heading` (calibration: every
+  // (cell, action) pair is executed from a chosen start; the cell model follows)
+  void place_robot(int agent, int cell, double heading);
   // the cell a pose is in (clamped into the grid)
   int discretize(Pose p) const;
   // record every robot's pose after every step

@@ -125,7 +125,7 @@ TEST(PhysicsEnv, WheelNoiseIsSeededAndChangesTheMotion) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   const GridModel m = GridModel::build(w);
   auto final_pose = [&](double noise, std::uint64_t seed) {
-    PhysicsEnv env(w, m, burger(), 1, seed, 0, {}, noise);
+    PhysicsEnv env(w, m, burger(), 1, seed, 0, {}, RobotNoise{.wheel_noise = noise});
     env.reset();
     for (Action a : {Action::up, Action::right, Action::up}) step1(env, a);
     return env.pose(0);
