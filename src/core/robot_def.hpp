@@ -39,13 +39,16 @@ struct RobotDef {
 std::optional<FieldError> validate(const RobotDef& robot);
 
 // where a robot's controller takes its pose from: the engine's true pose (an external tracker,
-// as in a motion-capture lab) or its own wheel odometry, which drifts with slip and noise
-enum class Localization { truth, odometry };
+// as in a motion-capture lab); odometry as the TurtleBot3 computes it (distance from the wheel
+// encoders, heading from the gyro); or the wheel encoders alone (classic dead reckoning)
+enum class Localization { truth, odometry, encoders };
 
 // how a real robot differs from its model file; every draw is seeded per run and per robot
 struct RobotNoise {
   double wheel_noise = 0.0;   // every wheel-speed command scaled by 1 + u, u uniform, this std
   double wheel_slip = 0.0;    // each wheel's friction scaled by 1 + u per attempt, u uniform, this std
+  double wheel_radius_error = 0.0;  // each wheel's true radius scaled by 1 + u per run, u uniform,
+                                    // this std; controller and odometry assume the model's
   double motor_torque = 0.0;  // N m, overrides the model's max_wheel_torque (0: the model's)
   double motor_speed = 0.0;   // m/s, overrides the model's max_speed (0: the model's)
   Localization localization = Localization::truth;

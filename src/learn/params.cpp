@@ -58,6 +58,7 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   const RobotNoise& noise = p.plan.noise;
   if (auto e = real_in("wheel_noise", noise.wheel_noise, 0.0, 0.5)) return e;
   if (auto e = real_in("wheel_slip", noise.wheel_slip, 0.0, 0.5)) return e;
+  if (auto e = real_in("wheel_radius_error", noise.wheel_radius_error, 0.0, 0.2)) return e;
   if (auto e = real_in("motor_torque", noise.motor_torque, 0.0, 1000.0)) return e;
   if (auto e = real_in("motor_speed", noise.motor_speed, 0.0, 1000.0)) return e;
   if (p.plan.env == EnvKind::model && p.plan.model.empty())

@@ -99,8 +99,8 @@ struct EnumNames<EnvKind> {
 };
 template <>
 struct EnumNames<Localization> {
-  static constexpr std::array<std::pair<std::string_view, Localization>, 2> values{
-      {{"truth", Localization::truth}, {"odometry", Localization::odometry}}};
+  static constexpr std::array<std::pair<std::string_view, Localization>, 3> values{
+      {{"truth", Localization::truth}, {"odometry", Localization::odometry}, {"encoders", Localization::encoders}}};
 };
 template <>
 struct EnumNames<XiBasis> {
@@ -137,9 +137,10 @@ void visit_params(Params& p, Visit&& visit) {
   visit("model", p.plan.model, "model: transition-model file written by swarmnav calibrate");
   visit("wheel_noise", p.plan.noise.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
   visit("wheel_slip", p.plan.noise.wheel_slip, "physics: each wheel's friction scaled by 1 + u per attempt, u uniform with this standard deviation");
+  visit("wheel_radius_error", p.plan.noise.wheel_radius_error, "physics: each wheel's true radius scaled by 1 + u per run, u uniform with this standard deviation");
   visit("motor_torque", p.plan.noise.motor_torque, "physics: wheel motor torque limit, N m (0: the robot file's)");
   visit("motor_speed", p.plan.noise.motor_speed, "physics: top speed, m/s (0: the robot file's)");
-  visit("localization", p.plan.noise.localization, "physics: truth (the engine's pose) | odometry (the robot's own estimate)");
+  visit("localization", p.plan.noise.localization, "physics: truth (the engine's pose) | odometry (encoders + gyro) | encoders (wheel encoders alone)");
   visit("alpha", p.learn.alpha, "learning rate (alpha_schedule = constant)");
   visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
   visit("gamma", p.learn.gamma, "discount factor");

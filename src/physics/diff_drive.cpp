@@ -28,9 +28,20 @@ double wrap_angle(double a) {
   return a;
 }
 
-DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index)
-    : arena_(&arena), def_(def), max_wheel_speed_(def.max_speed / def.wheel_radius) {
-  const double z0 = def.clearance + def.chassis_height / 2;  // chassis centre above the floor
+// u uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
+static double uniform_spread(Rng& rng, double s) { return std::sqrt(3.0) * s * (2.0 * rng.uniform01() - 1.0); }
+
+DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index, const RobotNoise& noise, Rng rng)
+    : arena_(&arena),
+      def_(def),
+      max_wheel_speed_(def.max_speed / def.wheel_radius),
+      noise_(noise),
+      noise_rng_(rng),
+      odometry_(start) {
+  // a wheel built a little off its specification stays so for the run
+  for (double& r : wheel_radius_)
+    r = def.wheel_radius * (noise.wheel_radius_error > 0.0 ? 1.0 + uniform_spread(noise_rng_, noise.wheel_radius_error) : 1.0);
+  const double z0 = chassis_z();  // chassis centre above the floor
   // the chassis box and the caster ball under its rear, one rigid body
   chassis_shape_ = std::make_unique<btCompoundShape>();
   shapes_.push_back(std::make_unique<btBoxShape>(v3(def.chassis_length / 2, def.chassis_width / 2, def.chassis_height / 2)));
@@ -51,15 +62,15 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
   arena.register_robot_body(chassis_.get(), index);
 
   // wheels: cylinders about the axle (local y), at +-track/2 beside the centre, axle at radius
-  shapes_.push_back(std::make_unique<btCylinderShape>(v3(def.wheel_radius, def.wheel_width / 2, def.wheel_radius)));
-  btCollisionShape* wheel_shape = shapes_.back().get();
   for (int side = 0; side < 2; ++side) {
+    const double r = wheel_radius_[side];
+    shapes_.push_back(std::make_unique<btCylinderShape>(v3(r, def.wheel_width / 2, r)));
     const double offset = (side == 0 ? 1.0 : -1.0) * def.track / 2;  // left is +y in the robot frame
-    btTransform w = at * btTransform(btQuaternion::getIdentity(), v3(0, offset, def.wheel_radius - z0));
-    wheels_[side] = make_body(wheel_shape, def.wheel_mass, w, def.wheel_friction);
+    btTransform w = at * btTransform(btQuaternion::getIdentity(), v3(0, offset, axle_z()));
+    wheels_[side] = make_body(shapes_.back().get(), def.wheel_mass, w, def.wheel_friction);
     arena.world().addRigidBody(wheels_[side].get());
     arena.register_robot_body(wheels_[side].get(), index);
-    hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(0, offset, def.wheel_radius - z0),
+    hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(0, offset, axle_z()),
                                                         v3(0, 0, 0), v3(0, 1, 0), v3(0, 1, 0));
     arena.world().addConstraint(hinges_[side].get(), true);  // no collisions between the joined bodies
   }
@@ -76,17 +87,33 @@ DiffDriveRobot::~DiffDriveRobot() {
   delete chassis_->getMotionState();
 }
 
+void DiffDriveRobot::integrate_odometry(double dt) {
+  // encoders see the wheels turn; a slipping wheel turns without carrying the robot, which
+  // is exactly the error dead reckoning cannot see
+  double left = 0.0, right = 0.0;
+  wheel_speeds(left, right);
+  const double v = def_.wheel_radius * (left + right) / 2;
+  // the controller's belief uses the model's radius: a wheel off its specification is an
+  // error odometry cannot see
+  // heading: from the gyro (the TurtleBot3's fusion) or from the encoders alone
+  const double w = noise_.localization == Localization::encoders ? def_.wheel_radius * (right - left) / def_.track
+                                                                 : turn_rate();
+  // midpoint rule: move along the heading halfway through the step
+  const double mid = odometry_.heading + w * dt / 2;
+  odometry_.x += v * dt * std::cos(mid);
+  odometry_.y += v * dt * std::sin(mid);
+  odometry_.heading = wrap_angle(odometry_.heading + w * dt);
+}
+
 void DiffDriveRobot::set_wheel_speeds(double left, double right) {
   // rolling forward (+x) turns a wheel about +y, but Bullet's hinge motor drives the chassis
   // (body A) relative to the wheel (body B): measured, a positive target rolls backwards,
   // so the target is the negated wheel speed (tested: DiffDrive.PositiveWheelSpeedsDriveForward)
   const double limit = max_wheel_speed_;
   const double impulse = def_.max_wheel_torque * kStep;
-  if (noise_ > 0.0) {
-    // uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
-    const double half = std::sqrt(3.0) * noise_;
-    left *= 1.0 + half * (2.0 * noise_rng_.uniform01() - 1.0);
-    right *= 1.0 + half * (2.0 * noise_rng_.uniform01() - 1.0);
+  if (noise_.wheel_noise > 0.0) {
+    left *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
+    right *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
   }
   hinges_[0]->enableAngularMotor(true, btScalar(-std::clamp(left, -limit, limit)), btScalar(impulse));
   hinges_[1]->enableAngularMotor(true, btScalar(-std::clamp(right, -limit, limit)), btScalar(impulse));
@@ -121,12 +148,20 @@ void DiffDriveRobot::wheel_speeds(double& left, double& right) const {
   right = (wheels_[1]->getAngularVelocity() - base).dot(axle);
 }
 
+double DiffDriveRobot::axle_z() const { return def_.wheel_radius - (def_.clearance + def_.chassis_height / 2); }
+
+double DiffDriveRobot::chassis_z() const {
+  // the larger wheel stands on the floor and lifts the chassis by its extra radius
+  const double lift = std::max(0.0, std::max(wheel_radius_[0], wheel_radius_[1]) - def_.wheel_radius);
+  return def_.clearance + def_.chassis_height / 2 + lift;
+}
+
 bool DiffDriveRobot::owns(const void* body) const {
   return body == chassis_.get() || body == wheels_[0].get() || body == wheels_[1].get();
 }
 
 void DiffDriveRobot::teleport(Pose at) {
-  const double z0 = def_.clearance + def_.chassis_height / 2;
+  const double z0 = chassis_z();
   btTransform t;
   t.setIdentity();
   t.setOrigin(v3(at.x, at.y, z0));
@@ -135,7 +170,7 @@ void DiffDriveRobot::teleport(Pose at) {
   chassis_->getMotionState()->setWorldTransform(t);
   for (int side = 0; side < 2; ++side) {
     const double offset = (side == 0 ? 1.0 : -1.0) * def_.track / 2;
-    const btTransform w = t * btTransform(btQuaternion::getIdentity(), v3(0, offset, def_.wheel_radius - z0));
+    const btTransform w = t * btTransform(btQuaternion::getIdentity(), v3(0, offset, axle_z()));
     wheels_[side]->setWorldTransform(w);
     wheels_[side]->getMotionState()->setWorldTransform(w);
   }
@@ -145,6 +180,14 @@ void DiffDriveRobot::teleport(Pose at) {
     b->clearForces();
   }
   set_wheel_speeds(0, 0);
+  odometry_ = at;
+  if (noise_.wheel_slip > 0.0) {
+    // friction variation: each wheel's grip drawn anew, never below a tenth of the model's
+    for (auto& wheel : wheels_) {
+      const double scale = std::max(0.1, 1.0 + uniform_spread(noise_rng_, noise_.wheel_slip));
+      wheel->setFriction(btScalar(def_.wheel_friction * scale));
+    }
+  }
 }
 
 }  // namespace swarmnav::physics

@@ -23,8 +23,10 @@ struct Pose {
 
 class DiffDriveRobot {
  public:
-  // `index` names the robot in the arena's contact reports
-  DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index = 0);
+  // `index` names the robot in the arena's contact reports; `noise` (core/robot_def.hpp) makes
+  // it differ from its model, every draw from `rng`
+  DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index = 0, const RobotNoise& noise = {},
+                 Rng rng = Rng(0));
   ~DiffDriveRobot();
   DiffDriveRobot(const DiffDriveRobot&) = delete;
   DiffDriveRobot& operator=(const DiffDriveRobot&) = delete;
@@ -34,12 +36,11 @@ class DiffDriveRobot {
   // the same from a body velocity: forward m/s and turn rate rad/s, clamped to the robot's own
   void drive(double speed, double turn_rate);
 
-  // seeded wheel-speed noise: every command scaled by 1 + u, u uniform with standard deviation
-  // `spread` (0 turns it off)
-  void set_noise(double spread, Rng rng) {
-    noise_ = spread;
-    noise_rng_ = rng;
-  }
+  // the pose the controller acts on: the engine's, or the odometry estimate
+  Pose believed_pose() const { return noise_.localization == Localization::truth ? pose() : odometry_; }
+  // dead reckoning from the wheel encoders over one physics step of `dt` seconds
+  void integrate_odometry(double dt);
+  Pose odometry() const { return odometry_; }
 
   Pose pose() const;
   double speed() const;       // of the chassis, m/s
@@ -49,15 +50,23 @@ class DiffDriveRobot {
   void wheel_speeds(double& left, double& right) const;
   const RobotDef& def() const { return def_; }
   bool owns(const void* body) const;
-  // puts the robot at rest at `at` (a reset between attempts; never used inside a primitive)
+  // puts the robot at rest at `at` (a reset between attempts; never used inside a primitive);
+  // the odometry restarts there and, with slip on, each wheel's friction is drawn anew
   void teleport(Pose at);
 
  private:
+  // the axle's height in the chassis frame (where the design mounts it), and the chassis
+  // centre's height above the floor when at rest
+  double axle_z() const;
+  double chassis_z() const;
+
   Arena* arena_;
   RobotDef def_;
   double max_wheel_speed_;
-  double noise_ = 0.0;
+  RobotNoise noise_;
   Rng noise_rng_;
+  double wheel_radius_[2];  // the true radii (the model's unless wheel_radius_error is set)
+  Pose odometry_;
   std::unique_ptr<btCompoundShape> chassis_shape_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::unique_ptr<btRigidBody> chassis_;

@@ -40,8 +40,8 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
   contacts_.touched.assign(agents, 0);
   const std::vector<int> starts = model.start_cells(agents);
   for (int i = 0; i < agents; ++i) {
-    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, with_motor_limits(robot, noise), slot_pose(i, starts[i], 0.0), i));
-    robots_.back()->set_noise(noise.wheel_noise, stream_rng(seed, run, stream::robot(i)));
+    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, with_motor_limits(robot, noise), slot_pose(i, starts[i], 0.0),
+                                                       i, noise, stream_rng(seed, run, stream::robot(i))));
   }
 }
 
@@ -107,8 +107,7 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
   }
   // all primitives run at once, one fixed step at a time, until every one has ended
   while (std::find(done.begin(), done.end(), 0) != done.end()) {
-    arena_.step();
-    ++stats_.physics_steps;
+    advance();
     arena_.collect_contacts(contacts_);
     for (int i = 0; i < n; ++i) {
       if (done[i]) continue;
@@ -152,6 +151,12 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
     for (int i = 0; i < n; ++i) trace_.push_back({i, shadow_.steps(), arena_.time(), robots_[i]->pose()});
 }
 
+void PhysicsEnv::advance() {
+  arena_.step();
+  ++stats_.physics_steps;
+  for (auto& r : robots_) r->integrate_odometry(kStep);
+}
+
 void PhysicsEnv::glide_obstacles() {
   if (model_->mover_starts.empty()) return;
   const std::vector<int>& now = shadow_.obstacle_cells();
@@ -159,8 +164,7 @@ void PhysicsEnv::glide_obstacles() {
   // the robots hold still while the obstacles glide (never onto a robot's cell)
   for (int k = 0; k < static_cast<int>(kGlideSeconds * kStepHz) + 1; ++k) {
     for (auto& r : robots_) r->drive(0, 0);
-    arena_.step();
-    ++stats_.physics_steps;
+    advance();
   }
 }
 

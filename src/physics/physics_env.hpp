@@ -65,6 +65,7 @@ class PhysicsEnv {
 
   // the physical view
   Pose pose(int agent) const { return robots_[agent]->pose(); }
+  Pose odometry(int agent) const { return robots_[agent]->odometry(); }
   const PhysicsStats& stats() const { return stats_; }
   double sim_time() const { return arena_.time(); }
   Arena& arena() { return arena_; }
@@ -81,6 +82,8 @@ class PhysicsEnv {
   Pose slot_pose(int agent, int cell, double heading) const;
   void place_robots_at_start();
   void glide_obstacles();
+  // one physics step, and every robot's odometry with it
+  void advance();
 
   const GridModel* model_;
   Arena arena_;

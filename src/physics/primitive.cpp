@@ -6,9 +6,9 @@
 namespace swarmnav::physics {
 
 namespace {
-// a proportional turn command that never falls into the wheels' friction deadband, and stops
+// a proportional command that never falls into the drive's friction deadband, and stops
 // inside the tolerance
-double turn_command(double gain, double error, double floor, double tolerance) {
+double floored_command(double gain, double error, double floor, double tolerance) {
   if (std::abs(error) < tolerance) return 0.0;
   const double w = gain * error;
   return std::abs(w) < floor ? std::copysign(floor, error) : w;
@@ -20,6 +20,7 @@ void MotionPrimitive::start(Pose target, double now, bool reverse) {
   reverse_ = reverse;
   phase_ = Phase::turn;
   started_ = now;
+  settle_started_ = -1.0;
   still_steps_ = 0;
 }
 
@@ -28,7 +29,7 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
     robot.drive(0, 0);
     return PrimitiveStatus::timeout;
   }
-  const Pose p = robot.pose();
+  const Pose p = robot.believed_pose();
   const double dx = target_.x - p.x, dy = target_.y - p.y;
   const double distance = std::hypot(dx, dy);
   switch (phase_) {
@@ -41,7 +42,7 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
       // face the target slot (or, when already on it, the action's heading)
       const double want = distance > 4 * params_.position_tolerance ? std::atan2(dy, dx) : target_.heading;
       const double e = wrap_angle(want - p.heading);
-      robot.drive(0, turn_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
+      robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
       if (std::abs(e) < params_.heading_tolerance && std::abs(robot.turn_rate()) < 0.05)
         phase_ = distance > 4 * params_.position_tolerance ? Phase::drive : Phase::align;
       break;
@@ -53,22 +54,25 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
       const double nose = reverse_ && along < 0 ? p.heading + 3.14159265358979323846 : p.heading;
       const double bearing = wrap_angle(std::atan2(dy, dx) - nose);
       const double steer = distance > 0.02 ? params_.steer_gain * bearing : 0.0;
-      robot.drive(params_.drive_gain * along, steer);
+      robot.drive(floored_command(params_.drive_gain, along, params_.min_drive_speed, params_.position_tolerance), steer);
       if (std::abs(along) < params_.position_tolerance || (!reverse_ && along < 0)) phase_ = Phase::align;
       break;
     }
     case Phase::align: {
       const double e = wrap_angle(target_.heading - p.heading);
-      robot.drive(0, turn_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
+      robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
       if (std::abs(e) < params_.heading_tolerance) phase_ = Phase::settle;
       break;
     }
     case Phase::settle: {
+      // wheels held; done once at rest, or once the settle time is up (the chassis can rock
+      // on its axle for a while without going anywhere)
+      if (settle_started_ < 0.0) settle_started_ = now;
       robot.drive(0, 0);
       still_steps_ = robot.speed() < params_.settle_speed && std::abs(robot.turn_rate()) < params_.settle_speed
                          ? still_steps_ + 1
                          : 0;
-      if (still_steps_ >= 5) return PrimitiveStatus::arrived;
+      if (still_steps_ >= 5 || now - settle_started_ > params_.settle_time) return PrimitiveStatus::arrived;
       break;
     }
   }

@@ -14,7 +14,9 @@ struct PrimitiveParams {
   double position_tolerance = 0.002;   // m: driving ends inside it
   double heading_tolerance = 0.005;    // rad: turning ends inside it (0.29 degrees)
   double min_turn_rate = 0.08;    // rad/s: below it the wheels' static friction wins
+  double min_drive_speed = 0.01;  // m/s: the same for driving
   double settle_speed = 0.002;    // m/s and rad/s below which the robot is at rest
+  double settle_time = 0.5;       // s: settling ends by then even if the chassis still rocks
   double timeout = 10.0;          // s of simulated time
 };
 
@@ -38,6 +40,7 @@ class MotionPrimitive {
   Pose target_;
   Phase phase_ = Phase::settle;
   double started_ = 0.0;
+  double settle_started_ = -1.0;
   int still_steps_ = 0;
   bool reverse_ = false;
 };

@@ -75,6 +75,51 @@ TEST(PhysicsEnv, AGridTrainedPolicyDrivesTheOptimalPathWithoutCollisions) {
   }
 }
 
+TEST(PhysicsEnv, OnOdometryAWheelOffItsSizeLowersTheTransitionAgreement) {
+  // the controller acting on its own estimate: without noise the drift stays inside the cells
+  // (measured 28 mm on this path); wheels 5 % off their size (std) drift by a cell in 18 moves
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  const GridModel m = GridModel::build(w);
+  GridEnv grid(m, 1, 1, 0);
+  Trainer<GridEnv> t(*find_algorithm("q"), LearnParams{}, 1, m.state_count(), 1, 0);
+  RunLog log;
+  t.train(grid, 2500, 5000, log);
+  auto agreement = [&](double radius_error) {
+    std::int64_t agreed = 0, primitives = 0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      PhysicsEnv env(w, m, burger(), 1, seed, 0, {},
+                     RobotNoise{.wheel_radius_error = radius_error, .localization = Localization::odometry});
+      greedy_walk(env, TablePolicy{t.tables()}, m.goal_cells[0], 30);
+      agreed += env.stats().agreements;
+      primitives += env.stats().primitives;
+    }
+    return static_cast<double>(agreed) / static_cast<double>(primitives);
+  };
+  EXPECT_GE(agreement(0.0), 0.99);
+  EXPECT_LT(agreement(0.05), 0.9);
+}
+
+TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  const GridModel m = GridModel::build(w);
+  auto one_move = [&](const RobotNoise& noise, std::uint64_t seed) {
+    PhysicsEnv env(w, m, burger(), 1, seed, 0, {}, noise);
+    env.reset();
+    step1(env, Action::right);  // 0.5 m straight ahead, no turn
+    return std::pair{env.sim_time(), env.pose(0)};
+  };
+  // half the top speed: the 0.5 m drive alone takes 0.5 / 0.11 = 4.5 s instead of 2.3 s
+  const double quick = one_move({}, 1).first, slow = one_move(RobotNoise{.motor_speed = 0.11}, 1).first;
+  EXPECT_GT(slow - quick, 0.5 / 0.11 - 0.5 / 0.22 - 0.3);
+  // slip draws each wheel's friction per attempt from the robot's own stream
+  const RobotNoise slip{.wheel_slip = 0.4};
+  const Pose a = one_move(slip, 1).second, b = one_move(slip, 1).second, c = one_move(slip, 2).second;
+  const Pose none = one_move({}, 1).second;
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_NE(a.x, c.x);
+  EXPECT_NE(a.x, none.x);
+}
+
 TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
   // DESIGN §4: fixed step, seeded solver, one thread, no sleeping: the same poses to the bit.
   // If a change is meant to alter the dynamics, say so in its commit and store the new hash.
@@ -97,7 +142,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0x78c1d227e58562aeULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0xb9921c472835d785ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
