@@ -14,11 +14,15 @@ Arena::Arena(const WorldDef& world, unsigned solver_seed)
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
       world_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get())) {
   solver_->setRandSeed(solver_seed);
+  // 6 solver iterations (Bullet's default is 10): measured, the 5 mm / 1 degree accuracy and
+  // the odometry check hold at 200 Hz with 6, and a step costs 20 % less (README, speed)
+  world_->getSolverInfo().m_numIterations = kSolverIterations;
   world_->setGravity(btVector3(0, 0, -9.81f));
   const double extent = size_ * cell_;
   const double t = 0.05;  // wall thickness
-  // the floor: a thick box whose top is z = 0
-  add_box(extent / 2, extent / 2, -0.05, extent / 2 + t, extent / 2 + t, 0.05, 0.0, BodyKind::floor);
+  // the floor: the plane z = 0 (plane contacts are far cheaper than box ones; the walls keep
+  // every robot on the grid's part of it)
+  add_floor();
   // four walls just outside the grid
   const double h = kWallHeight / 2;
   add_box(extent / 2, -t / 2, h, extent / 2 + t, t / 2, h, 0.0, BodyKind::wall);
@@ -56,6 +60,17 @@ btRigidBody* Arena::add_box(double x, double y, double z, double hx, double hy, 
   world_->addRigidBody(body);
   kinds_.push_back({body, kind, -1});
   return body;
+}
+
+void Arena::add_floor() {
+  shapes_.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(0)));
+  btTransform at;
+  at.setIdentity();
+  btRigidBody::btRigidBodyConstructionInfo info(0.0f, new btDefaultMotionState(at), shapes_.back().get(), btVector3(0, 0, 0));
+  info.m_friction = 0.8f;
+  bodies_.push_back(std::make_unique<btRigidBody>(info));
+  world_->addRigidBody(bodies_.back().get());
+  kinds_.push_back({bodies_.back().get(), BodyKind::floor, -1});
 }
 
 void Arena::add_static_box(double x, double y, double half_x, double half_y) {

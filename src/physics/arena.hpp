@@ -19,8 +19,11 @@ class btSequentialImpulseConstraintSolver;
 
 namespace swarmnav::physics {
 
-// one fixed physics time step, set here and nowhere else (DESIGN §2)
-inline constexpr double kStepHz = 240.0;
+// one fixed physics time step, set here and nowhere else (DESIGN §2): the lowest rate measured
+// to keep every primitive within 5 mm and 1 degree of its slot with the odometry check intact
+// (160 Hz keeps the 5 mm / 1 degree but the wheels scrub: encoder odometry drifts 9 cm a loop)
+inline constexpr double kStepHz = 200.0;
+inline constexpr int kSolverIterations = 6;
 inline constexpr double kStep = 1.0 / kStepHz;
 inline constexpr double kWallHeight = 0.3;  // metres; obstacles are as tall
 
@@ -65,6 +68,7 @@ class Arena {
   void add_static_box(double x, double y, double half_x, double half_y);
 
  private:
+  void add_floor();
   btRigidBody* add_box(double x, double y, double z, double hx, double hy, double hz, double mass, BodyKind kind);
 
   struct Glide {

@@ -108,9 +108,11 @@ TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
     step1(env, Action::right);  // 0.5 m straight ahead, no turn
     return std::pair{env.sim_time(), env.pose(0)};
   };
-  // half the top speed: the 0.5 m drive alone takes 0.5 / 0.11 = 4.5 s instead of 2.3 s
+  // half the top speed: the saturated part of the 0.5 m drive (all but the last few cm) takes
+  // about 4.3 s instead of 2.0 s; the proportional approach at its end is the same, so the
+  // difference is over a second (a limit that did not act would give none)
   const double quick = one_move({}, 1).first, slow = one_move(RobotNoise{.motor_speed = 0.11}, 1).first;
-  EXPECT_GT(slow - quick, 0.5 / 0.11 - 0.5 / 0.22 - 0.3);
+  EXPECT_GT(slow - quick, 1.0);
   // slip draws each wheel's friction per attempt from the robot's own stream
   const RobotNoise slip{.wheel_slip = 0.4};
   const Pose a = one_move(slip, 1).second, b = one_move(slip, 1).second, c = one_move(slip, 2).second;
@@ -142,7 +144,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0xb9921c472835d785ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0xa2d676c5238267d3ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
