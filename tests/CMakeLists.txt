@@ -14,6 +14,7 @@ swarmnav_test(core_tests
   core/q_iteration_test.cpp
   core/rng_test.cpp
   core/shortest_path_test.cpp
+  core/transition_model_test.cpp
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
   learn/exploration_test.cpp

@@ -2,10 +2,12 @@
 add_library(swarmnav_core
   grid_env.cpp
   grid_model.cpp
+  model_env.cpp
   optimum.cpp
   q_iteration.cpp
   robot_def.cpp
   shortest_path.cpp
+  transition_model.cpp
   world_def.cpp)
 target_include_directories(swarmnav_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmnav_core PRIVATE swarmnav_warnings)

@@ -64,6 +64,8 @@ constexpr std::uint64_t agent(int i) { return 0x1000'0000ULL + static_cast<std::
 constexpr std::uint64_t obstacle(int j) { return 0x2000'0000ULL + static_cast<std::uint64_t>(j); }
 inline constexpr std::uint64_t goal = 0x3000'0000ULL;
 constexpr std::uint64_t robot(int i) { return 0x4000'0000ULL + static_cast<std::uint64_t>(i); }
+inline constexpr std::uint64_t calibration = 0x5000'0000ULL;  // start headings of calibrate
+constexpr std::uint64_t model_agent(int i) { return 0x6000'0000ULL + static_cast<std::uint64_t>(i); }  // ModelEnv draws
 }  // namespace stream
 
 // the generator of one stream of one run: splitmix64 of (seed, run, stream)

@@ -27,12 +27,20 @@ struct TablePolicy {
   }
 };
 
-// how long a greedy walk may run: with shared cells and independent tables each agent's walk
-// is deterministic and on its own, so one longer than the number of cells repeats a cell
-// forever; otherwise up to the cap
+// whether an env's step is a function of the cells and actions (an env may say otherwise
+// with a static `deterministic_steps = false`, as a sampled transition model does)
+template <class Env>
+constexpr bool deterministic_steps() {
+  if constexpr (requires { Env::deterministic_steps; }) return Env::deterministic_steps;
+  else return true;
+}
+
+// how long a greedy walk may run: with shared cells, independent tables and deterministic
+// steps each agent's walk is on its own, so one longer than the number of cells repeats a
+// cell forever; otherwise up to the cap
 template <class Env>
 int greedy_horizon(const Env& env, int max_steps, bool independent_tables) {
-  const bool independent = independent_tables && !env.model().agents_block;
+  const bool independent = independent_tables && !env.model().agents_block && deterministic_steps<Env>();
   return independent && env.state_count() < max_steps ? env.state_count() : max_steps;
 }
 
