@@ -11,6 +11,7 @@ add_library(swarmnav_io
   results.cpp
   robot_json.cpp
   spec_json.cpp
+  transition_json.cpp
   validation.cpp
   world_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp)
