@@ -35,8 +35,10 @@ target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp
-  io/spec_json_test.cpp)
+  io/spec_json_test.cpp
+  io/transition_json_test.cpp)
 swarmnav_test(experiment_tests
+  experiment/calibration_test.cpp
   experiment/determinism_test.cpp
   experiment/experiment_test.cpp
   experiment/hybrid_test.cpp)

@@ -1,5 +1,6 @@
 # experiment: runs of learners on worlds, spread over threads, summarised
 add_library(swarmnav_experiment
+  calibration.cpp
   experiment.cpp
   parallel.cpp
   validation.cpp)

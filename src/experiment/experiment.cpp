@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "core/grid_env.hpp"
+#include "core/model_env.hpp"
 #include "core/optimum.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
@@ -12,6 +13,7 @@
 #include "learn/friend_q.hpp"
 #include "learn/matrix_game.hpp"
 #include "io/robot_json.hpp"
+#include "io/transition_json.hpp"
 #include "physics/physics_env.hpp"
 #include "learn/metrics.hpp"
 #include "learn/trainer.hpp"
@@ -62,6 +64,16 @@ RunLog run_on_physics(const WorldDef& world, const GridModel& model, const Robot
   const auto t0 = Clock::now();
   physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run), {},
                           params.plan.noise);
+  RunLog log;
+  train_and_evaluate(env, model, algo, params, run, record, log);
+  log.seconds = seconds_since(t0);
+  return log;
+}
+
+RunLog run_on_model(const GridModel& model, const TransitionModel& transitions, const AlgorithmDef& algo,
+                    const ExperimentParams& params, int run, const RecordOptions& record) {
+  const auto t0 = Clock::now();
+  ModelEnv env(model, transitions, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
   RunLog log;
   train_and_evaluate(env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
@@ -124,6 +136,12 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
                            std::to_string(2 * half) + " m in a " + std::to_string(world.cell_size) + " m cell with " +
                            std::to_string(params.plan.agents) + " agents");
   }
+  if (params.plan.env == EnvKind::model) {
+    // the model file is read and checked against the world before anything runs
+    load_transition_model(params.plan.model, world, world_source);
+    if (world.agents_block && params.plan.agents > 1)
+      throw InputError(world_source, "agents_block", "a transition model has no blocking agents: run it with shared cells");
+  }
   const std::uint64_t bytes = estimated_bytes(world, params, threads, record);
   if (bytes > kMaxExperimentBytes)
     throw InputError("parameters", "runs",
@@ -149,11 +167,14 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   if (foe && !solver_is_thread_safe()) threads = 1;
   const bool physical = plan.env == EnvKind::physics;
   const RobotDef robot = physical ? robot_for(plan.robot) : RobotDef{};
+  const bool sampled = plan.env == EnvKind::model;
+  const TransitionModel transitions = sampled ? load_transition_model(plan.model, world, world_source).model : TransitionModel{};
   parallel_for(logs.size(), threads, [&](std::size_t job) {
     const AlgorithmDef& algo = *algos[job / runs];
     const int run = static_cast<int>(job % runs);
-    logs[job] = physical ? run_on_physics(world, model, robot, algo, params, run, record)
-                         : run_on_grid(model, algo, params, run, record);
+    logs[job] = physical  ? run_on_physics(world, model, robot, algo, params, run, record)
+                : sampled ? run_on_model(model, transitions, algo, params, run, record)
+                          : run_on_grid(model, algo, params, run, record);
   });
 
   ResultsDoc doc;
@@ -161,6 +182,8 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   doc.world_source = world_source;
   doc.params = &params;
   doc.optima = optimal_makespans(model, plan.agents);
+  // the optimum of the calibrated model itself: V*(start) by stochastic Q-iteration
+  if (sampled) doc.model_start_value = state_value(stochastic_q_iteration(transitions, params.learn.gamma), model.start);
   std::vector<int> optimal;
   for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
   for (std::size_t a = 0; a < algos.size(); ++a) {

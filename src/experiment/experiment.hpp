@@ -8,6 +8,7 @@
 
 #include "core/grid_model.hpp"
 #include "core/robot_def.hpp"
+#include "core/transition_model.hpp"
 #include "core/world_def.hpp"
 #include "io/results.hpp"
 #include "learn/algorithm.hpp"
@@ -28,6 +29,10 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
 RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
                       const ExperimentParams& params, int run, const RecordOptions& record = {});
 
+// the same on a calibrated transition model (ModelEnv: outcomes drawn from P(s'|s,a))
+RunLog run_on_model(const GridModel& model, const TransitionModel& transitions, const AlgorithmDef& algo,
+                    const ExperimentParams& params, int run, const RecordOptions& record = {});
+
 inline constexpr std::uint64_t kMaxExperimentBytes = 8ULL << 30;
 
 // the memory an experiment needs at most: the tables of the runs in flight, every log, the text
@@ -35,8 +40,8 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
                               const RecordOptions& record);
 
 // what only the world and the parameters together can refuse (an unknown algorithm, a world
-// without room for the agents, more memory than kMaxExperimentBytes); throws InputError
-// naming `world_source` or the parameter
+// without room for the agents, more memory than kMaxExperimentBytes, a transition model that
+// is not for the world); throws InputError naming `world_source`, the model file or the parameter
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                       int threads, const RecordOptions& record);
 

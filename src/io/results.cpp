@@ -88,6 +88,10 @@ std::string summary_json(const ResultsDoc& doc) {
     per_goal.push_back({{"goal", cell_json(grid, o.goal)}, {"length", o.length}, {"exact", o.exact},
                         {"shortest_paths", o.paths}});
   j["optimal_lengths"] = per_goal;
+  // only runs on a transition model have it: other summaries keep their bytes
+  if (doc.model_start_value)
+    j["model"] = {{"file", doc.params->plan.model}, {"start_value", rounded(*doc.model_start_value)},
+                  {"gamma", rounded(doc.params->learn.gamma)}};
   j["parameters"] = params_to_json(*doc.params);
   ordered algos = ordered::object();
   for (const AlgorithmResult& a : doc.algorithms) {

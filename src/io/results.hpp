@@ -2,6 +2,7 @@
 // same seed) and timing.json (wall-clock figures, the one file that is not)
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct ResultsDoc {
   const WorldDef* world = nullptr;
   std::string world_source;  // the file it came from
   std::vector<GoalOptimum> optima;
+  std::optional<double> model_start_value;  // env = model: V*(start) of the transition model (gamma of the run)
   const ExperimentParams* params = nullptr;
   std::vector<AlgorithmResult> algorithms;
   double wall_seconds = 0.0;

@@ -1,0 +1,80 @@
+#include "experiment/calibration.hpp"
+
+#include <algorithm>
+
+#include "core/rng.hpp"
+#include "experiment/parallel.hpp"
+#include "io/input_error.hpp"
+#include "io/transition_json.hpp"
+#include "physics/physics_env.hpp"
+
+namespace swarmnav {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kHeadings[4] = {0.0, kPi / 2, kPi, -kPi / 2};
+
+// the samples of one pair, gathered as (cell, count, reward sum)
+struct Tally {
+  std::vector<int> cells, counts;
+  std::vector<double> rewards;
+  void add(int cell, double reward) {
+    const auto it = std::find(cells.begin(), cells.end(), cell);
+    if (it == cells.end()) {
+      cells.push_back(cell);
+      counts.push_back(1);
+      rewards.push_back(reward);
+    } else {
+      const auto i = static_cast<std::size_t>(it - cells.begin());
+      ++counts[i];
+      rewards[i] += reward;
+    }
+  }
+};
+}  // namespace
+
+void check_calibration(const WorldDef& world, const std::string& world_source, int samples) {
+  if (!world.moving_obstacles.empty())
+    throw InputError(world_source, "moving_obstacles", "calibration needs a static world: the cell-only state cannot carry moving obstacles");
+  if (world.goal_moves())
+    throw InputError(world_source, "goal", "calibration needs a fixed goal: the cell-only state cannot carry a moving one");
+  if (world.own_goals())
+    throw InputError(world_source, "agents", "calibration needs one start and goal, not agents with their own");
+  if (samples < 1 || samples > kMaxCalibrationSamples)
+    throw InputError("--samples", "", "must be between 1 and " + std::to_string(kMaxCalibrationSamples) + " (got " +
+                                          std::to_string(samples) + ")");
+}
+
+TransitionModel calibrate(const WorldDef& world, const std::string& world_source, const RobotDef& robot,
+                          const RobotNoise& noise, int samples, std::uint64_t seed, int threads) {
+  check_calibration(world, world_source, samples);
+  const GridModel model = GridModel::build(world);
+  const int goal = model.goal_cells.front();
+  TransitionModel out = empty_model(model.grid, goal, samples);
+  std::vector<int> cells;
+  for (int c = 0; c < model.state_count(); ++c)
+    if (c != goal && !model.fixed_blocked[c]) cells.push_back(c);
+
+  // one job per cell; each writes only its own four pairs
+  parallel_for(cells.size(), threads, [&](std::size_t job) {
+    const int c = cells[job];
+    const auto run = static_cast<std::uint64_t>(c);
+    physics::PhysicsEnv env(world, model, robot, 1, seed, run, {}, noise);
+    Rng headings = stream_rng(seed, run, stream::calibration);
+    for (Action a : kActions) {
+      Tally tally;
+      for (int k = 0; k < samples; ++k) {
+        // a fresh attempt (an earlier sample may have arrived), then the robot on the cell
+        env.reset();
+        env.place_robot(0, c, kHeadings[headings.below(4)]);
+        AgentStep step;
+        env.step(std::span<const Action>(&a, 1), std::span<AgentStep>(&step, 1));
+        tally.add(step.cell, step.reward);
+      }
+      out.at(c, a) = pair_from_samples(tally.cells, tally.counts, tally.rewards);
+    }
+  });
+  return out;
+}
+
+}  // namespace swarmnav

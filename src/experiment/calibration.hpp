@@ -1,0 +1,25 @@
+// calibration (issue 4 point 6): every (free cell, action) pair executed M times by one robot
+// in Bullet; the discretized outcomes and their rewards become an empirical P(s'|s,a)
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/robot_def.hpp"
+#include "core/transition_model.hpp"
+#include "core/world_def.hpp"
+
+namespace swarmnav {
+
+// worlds whose state is more than the robot's cell are refused: moving obstacles, a moving
+// goal, agents with their own goals (InputError naming `world_source` and the field)
+void check_calibration(const WorldDef& world, const std::string& world_source, int samples);
+
+// every free cell that is not the goal, each of the 4 actions, `samples` times: the robot at
+// rest on the cell's slot, facing one of the 4 cardinal headings (drawn from the seeded
+// stream of that cell), executes the action once. Each cell has its own PhysicsEnv (run =
+// cell index), so the model is the same whatever the thread count.
+TransitionModel calibrate(const WorldDef& world, const std::string& world_source, const RobotDef& robot,
+                          const RobotNoise& noise, int samples, std::uint64_t seed, int threads = 0);
+
+}  // namespace swarmnav
