@@ -1,6 +1,7 @@
 # cli: the subcommands (a library, so that tests and other front ends can reuse them) and
 # the swarmnav executable
 add_library(swarmnav_cli
+  calibrate_command.cpp
   inputs.cpp
   run_command.cpp
   validate_command.cpp

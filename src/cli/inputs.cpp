@@ -15,8 +15,10 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--attempts", f[3].second, "attempts per run (default 2500)");
   cmd->add_option("--max-steps", f[4].second, "step cap per attempt (default 5000)");
   cmd->add_option("--seed", f[5].second, "base seed (default 1)");
-  cmd->add_option("--env", f[6].second, "grid (the exact cell model, default) or physics (robots in Bullet)");
+  cmd->add_option("--env", f[6].second,
+                  "grid (the exact cell model, default), physics (robots in Bullet) or model (a calibrated P(s'|s,a))");
   cmd->add_option("--robot", f[7].second, "physics: robot model file (default: the built-in TurtleBot3 Burger)");
+  cmd->add_option("--model", f[8].second, "model: transition-model file written by swarmnav calibrate");
   cmd->add_option("--threads", o.threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_option("--swarm-preset", o.swarm_preset, "swarm settings: default | literature (applied first)");
 }

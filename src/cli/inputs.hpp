@@ -20,7 +20,7 @@ struct InputOptions {
   // flags are shorthands for --set name=value, applied last; kept as text so that one
   // parser (and one error message) serves the flag, the --set and the spec file
   std::vector<std::pair<std::string, std::optional<std::string>>> flags{
-      {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}, {"env", {}}, {"robot", {}}};
+      {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}, {"env", {}}, {"robot", {}}, {"model", {}}};
   int threads = 0;
   std::string swarm_preset;
 };

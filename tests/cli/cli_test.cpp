@@ -553,3 +553,47 @@ TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
   // validate takes one independent learner
   expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo all --rollouts 1", {"--algo: algo: "});
 }
+
+// ---- calibrate and run --env model ----
+
+TEST_F(Cli, CalibrateWritesTheModelAndRunTrainsOnIt) {
+  const fs::path w = put("ring.json", R"({"name": "ring", "size": 3, "obstacles": [[1, 1]]})");
+  const fs::path model = dir_ / "models" / "ring.json";
+  const Outcome o = run("calibrate --world " + quoted(w.string()) + " --samples 1 --threads 2 --out " + quoted(model.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("28 pairs × 1 samples"));
+  EXPECT_THAT(o.out, HasSubstr("deterministic pairs 100.0%"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(model));
+  EXPECT_EQ(j.at("world"), "ring");
+  EXPECT_EQ(j.at("pairs").size(), 28u);
+  // the model drives a run: the greedy path is the BFS optimum of 4
+  const fs::path out = dir_ / "run";
+  const Outcome r = run("run --world " + quoted(w.string()) + " --env model --model " + quoted(model.string()) +
+                        " --algo q --runs 2 --attempts 300 --quiet --out " + quoted(out.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_DOUBLE_EQ(s.at("algorithms").at("q").at("greedy_length_mean").get<double>(), 4.0);
+  EXPECT_EQ(s.at("model").at("file"), model.string());
+}
+
+TEST_F(Cli, CalibrateRefusesBadInputAndWritesNothing) {
+  const fs::path w = put("ring.json", R"({"name": "ring", "size": 3, "obstacles": [[1, 1]]})");
+  const std::string on = " --world " + quoted(w.string());
+  expect_bad_input("calibrate" + on + " --samples 0", {"--samples"});
+  expect_bad_input("calibrate" + on + " --samples many", {"--samples"});
+  expect_bad_input("calibrate" + on, {"--samples"});
+  expect_bad_input("calibrate" + on + " --samples 1 --set alpha=0.5", {"--set", "alpha"});
+  expect_bad_input("calibrate" + on + " --samples 1 --set wheel_noise=2", {"--set", "wheel_noise"});
+  expect_bad_input("calibrate --world " + quoted(world("case-2a")) + " --samples 1", {"case-2a.json", "moving_obstacles"});
+}
+
+TEST_F(Cli, RunOnAMalformedModelNamesTheField) {
+  const fs::path w = put("two.json", R"({"name": "two", "size": 2})");
+  const fs::path model = put("m.json", R"({"format": "swarmnav transition model", "version": 1, "world": "two",
+    "robot": "r", "size": 2, "goal": [1, 1], "samples": 1, "seed": 1,
+    "noise": {"wheel_noise": 0, "wheel_slip": 0, "motor_torque": 0, "motor_speed": 0, "localization": "truth"},
+    "pairs": [{"cell": [0, 0], "action": "up", "samples": 1, "outcomes": [{"cell": [0, 1], "probability": 0.5, "reward": -1}]}]})");
+  expect_bad_input("run --world " + quoted(w.string()) + " --env model --model " + quoted(model.string()),
+                   {"m.json", "pairs[0].outcomes", "sum to"});
+  expect_bad_input("run --world " + quoted(w.string()) + " --env model", {"model"});
+}

@@ -1,0 +1,99 @@
+// swarmnav calibrate: every (cell, action) pair executed M times by the robot in Bullet; the
+// empirical transition model P(s'|s,a) written as JSON for `run --env model`
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "cli/commands.hpp"
+#include "core/grid_model.hpp"
+#include "experiment/calibration.hpp"
+#include "experiment/parallel.hpp"
+#include "io/input_error.hpp"
+#include "io/robot_json.hpp"
+#include "io/spec_json.hpp"
+#include "io/transition_json.hpp"
+#include "io/world_json.hpp"
+#include "physics/physics_env.hpp"
+
+namespace swarmnav::cli {
+
+namespace {
+struct CalibrateOptions {
+  std::string world;
+  int samples = 0;
+  std::optional<std::string> seed, robot;
+  std::vector<std::string> settings;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// the parameters that change what the robot does; any other --set is a mistake here
+const std::set<std::string, std::less<>> kPhysicsKeys{"seed",         "robot",       "wheel_noise", "wheel_slip",
+                                                      "motor_torque", "motor_speed", "localization"};
+
+int calibrate_command(const CalibrateOptions& o) {
+  // every input read and checked before anything is written
+  const WorldDef world = load_world(o.world);
+  ParamSet set;
+  for (const std::string& s : o.settings) set.apply_setting(s, "--set");
+  if (o.seed) set.apply_setting("seed=" + *o.seed, "--seed");
+  if (o.robot) set.apply_setting("robot=" + *o.robot, "--robot");
+  for (const auto& [key, origin] : set.source)
+    if (!kPhysicsKeys.count(key))
+      throw InputError(origin, key, "calibrate takes only seed, robot, wheel_noise, wheel_slip, motor_torque, motor_speed, localization");
+  set.check();
+  const RunPlan& plan = set.params.plan;
+  check_calibration(world, o.world, o.samples);
+  const std::string robot_source = plan.robot.empty() ? kEmbeddedRobotSource : plan.robot;
+  const RobotDef robot = robot_for(plan.robot);
+  const double half = physics::slot_side(1, world.cell_size) / 2;
+  if (robot.footprint_radius() > half)
+    throw InputError(robot_source, "chassis", "the robot does not fit a " + std::to_string(world.cell_size) + " m cell");
+  const std::string out = o.out.empty() ? "results/" + world.name + "-model.json" : o.out;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_regular_file(out, ec))
+    throw InputError("--out", "", "'" + out + "' exists and is not a regular file");
+  const fs::path parent = fs::path(out).parent_path();
+  if (!parent.empty() && fs::exists(parent, ec) && !fs::is_directory(parent, ec))
+    throw InputError("--out", "", "'" + parent.string() + "' is not a directory");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  TransitionFile file{world.name, robot.name, plan.seed, plan.noise,
+                      calibrate(world, o.world, robot, plan.noise, o.samples, plan.seed, o.threads)};
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!parent.empty()) fs::create_directories(parent);
+  write_transition_model(out, file);
+  if (o.quiet) return kOk;
+
+  const Agreement a = agreement(file.model, GridModel::build(world));
+  std::printf("%s: %d pairs × %d samples (%d primitives), robot %s, seed %llu, wheel_noise %g, wheel_slip %g\n",
+              world.name.c_str(), a.pairs, o.samples, a.pairs * o.samples, robot.name.c_str(),
+              static_cast<unsigned long long>(plan.seed), plan.noise.wheel_noise, plan.noise.wheel_slip);
+  std::printf("deterministic pairs %.1f%%, mean agreement with the cell model %.2f%%, %.1f s on %d threads\n",
+              100.0 * a.deterministic_fraction, 100.0 * a.mean_agreement, seconds, resolve_threads(o.threads));
+  std::printf("model: %s\n", out.c_str());
+  return kOk;
+}
+}  // namespace
+
+void add_calibrate(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("calibrate", "execute every (cell, action) M times with the robot; write P(s'|s,a) as JSON");
+  auto o = std::make_shared<CalibrateOptions>();
+  cmd->add_option("--world", o->world, "world file (static: no moving obstacles or goal)")->required();
+  cmd->add_option("--samples", o->samples, "executions per (cell, action) pair")
+      ->required()
+      ->check(CLI::Range(1, kMaxCalibrationSamples));
+  cmd->add_option("--seed", o->seed, "base seed (default 1)");
+  cmd->add_option("--set", o->settings, "physics parameter name=value (wheel_noise, wheel_slip, motor_torque, ...)");
+  cmd->add_option("--robot", o->robot, "robot model file (default: the built-in TurtleBot3 Burger)");
+  cmd->add_option("--out", o->out, "model file (default results/<world name>-model.json)");
+  cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->callback([&action, o] { action = [o] { return calibrate_command(*o); }; });
+}
+
+}  // namespace swarmnav::cli
