@@ -135,7 +135,7 @@ TEST_F(Cli, Version) {
 }
 
 TEST_F(Cli, SubcommandHelpExitsZero) {
-  for (const char* cmd : {"run", "solve", "check-world"}) {
+  for (const char* cmd : {"run", "solve", "check-world", "calibrate"}) {
     const Outcome o = run(std::string(cmd) + " --help");
     EXPECT_EQ(o.status, 0) << cmd;
     EXPECT_THAT(o.out, HasSubstr("Usage")) << cmd;
