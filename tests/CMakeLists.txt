@@ -14,6 +14,7 @@ swarmnav_test(core_tests
   core/q_iteration_test.cpp
   core/rng_test.cpp
   core/shortest_path_test.cpp
+  core/transition_model_test.cpp
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
   learn/exploration_test.cpp
@@ -34,8 +35,10 @@ target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp
-  io/spec_json_test.cpp)
+  io/spec_json_test.cpp
+  io/transition_json_test.cpp)
 swarmnav_test(experiment_tests
+  experiment/calibration_test.cpp
   experiment/determinism_test.cpp
   experiment/experiment_test.cpp
   experiment/hybrid_test.cpp)
