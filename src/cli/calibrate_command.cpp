@@ -30,9 +30,14 @@ struct CalibrateOptions {
   bool quiet = false;
 };
 
-// the parameters that change what the robot does; any other --set is a mistake here
-const std::set<std::string, std::less<>> kPhysicsKeys{"seed",         "robot",       "wheel_noise", "wheel_slip",
-                                                      "motor_torque", "motor_speed", "localization"};
+// the parameters that change what the robot does (seed, robot and the noise parameters);
+// any other --set is a mistake here
+std::set<std::string, std::less<>> physics_keys() {
+  std::set<std::string, std::less<>> keys{"seed", "robot"};
+  RobotNoise noise;
+  visit_noise_params(noise, [&](const char* name, auto&, const char*) { keys.insert(name); });
+  return keys;
+}
 
 int calibrate_command(const CalibrateOptions& o) {
   // every input read and checked before anything is written
@@ -41,9 +46,13 @@ int calibrate_command(const CalibrateOptions& o) {
   for (const std::string& s : o.settings) set.apply_setting(s, "--set");
   if (o.seed) set.apply_setting("seed=" + *o.seed, "--seed");
   if (o.robot) set.apply_setting("robot=" + *o.robot, "--robot");
+  const auto keys = physics_keys();
   for (const auto& [key, origin] : set.source)
-    if (!kPhysicsKeys.count(key))
-      throw InputError(origin, key, "calibrate takes only seed, robot, wheel_noise, wheel_slip, motor_torque, motor_speed, localization");
+    if (!keys.count(key)) {
+      std::string names;
+      for (const std::string& k : keys) names += (names.empty() ? "" : ", ") + k;
+      throw InputError(origin, key, "calibrate takes only " + names);
+    }
   set.check();
   const RunPlan& plan = set.params.plan;
   check_calibration(world, o.world, o.samples);
@@ -70,9 +79,11 @@ int calibrate_command(const CalibrateOptions& o) {
   if (o.quiet) return kOk;
 
   const Agreement a = agreement(file.model, GridModel::build(world));
-  std::printf("%s: %d pairs × %d samples (%d primitives), robot %s, seed %llu, wheel_noise %g, wheel_slip %g\n",
+  std::printf("%s: %d pairs × %d samples (%d primitives), robot %s, seed %llu, localization %s, wheel_noise %g, "
+              "wheel_slip %g, wheel_radius_error %g\n",
               world.name.c_str(), a.pairs, o.samples, a.pairs * o.samples, robot.name.c_str(),
-              static_cast<unsigned long long>(plan.seed), plan.noise.wheel_noise, plan.noise.wheel_slip);
+              static_cast<unsigned long long>(plan.seed), std::string(enum_name(plan.noise.localization)).c_str(),
+              plan.noise.wheel_noise, plan.noise.wheel_slip, plan.noise.wheel_radius_error);
   std::printf("deterministic pairs %.1f%%, mean agreement with the cell model %.2f%%, %.1f s on %d threads\n",
               100.0 * a.deterministic_fraction, 100.0 * a.mean_agreement, seconds, resolve_threads(o.threads));
   std::printf("model: %s\n", out.c_str());

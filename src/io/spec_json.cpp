@@ -17,27 +17,6 @@ namespace {
 template <class T>
 constexpr bool kIsEnum = std::is_enum_v<T>;
 
-template <class E>
-std::string enum_choices() {
-  std::string s;
-  for (const auto& [name, value] : EnumNames<E>::values) s += (s.empty() ? "" : " | ") + std::string(name);
-  return s;
-}
-
-template <class E>
-bool enum_from(std::string_view text, E& out) {
-  for (const auto& [name, value] : EnumNames<E>::values)
-    if (name == text) return out = value, true;
-  return false;
-}
-
-template <class E>
-std::string_view enum_name(E value) {
-  for (const auto& [name, v] : EnumNames<E>::values)
-    if (v == value) return name;
-  return "?";
-}
-
 // one parameter from its text form (for --set); false with `why` on failure
 template <class T>
 bool from_text(std::string_view text, T& out, std::string& why) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "io/atomic_file.hpp"
 #include "io/json_reader.hpp"
@@ -24,12 +25,6 @@ ordered cell_json(const Grid& grid, int index) {
   return ordered::array({c.x, c.y});
 }
 
-std::string_view localization_name(Localization l) {
-  for (const auto& [name, value] : EnumNames<Localization>::values)
-    if (value == l) return name;
-  return "?";
-}
-
 int read_cell(const Field& f, const Grid& grid) {
   const Cell c = cell(f);
   if (!grid.contains(c)) f.fail("cell " + to_string(c) + " is outside the " + std::to_string(grid.n) + "×" + std::to_string(grid.n) + " grid");
@@ -44,20 +39,31 @@ Action read_action(const Field& f) {
 }
 
 RobotNoise read_noise(const Field& f) {
+  // every noise parameter, by the names and types of visit_noise_params
   Object o(f);
   RobotNoise n;
-  n.wheel_noise = number(o.required("wheel_noise"));
-  n.wheel_slip = number(o.required("wheel_slip"));
-  n.motor_torque = number(o.required("motor_torque"));
-  n.motor_speed = number(o.required("motor_speed"));
-  const Field loc = o.required("localization");
-  const std::string name = string(loc);
-  bool known = false;
-  for (const auto& [text, value] : EnumNames<Localization>::values)
-    if (text == name) n.localization = value, known = true;
-  if (!known) loc.fail("expected truth or odometry, got \"" + printable(name) + "\"");
+  visit_noise_params(n, [&](const char* name, auto& value, const char*) {
+    const Field field = o.required(name);
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_enum_v<T>) {
+      if (!enum_from(string(field), value)) field.fail("expected " + enum_choices<T>());
+    } else {
+      value = number(field);
+    }
+  });
   o.finish();
   return n;
+}
+
+ordered noise_json(const RobotNoise& noise) {
+  ordered out;
+  visit_noise_params(noise, [&](const char* name, const auto& value, const char*) {
+    if constexpr (std::is_enum_v<std::decay_t<decltype(value)>>)
+      out[name] = enum_name(value);
+    else
+      out[name] = value;
+  });
+  return out;
 }
 
 PairModel read_outcomes(const Field& list, const Grid& grid, int samples) {
@@ -88,11 +94,7 @@ PairModel read_outcomes(const Field& list, const Grid& grid, int samples) {
 }  // namespace
 
 bool operator==(const TransitionFile& a, const TransitionFile& b) {
-  const RobotNoise &x = a.noise, &y = b.noise;
-  if (a.world != b.world || a.robot != b.robot || a.seed != b.seed || x.wheel_noise != y.wheel_noise ||
-      x.wheel_slip != y.wheel_slip || x.motor_torque != y.motor_torque || x.motor_speed != y.motor_speed ||
-      x.localization != y.localization)
-    return false;
+  if (a.world != b.world || a.robot != b.robot || a.seed != b.seed || noise_json(a.noise) != noise_json(b.noise)) return false;
   const TransitionModel &m = a.model, &n = b.model;
   if (m.grid.n != n.grid.n || m.goal != n.goal || m.samples != n.samples || m.pairs.size() != n.pairs.size()) return false;
   for (std::size_t k = 0; k < m.pairs.size(); ++k) {
@@ -114,9 +116,7 @@ std::string transition_json(const TransitionFile& file) {
   head["goal"] = cell_json(m.grid, m.goal);
   head["samples"] = m.samples;
   head["seed"] = file.seed;
-  head["noise"] = {{"wheel_noise", file.noise.wheel_noise}, {"wheel_slip", file.noise.wheel_slip},
-                   {"motor_torque", file.noise.motor_torque}, {"motor_speed", file.noise.motor_speed},
-                   {"localization", localization_name(file.noise.localization)}};
+  head["noise"] = noise_json(file.noise);
   // one line per pair keeps the file readable and diffable
   std::string pairs;
   for (int s = 0; s < m.grid.cell_count(); ++s) {

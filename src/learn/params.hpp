@@ -123,6 +123,37 @@ struct EnumNames<AlphaSchedule> {
       {{"constant", AlphaSchedule::constant}, {"visits", AlphaSchedule::visits}}};
 };
 
+// an enum value's name, its value from a name, and the list of names ("a | b | c")
+template <class E>
+std::string_view enum_name(E value) {
+  for (const auto& [name, v] : EnumNames<E>::values)
+    if (v == value) return name;
+  return "?";
+}
+template <class E>
+bool enum_from(std::string_view text, E& out) {
+  for (const auto& [name, value] : EnumNames<E>::values)
+    if (name == text) return out = value, true;
+  return false;
+}
+template <class E>
+std::string enum_choices() {
+  std::string s;
+  for (const auto& [name, value] : EnumNames<E>::values) s += (s.empty() ? "" : " | ") + std::string(name);
+  return s;
+}
+
+// the robot-noise parameters (a part of visit_params; calibrate accepts only these)
+template <class Noise, class Visit>
+void visit_noise_params(Noise& n, Visit&& visit) {
+  visit("wheel_noise", n.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
+  visit("wheel_slip", n.wheel_slip, "physics: each wheel's friction scaled by 1 + u per attempt, u uniform with this standard deviation");
+  visit("wheel_radius_error", n.wheel_radius_error, "physics: each wheel's true radius scaled by 1 + u per run, u uniform with this standard deviation");
+  visit("motor_torque", n.motor_torque, "physics: wheel motor torque limit, N m (0: the robot file's)");
+  visit("motor_speed", n.motor_speed, "physics: top speed, m/s (0: the robot file's)");
+  visit("localization", n.localization, "physics: truth (the engine's pose) | odometry (encoders + gyro) | encoders (wheel encoders alone)");
+}
+
 // calls visit(name, field, help) for every parameter, in the order summaries echo them
 template <class Params, class Visit>
 void visit_params(Params& p, Visit&& visit) {
@@ -135,12 +166,7 @@ void visit_params(Params& p, Visit&& visit) {
   visit("env", p.plan.env, "grid (the exact cell model) | physics (robots in Bullet) | model (a calibrated P(s'|s,a))");
   visit("robot", p.plan.robot, "physics: robot model file, empty for the built-in TurtleBot3 Burger");
   visit("model", p.plan.model, "model: transition-model file written by swarmnav calibrate");
-  visit("wheel_noise", p.plan.noise.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
-  visit("wheel_slip", p.plan.noise.wheel_slip, "physics: each wheel's friction scaled by 1 + u per attempt, u uniform with this standard deviation");
-  visit("wheel_radius_error", p.plan.noise.wheel_radius_error, "physics: each wheel's true radius scaled by 1 + u per run, u uniform with this standard deviation");
-  visit("motor_torque", p.plan.noise.motor_torque, "physics: wheel motor torque limit, N m (0: the robot file's)");
-  visit("motor_speed", p.plan.noise.motor_speed, "physics: top speed, m/s (0: the robot file's)");
-  visit("localization", p.plan.noise.localization, "physics: truth (the engine's pose) | odometry (encoders + gyro) | encoders (wheel encoders alone)");
+  visit_noise_params(p.plan.noise, visit);
   visit("alpha", p.learn.alpha, "learning rate (alpha_schedule = constant)");
   visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
   visit("gamma", p.learn.gamma, "discount factor");
