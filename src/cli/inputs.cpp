@@ -9,16 +9,18 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--spec", o.spec, "experiment spec: a JSON object of parameters");
   cmd->add_option("--set", o.settings, "parameter override name=value (repeatable; see run --help-params)");
   auto& f = o.flags;
-  cmd->add_option("--algo", f[0].second, "algorithm: q, sarsa, a comma-separated list, or all (default all)");
-  cmd->add_option("--agents", f[1].second, "agents learning at once (default 1)");
-  cmd->add_option("--runs", f[2].second, "independent runs averaged (default 100)");
-  cmd->add_option("--attempts", f[3].second, "attempts per run (default 2500)");
-  cmd->add_option("--max-steps", f[4].second, "step cap per attempt (default 5000)");
-  cmd->add_option("--seed", f[5].second, "base seed (default 1)");
-  cmd->add_option("--env", f[6].second,
+  cmd->add_option("--algo", f[0].value, "algorithm: q, sarsa, a comma-separated list, or all (default all)");
+  cmd->add_option("--agents", f[1].value, "agents learning at once (default 1)");
+  cmd->add_option("--runs", f[2].value, "independent runs averaged (default 100)");
+  cmd->add_option("--attempts", f[3].value, "attempts per run (default 2500)");
+  cmd->add_option("--max-steps", f[4].value, "step cap per attempt (default 5000)");
+  cmd->add_option("--seed", f[5].value, "base seed (default 1)");
+  cmd->add_option("--env", f[6].value,
                   "grid (the exact cell model, default), physics (robots in Bullet) or model (a calibrated P(s'|s,a))");
-  cmd->add_option("--robot", f[7].second, "physics: robot model file (default: the built-in TurtleBot3 Burger)");
-  cmd->add_option("--model", f[8].second, "model: transition-model file written by swarmnav calibrate");
+  cmd->add_option("--robot", f[7].value, "physics: robot model file (default: the built-in TurtleBot3 Burger)");
+  cmd->add_option("--model", f[8].value, "model: transition-model file written by swarmnav calibrate");
+  cmd->add_option("--noise", f[9].value, "physics: wheel-speed noise, the wheel_noise parameter (default 0)");
+  cmd->add_option("--localization", f[10].value, "physics: truth (default) | odometry (encoders + gyro) | encoders");
   cmd->add_option("--threads", o.threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_option("--swarm-preset", o.swarm_preset, "swarm settings: default | literature (applied first)");
 }
@@ -31,8 +33,8 @@ Inputs read_inputs(const InputOptions& o) {
   if (!o.swarm_preset.empty()) in.set.apply_swarm_preset(o.swarm_preset, "--swarm-preset");
   if (!o.spec.empty()) in.set.apply_spec_file(o.spec);
   for (const std::string& s : o.settings) in.set.apply_setting(s, "--set");
-  for (const auto& [name, value] : o.flags)
-    if (value) in.set.apply_setting(name + "=" + *value, "--" + (name == "max_steps" ? std::string("max-steps") : name));
+  for (const InputOptions::Flag& f : o.flags)
+    if (f.value) in.set.apply_setting(f.param + "=" + *f.value, f.flag);
   in.set.check();
   return in;
 }

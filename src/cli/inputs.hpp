@@ -19,8 +19,14 @@ struct InputOptions {
   std::vector<std::string> settings;
   // flags are shorthands for --set name=value, applied last; kept as text so that one
   // parser (and one error message) serves the flag, the --set and the spec file
-  std::vector<std::pair<std::string, std::optional<std::string>>> flags{
-      {"algo", {}}, {"agents", {}}, {"runs", {}}, {"attempts", {}}, {"max_steps", {}}, {"seed", {}}, {"env", {}}, {"robot", {}}, {"model", {}}};
+  struct Flag {
+    std::string param, flag;
+    std::optional<std::string> value;
+  };
+  std::vector<Flag> flags{{"algo", "--algo", {}},         {"agents", "--agents", {}}, {"runs", "--runs", {}},
+                          {"attempts", "--attempts", {}}, {"max_steps", "--max-steps", {}}, {"seed", "--seed", {}},
+                          {"env", "--env", {}},           {"robot", "--robot", {}},   {"model", "--model", {}},
+                          {"wheel_noise", "--noise", {}}, {"localization", "--localization", {}}};
   int threads = 0;
   std::string swarm_preset;
 };

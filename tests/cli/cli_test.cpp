@@ -552,6 +552,25 @@ TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
   EXPECT_EQ(lines_of(read_file(out / "poses.csv")).size(), 1u + 2u * 18u);
   // validate takes one independent learner
   expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo all --rollouts 1", {"--algo: algo: "});
+  // the noise flags are shorthands for their parameters, checked alike
+  expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo q --noise -1", {"--noise: wheel_noise: "});
+  expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo q --localization gps",
+                   {"--localization: localization: "});
+}
+
+TEST_F(Cli, ValidateWithNoiseReportsItsSettingsAndTheAgreement) {
+  // wheels 5 % off their size (std) and the controller on its odometry: the settings are
+  // echoed and the drift shows in the pose error (the agreement drop itself is tested in
+  // physics_env_test on the policy of the default step cap)
+  const fs::path out = dir_ / "noisy";
+  const Outcome o = run("validate --world " + quoted(world("case-1a")) +
+                        " --algo q --rollouts 3 --localization odometry --set wheel_radius_error=0.05 --set max_steps=40"
+                        " --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json v = nlohmann::json::parse(read_file(out / "validation.json"));
+  EXPECT_EQ(v.at("parameters").at("localization"), "odometry");
+  EXPECT_EQ(v.at("parameters").at("wheel_radius_error"), 0.05);
+  EXPECT_GT(v.at("pose_error").at("position_max_m").get<double>(), 0.05);
 }
 
 // ---- calibrate and run --env model ----
