@@ -69,7 +69,7 @@ void Arena::add_floor() {
   btRigidBody::btRigidBodyConstructionInfo info(0.0f, new btDefaultMotionState(at), shapes_.back().get(), btVector3(0, 0, 0));
   info.m_friction = 0.8f;
   bodies_.push_back(std::make_unique<btRigidBody>(info));
-  world_->addRigidBody(bodies_.back().get());
+  world_->addRigidBody(bodies_.back().get(), kFloorGroup, btBroadphaseProxy::AllFilter);
   kinds_.push_back({bodies_.back().get(), BodyKind::floor, -1});
 }
 

@@ -27,6 +27,11 @@ inline constexpr int kSolverIterations = 6;
 inline constexpr double kStep = 1.0 / kStepHz;
 inline constexpr double kWallHeight = 0.3;  // metres; obstacles are as tall
 
+// collision groups beyond Bullet's defaults: the wheels touch the floor and nothing else (they
+// sit inside the chassis footprint, so the chassis meets every wall and robot first)
+inline constexpr int kFloorGroup = 1 << 6;
+inline constexpr int kWheelGroup = 1 << 7;
+
 // what a body in the arena is, for the contact monitor
 enum class BodyKind { floor, wall, obstacle, mover, robot };
 

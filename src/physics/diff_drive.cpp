@@ -11,9 +11,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 btVector3 v3(double x, double y, double z) { return btVector3(btScalar(x), btScalar(y), btScalar(z)); }
 
-std::unique_ptr<btRigidBody> make_body(btCollisionShape* shape, double mass, const btTransform& at, double friction) {
+// a body with the shape's own inertia, or `given` (a wheel: a disc's, whatever its contact shape)
+std::unique_ptr<btRigidBody> make_body(btCollisionShape* shape, double mass, const btTransform& at, double friction,
+                                       const btVector3* given = nullptr) {
   btVector3 inertia(0, 0, 0);
-  shape->calculateLocalInertia(btScalar(mass), inertia);
+  if (given)
+    inertia = *given;
+  else
+    shape->calculateLocalInertia(btScalar(mass), inertia);
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), new btDefaultMotionState(at), shape, inertia);
   info.m_friction = btScalar(friction);
   auto body = std::make_unique<btRigidBody>(info);
@@ -64,11 +69,17 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
   // wheels: cylinders about the axle (local y), at +-track/2 beside the centre, axle at radius
   for (int side = 0; side < 2; ++side) {
     const double r = wheel_radius_[side];
-    shapes_.push_back(std::make_unique<btCylinderShape>(v3(r, def.wheel_width / 2, r)));
+    // the wheel rolls on a sphere of its radius: one contact point with the floor, the same
+    // kinematics as a thin disc, and about a fifth less work a step than a cylinder's patch
+    // (README, speed); its inertia is the disc's
+    shapes_.push_back(std::make_unique<btSphereShape>(btScalar(r)));
     const double offset = (side == 0 ? 1.0 : -1.0) * def.track / 2;  // left is +y in the robot frame
     btTransform w = at * btTransform(btQuaternion::getIdentity(), v3(0, offset, axle_z()));
-    wheels_[side] = make_body(shapes_.back().get(), def.wheel_mass, w, def.wheel_friction);
-    arena.world().addRigidBody(wheels_[side].get());
+    // a disc of radius r and width w: m r^2 / 2 about its axle (y), m (3 r^2 + w^2) / 12 across
+    const double m = def.wheel_mass, across = m * (3 * r * r + def.wheel_width * def.wheel_width) / 12;
+    const btVector3 disc = v3(across, m * r * r / 2, across);
+    wheels_[side] = make_body(shapes_.back().get(), m, w, def.wheel_friction, &disc);
+    arena.world().addRigidBody(wheels_[side].get(), kWheelGroup, kFloorGroup);
     arena.register_robot_body(wheels_[side].get(), index);
     hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(0, offset, axle_z()),
                                                         v3(0, 0, 0), v3(0, 1, 0), v3(0, 1, 0));

@@ -144,7 +144,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0xa2d676c5238267d3ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0x5aee65d76a1a84d2ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
