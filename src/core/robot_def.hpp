@@ -30,7 +30,8 @@ struct RobotDef {
   double max_speed = 0.22;        // m/s
   double max_turn_rate = 2.84;    // rad/s
   double max_wheel_torque = 0.5;  // N m
-  std::string mesh;               // drawing only (rendering issue), relative to the model file
+  std::string mesh;               // drawing only: an OBJ named relative to the model file (load_robot
+                                  // resolves it; the built-in robot keeps the bare name)
 
   // the footprint's half diagonal: the radius a slot must offer
   double footprint_radius() const;

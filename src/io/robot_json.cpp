@@ -1,5 +1,7 @@
 #include "io/robot_json.hpp"
 
+#include <filesystem>
+
 #include "io/json_reader.hpp"
 
 namespace swarmnav {
@@ -39,7 +41,18 @@ RobotDef parse_robot(std::string_view text, const std::string& source) {
   return r;
 }
 
-RobotDef load_robot(const std::string& path) { return parse_robot(json_read::read_text(path), path); }
+RobotDef load_robot(const std::string& path) {
+  RobotDef r = parse_robot(json_read::read_text(path), path);
+  // the mesh is named relative to the model file; a missing one is an error here, not at draw time
+  if (!r.mesh.empty()) {
+    const std::filesystem::path mesh = std::filesystem::path(path).parent_path() / r.mesh;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(mesh, ec))
+      throw InputError(path, "mesh", "no such file: " + printable(mesh.string()));
+    r.mesh = mesh.string();
+  }
+  return r;
+}
 
 RobotDef robot_for(const std::string& path) {
   return path.empty() ? parse_robot(embedded_default_robot(), kEmbeddedRobotSource) : load_robot(path);

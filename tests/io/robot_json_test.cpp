@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "io/input_error.hpp"
 
 using namespace swarmnav;
@@ -29,6 +32,26 @@ TEST(RobotFile, TheShippedTurtleBotLoadsWithItsDimensions) {
   EXPECT_DOUBLE_EQ(r.max_turn_rate, 2.84);
   // its footprint fits a quadrant slot of a 0.5 m cell (0.25 m square: radius 0.125)
   EXPECT_LT(r.footprint_radius(), 0.125);
+  // the drawing mesh is resolved beside the model file
+  EXPECT_EQ(std::filesystem::path(r.mesh), std::filesystem::path(SWARMNAV_MODELS_DIR) / "turtlebot3-burger.obj");
+  EXPECT_TRUE(std::filesystem::is_regular_file(r.mesh));
+}
+
+TEST(RobotFile, AMissingMeshIsNamedWhenTheModelIsLoaded) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "swarmnav-robot-mesh-test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "r.json").string();
+  {
+    std::ofstream out(path);
+    out << R"({"name": "r", "mesh": "absent.obj"})";
+  }
+  try {
+    load_robot(path);
+    ADD_FAILURE() << "a missing mesh was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith(path + ": mesh: no such file"));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RobotFile, BadFieldsAreNamed) {

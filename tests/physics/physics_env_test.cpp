@@ -58,7 +58,7 @@ TEST(PhysicsEnv, ABoxOnlyInTheArenaIsACollision) {
 }
 
 TEST(PhysicsEnv, AGridTrainedPolicyDrivesTheOptimalPathWithoutCollisions) {
-  for (const char* name : {"case-1a", "case-1c"}) {
+  for (const char* name : {"case-1a", "case-1b", "case-1c"}) {
     const WorldDef w = fixtures::thesis_world(name);
     const GridModel m = GridModel::build(w);
     GridEnv grid(m, 1, 1, 0);
@@ -72,6 +72,7 @@ TEST(PhysicsEnv, AGridTrainedPolicyDrivesTheOptimalPathWithoutCollisions) {
     EXPECT_EQ(walk.length, 18) << name;
     EXPECT_EQ(env.stats().collisions, 0) << name;
     EXPECT_EQ(env.stats().timeouts, 0) << name;
+    EXPECT_GE(static_cast<double>(env.stats().agreements), 0.99 * static_cast<double>(env.stats().primitives)) << name;
   }
 }
 
