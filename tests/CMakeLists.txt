@@ -32,6 +32,8 @@ swarmnav_test(physics_tests
   physics/primitive_test.cpp)
 target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 
+swarmnav_test(render_tests
+  render/image_test.cpp)
 swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp

@@ -40,6 +40,12 @@ struct Rewards {
   double step = -1.0;         // every other move
 };
 
+// the physical twin's walls and obstacles, as tall as this (metres): the arena builds them and
+// the renderers draw them from the same number
+inline constexpr double kArenaWallHeight = 0.3;
+inline constexpr double kArenaWallThickness = 0.05;
+inline constexpr double kMoverSide = 0.9;  // a moving obstacle's side, in cells (it glides past)
+
 struct WorldDef {
   std::string name = "world";
   std::string description;

@@ -4,6 +4,6 @@ add_library(swarmnav_experiment
   experiment.cpp
   parallel.cpp
   validation.cpp)
-target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::core Threads::Threads
+target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::render swarmnav::core Threads::Threads
   PRIVATE swarmnav_warnings)
 add_library(swarmnav::experiment ALIAS swarmnav_experiment)

@@ -19,7 +19,7 @@ Arena::Arena(const WorldDef& world, unsigned solver_seed)
   world_->getSolverInfo().m_numIterations = kSolverIterations;
   world_->setGravity(btVector3(0, 0, -9.81f));
   const double extent = size_ * cell_;
-  const double t = 0.05;  // wall thickness
+  const double t = kArenaWallThickness;
   // the floor: the plane z = 0 (plane contacts are far cheaper than box ones; the walls keep
   // every robot on the grid's part of it)
   add_floor();
@@ -33,7 +33,7 @@ Arena::Arena(const WorldDef& world, unsigned solver_seed)
   for (Cell c : world.obstacles) add_box(centre_x(c.x), centre_y(c.y), h, cell_ / 2, cell_ / 2, h, 0.0, BodyKind::obstacle);
   // a moving obstacle is a kinematic box a little smaller than its cell, so it can glide past
   for (const MovingObstacleDef& m : world.moving_obstacles) {
-    btRigidBody* body = add_box(centre_x(m.start.x), centre_y(m.start.y), h, 0.45 * cell_, 0.45 * cell_, h, 0.0, BodyKind::mover);
+    btRigidBody* body = add_box(centre_x(m.start.x), centre_y(m.start.y), h, kMoverSide / 2 * cell_, kMoverSide / 2 * cell_, h, 0.0, BodyKind::mover);
     body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
     body->setActivationState(DISABLE_DEACTIVATION);
     movers_.push_back(body);

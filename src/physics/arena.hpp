@@ -25,7 +25,7 @@ namespace swarmnav::physics {
 inline constexpr double kStepHz = 200.0;
 inline constexpr int kSolverIterations = 6;
 inline constexpr double kStep = 1.0 / kStepHz;
-inline constexpr double kWallHeight = 0.3;  // metres; obstacles are as tall
+inline constexpr double kWallHeight = kArenaWallHeight;  // metres; obstacles are as tall (core/world_def)
 
 // collision groups beyond Bullet's defaults: the wheels touch the floor and nothing else (they
 // sit inside the chassis footprint, so the chassis meets every wall and robot first)

@@ -1,0 +1,10 @@
+# render: stage one, plain draw lists and scenes (no GL); stage two, the OSMesa back end; plots
+# and PNG through cairo; meshes and glTF through assimp
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(swarmnav_render
+  arena_scene.cpp
+  image.cpp
+  mesh.cpp)
+target_link_libraries(swarmnav_render PUBLIC swarmnav::core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO assimp::assimp
+  swarmnav_warnings)
+add_library(swarmnav::render ALIAS swarmnav_render)
