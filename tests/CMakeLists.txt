@@ -33,7 +33,9 @@ swarmnav_test(physics_tests
 target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 
 swarmnav_test(render_tests
-  render/image_test.cpp)
+  render/image_test.cpp
+  render/snapshot_test.cpp
+  render/view3d_test.cpp)
 swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp

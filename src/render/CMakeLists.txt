@@ -3,8 +3,12 @@
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(swarmnav_render
   arena_scene.cpp
+  gl_draw.cpp
   image.cpp
-  mesh.cpp)
+  mesh.cpp
+  osmesa_context.cpp
+  snapshot.cpp
+  view3d.cpp)
 target_link_libraries(swarmnav_render PUBLIC swarmnav::core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO assimp::assimp
   swarmnav_warnings)
 add_library(swarmnav::render ALIAS swarmnav_render)

@@ -16,6 +16,7 @@ ArenaScene arena_scene(const WorldDef& world, std::span<const PoseSample> trace,
   const double cell = world.cell_size, extent = world.size * cell;
   const double h = kArenaWallHeight / 2, t = kArenaWallThickness;
   scene.extent = extent;
+  scene.cells = world.size;
   // the floor (a thin slab under z = 0) and four walls just outside the grid, as the arena
   scene.boxes.push_back({"floor", {extent / 2, extent / 2, -0.005}, {extent / 2 + t, extent / 2 + t, 0.005}, palette::floor});
   scene.boxes.push_back({"wall-south", {extent / 2, -t / 2, h}, {extent / 2 + t, t / 2, h}, palette::wall});

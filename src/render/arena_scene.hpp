@@ -36,6 +36,7 @@ struct ScenePolyline {
 
 struct ArenaScene {
   double extent = 0.0;  // metres: the side of the grid
+  int cells = 0;        // cells along a side (the floor's grid lines)
   std::vector<SceneBox> boxes;
   std::vector<SceneRobot> robots;
   std::vector<ScenePolyline> trajectories;

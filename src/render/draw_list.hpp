@@ -1,0 +1,53 @@
+// DrawList: stage one of a 2-D picture (DESIGN §2): plain shapes in pixel coordinates, x right
+// and y down from the top-left corner. Nothing in it knows GL; gl_draw draws the shapes and
+// a cairo canvas the texts.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+
+namespace swarmnav::render {
+
+using Point2 = std::array<double, 2>;
+
+struct DrawRect {
+  double x0, y0, x1, y1;
+  Rgb colour;
+};
+
+struct DrawLine {
+  std::vector<Point2> points;  // a polyline
+  Rgb colour;
+  double width = 2.0;  // pixels
+};
+
+struct DrawDisc {
+  Point2 centre;
+  double radius;  // pixels
+  Rgb colour;
+};
+
+enum class TextAlign { left, centre, right };
+
+struct DrawText {
+  Point2 at;  // the baseline's anchor
+  std::string text;
+  double size = 16.0;  // pixels
+  Rgb colour;
+  TextAlign align = TextAlign::left;
+};
+
+struct DrawList {
+  int width = 1024, height = 1024;
+  Rgb background{255, 255, 255};
+  // drawn in this order: rects, lines, discs; then texts on top
+  std::vector<DrawRect> rects;
+  std::vector<DrawLine> lines;
+  std::vector<DrawDisc> discs;
+  std::vector<DrawText> texts;
+};
+
+}  // namespace swarmnav::render

@@ -1,0 +1,119 @@
+#include "render/snapshot.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "render/palette.hpp"
+
+namespace swarmnav::render {
+
+namespace {
+constexpr double kTitleBand = 70.0;   // pixels above the grid
+constexpr double kLegendBand = 80.0;  // pixels below it
+constexpr double kMargin = 40.0;
+
+void legend_entry(DrawList& list, double& x, double y, Rgb colour, const std::string& label, bool line) {
+  // a swatch (a square, or a short line for paths) and its label
+  if (line)
+    list.lines.push_back({{{x, y - 6}, {x + 28, y - 6}}, colour, 6.0});
+  else
+    list.rects.push_back({x, y - 16, x + 20, y + 4, colour});
+  list.texts.push_back({{x + 34, y}, label, 18.0, {0, 0, 0}, TextAlign::left});
+  x += 44 + 10.0 * static_cast<double>(label.size()) + 24;
+}
+}  // namespace
+
+DrawRect SnapshotLayout::cell_rect(Cell c, Rgb colour, double inset) const {
+  const double x0 = left + c.x * cell, y0 = top + (n - 1 - c.y) * cell;
+  return {x0 + inset, y0 + inset, x0 + cell - inset, y0 + cell - inset, colour};
+}
+
+Point2 SnapshotLayout::centre(Cell c) const { return {left + (c.x + 0.5) * cell, top + (n - 0.5 - c.y) * cell}; }
+
+Point2 SnapshotLayout::metres(double x, double y, double cell_size) const {
+  return {left + x / cell_size * cell, top + (n - y / cell_size) * cell};
+}
+
+SnapshotLayout snapshot_layout(const WorldDef& world, int size) {
+  SnapshotLayout l;
+  l.n = world.size;
+  const double side = std::min(size - 2 * kMargin, size - kTitleBand - kLegendBand - kMargin);
+  l.cell = side / world.size;
+  l.left = (size - side) / 2;
+  l.top = kTitleBand;
+  return l;
+}
+
+DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
+  DrawList list;
+  list.width = list.height = def.size;
+  list.background = palette::background;
+  const SnapshotLayout l = snapshot_layout(world, def.size);
+  const int n = world.size;
+  // regions first (grey), then what stands on them
+  for (const MovingObstacleDef& m : world.moving_obstacles)
+    for (Cell c : m.region) list.rects.push_back(l.cell_rect(c, palette::region));
+  for (Cell c : world.goal.band) list.rects.push_back(l.cell_rect(c, palette::region));
+  for (Cell c : world.obstacles) list.rects.push_back(l.cell_rect(c, palette::obstacle));
+  const double mover_inset = (1.0 - kMoverSide) / 2 * l.cell;
+  for (const MovingObstacleDef& m : world.moving_obstacles) list.rects.push_back(l.cell_rect(m.start, palette::mover, mover_inset));
+  // starts and goals: the world's, or every agent's own
+  if (world.own_goals()) {
+    for (const AgentDef& a : world.agents) {
+      list.rects.push_back(l.cell_rect(a.start, palette::start));
+      list.rects.push_back(l.cell_rect(a.goal, palette::goal));
+    }
+  } else {
+    list.rects.push_back(l.cell_rect(world.start, palette::start));
+    if (!world.goal_moves()) list.rects.push_back(l.cell_rect(world.goal.cell, palette::goal));
+  }
+  // grid lines over the fills, one pixel wide
+  for (int k = 0; k <= n; ++k) {
+    const double x = l.left + k * l.cell, y = l.top + k * l.cell;
+    list.rects.push_back({x - 0.5, l.top, x + 0.5, l.top + n * l.cell, palette::grid_line});
+    list.rects.push_back({l.left, y - 0.5, l.left + n * l.cell, y + 0.5, palette::grid_line});
+  }
+  // paths through cell centres; agents sharing cells are offset a little so each shows
+  const double spread = l.cell * 0.12;
+  const double agents = static_cast<double>(def.paths.size());
+  for (const AgentPath& p : def.paths) {
+    const double off = agents > 1 ? (p.agent - 0.5 * (agents - 1)) * spread / (agents - 1) : 0.0;
+    DrawLine line{{}, palette::agent(p.agent), std::max(3.0, l.cell * 0.1)};
+    for (Cell c : p.cells) {
+      const Point2 m = l.centre(c);
+      line.points.push_back({m[0] + off, m[1] - off});
+    }
+    if (!line.points.empty()) {
+      list.discs.push_back({line.points.front(), line.width * 1.2, line.colour});
+      list.lines.push_back(std::move(line));
+    }
+  }
+  // the robots' real trajectories, thin, over the cell paths
+  std::map<int, DrawLine> traces;
+  for (const PoseSample& s : def.trace) {
+    if (s.rollout != def.rollout) continue;
+    DrawLine& t = traces.try_emplace(s.agent, DrawLine{{}, palette::agent(s.agent), std::max(1.5, l.cell * 0.025)}).first->second;
+    t.points.push_back(l.metres(s.x, s.y, world.cell_size));
+  }
+  for (auto& [agent, t] : traces) {
+    // the robot's last pose as a ring: its colour around white
+    if (!t.points.empty()) {
+      list.discs.push_back({t.points.back(), l.cell * 0.16, t.colour});
+      list.discs.push_back({t.points.back(), l.cell * 0.09, palette::background});
+    }
+    list.lines.push_back(std::move(t));
+  }
+  // title and legend
+  list.texts.push_back({{def.size / 2.0, kTitleBand - 24}, def.title, 26.0, {0, 0, 0}, TextAlign::centre});
+  double x = l.left, y = l.top + n * l.cell + 40;
+  legend_entry(list, x, y, palette::start, "start", false);
+  legend_entry(list, x, y, palette::goal, "goal", false);
+  if (!world.obstacles.empty()) legend_entry(list, x, y, palette::obstacle, "obstacle", false);
+  if (!world.moving_obstacles.empty()) legend_entry(list, x, y, palette::mover, "moving obstacle", false);
+  if (!world.moving_obstacles.empty() || !world.goal.band.empty()) legend_entry(list, x, y, palette::region, "region", false);
+  for (const AgentPath& p : def.paths)
+    legend_entry(list, x, y, palette::agent(p.agent), "agent " + std::to_string(p.agent + 1), true);
+  return list;
+}
+
+}  // namespace swarmnav::render
