@@ -189,7 +189,7 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   for (std::size_t a = 0; a < algos.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
     AlgorithmResult result{summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine), {},
-                           std::move(logs[a * runs].pheromone)};
+                           std::move(logs[a * runs].pheromone), std::move(logs[a * runs].greedy_paths)};
     if (plan.agents > 1)
       for (int i = 0; i < plan.agents; ++i) result.agent_curves.push_back(agent_curve(mine, i));
     doc.algorithms.push_back(std::move(result));

@@ -72,6 +72,19 @@ std::string pheromone_csv(const ResultsDoc& doc) {
   return out;
 }
 
+std::string paths_csv(const ResultsDoc& doc) {
+  const Grid grid = doc.world->grid();
+  std::string out = "algorithm,agent,step,x,y\n";
+  for (const AlgorithmResult& a : doc.algorithms)
+    for (std::size_t i = 0; i < a.greedy_paths.size(); ++i)
+      for (std::size_t k = 0; k < a.greedy_paths[i].size(); ++k) {
+        const Cell c = grid.cell(a.greedy_paths[i][k]);
+        out += a.summary.name + ',' + std::to_string(i + 1) + ',' + std::to_string(k) + ',' + std::to_string(c.x) + ',' +
+               std::to_string(c.y) + '\n';
+      }
+  return out;
+}
+
 std::string summary_json(const ResultsDoc& doc) {
   const WorldDef& w = *doc.world;
   const Grid grid = w.grid();
@@ -134,6 +147,7 @@ void write_results(const std::string& dir, const ResultsDoc& doc) {
   bool fields = false;
   for (const AlgorithmResult& a : doc.algorithms) fields = fields || !a.pheromone.empty();
   if (fields) files.push_back({dir + "/pheromone.csv", pheromone_csv(doc)});
+  files.push_back({dir + "/paths.csv", paths_csv(doc)});
   files.push_back({dir + "/timing.json", timing_json(doc)});
   files.push_back({dir + "/summary.json", summary_json(doc)});
   write_files_atomic(files);

@@ -18,6 +18,7 @@ struct AlgorithmResult {
   std::vector<CurvePoint> curve;                     // makespan
   std::vector<std::vector<CurvePoint>> agent_curves; // multi-agent: one per agent
   std::vector<FieldSnapshot> pheromone;              // run 0's field, when recorded
+  std::vector<std::vector<int>> greedy_paths;        // run 0's greedy walk per agent (cells)
 };
 
 struct ResultsDoc {
@@ -36,6 +37,8 @@ std::string curves_csv(const ResultsDoc& doc);
 std::string agent_curves_csv(const ResultsDoc& doc);
 // recorded pheromone fields: algorithm,attempt,x,y,level
 std::string pheromone_csv(const ResultsDoc& doc);
+// run 0's greedy walks to the first goal cell: algorithm,agent,step,x,y (step 0 the start)
+std::string paths_csv(const ResultsDoc& doc);
 std::string summary_json(const ResultsDoc& doc);
 std::string timing_json(const ResultsDoc& doc);
 
@@ -44,8 +47,8 @@ std::string timing_json(const ResultsDoc& doc);
 void write_results(const std::string& dir, const ResultsDoc& doc);
 
 // the names write_results may write
-inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "pheromone.csv", "timing.json",
-                                                  "summary.json"};
+inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "pheromone.csv", "paths.csv",
+                                                  "timing.json", "summary.json"};
 
 // shortest text that reads back as the same double (locale-free)
 std::string format_number(double value);

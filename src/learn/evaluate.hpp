@@ -44,17 +44,28 @@ int greedy_horizon(const Env& env, int max_steps, bool independent_tables) {
   return independent && env.state_count() < max_steps ? env.state_count() : max_steps;
 }
 
-// the walk of `policy` (a callable filling the actions of the searching agents) to `goal_cell`
+// the walk of `policy` (a callable filling the actions of the searching agents) to
+// `goal_cell`; with `paths`, each agent's cells from its start to where it stopped
 template <class Env, class Policy>
-GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_steps) {
+GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_steps,
+                       std::vector<std::vector<int>>* paths = nullptr) {
   const int n = env.agent_count();
   env.reset_frozen(goal_cell);
   const int horizon = greedy_horizon(env, max_steps, std::is_same_v<Policy, TablePolicy>);
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
+  if (paths) {
+    paths->assign(n, {});
+    for (int i = 0; i < n; ++i) (*paths)[i].push_back(env.cell(i));
+  }
   while (env.searching_count() > 0 && env.steps() < horizon) {
     policy(env, std::span<Action>(actions));
+    std::vector<std::uint8_t> moving(n);
+    for (int i = 0; i < n; ++i) moving[i] = env.searching(i);
     env.step(actions, out);
+    if (paths)
+      for (int i = 0; i < n; ++i)
+        if (moving[i]) (*paths)[i].push_back(out[i].cell);
   }
   const bool arrived = env.searching_count() == 0;
   return {arrived ? env.steps() : max_steps, arrived};
@@ -71,7 +82,9 @@ void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log)
   log.greedy.clear();
   log.greedy_arrived.clear();
   for (int goal : env.model().goal_cells) {
-    const GreedyWalk w = greedy_walk(env, policy, goal, max_steps);
+    // the paths to the first goal cell are kept for the snapshots
+    const bool first = goal == env.model().goal_cells.front();
+    const GreedyWalk w = greedy_walk(env, policy, goal, max_steps, first ? &log.greedy_paths : nullptr);
     log.greedy.push_back(w.length);
     log.greedy_arrived.push_back(w.arrived);
   }

@@ -19,6 +19,7 @@ struct RunLog {
   std::int64_t agent_steps = 0;    // moves made by all agents over all attempts
   std::vector<int> greedy;         // greedy makespan after training, one per goal cell
   std::vector<std::uint8_t> greedy_arrived;  // and whether every agent arrived there
+  std::vector<std::vector<int>> greedy_paths;  // each agent's cells on the walk to the first goal cell
   double q_abs_max = 0.0;          // largest |Q| over the agents' tables after training
   double cohesion_sum = 0.0;       // sum over steps of the mean pairwise Manhattan distance
   std::int64_t cohesion_steps = 0; //   between agents still searching (steps with two or more)

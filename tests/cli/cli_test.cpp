@@ -352,7 +352,7 @@ TEST_F(Cli, OutIsARegularFile) {
 
 // ---- a real run ----
 
-TEST_F(Cli, RunWritesTheThreeFiles) {
+TEST_F(Cli, RunWritesItsFourFiles) {
   const fs::path out = dir_ / "res";
   const Outcome o = run("run --world " + quoted(world("case-1a")) + " --runs 4 --attempts 200 --seed 7 --out " +
                         quoted(out.string()) + " --quiet");
@@ -360,12 +360,34 @@ TEST_F(Cli, RunWritesTheThreeFiles) {
   EXPECT_EQ(o.out, "");  // --quiet
   EXPECT_EQ(o.err, "");
 
-  // no temporaries left behind, just the three files
+  // no temporaries left behind, just the four files
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "summary.json", "timing.json"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "paths.csv", "summary.json", "timing.json"}));
   for (const std::string& n : names) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;
+
+  // paths.csv: run 0's greedy walk of each algorithm, from the start, one 4-neighbour move a row
+  const std::vector<std::string> path_rows = lines_of(read_file(out / "paths.csv"));
+  ASSERT_GT(path_rows.size(), 2u);
+  EXPECT_EQ(path_rows[0], "algorithm,agent,step,x,y");
+  std::string walked;
+  int px = 0, py = 0, step = -1;
+  for (std::size_t r = 1; r < path_rows.size(); ++r) {
+    int agent = 0, k = 0, x = 0, y = 0;
+    char buf[64];
+    ASSERT_EQ(std::sscanf(path_rows[r].c_str(), "%63[^,],%d,%d,%d,%d", buf, &agent, &k, &x, &y), 5) << path_rows[r];
+    const std::string name = buf;
+    if (name != walked || k == 0) {
+      EXPECT_EQ(k, 0) << path_rows[r];
+      EXPECT_EQ(x, 0);  // case I(a) starts in (0, 0)
+      EXPECT_EQ(y, 0);
+    } else {
+      EXPECT_EQ(k, step + 1) << path_rows[r];
+      EXPECT_LE(std::abs(x - px) + std::abs(y - py), 1) << path_rows[r];
+    }
+    walked = name, step = k, px = x, py = y;
+  }
 
   // curves.csv: one row per attempt per algorithm, attempts 1..200 in order
   const std::vector<std::string> rows = lines_of(read_file(out / "curves.csv"));
@@ -508,7 +530,7 @@ TEST_F(Cli, ExistingOutDirectoryIsReused) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
     ++files;
   }
-  EXPECT_EQ(files, 3u);
+  EXPECT_EQ(files, 4u);
 }
 
 TEST_F(Cli, AWorldWithItsOwnAgentsFixesTheirNumber) {
