@@ -33,7 +33,10 @@ swarmnav_test(physics_tests
 target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 
 swarmnav_test(render_tests
-  render/image_test.cpp)
+  render/image_test.cpp
+  render/canvas_test.cpp
+  render/heat_map_test.cpp
+  render/plot_test.cpp)
 swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp

@@ -4,7 +4,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(swarmnav_render
   arena_scene.cpp
   image.cpp
-  mesh.cpp)
+  mesh.cpp
+  canvas.cpp
+  heat_map.cpp
+  plot.cpp)
 target_link_libraries(swarmnav_render PUBLIC swarmnav::core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO assimp::assimp
   swarmnav_warnings)
 add_library(swarmnav::render ALIAS swarmnav_render)
