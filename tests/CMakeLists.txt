@@ -41,7 +41,8 @@ swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp
   io/spec_json_test.cpp
-  io/transition_json_test.cpp)
+  io/transition_json_test.cpp
+  io/curves_csv_test.cpp)
 swarmnav_test(experiment_tests
   experiment/calibration_test.cpp
   experiment/determinism_test.cpp

@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARMNAV_WORLDS
 
 add_library(swarmnav_io
   atomic_file.cpp
+  curves_csv.cpp
   json_reader.cpp
   results.cpp
   robot_json.cpp
