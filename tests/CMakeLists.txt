@@ -34,13 +34,17 @@ target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 
 swarmnav_test(render_tests
   render/image_test.cpp
+  render/canvas_test.cpp
+  render/heat_map_test.cpp
+  render/plot_test.cpp
   render/snapshot_test.cpp
   render/view3d_test.cpp)
 swarmnav_test(io_tests
   io/robot_json_test.cpp
   io/world_json_test.cpp
   io/spec_json_test.cpp
-  io/transition_json_test.cpp)
+  io/transition_json_test.cpp
+  io/curves_csv_test.cpp)
 swarmnav_test(experiment_tests
   experiment/calibration_test.cpp
   experiment/determinism_test.cpp

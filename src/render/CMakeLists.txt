@@ -6,7 +6,10 @@ add_library(swarmnav_render
   gl_draw.cpp
   image.cpp
   mesh.cpp
+  canvas.cpp
+  heat_map.cpp
   osmesa_context.cpp
+  plot.cpp
   snapshot.cpp
   view3d.cpp)
 target_link_libraries(swarmnav_render PUBLIC swarmnav::core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO assimp::assimp
