@@ -18,3 +18,6 @@ add_library(swarmnav_io
 target_link_libraries(swarmnav_io PUBLIC swarmnav::learn nlohmann_json::nlohmann_json PRIVATE swarmnav_warnings)
 target_compile_definitions(swarmnav_io PRIVATE SWARMNAV_VERSION="${PROJECT_VERSION}")
 add_library(swarmnav::io ALIAS swarmnav_io)
+
+# poses.csv read back (the glTF export)
+target_sources(swarmnav_io PRIVATE pose_trace_csv.cpp)

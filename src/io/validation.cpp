@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/pose_trace_csv.hpp"
 #include "io/results.hpp"
 #include "io/spec_json.hpp"
 
@@ -30,13 +31,7 @@ std::string validation_json(const WorldDef& world, const ExperimentParams& param
   return j.dump(2) + "\n";
 }
 
-std::string poses_csv(const ValidationReport& r) {
-  std::string out = "rollout,agent,step,time,x,y,heading\n";
-  for (const PoseRow& p : r.poses)
-    out += std::to_string(p.rollout) + ',' + std::to_string(p.agent + 1) + ',' + std::to_string(p.step) + ',' +
-           format_number(p.time) + ',' + format_number(p.x) + ',' + format_number(p.y) + ',' + format_number(p.heading) + '\n';
-  return out;
-}
+std::string poses_csv(const ValidationReport& r) { return pose_trace_csv(r.poses); }
 
 void write_validation(const std::string& dir, const WorldDef& world, const ExperimentParams& params,
                       const ValidationReport& r) {

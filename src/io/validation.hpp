@@ -6,15 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "core/pose_trace.hpp"
 #include "core/world_def.hpp"
 #include "learn/params.hpp"
 
 namespace swarmnav {
 
-struct PoseRow {
-  int rollout = 0, agent = 0, step = 0;
-  double time = 0.0, x = 0.0, y = 0.0, heading = 0.0;
-};
+// one pose of poses.csv (io/pose_trace_csv.hpp writes and reads the file)
+using PoseRow = PoseSample;
 
 struct ValidationReport {
   std::string algorithm;
