@@ -8,3 +8,6 @@ add_library(swarmnav_render
 target_link_libraries(swarmnav_render PUBLIC swarmnav::core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO assimp::assimp
   swarmnav_warnings)
 add_library(swarmnav::render ALIAS swarmnav_render)
+
+# the glTF export (issue 5 point 6)
+target_sources(swarmnav_render PRIVATE gltf_export.cpp)
