@@ -12,3 +12,6 @@ add_library(swarmnav::cli ALIAS swarmnav_cli)
 add_executable(swarmnav main.cpp)
 target_link_libraries(swarmnav PRIVATE swarmnav::cli swarmnav_warnings)
 target_compile_definitions(swarmnav PRIVATE SWARMNAV_VERSION="${PROJECT_VERSION}")
+
+# swarmnav export: the scene as glTF (issue 5 point 6)
+target_sources(swarmnav_cli PRIVATE export_command.cpp)

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::add_check_world(app, action);
   cli::add_validate(app, action);
   cli::add_calibrate(app, action);
+  cli::add_export(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -616,3 +616,65 @@ TEST_F(Cli, RunOnAMalformedModelNamesTheField) {
                    {"m.json", "pairs[0].outcomes", "sum to"});
   expect_bad_input("run --world " + quoted(w.string()) + " --env model", {"model"});
 }
+
+// ---- export ----
+
+TEST_F(Cli, ExportWritesTheValidateRunAsGlbAndRefusesBadInput) {
+  const fs::path val = dir_ / "val";
+  const Outcome v = run("validate --world " + quoted(world("case-1a")) + " --algo q --rollouts 1 --quiet --out " +
+                        quoted(val.string()));
+  ASSERT_EQ(v.status, 0) << v.err;
+  const std::string on = "export --world " + quoted(world("case-1a")) + " --trace " + quoted((val / "poses.csv").string());
+  // the world's boxes (floor, four walls, obstacles, movers), one robot and its trajectory, the root
+  const nlohmann::json w = nlohmann::json::parse(read_file(world("case-1a")));
+  const std::size_t meshes = 5 + w.at("obstacles").size() + w.value("moving_obstacles", nlohmann::json::array()).size() + 2;
+  const fs::path glb = dir_ / "scenes" / "case-1a.glb";
+  const Outcome o = run(on + " --robot " + quoted(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json") +
+                        " --out " + quoted(glb.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string bytes = read_file(glb);
+  EXPECT_EQ(bytes.substr(0, 4), "glTF");
+  EXPECT_EQ(lines_of(o.out).size(), 1u) << o.out;
+  EXPECT_THAT(o.out, StartsWith(glb.string() + ": " + std::to_string(meshes + 1) + " nodes, " + std::to_string(meshes) +
+                                " meshes, " + std::to_string(bytes.size()) + " bytes"));
+  EXPECT_THAT(o.out, HasSubstr("turtlebot3-burger.obj"));
+  // the built-in robot's mesh is not beside the binary's cwd here: footprint boxes, said so
+  const fs::path boxes = dir_ / "boxes.glb";
+  const Outcome b = run(on + " --out " + quoted(boxes.string()));
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_THAT(b.out, HasSubstr("chassis boxes"));
+  EXPECT_NE(read_file(boxes), bytes);
+  // the same inputs, the same bytes
+  ASSERT_EQ(run(on + " --out " + quoted(boxes.string())).status, 0);
+  EXPECT_EQ(read_file(boxes), read_file(dir_ / "boxes.glb"));
+
+  // bad input: one error line naming the file or flag and the field, nothing written
+  const std::vector<std::string> rows = lines_of(read_file(val / "poses.csv"));
+  ASSERT_GE(rows.size(), 3u);
+  const fs::path bad = put("bad.csv", rows[0] + "\n" + rows[1] + "\n0,1,2,3.5,0.25,oops,0\n");
+  expect_bad_input("export --world " + quoted(world("case-1a")) + " --trace " + quoted(bad.string()),
+                   {bad.string() + ": row 3: y: ", "oops"});
+  expect_bad_input(on + " --rollout 4", {"--rollout: ", "rollout 4 is not in", "0..0"});
+  expect_bad_input("export --world " + quoted((dir_ / "nope.json").string()), {(dir_ / "nope.json").string() + ": "});
+  expect_bad_input("export --world " + quoted(world("case-1a")) + " --rollout 0", {"--rollout: ", "--trace"});
+  expect_bad_input(on + " --robot " + quoted((dir_ / "nope-robot.json").string()), {"nope-robot.json"});
+  expect_bad_input("export --trace " + quoted((val / "poses.csv").string()), {"--world"});
+  // --out a directory, or under a regular file
+  const Outcome d = run(on + " --out " + quoted(dir_.string()));
+  EXPECT_EQ(d.status, 2);
+  EXPECT_THAT(d.err, StartsWith("error: --out: "));
+  const Outcome f = run(on + " --out " + quoted((bad / "scene.glb").string()));
+  EXPECT_EQ(f.status, 2);
+  EXPECT_THAT(f.err, StartsWith("error: --out: "));
+  EXPECT_THAT(f.err, HasSubstr("is not a directory"));
+  if (::geteuid() != 0) {  // root writes anywhere
+    const fs::path locked = dir_ / "locked";
+    fs::create_directory(locked);
+    fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+    const Outcome l = run(on + " --out " + quoted((locked / "scene.glb").string()));
+    EXPECT_EQ(l.status, 2);
+    EXPECT_THAT(l.err, HasSubstr("is not writable"));
+    EXPECT_FALSE(fs::exists(locked / "scene.glb"));
+    fs::permissions(locked, fs::perms::owner_all);
+  }
+}
