@@ -105,9 +105,12 @@ int export_command(const ExportOptions& o) {
   const fs::path parent = fs::path(o.out).parent_path();
   if (!parent.empty()) fs::create_directories(parent);
   write_file_atomic(o.out, std::string_view(reinterpret_cast<const char*>(glb.data()), glb.size()));
-  std::printf("%s: %d nodes, %d meshes, %zu bytes; %zu robot%s of rollout %d, %s\n", o.out.c_str(), summary.nodes,
-              summary.meshes, glb.size(), scene.robots.size(), scene.robots.size() == 1 ? "" : "s", rollout,
-              robot.note.c_str());
+  const std::size_t n = scene.robots.size();
+  const std::string robots = o.trace.empty() ? "the arena alone (no --trace)"
+                                             : std::to_string(n) + (n == 1 ? " robot" : " robots") + " of rollout " +
+                                                   std::to_string(rollout) + ", " + robot.note;
+  std::printf("%s: %d nodes, %d meshes, %zu bytes; %s\n", o.out.c_str(), summary.nodes, summary.meshes, glb.size(),
+              robots.c_str());
   return kOk;
 }
 }  // namespace

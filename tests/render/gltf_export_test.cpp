@@ -59,16 +59,14 @@ float srgb_to_linear(double c) {
   return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
 }
 
-const Mesh& robot_mesh() {
-  static const Mesh m = load_mesh(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.obj");
-  return m;
-}
+Mesh robot_mesh() { return load_mesh(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.obj"); }
 
 }  // namespace
 
 TEST(GltfExport, ReimportsWithTheSameMeshAndNodeCounts) {
   const ArenaScene scene = arena_scene(small_world(), small_trace(), 0);
-  for (const Mesh* mesh : {static_cast<const Mesh*>(nullptr), &robot_mesh()}) {
+  const Mesh burger = robot_mesh();
+  for (const Mesh* mesh : {static_cast<const Mesh*>(nullptr), &burger}) {
     SCOPED_TRACE(mesh ? "robot mesh" : "footprint boxes");
     const std::vector<std::uint8_t> glb = export_glb(scene, mesh);
     ASSERT_GT(glb.size(), 12u);
@@ -166,11 +164,12 @@ TEST(GltfExport, TrajectoriesAreLinesThroughThePosesInTheAgentsColour) {
 
 TEST(GltfExport, TheSameSceneGivesTheSameBytes) {
   const ArenaScene scene = arena_scene(small_world(), small_trace(), 0);
-  const std::vector<std::uint8_t> a = export_glb(scene, &robot_mesh());
-  EXPECT_EQ(a, export_glb(scene, &robot_mesh()));
+  const Mesh burger = robot_mesh();
+  const std::vector<std::uint8_t> a = export_glb(scene, &burger);
+  EXPECT_EQ(a, export_glb(scene, &burger));
   // another rollout is another file: one robot at (1.25, 1.25)
   const ArenaScene other = arena_scene(small_world(), small_trace(), 1);
-  EXPECT_NE(a, export_glb(other, &robot_mesh()));
+  EXPECT_NE(a, export_glb(other, &burger));
   EXPECT_EQ(gltf_summary(other).nodes, 1 + kBoxes + 1 + 1);
 }
 
