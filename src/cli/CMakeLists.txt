@@ -2,7 +2,10 @@
 # the swarmnav executable
 add_library(swarmnav_cli
   calibrate_command.cpp
+  export_command.cpp
+  figures_output.cpp
   inputs.cpp
+  render_command.cpp
   run_command.cpp
   validate_command.cpp
   world_commands.cpp)
@@ -13,5 +16,3 @@ add_executable(swarmnav main.cpp)
 target_link_libraries(swarmnav PRIVATE swarmnav::cli swarmnav_warnings)
 target_compile_definitions(swarmnav PRIVATE SWARMNAV_VERSION="${PROJECT_VERSION}")
 
-# swarmnav export: the scene as glTF (issue 5 point 6)
-target_sources(swarmnav_cli PRIVATE export_command.cpp)

@@ -19,5 +19,6 @@ void add_check_world(CLI::App& app, Action& action);
 void add_validate(CLI::App& app, Action& action);
 void add_calibrate(CLI::App& app, Action& action);
 void add_export(CLI::App& app, Action& action);
+void add_render(CLI::App& app, Action& action);
 
 }  // namespace swarmnav::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::add_validate(app, action);
   cli::add_calibrate(app, action);
   cli::add_export(app, action);
+  cli::add_render(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/figures_output.hpp"
 #include "cli/inputs.hpp"
 #include "experiment/experiment.hpp"
 #include "io/atomic_file.hpp"
@@ -24,6 +25,7 @@ struct RunOptions {
   int pheromone_every = 0;
   bool quiet = false;
   bool help_params = false;
+  bool render = false;
 };
 
 void print_table(const ResultsDoc& doc, const std::string& dir) {
@@ -60,6 +62,12 @@ int run(const RunOptions& o) {
   const ResultsDoc doc = run_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
   write_results(dir, doc);
   if (!o.quiet) print_table(doc, dir);
+  if (o.render) {
+    // the figures from the files just written, so that `swarmnav render` makes the same ones
+    const std::vector<Figure> figures = run_figures(world, dir);
+    write_figures(dir + "/renders", "--out", figures);
+    if (!o.quiet) print_figures(dir + "/renders", figures);
+  }
   return kOk;
 }
 
@@ -74,6 +82,7 @@ void add_run(CLI::App& app, Action& action) {
                   "Phe-*: write run 0's pheromone field after every k-th attempt to pheromone.csv")
       ->check(CLI::Range(0, 10'000'000));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->add_flag("--render", o->render, "also draw the path snapshots, curves and pheromone maps into <out>/renders");
   cmd->add_flag("--help-params", o->help_params, "list every parameter with its default and exit");
   cmd->callback([&action, o] { action = [o] { return run(*o); }; });
 }

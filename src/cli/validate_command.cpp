@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/figures_output.hpp"
 #include "cli/inputs.hpp"
+#include "io/robot_json.hpp"
 #include "experiment/validation.hpp"
 #include "io/atomic_file.hpp"
 
@@ -15,6 +17,7 @@ struct ValidateOptions {
   int rollouts = 10;
   std::string out;
   bool quiet = false;
+  bool render = false;
 };
 
 int validate(const ValidateOptions& o) {
@@ -25,6 +28,12 @@ int validate(const ValidateOptions& o) {
   prepare_output_dir(dir, "--out", kValidationFiles);
   const ValidationReport r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads);
   write_validation(dir, in.world, params, r);
+  std::vector<Figure> figures;
+  if (o.render) {
+    const std::string title = in.world.name + " · " + r.algorithm + " driven by the robots (rollout 0)";
+    figures = validation_figures(in.world, r.poses, robot_for(params.plan.robot), title);
+    write_figures(dir + "/renders", "--out", figures);
+  }
   if (o.quiet) return kOk;
   std::printf("%s: %s trained on the cell model, driven by %d robot%s, %d rollouts\n", in.world.name.c_str(),
               r.algorithm.c_str(), params.plan.agents, params.plan.agents == 1 ? "" : "s", r.rollouts);
@@ -35,6 +44,7 @@ int validate(const ValidateOptions& o) {
               1000 * r.position_error_mean, 1000 * r.position_error_max, r.heading_error_mean, r.heading_error_max,
               r.sim_seconds);
   std::printf("results: %s/validation.json, %s/poses.csv\n", dir.c_str(), dir.c_str());
+  if (o.render) print_figures(dir + "/renders", figures);
   return kOk;
 }
 }  // namespace
@@ -47,6 +57,7 @@ void add_validate(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--out", o->out, "output directory (default results/<world name>-validation)");
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->add_flag("--render", o->render, "also draw the trajectories and the 3-D view into <out>/renders");
   cmd->callback([&action, o] { action = [o] { return validate(*o); }; });
 }
 

@@ -2,6 +2,7 @@
 add_library(swarmnav_experiment
   calibration.cpp
   experiment.cpp
+  figures.cpp
   parallel.cpp
   validation.cpp)
 target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::render swarmnav::core Threads::Threads

@@ -210,6 +210,28 @@ std::vector<FieldData> parse_pheromone_csv(std::string_view text, const std::str
   return out;
 }
 
+std::vector<PathData> parse_paths_csv(std::string_view text, const std::string& source) {
+  const Table t(text, "algorithm,agent,step,x,y", source);
+  std::vector<PathData> out;
+  for (const Row& r : t.rows()) {
+    std::string algorithm = t.name(r, 0, "algorithm");
+    const int agent = static_cast<int>(t.integer(r, 1, "agent", 1, kIntMax));
+    const int step = static_cast<int>(t.integer(r, 2, "step", 0, kIntMax));
+    const int x = static_cast<int>(t.integer(r, 3, "x", 0, kIntMax)), y = static_cast<int>(t.integer(r, 4, "y", 0, kIntMax));
+    // a walk starts at step 0; the next row of the same walk is the next step
+    if (step == 0) {
+      out.push_back({std::move(algorithm), agent, {}});
+    } else if (out.empty() || out.back().algorithm != algorithm || out.back().agent != agent ||
+               static_cast<int>(out.back().cells.size()) != step) {
+      t.fail(r.line, "step", "step " + std::to_string(step) + " does not follow the walk before it");
+    }
+    out.back().cells.emplace_back(x, y);
+  }
+  return out;
+}
+
+std::vector<PathData> read_paths_csv(const std::string& path) { return parse_paths_csv(read_file(path), path); }
+
 std::vector<CurveData> read_curves_csv(const std::string& path) { return parse_curves_csv(read_file(path), path); }
 std::vector<CurveData> read_agent_curves_csv(const std::string& path) { return parse_agent_curves_csv(read_file(path), path); }
 std::vector<FieldData> read_pheromone_csv(const std::string& path) { return parse_pheromone_csv(read_file(path), path); }

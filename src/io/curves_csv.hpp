@@ -26,6 +26,13 @@ struct FieldData {
   std::vector<float> level;  // n*n, cell index y*n+x
 };
 
+// one greedy walk of paths.csv: an algorithm's agent, its cells from the start
+struct PathData {
+  std::string algorithm;
+  int agent = 1;  // 1-based, as written
+  std::vector<std::pair<int, int>> cells;  // (x, y)
+};
+
 // curves in the order their algorithm first appears; attempts rise within a curve.
 // `source` names the text in errors (InputError(source, "line L, column", message))
 std::vector<CurveData> parse_curves_csv(std::string_view text, const std::string& source);
@@ -37,5 +44,8 @@ std::vector<FieldData> parse_pheromone_csv(std::string_view text, const std::str
 std::vector<CurveData> read_curves_csv(const std::string& path);
 std::vector<CurveData> read_agent_curves_csv(const std::string& path);
 std::vector<FieldData> read_pheromone_csv(const std::string& path);
+// paths.csv: walks in file order, each from step 0 with steps rising by one
+std::vector<PathData> parse_paths_csv(std::string_view text, const std::string& source);
+std::vector<PathData> read_paths_csv(const std::string& path);
 
 }  // namespace swarmnav

@@ -59,8 +59,11 @@ int PhysicsEnv::discretize(Pose p) const {
 }
 
 void PhysicsEnv::place_robots_at_start() {
-  // a new attempt puts every robot back on its start slot at rest, facing +x
-  for (int i = 0; i < agent_count(); ++i) robots_[i]->teleport(slot_pose(i, shadow_.cell(i), 0.0));
+  // a new attempt puts every robot back on its start slot at rest, facing +x (step 0 of a trace)
+  for (int i = 0; i < agent_count(); ++i) {
+    robots_[i]->teleport(slot_pose(i, shadow_.cell(i), 0.0));
+    if (recording_) trace_.push_back({i, 0, arena_.time(), robots_[i]->pose()});
+  }
   for (std::size_t j = 0; j < model_->mover_starts.size(); ++j)
     arena_.place_mover(static_cast<int>(j), model_->grid.cell(model_->mover_starts[j]));
 }

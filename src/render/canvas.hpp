@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "render/draw_list.hpp"
 #include "render/image.hpp"
 #include "render/palette.hpp"
 
@@ -16,10 +17,6 @@ typedef struct _cairo_surface cairo_surface_t;
 
 namespace swarmnav::render {
 
-struct Point {
-  double x = 0, y = 0;  // pixels, y down (row 0 on top)
-};
-
 struct Stroke {
   Rgb colour{0, 0, 0};
   double width = 1.0;
@@ -27,7 +24,6 @@ struct Stroke {
   double alpha = 1.0;
 };
 
-enum class Align { left, centre, right };         // horizontal anchor of the text
 enum class Baseline { alphabetic, middle, top };  // vertical anchor of the text
 
 struct TextStyle {

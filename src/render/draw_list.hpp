@@ -3,7 +3,6 @@
 // a cairo canvas the texts.
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -11,7 +10,11 @@
 
 namespace swarmnav::render {
 
-using Point2 = std::array<double, 2>;
+struct Point {
+  double x = 0, y = 0;  // pixels, y down (row 0 on top)
+};
+
+enum class Align { left, centre, right };  // horizontal anchor of a text
 
 struct DrawRect {
   double x0, y0, x1, y1;
@@ -19,25 +22,23 @@ struct DrawRect {
 };
 
 struct DrawLine {
-  std::vector<Point2> points;  // a polyline
+  std::vector<Point> points;  // a polyline
   Rgb colour;
   double width = 2.0;  // pixels
 };
 
 struct DrawDisc {
-  Point2 centre;
+  Point centre;
   double radius;  // pixels
   Rgb colour;
 };
 
-enum class TextAlign { left, centre, right };
-
 struct DrawText {
-  Point2 at;  // the baseline's anchor
+  Point at;  // the baseline's anchor
   std::string text;
   double size = 16.0;  // pixels
   Rgb colour;
-  TextAlign align = TextAlign::left;
+  Align align = Align::left;
 };
 
 struct DrawList {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "render/canvas.hpp"
+
 namespace swarmnav::render {
 
 namespace {
@@ -18,24 +20,24 @@ void thick_line(const DrawLine& l) {
   const double h = l.width / 2;
   glBegin(GL_QUADS);
   for (std::size_t i = 1; i < l.points.size(); ++i) {
-    const Point2 a = l.points[i - 1], b = l.points[i];
-    const double dx = b[0] - a[0], dy = b[1] - a[1], len = std::hypot(dx, dy);
+    const Point a = l.points[i - 1], b = l.points[i];
+    const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
     if (len <= 0.0) continue;
     const double nx = -dy / len * h, ny = dx / len * h;
-    glVertex2d(a[0] + nx, a[1] + ny);
-    glVertex2d(b[0] + nx, b[1] + ny);
-    glVertex2d(b[0] - nx, b[1] - ny);
-    glVertex2d(a[0] - nx, a[1] - ny);
+    glVertex2d(a.x + nx, a.y + ny);
+    glVertex2d(b.x + nx, b.y + ny);
+    glVertex2d(b.x - nx, b.y - ny);
+    glVertex2d(a.x - nx, a.y - ny);
   }
   glEnd();
 }
 
-void disc(Point2 c, double r, Rgb rgb) {
+void disc(Point c, double r, Rgb rgb) {
   colour(rgb);
   glBegin(GL_TRIANGLE_FAN);
-  glVertex2d(c[0], c[1]);
+  glVertex2d(c.x, c.y);
   const int sides = 32;
-  for (int k = 0; k <= sides; ++k) glVertex2d(c[0] + r * std::cos(2 * kPi * k / sides), c[1] + r * std::sin(2 * kPi * k / sides));
+  for (int k = 0; k <= sides; ++k) glVertex2d(c.x + r * std::cos(2 * kPi * k / sides), c.y + r * std::sin(2 * kPi * k / sides));
   glEnd();
 }
 }  // namespace
@@ -67,10 +69,16 @@ Image draw_shapes(OsmesaContext& context, const DrawList& list) {
   glEnd();
   for (const DrawLine& l : list.lines) {
     thick_line(l);
-    for (const Point2& p : l.points) disc(p, l.width / 2, l.colour);
+    for (const Point& p : l.points) disc(p, l.width / 2, l.colour);
   }
   for (const DrawDisc& d : list.discs) disc(d.centre, d.radius, d.colour);
   return context.read();
+}
+
+Image draw_picture(OsmesaContext& context, const DrawList& list) {
+  Canvas canvas(draw_shapes(context, list));
+  for (const DrawText& t : list.texts) canvas.text(t.at, t.text, TextStyle{t.size, t.colour, t.align});
+  return canvas.image();
 }
 
 }  // namespace swarmnav::render

@@ -11,4 +11,7 @@ namespace swarmnav::render {
 // picture's), read back as an image
 Image draw_shapes(OsmesaContext& context, const DrawList& list);
 
+// the whole picture: the shapes by GL, then the texts by a cairo canvas over them
+Image draw_picture(OsmesaContext& context, const DrawList& list);
+
 }  // namespace swarmnav::render

@@ -12,14 +12,19 @@ constexpr double kTitleBand = 70.0;   // pixels above the grid
 constexpr double kLegendBand = 80.0;  // pixels below it
 constexpr double kMargin = 40.0;
 
-void legend_entry(DrawList& list, double& x, double y, Rgb colour, const std::string& label, bool line) {
-  // a swatch (a square, or a short line for paths) and its label
+void legend_entry(DrawList& list, double& x, double& y, double left, Rgb colour, const std::string& label, bool line) {
+  // a swatch (a square, or a short line for paths) and its label; a full row wraps
+  const double needed = 44 + 10.0 * static_cast<double>(label.size()) + 24;
+  if (x > left && x + needed > list.width - kMargin / 2) {
+    x = left;
+    y += 30;
+  }
   if (line)
     list.lines.push_back({{{x, y - 6}, {x + 28, y - 6}}, colour, 6.0});
   else
     list.rects.push_back({x, y - 16, x + 20, y + 4, colour});
-  list.texts.push_back({{x + 34, y}, label, 18.0, {0, 0, 0}, TextAlign::left});
-  x += 44 + 10.0 * static_cast<double>(label.size()) + 24;
+  list.texts.push_back({{x + 34, y}, label, 18.0, {0, 0, 0}, Align::left});
+  x += needed;
 }
 }  // namespace
 
@@ -28,9 +33,9 @@ DrawRect SnapshotLayout::cell_rect(Cell c, Rgb colour, double inset) const {
   return {x0 + inset, y0 + inset, x0 + cell - inset, y0 + cell - inset, colour};
 }
 
-Point2 SnapshotLayout::centre(Cell c) const { return {left + (c.x + 0.5) * cell, top + (n - 0.5 - c.y) * cell}; }
+Point SnapshotLayout::centre(Cell c) const { return {left + (c.x + 0.5) * cell, top + (n - 0.5 - c.y) * cell}; }
 
-Point2 SnapshotLayout::metres(double x, double y, double cell_size) const {
+Point SnapshotLayout::metres(double x, double y, double cell_size) const {
   return {left + x / cell_size * cell, top + (n - y / cell_size) * cell};
 }
 
@@ -80,8 +85,8 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
     const double off = agents > 1 ? (p.agent - 0.5 * (agents - 1)) * spread / (agents - 1) : 0.0;
     DrawLine line{{}, palette::agent(p.agent), std::max(3.0, l.cell * 0.1)};
     for (Cell c : p.cells) {
-      const Point2 m = l.centre(c);
-      line.points.push_back({m[0] + off, m[1] - off});
+      const Point m = l.centre(c);
+      line.points.push_back({m.x + off, m.y - off});
     }
     if (!line.points.empty()) {
       list.discs.push_back({line.points.front(), line.width * 1.2, line.colour});
@@ -104,15 +109,15 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
     list.lines.push_back(std::move(t));
   }
   // title and legend
-  list.texts.push_back({{def.size / 2.0, kTitleBand - 24}, def.title, 26.0, {0, 0, 0}, TextAlign::centre});
-  double x = l.left, y = l.top + n * l.cell + 40;
-  legend_entry(list, x, y, palette::start, "start", false);
-  legend_entry(list, x, y, palette::goal, "goal", false);
-  if (!world.obstacles.empty()) legend_entry(list, x, y, palette::obstacle, "obstacle", false);
-  if (!world.moving_obstacles.empty()) legend_entry(list, x, y, palette::mover, "moving obstacle", false);
-  if (!world.moving_obstacles.empty() || !world.goal.band.empty()) legend_entry(list, x, y, palette::region, "region", false);
+  list.texts.push_back({{def.size / 2.0, kTitleBand - 24}, def.title, 26.0, {0, 0, 0}, Align::centre});
+  double x = l.left, y = l.top + n * l.cell + 36;
+  legend_entry(list, x, y, l.left, palette::start, "start", false);
+  legend_entry(list, x, y, l.left, palette::goal, "goal", false);
+  if (!world.obstacles.empty()) legend_entry(list, x, y, l.left, palette::obstacle, "obstacle", false);
+  if (!world.moving_obstacles.empty()) legend_entry(list, x, y, l.left, palette::mover, "moving obstacle", false);
+  if (!world.moving_obstacles.empty() || !world.goal.band.empty()) legend_entry(list, x, y, l.left, palette::region, "region", false);
   for (const AgentPath& p : def.paths)
-    legend_entry(list, x, y, palette::agent(p.agent), "agent " + std::to_string(p.agent + 1), true);
+    legend_entry(list, x, y, l.left, palette::agent(p.agent), "agent " + std::to_string(p.agent + 1), true);
   return list;
 }
 

@@ -32,9 +32,9 @@ struct SnapshotLayout {
   int n = 10;
   double left = 0, top = 0, cell = 0;  // pixels
   DrawRect cell_rect(Cell c, Rgb colour, double inset = 0.0) const;
-  Point2 centre(Cell c) const;
+  Point centre(Cell c) const;
   // a point in metres of the physical twin (cell side `cell_size` m)
-  Point2 metres(double x, double y, double cell_size) const;
+  Point metres(double x, double y, double cell_size) const;
 };
 
 SnapshotLayout snapshot_layout(const WorldDef& world, int size);

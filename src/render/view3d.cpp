@@ -77,7 +77,7 @@ Camera default_camera(const ArenaScene& scene) {
   return {{-0.35 * e, -0.75 * e, 0.95 * e}, {e / 2, e / 2, 0}, {0, 0, 1}, 40.0};
 }
 
-Point2 project(const Camera& camera, int width, int height, Vec3 p) {
+Point project(const Camera& camera, int width, int height, Vec3 p) {
   const auto clip = apply(perspective(camera.fov_y_deg, double(width) / height), apply(look_at(camera), {p[0], p[1], p[2], 1}));
   return {(clip[0] / clip[3] + 1) / 2 * width, (1 - clip[1] / clip[3]) / 2 * height};
 }

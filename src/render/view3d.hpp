@@ -23,6 +23,6 @@ Image draw_arena(OsmesaContext& context, const ArenaScene& scene, const Mesh* ro
                  Vec3 footprint_half = {0.07, 0.09, 0.1});
 
 // where a world point lands in a width x height picture of `camera` (row 0 on top)
-Point2 project(const Camera& camera, int width, int height, Vec3 point);
+Point project(const Camera& camera, int width, int height, Vec3 point);
 
 }  // namespace swarmnav::render

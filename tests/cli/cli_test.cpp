@@ -570,8 +570,7 @@ TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
   EXPECT_GE(v.at("transition_agreement").get<double>(), 0.99);
   EXPECT_LT(v.at("pose_error").at("position_max_m").get<double>(), 0.005);
   EXPECT_LT(v.at("pose_error").at("heading_max_deg").get<double>(), 1.0);
-  // one pose per primitive: 18 per rollout
-  EXPECT_EQ(lines_of(read_file(out / "poses.csv")).size(), 1u + 2u * 18u);
+  EXPECT_EQ(lines_of(read_file(out / "poses.csv")).size(), 1u + 2u * 19u);  // the start and one per primitive
   // validate takes one independent learner
   expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo all --rollouts 1", {"--algo: algo: "});
   // the noise flags are shorthands for their parameters, checked alike

@@ -18,8 +18,8 @@ Rgb corner_of(const Image& im, const SnapshotLayout& l, Cell c) {
   return im.at(static_cast<int>(r.x0 + 0.15 * l.cell), static_cast<int>(r.y0 + 0.15 * l.cell));
 }
 Rgb centre_of(const Image& im, const SnapshotLayout& l, Cell c) {
-  const Point2 p = l.centre(c);
-  return im.at(static_cast<int>(p[0]), static_cast<int>(p[1]));
+  const Point p = l.centre(c);
+  return im.at(static_cast<int>(p.x), static_cast<int>(p.y));
 }
 }  // namespace
 
@@ -63,7 +63,7 @@ TEST(Snapshot, CellsHaveTheThesisColours) {
   }
   EXPECT_GT(empty_checked, 50);
   // OSMesa's rows are flipped: the goal (top right) is in the upper half of the image
-  EXPECT_LT(l.centre(w.goal.cell)[1], def.size / 2.0);
+  EXPECT_LT(l.centre(w.goal.cell).y, def.size / 2.0);
 }
 
 TEST(Snapshot, MovingObstaclesAndTheirRegionAndSameBytes) {

@@ -33,8 +33,8 @@ TEST(View3d, ShowsTheArenaAndEachRobotWhereItStands) {
   EXPECT_LT(sky, im.width * im.height * 3 / 4);
   // each robot's body, projected with the same camera, has its agent's hue
   auto hue_at = [&](double x, double y) {
-    const Point2 p = project(camera, im.width, im.height, {x, y, 0.08});
-    return im.at(static_cast<int>(p[0]), static_cast<int>(p[1]));
+    const Point p = project(camera, im.width, im.height, {x, y, 0.08});
+    return im.at(static_cast<int>(p.x), static_cast<int>(p.y));
   };
   const Rgb green = hue_at(1.25, 1.25), red = hue_at(3.75, 2.25);
   EXPECT_GT(green.g, green.r + 40);

@@ -1,0 +1,57 @@
+// swarmnav render: the figures of a finished run (and of a validation's pose trace) as PNG;
+// also the --render of run and validate
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/figures_output.hpp"
+#include "io/input_error.hpp"
+#include "io/pose_trace_csv.hpp"
+#include "io/robot_json.hpp"
+#include "io/world_json.hpp"
+
+namespace swarmnav::cli {
+
+namespace {
+struct RenderOptions {
+  std::string world, results, trace, robot, out;
+  int size = 1024;
+  bool quiet = false;
+};
+
+int render(const RenderOptions& o) {
+  // every input read and checked before anything is drawn or written
+  const WorldDef world = load_world(o.world);
+  const std::string dir = o.out.empty() ? "renders/" + world.name : o.out;
+  if (o.results.empty() && o.trace.empty())
+    throw InputError("--results", "", "give a run directory (--results DIR) or a pose trace (--trace poses.csv)");
+  std::vector<Figure> figures;
+  const FigureOptions options{o.size};
+  if (!o.results.empty()) figures = run_figures(world, o.results, options);
+  if (!o.trace.empty()) {
+    const PoseTrace trace = read_pose_trace(o.trace);
+    if (trace.empty()) throw InputError(o.trace, "", "the trace has no poses");
+    const RobotDef robot = robot_for(o.robot);
+    for (Figure& f : validation_figures(world, trace, robot, world.name + " · robots' trajectories, rollout 0", options))
+      figures.push_back(std::move(f));
+  }
+  write_figures(dir, "--out", figures);
+  if (!o.quiet) print_figures(dir, figures);
+  return kOk;
+}
+}  // namespace
+
+void add_render(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("render", "draw a run's path snapshots, learning curves, pheromone maps and 3-D view as PNG");
+  auto o = std::make_shared<RenderOptions>();
+  cmd->add_option("--world", o->world, "the world the run was made on")->required();
+  cmd->add_option("--results", o->results, "a run's output directory (paths.csv, curves.csv, pheromone.csv)");
+  cmd->add_option("--trace", o->trace, "a validation's poses.csv: trajectories.png and view3d.png");
+  cmd->add_option("--robot", o->robot, "robot model file for the 3-D view (default: the built-in TurtleBot3 Burger)");
+  cmd->add_option("--out", o->out, "output directory (default renders/<world name>)");
+  cmd->add_option("--size", o->size, "image side in pixels (default 1024)")->check(CLI::Range(64, 4096));
+  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->callback([&action, o] { action = [o] { return render(*o); }; });
+}
+
+}  // namespace swarmnav::cli

@@ -1,0 +1,135 @@
+#include "experiment/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "io/curves_csv.hpp"
+#include "render/arena_scene.hpp"
+#include "render/gl_draw.hpp"
+#include "render/heat_map.hpp"
+#include "render/plot.hpp"
+#include "render/snapshot.hpp"
+#include "render/view3d.hpp"
+
+namespace swarmnav {
+
+namespace {
+namespace fs = std::filesystem;
+
+// the learning curves: mean over runs, the band mean ± std kept inside [min, max]; a log
+// axis when the curves span more than a factor of 20 (the first attempts of the thesis's
+// runs take thousands of steps, the last ones tens)
+render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>& curves, int width) {
+  render::PlotDef plot;
+  plot.width = width;
+  plot.height = width * 3 / 4;
+  plot.title = world.name + ": steps to reach the goal per attempt (mean and spread over runs)";
+  double low = 1e300, high = 0;
+  for (const CurveData& c : curves) {
+    render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
+    for (std::size_t k = 0; k < c.attempt.size(); ++k) {
+      s.x.push_back(c.attempt[k]);
+      s.low.push_back(std::max<double>(c.min[k], c.mean[k] - c.std[k]));
+      s.high.push_back(std::min<double>(c.max[k], c.mean[k] + c.std[k]));
+      low = std::min(low, c.mean[k]);
+      high = std::max(high, c.mean[k]);
+    }
+    plot.series.push_back(std::move(s));
+  }
+  plot.log_y = low > 0 && high > 20 * low;
+  return plot;
+}
+
+render::SnapshotDef snapshot_of(const std::string& title, const std::vector<const PathData*>& walks, int size) {
+  render::SnapshotDef def;
+  def.title = title;
+  def.size = size;
+  for (const PathData* p : walks) {
+    render::AgentPath path{p->agent - 1, {}};
+    for (const auto& [x, y] : p->cells) path.cells.push_back({x, y});
+    def.paths.push_back(std::move(path));
+  }
+  return def;
+}
+
+std::string steps_text(const std::vector<const PathData*>& walks) {
+  std::size_t longest = 0;
+  for (const PathData* p : walks) longest = std::max(longest, p->cells.size() - 1);
+  return std::to_string(longest) + " steps";
+}
+}  // namespace
+
+std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
+  // every input read before anything is drawn
+  const std::vector<PathData> paths = read_paths_csv(dir + "/paths.csv");
+  const std::vector<CurveData> curves = read_curves_csv(dir + "/curves.csv");
+  const bool fields = fs::exists(dir + "/pheromone.csv");
+  const std::vector<FieldData> pheromone = fields ? read_pheromone_csv(dir + "/pheromone.csv") : std::vector<FieldData>{};
+
+  std::vector<Figure> out;
+  // one GL context serves every snapshot of the run
+  render::OsmesaContext gl(options.size, options.size);
+  std::map<std::string, std::vector<const PathData*>> by_algorithm;
+  std::vector<std::string> order;
+  for (const PathData& p : paths) {
+    if (!by_algorithm.count(p.algorithm)) order.push_back(p.algorithm);
+    by_algorithm[p.algorithm].push_back(&p);
+  }
+  for (const std::string& algo : order) {
+    const auto& walks = by_algorithm[algo];
+    const std::string title = world.name + " · " + algo + " · greedy path " + steps_text(walks) + " (run 0)";
+    out.push_back({"snapshot-" + algo + ".png",
+                   render::encode_png(render::draw_picture(gl, render::snapshot_draw_list(world, snapshot_of(title, walks, options.size))))});
+  }
+  out.push_back({"curves.png", render::encode_png(render::plot_curves(curves_plot(world, curves, options.size)))});
+  // pheromone fields over the grid, obstacles black
+  const Grid grid = world.grid();
+  std::vector<int> blocked;
+  for (Cell c : world.obstacles) blocked.push_back(grid.index(c));
+  for (const FieldData& f : pheromone) {
+    render::HeatMapDef map{f.n, f.level, blocked, world.name + " · " + f.algorithm + " · pheromone after attempt " + std::to_string(f.attempt),
+                           options.size, options.size};
+    out.push_back({"pheromone-" + f.algorithm + "-" + std::to_string(f.attempt) + ".png", render::encode_png(render::heat_map(map))});
+  }
+  return out;
+}
+
+std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDef& robot,
+                                       const std::string& title, const FigureOptions& options) {
+  render::OsmesaContext gl(options.size, options.size);
+  // the cells the robots were read in, as their paths; their poses drawn over them
+  render::SnapshotDef def;
+  def.title = title;
+  def.size = options.size;
+  def.trace = trace;
+  std::map<int, render::AgentPath> paths;
+  const double cell = world.cell_size;
+  for (const PoseSample& s : trace) {
+    if (s.rollout != 0) continue;
+    render::AgentPath& p = paths.try_emplace(s.agent, render::AgentPath{s.agent, {world.own_goals() ? world.agents[s.agent].start : world.start}}).first->second;
+    const Cell c{std::clamp(static_cast<int>(std::floor(s.x / cell)), 0, world.size - 1),
+                 std::clamp(static_cast<int>(std::floor(s.y / cell)), 0, world.size - 1)};
+    if (!(p.cells.back() == c)) p.cells.push_back(c);
+  }
+  for (auto& [agent, p] : paths) def.paths.push_back(std::move(p));
+  std::vector<Figure> out;
+  out.push_back({"trajectories.png", render::encode_png(render::draw_picture(gl, render::snapshot_draw_list(world, def)))});
+  // the 3-D view: the drawing mesh when the model names one that exists, else footprint boxes
+  const render::ArenaScene scene = render::arena_scene(world, trace, 0);
+  std::optional<render::Mesh> mesh;
+  if (!robot.mesh.empty() && fs::is_regular_file(robot.mesh)) mesh = render::load_mesh(robot.mesh);
+  const render::Vec3 half{robot.chassis_length / 2, robot.chassis_width / 2, (robot.clearance + robot.chassis_height) / 2};
+  out.push_back({"view3d.png", render::encode_png(render::draw_arena(gl, scene, mesh ? &*mesh : nullptr, render::default_camera(scene), half))});
+  return out;
+}
+
+bool is_figure_name(const std::string& name) {
+  const bool png = name.size() > 4 && name.ends_with(".png");
+  return png && (name.starts_with("snapshot-") || name.starts_with("pheromone-") || name == "curves.png" ||
+                 name == "trajectories.png" || name == "view3d.png");
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,38 @@
+// the figures of a run or a validation (the rendering issue): path snapshots per algorithm,
+// the learning-curve plot, pheromone maps, and for robots their trajectories and a 3-D view.
+// Reads result files with io, draws with render; PNG bytes out, written by the caller.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/pose_trace.hpp"
+#include "core/robot_def.hpp"
+#include "core/world_def.hpp"
+
+namespace swarmnav {
+
+struct Figure {
+  std::string name;  // file name, e.g. snapshot-q.png
+  std::vector<std::uint8_t> png;
+};
+
+struct FigureOptions {
+  int size = 1024;  // pixels: square snapshots and 3-D views; plots are size x 3/4 size
+};
+
+// from a run directory (paths.csv, curves.csv, pheromone.csv when present): snapshot-<algo>.png
+// for every algorithm, curves.png, pheromone-<algo>-<attempt>.png for every recorded field;
+// throws InputError naming a malformed file
+std::vector<Figure> run_figures(const WorldDef& world, const std::string& results_dir, const FigureOptions& options = {});
+
+// from a validation's pose trace (rollout 0): trajectories.png, the robots' real paths over
+// their cell paths, and view3d.png with the robot's drawing mesh (`robot.mesh`, if it exists)
+std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDef& robot,
+                                       const std::string& title, const FigureOptions& options = {});
+
+// the names run_figures and validation_figures may write, for output-directory checks
+bool is_figure_name(const std::string& name);
+
+}  // namespace swarmnav
