@@ -49,6 +49,7 @@ swarmnav_test(experiment_tests
   experiment/calibration_test.cpp
   experiment/determinism_test.cpp
   experiment/experiment_test.cpp
+  experiment/figures_test.cpp
   experiment/hybrid_test.cpp
   experiment/physics_training_test.cpp)
 swarmnav_test(cli_tests

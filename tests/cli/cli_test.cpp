@@ -699,3 +699,38 @@ TEST_F(Cli, ExportWritesTheValidateRunAsGlbAndRefusesBadInput) {
     fs::permissions(locked, fs::perms::owner_all);
   }
 }
+
+TEST_F(Cli, RenderDrawsARunAndRunRenderMakesTheSameFiles) {
+  const fs::path res = dir_ / "res", pics = dir_ / "pics";
+  ASSERT_EQ(run("run --world " + quoted(world("case-1b")) + " --algo q,sarsa --runs 2 --attempts 100 --render --out " +
+                quoted(res.string()))
+                .status,
+            0);
+  const Outcome o = run("render --world " + quoted(world("case-1b")) + " --results " + quoted(res.string()) + " --out " +
+                        quoted(pics.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("3 PNG: snapshot-q.png snapshot-sarsa.png curves.png"));
+  // run --render drew the same pictures from the same files, byte for byte
+  for (const char* name : {"snapshot-q.png", "snapshot-sarsa.png", "curves.png"}) {
+    const std::string png = read_file(pics / name);
+    EXPECT_EQ(png.substr(1, 3), "PNG") << name;
+    EXPECT_EQ(png, read_file(res / "renders" / name)) << name;
+  }
+  // nothing to draw, a missing run, a bad size: one error line, exit 2, nothing written
+  expect_bad_input("render --world " + quoted(world("case-1b")), {"--results: "});
+  expect_bad_input("render --world " + quoted(world("case-1b")) + " --results " + quoted((dir_ / "none").string()), {"paths.csv: "});
+  expect_bad_input("render --world " + quoted(world("case-1b")) + " --results " + quoted(res.string()) + " --size 5", {"--size"});
+}
+
+TEST_F(Cli, ValidateRenderDrawsTheRobotsAndRenderReadsTheirTrace) {
+  const fs::path out = dir_ / "val";
+  const Outcome o = run("validate --world " + quoted(world("case-1a")) + " --algo q --rollouts 1 --render --robot " +
+                        quoted(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json") + " --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("2 PNG: trajectories.png view3d.png"));
+  const Outcome again = run("render --world " + quoted(world("case-1a")) + " --trace " + quoted((out / "poses.csv").string()) +
+                            " --robot " + quoted(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json") + " --out " +
+                            quoted((dir_ / "pics").string()));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_file(dir_ / "pics" / "view3d.png"), read_file(out / "renders" / "view3d.png"));
+}

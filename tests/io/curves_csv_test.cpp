@@ -153,3 +153,20 @@ TEST(CurvesCsv, AMalformedFieldIsNamed) {
             "curves.csv: line 6: a 1x1 field after 2x2 ones");
   EXPECT_EQ(error_of(fields, head + "phe-q,5,0,0,nan\n"), "curves.csv: line 2, level: not a finite number: 'nan'");
 }
+
+TEST(CurvesCsv, ReadsBackThePathsResultsWrites) {
+  Sample s;
+  // q's two agents walk (0,0)->(1,0)->(2,0) and (0,0)->(0,1); cell index = y * 3 + x
+  s.doc.algorithms[0].greedy_paths = {{0, 1, 2}, {0, 3}};
+  const std::vector<PathData> p = parse_paths_csv(paths_csv(s.doc), "paths.csv");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].algorithm, "q");
+  EXPECT_EQ(p[0].agent, 1);
+  EXPECT_EQ(p[0].cells, (std::vector<std::pair<int, int>>{{0, 0}, {1, 0}, {2, 0}}));
+  EXPECT_EQ(p[1].agent, 2);
+  EXPECT_EQ(p[1].cells, (std::vector<std::pair<int, int>>{{0, 0}, {0, 1}}));
+  const auto paths = [](const std::string& t, const std::string& src) { return parse_paths_csv(t, src); };
+  EXPECT_THAT(error_of(paths, "algorithm,agent,step,x,y\nq,1,0,0,0\nq,1,2,1,0\n"), HasSubstr("line 3, step"));
+  EXPECT_THAT(error_of(paths, "algorithm,agent,step,x,y\nq,1,1,0,0\n"), HasSubstr("line 2, step"));
+  EXPECT_THAT(error_of(paths, "algorithm,agent,step,x\n"), HasSubstr("header"));
+}
