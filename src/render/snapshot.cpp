@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "render/palette.hpp"
 
@@ -97,13 +98,17 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
   std::map<int, DrawLine> traces;
   for (const PoseSample& s : def.trace) {
     if (s.rollout != def.rollout) continue;
-    DrawLine& t = traces.try_emplace(s.agent, DrawLine{{}, palette::agent(s.agent), std::max(1.5, l.cell * 0.025)}).first->second;
+    // a darker shade of the agent's colour, so the real path shows over its cell path
+    const Rgb c = palette::agent(s.agent);
+    const Rgb shade{static_cast<std::uint8_t>(c.r / 2), static_cast<std::uint8_t>(c.g / 2), static_cast<std::uint8_t>(c.b / 2)};
+    DrawLine& t = traces.try_emplace(s.agent, DrawLine{{}, shade, std::max(1.5, l.cell * 0.025)}).first->second;
     t.points.push_back(l.metres(s.x, s.y, world.cell_size));
   }
+  const std::optional<Rgb> trace_colour = traces.empty() ? std::nullopt : std::optional<Rgb>(traces.begin()->second.colour);
   for (auto& [agent, t] : traces) {
     // the robot's last pose as a ring: its colour around white
     if (!t.points.empty()) {
-      list.discs.push_back({t.points.back(), l.cell * 0.16, t.colour});
+      list.discs.push_back({t.points.back(), l.cell * 0.16, palette::agent(agent)});
       list.discs.push_back({t.points.back(), l.cell * 0.09, palette::background});
     }
     list.lines.push_back(std::move(t));
@@ -118,6 +123,7 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
   if (!world.moving_obstacles.empty() || !world.goal.band.empty()) legend_entry(list, x, y, l.left, palette::region, "region", false);
   for (const AgentPath& p : def.paths)
     legend_entry(list, x, y, l.left, palette::agent(p.agent), "agent " + std::to_string(p.agent + 1), true);
+  if (trace_colour) legend_entry(list, x, y, l.left, *trace_colour, "robot's real path", true);
   return list;
 }
 
