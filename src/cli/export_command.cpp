@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "experiment/figures.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/pose_trace_csv.hpp"
@@ -56,39 +57,6 @@ void check_out(const std::string& out) {
   while (!fs::exists(dir, ec) && dir.has_parent_path() && dir.parent_path() != dir) dir = dir.parent_path();
   if (!fs::is_directory(dir, ec)) throw InputError("--out", "", "'" + dir.string() + "' is not a directory");
   if (::access(dir.c_str(), W_OK) != 0) throw InputError("--out", "", "'" + dir.string() + "' is not writable");
-}
-
-struct RobotDrawing {
-  RobotDef def;
-  std::optional<render::Mesh> mesh;
-  std::string note;  // how the robots are drawn, for the printed line
-};
-
-// the model file's mesh (load_robot resolved it beside the file); the built-in robot names
-// its mesh bare, found only when run from the source tree (models/), else footprint boxes
-RobotDrawing robot_drawing(const std::string& file) {
-  RobotDrawing r{robot_for(file), std::nullopt, ""};
-  const std::string source = file.empty() ? kEmbeddedRobotSource : file;
-  if (r.def.mesh.empty()) {
-    r.note = "robots as chassis boxes (" + source + " names no mesh)";
-    return r;
-  }
-  std::string path = r.def.mesh;
-  std::error_code ec;
-  if (file.empty()) {
-    path = (fs::path("models") / r.def.mesh).string();
-    if (!fs::is_regular_file(path, ec)) {
-      r.note = "robots as chassis boxes (the built-in robot's " + r.def.mesh + " is not in ./models; use --robot)";
-      return r;
-    }
-  }
-  try {
-    r.mesh = render::load_mesh(path);
-  } catch (const std::runtime_error& e) {
-    throw InputError(source, "mesh", e.what());
-  }
-  r.note = "robots drawn with " + path;
-  return r;
 }
 
 int export_command(const ExportOptions& o) {

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::add_calibrate(app, action);
   cli::add_export(app, action);
   cli::add_render(app, action);
+  cli::add_sweep(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -31,7 +31,7 @@ int render(const RenderOptions& o) {
   if (!o.trace.empty()) {
     const PoseTrace trace = read_pose_trace(o.trace);
     if (trace.empty()) throw InputError(o.trace, "", "the trace has no poses");
-    const RobotDef robot = robot_for(o.robot);
+    const RobotDrawing robot = robot_drawing(o.robot);
     for (Figure& f : validation_figures(world, trace, robot, world.name + " · robots' trajectories, rollout 0", options))
       figures.push_back(std::move(f));
   }

@@ -58,6 +58,7 @@ int run(const RunOptions& o) {
   check_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
   const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
   prepare_output_dir(dir, "--out", kResultFiles);
+  if (o.render) prepare_output_dir(dir + "/renders", "--out");
 
   const ResultsDoc doc = run_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
   write_results(dir, doc);

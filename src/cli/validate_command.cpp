@@ -26,12 +26,13 @@ int validate(const ValidateOptions& o) {
   const ExperimentParams& params = in.set.params;
   check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
   prepare_output_dir(dir, "--out", kValidationFiles);
+  if (o.render) prepare_output_dir(dir + "/renders", "--out");
   const ValidationReport r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads);
   write_validation(dir, in.world, params, r);
   std::vector<Figure> figures;
   if (o.render) {
     const std::string title = in.world.name + " · " + r.algorithm + " driven by the robots (rollout 0)";
-    figures = validation_figures(in.world, r.poses, robot_for(params.plan.robot), title);
+    figures = validation_figures(in.world, r.poses, robot_drawing(params.plan.robot), title);
     write_figures(dir + "/renders", "--out", figures);
   }
   if (o.quiet) return kOk;

@@ -50,4 +50,15 @@ struct Grid {
   constexpr Cell cell(int index) const { return {index % n, index / n}; }
 };
 
+// the discretizer: the cell a point of the physical twin lies in (cells `cell_size` metres on
+// a side, the grid's corner at the origin), clamped into the grid
+inline Cell cell_at(const Grid& grid, double x, double y, double cell_size) {
+  const auto clamp = [&](double v) {
+    const double k = v / cell_size;
+    if (!(k >= 0)) return 0;  // below the grid, or not a number
+    return k >= grid.n ? grid.n - 1 : static_cast<int>(k);
+  };
+  return {clamp(x), clamp(y)};
+}
+
 }  // namespace swarmnav

@@ -7,6 +7,8 @@
 #include <optional>
 
 #include "io/curves_csv.hpp"
+#include "io/input_error.hpp"
+#include "io/robot_json.hpp"
 #include "render/arena_scene.hpp"
 #include "render/gl_draw.hpp"
 #include "render/heat_map.hpp"
@@ -97,7 +99,34 @@ std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, c
   return out;
 }
 
-std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDef& robot,
+// the model file's mesh (load_robot resolved it beside the file); the built-in robot names
+// its mesh bare, found only when run from the source tree (models/), else footprint boxes
+RobotDrawing robot_drawing(const std::string& file) {
+  RobotDrawing r{robot_for(file), std::nullopt, ""};
+  const std::string source = file.empty() ? kEmbeddedRobotSource : file;
+  if (r.def.mesh.empty()) {
+    r.note = "robots as chassis boxes (" + source + " names no mesh)";
+    return r;
+  }
+  std::string path = r.def.mesh;
+  std::error_code ec;
+  if (file.empty()) {
+    path = (fs::path("models") / r.def.mesh).string();
+    if (!fs::is_regular_file(path, ec)) {
+      r.note = "robots as chassis boxes (the built-in robot's " + r.def.mesh + " is not in ./models; use --robot)";
+      return r;
+    }
+  }
+  try {
+    r.mesh = render::load_mesh(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError(source, "mesh", e.what());
+  }
+  r.note = "robots drawn with " + path;
+  return r;
+}
+
+std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDrawing& robot,
                                        const std::string& title, const FigureOptions& options) {
   render::OsmesaContext gl(options.size, options.size);
   // the cells the robots were read in, as their paths; their poses drawn over them
@@ -105,24 +134,23 @@ std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& t
   def.title = title;
   def.size = options.size;
   def.trace = trace;
+  // (a trace starts with the start poses, step 0: the first cell read is the start)
   std::map<int, render::AgentPath> paths;
-  const double cell = world.cell_size;
   for (const PoseSample& s : trace) {
     if (s.rollout != 0) continue;
-    render::AgentPath& p = paths.try_emplace(s.agent, render::AgentPath{s.agent, {world.own_goals() ? world.agents[s.agent].start : world.start}}).first->second;
-    const Cell c{std::clamp(static_cast<int>(std::floor(s.x / cell)), 0, world.size - 1),
-                 std::clamp(static_cast<int>(std::floor(s.y / cell)), 0, world.size - 1)};
-    if (!(p.cells.back() == c)) p.cells.push_back(c);
+    render::AgentPath& p = paths.try_emplace(s.agent, render::AgentPath{s.agent, {}}).first->second;
+    const Cell c = cell_at(world.grid(), s.x, s.y, world.cell_size);
+    if (p.cells.empty() || !(p.cells.back() == c)) p.cells.push_back(c);
   }
   for (auto& [agent, p] : paths) def.paths.push_back(std::move(p));
   std::vector<Figure> out;
   out.push_back({"trajectories.png", render::encode_png(render::draw_picture(gl, render::snapshot_draw_list(world, def)))});
-  // the 3-D view: the drawing mesh when the model names one that exists, else footprint boxes
+  // the 3-D view: the drawing mesh, or footprint boxes
   const render::ArenaScene scene = render::arena_scene(world, trace, 0);
-  std::optional<render::Mesh> mesh;
-  if (!robot.mesh.empty() && fs::is_regular_file(robot.mesh)) mesh = render::load_mesh(robot.mesh);
-  const render::Vec3 half{robot.chassis_length / 2, robot.chassis_width / 2, (robot.clearance + robot.chassis_height) / 2};
-  out.push_back({"view3d.png", render::encode_png(render::draw_arena(gl, scene, mesh ? &*mesh : nullptr, render::default_camera(scene), half))});
+  const RobotDef& r = robot.def;
+  const render::Vec3 half{r.chassis_length / 2, r.chassis_width / 2, (r.clearance + r.chassis_height) / 2};
+  out.push_back({"view3d.png", render::encode_png(render::draw_arena(gl, scene, robot.mesh ? &*robot.mesh : nullptr,
+                                                                      render::default_camera(scene), half))});
   return out;
 }
 

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/pose_trace.hpp"
 #include "core/robot_def.hpp"
 #include "core/world_def.hpp"
+#include "render/mesh.hpp"
 
 namespace swarmnav {
 
@@ -27,9 +29,19 @@ struct FigureOptions {
 // throws InputError naming a malformed file
 std::vector<Figure> run_figures(const WorldDef& world, const std::string& results_dir, const FigureOptions& options = {});
 
+// a robot as the figures and the glTF export draw it: its model, and its drawing mesh when
+// the model names one that can be found (the built-in robot's bare name only in ./models)
+struct RobotDrawing {
+  RobotDef def;
+  std::optional<render::Mesh> mesh;
+  std::string note;  // how the robots are drawn, for a printed line
+};
+// `file` empty: the built-in robot; throws InputError naming the file when its mesh is unreadable
+RobotDrawing robot_drawing(const std::string& file);
+
 // from a validation's pose trace (rollout 0): trajectories.png, the robots' real paths over
-// their cell paths, and view3d.png with the robot's drawing mesh (`robot.mesh`, if it exists)
-std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDef& robot,
+// their cell paths, and view3d.png with the robot's drawing mesh (or footprint boxes)
+std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDrawing& robot,
                                        const std::string& title, const FigureOptions& options = {});
 
 // the names run_figures and validation_figures may write, for output-directory checks

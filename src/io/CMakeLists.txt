@@ -12,6 +12,7 @@ add_library(swarmnav_io
   results.cpp
   robot_json.cpp
   spec_json.cpp
+  sweep_json.cpp
   transition_json.cpp
   validation.cpp
   world_json.cpp

@@ -67,8 +67,11 @@ nlohmann::ordered_json to_json(const T& value) {
 void ParamSet::apply_spec_file(const std::string& path) { apply_spec(json_read::read_text(path), path); }
 
 void ParamSet::apply_spec(std::string_view text, const std::string& source_name) {
-  const nlohmann::json root = json_read::parse(text, source_name);
-  json_read::Object o(json_read::Field{root, "", source_name});
+  apply_spec_object(json_read::parse(text, source_name), "", source_name);
+}
+
+void ParamSet::apply_spec_object(const nlohmann::json& root, const std::string& path, const std::string& source_name) {
+  json_read::Object o(json_read::Field{root, path, source_name});
   visit_params(params, [&](std::string_view name, auto& field, std::string_view) {
     if (!o.has(name)) return;
     from_json(o.field(name), field);

@@ -19,6 +19,8 @@ struct ParamSet {
   // applies a spec file; throws InputError naming the file and the key
   void apply_spec_file(const std::string& path);
   void apply_spec(std::string_view text, const std::string& source_name);
+  // the same for an object inside another file (a sweep's "parameters"): errors name its path
+  void apply_spec_object(const nlohmann::json& object, const std::string& path, const std::string& source_name);
   // applies "name=value"; `origin` names the flag in errors (e.g. "--set" or "--runs")
   void apply_setting(std::string_view assignment, const std::string& origin);
   // the swarm settings of a named preset: "default" or "literature" (W 0, C1 = C2 = 2.2,

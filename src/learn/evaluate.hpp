@@ -54,14 +54,17 @@ GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_st
   const int horizon = greedy_horizon(env, max_steps, std::is_same_v<Policy, TablePolicy>);
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
+  // recording: each agent's cells, from its start; only the agents that moved get a cell
+  std::vector<std::uint8_t> moving;
   if (paths) {
     paths->assign(n, {});
+    moving.resize(n);
     for (int i = 0; i < n; ++i) (*paths)[i].push_back(env.cell(i));
   }
   while (env.searching_count() > 0 && env.steps() < horizon) {
     policy(env, std::span<Action>(actions));
-    std::vector<std::uint8_t> moving(n);
-    for (int i = 0; i < n; ++i) moving[i] = env.searching(i);
+    if (paths)
+      for (int i = 0; i < n; ++i) moving[i] = env.searching(i);
     env.step(actions, out);
     if (paths)
       for (int i = 0; i < n; ++i)
@@ -81,10 +84,10 @@ template <class Env, class Policy>
 void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log) {
   log.greedy.clear();
   log.greedy_arrived.clear();
-  for (int goal : env.model().goal_cells) {
+  const std::vector<int>& goals = env.model().goal_cells;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
     // the paths to the first goal cell are kept for the snapshots
-    const bool first = goal == env.model().goal_cells.front();
-    const GreedyWalk w = greedy_walk(env, policy, goal, max_steps, first ? &log.greedy_paths : nullptr);
+    const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, g == 0 ? &log.greedy_paths : nullptr);
     log.greedy.push_back(w.length);
     log.greedy_arrived.push_back(w.arrived);
   }

@@ -51,12 +51,7 @@ Pose PhysicsEnv::slot_pose(int agent, int cell, double heading) const {
   return {arena_.centre_x(c.x) + s.dx, arena_.centre_y(c.y) + s.dy, heading};
 }
 
-int PhysicsEnv::discretize(Pose p) const {
-  const int n = model_->grid.n;
-  const int x = std::clamp(static_cast<int>(std::floor(p.x / arena_.cell_size())), 0, n - 1);
-  const int y = std::clamp(static_cast<int>(std::floor(p.y / arena_.cell_size())), 0, n - 1);
-  return model_->grid.index({x, y});
-}
+int PhysicsEnv::discretize(Pose p) const { return model_->grid.index(cell_at(model_->grid, p.x, p.y, arena_.cell_size())); }
 
 void PhysicsEnv::place_robots_at_start() {
   // a new attempt puts every robot back on its start slot at rest, facing +x (step 0 of a trace)

@@ -26,7 +26,7 @@ class OsmesaContext {
   int width() const { return width_; }
   int height() const { return height_; }
   // the finished frame, row 0 on top (OSMesa's row 0 is the bottom row: flipped here)
-  Image read() const;
+  Image read();
 
  private:
   int width_, height_;

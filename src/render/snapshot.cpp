@@ -1,6 +1,7 @@
 #include "render/snapshot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -43,9 +44,10 @@ Point SnapshotLayout::metres(double x, double y, double cell_size) const {
 SnapshotLayout snapshot_layout(const WorldDef& world, int size) {
   SnapshotLayout l;
   l.n = world.size;
+  // whole pixels a cell, so that every cell is drawn the same size
   const double side = std::min(size - 2 * kMargin, size - kTitleBand - kLegendBand - kMargin);
-  l.cell = side / world.size;
-  l.left = (size - side) / 2;
+  l.cell = std::max(1.0, std::floor(side / world.size));
+  l.left = std::floor((size - l.cell * world.size) / 2);
   l.top = kTitleBand;
   return l;
 }

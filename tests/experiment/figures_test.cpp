@@ -59,8 +59,8 @@ TEST(Figures, ARunDirectoryGivesSnapshotsCurvesAndPheromoneMaps) {
 TEST(Figures, AValidationTraceGivesTrajectoriesAndTheThreeDView) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   const PoseTrace trace = {{0, 0, 0, 0.0, 0.25, 0.25, 0.0}, {0, 0, 1, 3.0, 0.75, 0.25, 0.0}, {0, 0, 2, 6.0, 0.75, 0.75, 1.57}};
-  RobotDef robot;
-  robot.mesh = std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.obj";
+  const RobotDrawing robot = robot_drawing(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json");
+  ASSERT_TRUE(robot.mesh.has_value());
   const std::vector<Figure> f = validation_figures(w, trace, robot, "t", FigureOptions{200});
   EXPECT_EQ(names_of(f), (std::vector<std::string>{"trajectories.png", "view3d.png"}));
   EXPECT_EQ(f[1].png, validation_figures(w, trace, robot, "t", FigureOptions{200})[1].png);

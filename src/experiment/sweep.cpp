@@ -1,0 +1,105 @@
+#include "experiment/sweep.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
+
+#include "experiment/experiment.hpp"
+#include "experiment/parallel.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
+
+namespace swarmnav {
+
+namespace fs = std::filesystem;
+
+std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
+  std::vector<SweepJob> jobs;
+  const int values = spec.vary.empty() ? 1 : static_cast<int>(spec.values.size());
+  for (int w = 0; w < static_cast<int>(spec.worlds.size()); ++w)
+    for (int n : spec.agents)
+      for (const std::string& algo : spec.algorithms.at(n))
+        for (int v = 0; v < values; ++v) {
+          SweepJob job{spec.worlds[w].name + "-" + std::to_string(n) + "a-" + algo, w, n, algo, spec.vary.empty() ? -1 : v};
+          if (job.value >= 0) job.id += "-" + spec.vary + "=" + spec.values[v];
+          jobs.push_back(std::move(job));
+        }
+  return jobs;
+}
+
+ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
+  ParamSet set = spec.parameters;
+  set.params.plan.agents = job.agents;
+  set.params.plan.algo = job.algo;
+  if (job.value >= 0) set.apply_setting(spec.vary + "=" + spec.values[job.value], "vary");
+  return set.params;
+}
+
+namespace {
+// DIR/sweep.json holds the spec of the sweep in DIR; another spec is refused
+void claim_dir(const SweepSpec& spec, const std::string& dir, const std::string& flag) {
+  prepare_output_dir(dir, flag, {"sweep.json"});
+  const std::string record = dir + "/sweep.json";
+  if (fs::exists(record)) {
+    if (json_read::read_text(record) != spec.canonical)
+      throw InputError(flag, "", dir + " holds the results of a different sweep (its sweep.json differs from this spec): "
+                                       "use another --out, or remove it to start over");
+    return;
+  }
+  write_file_atomic(record, spec.canonical);
+}
+}  // namespace
+
+SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
+  // every job checked before any runs: an algorithm unknown for its agent count, a world too small
+  const std::vector<SweepJob> jobs = sweep_jobs(spec);
+  for (const SweepJob& job : jobs) check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
+  claim_dir(spec, dir, flag);
+  const fs::path root = fs::path(dir) / "jobs";
+  fs::create_directories(root);
+  // what an earlier start left: finished jobs stay, half-staged ones go
+  for (const auto& entry : fs::directory_iterator(root))
+    if (entry.path().filename().string().starts_with(".staging-")) fs::remove_all(entry.path());
+  std::vector<std::size_t> todo;
+  SweepOutcome outcome;
+  outcome.total = static_cast<int>(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (fs::exists(root / jobs[k].id))
+      ++outcome.skipped;
+    else
+      todo.push_back(k);
+  }
+  // the likely longest first, so that no long job starts last: a moving goal or moving
+  // obstacles keep attempts near the step cap (README), and more agents take longer
+  const auto cost = [&](std::size_t k) {
+    const WorldDef& w = spec.worlds[jobs[k].world];
+    return (w.goal_moves() ? 4 : w.moving_obstacles.empty() ? 1 : 2) * jobs[k].agents;
+  };
+  std::stable_sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  std::mutex lock;
+  SweepProgress progress{outcome.skipped, outcome.total, outcome.skipped, ""};
+  // each job runs its runs on one thread; the jobs share the pool (the results of a job do
+  // not depend on the thread count, so neither do the sweep's)
+  parallel_for(todo.size(), options.threads, [&](std::size_t t) {
+    if (options.stop && options.stop->load()) return;
+    const SweepJob& job = jobs[todo[t]];
+    const ExperimentParams params = job_params(spec, job);
+    const ResultsDoc doc = run_experiment(spec.worlds[job.world], spec.world_files[job.world], params, 1);
+    // staged whole, then renamed into place: a job exists complete or not at all
+    const fs::path staging = root / (".staging-" + job.id);
+    fs::remove_all(staging);
+    fs::create_directories(staging);
+    write_results(staging.string(), doc);
+    fs::rename(staging, root / job.id);
+    const std::lock_guard<std::mutex> guard(lock);
+    ++outcome.ran;
+    ++progress.done;
+    progress.last = job.id;
+    if (options.progress) options.progress(progress);
+  });
+  outcome.stopped = outcome.ran + outcome.skipped < outcome.total;
+  return outcome;
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,50 @@
+// sweeps (the sweep issue): every job of a SweepSpec — world x agent count x algorithm (x a
+// value of the varied parameter) — run on a thread pool, each job's results written whole
+// into DIR/jobs/<id>/ or not at all (staged in a temporary folder, then renamed), so that a
+// sweep killed at any moment and started again skips what is finished and ends with the
+// same bytes as one that ran through
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "io/sweep_json.hpp"
+
+namespace swarmnav {
+
+struct SweepJob {
+  std::string id;  // <world>-<agents>a-<algo>[-<param>=<value>]: its folder under DIR/jobs
+  int world = 0;   // index into the spec's worlds
+  int agents = 1;
+  std::string algo;
+  int value = -1;  // index into the spec's values, -1 without a study
+};
+
+std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);
+// the parameters of one job: the spec's, its agent count and algorithm, its value
+ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job);
+
+struct SweepProgress {
+  int done = 0, total = 0, skipped = 0;  // skipped: finished by an earlier start
+  std::string last;                      // the job that just finished
+};
+
+struct SweepOptions {
+  int threads = 0;                                   // 0: every core
+  const std::atomic<bool>* stop = nullptr;           // set: no new job starts (SIGINT)
+  std::function<void(const SweepProgress&)> progress;  // after every job, from a worker
+};
+
+struct SweepOutcome {
+  int total = 0, ran = 0, skipped = 0;
+  bool stopped = false;  // `stop` was set before every job had run
+};
+
+// refuses a DIR that holds a different sweep (InputError naming `dir_flag`), records the spec
+// in DIR/sweep.json, then runs every job not yet finished
+SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& dir_flag,
+                       const SweepOptions& options);
+
+}  // namespace swarmnav

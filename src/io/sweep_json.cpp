@@ -1,0 +1,87 @@
+#include "io/sweep_json.hpp"
+
+#include <filesystem>
+
+#include "io/json_reader.hpp"
+#include "io/world_json.hpp"
+
+namespace swarmnav {
+
+namespace {
+using namespace json_read;
+using ordered = nlohmann::ordered_json;
+constexpr int kMaxWorlds = 10'000, kMaxValues = 10'000;
+
+// a parameter value as --set would give it (strings bare, numbers as JSON writes them)
+std::string as_setting(const Field& f) {
+  if (f.value.is_string()) return f.value.get<std::string>();
+  if (f.value.is_number() || f.value.is_boolean()) return f.value.dump();
+  f.fail("expected a number or a string");
+}
+}  // namespace
+
+SweepSpec parse_sweep(std::string_view text, const std::string& source, const std::string& base_dir) {
+  const json root = json_read::parse(text, source);
+  Object o(Field{root, "", source});
+  SweepSpec spec;
+  spec.name = string(o.required("name"));
+  if (spec.name.empty() || spec.name.find('/') != std::string::npos) o.field("name").fail("must be a non-empty name without '/'");
+  // the worlds, each read and validated now: a bad one is named before any job runs
+  const Field worlds = o.required("worlds");
+  if (array(worlds).empty() || worlds.value.size() > kMaxWorlds) worlds.fail("must list 1 to 10000 world files");
+  for (std::size_t i = 0; i < worlds.value.size(); ++i) {
+    const std::string file = string(worlds.at(i));
+    const std::string path = (std::filesystem::path(base_dir) / file).lexically_normal().string();
+    spec.world_files.push_back(file);
+    spec.worlds.push_back(load_world(path));
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.worlds[j].name == spec.worlds[i].name) worlds.at(i).fail("a second world named " + spec.worlds[i].name);
+  }
+  const Field agents = o.required("agents");
+  if (array(agents).empty()) agents.fail("must list at least one agent count");
+  for (std::size_t i = 0; i < agents.value.size(); ++i) spec.agents.push_back(static_cast<int>(integer(agents.at(i), 1, kMaxAgents)));
+  // per agent count its algorithms; every count listed needs them
+  Object algos(o.required("algorithms"));
+  for (int n : spec.agents) {
+    const Field list = algos.required(std::to_string(n));
+    if (array(list).empty()) list.fail("must name at least one algorithm");
+    for (std::size_t i = 0; i < list.value.size(); ++i) spec.algorithms[n].push_back(string(list.at(i)));
+  }
+  algos.finish();
+  if (o.has("parameters")) {
+    const Field p = o.field("parameters");
+    spec.parameters.apply_spec_object(p.value, p.path, source);
+  }
+  if (o.has("vary")) {
+    Object vary(o.field("vary"));
+    const Field v = o.field("vary");
+    if (v.value.size() != 1) v.fail("must name exactly one parameter");
+    spec.vary = v.value.begin().key();
+    const Field values = vary.required(spec.vary);
+    if (array(values).empty() || values.value.size() > kMaxValues) values.fail("must list 1 to 10000 values");
+    for (std::size_t i = 0; i < values.value.size(); ++i) {
+      spec.values.push_back(as_setting(values.at(i)));
+      // each value must be a valid setting of the parameter
+      ParamSet probe = spec.parameters;
+      probe.apply_setting(spec.vary + "=" + spec.values.back(), source + ": vary." + spec.vary + "[" + std::to_string(i) + "]");
+    }
+    vary.finish();
+  }
+  o.finish();
+  // the canonical record: the spec as parsed, and every parameter of the base set
+  ordered canonical;
+  canonical["name"] = spec.name;
+  canonical["worlds"] = spec.world_files;
+  canonical["agents"] = spec.agents;
+  for (const auto& [n, names] : spec.algorithms) canonical["algorithms"][std::to_string(n)] = names;
+  canonical["parameters"] = params_to_json(spec.parameters.params);
+  if (!spec.vary.empty()) canonical["vary"][spec.vary] = spec.values;
+  spec.canonical = canonical.dump(2) + "\n";
+  return spec;
+}
+
+SweepSpec load_sweep(const std::string& path) {
+  return parse_sweep(json_read::read_text(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,35 @@
+// sweep specs (the sweep issue): the thesis's matrix as data. A JSON object:
+//   "name":       the sweep's name
+//   "worlds":     world files, relative to the spec file
+//   "agents":     agent counts, e.g. [1, 2, 4]
+//   "algorithms": per agent count, the algorithm names run with it, e.g. {"1": ["q", ...]}
+//   "parameters": parameters shared by every job (the names of a run's --spec)
+//   "vary":       optional, {"name": [values...]}: a parameter study, every job once per value
+// Errors name the file and the field; worlds are read and checked when the spec is.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/world_def.hpp"
+#include "io/spec_json.hpp"
+
+namespace swarmnav {
+
+struct SweepSpec {
+  std::string name;
+  std::vector<std::string> world_files;  // as resolved against the spec's folder
+  std::vector<WorldDef> worlds;
+  std::vector<int> agents;
+  std::map<int, std::vector<std::string>> algorithms;  // agent count -> names
+  ParamSet parameters;
+  std::string vary;                 // a parameter name, or empty
+  std::vector<std::string> values;  // its values, as text for ParamSet::apply_setting
+  std::string canonical;            // the spec as the sweep records it: a changed spec differs
+};
+
+SweepSpec parse_sweep(std::string_view text, const std::string& source, const std::string& base_dir);
+SweepSpec load_sweep(const std::string& path);
+
+}  // namespace swarmnav
