@@ -94,15 +94,23 @@ class FoeQTrainer {
   void evaluate(Env& env, int max_steps, RunLog& log) {
     log.greedy.clear();
     log.greedy_arrived.clear();
-    for (int goal : env.model().goal_cells) {
-      env.reset_frozen(goal);
+    const std::vector<int>& goals = env.model().goal_cells;
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      env.reset_frozen(goals[g]);
+      // the walk to the first goal cell is kept for the snapshots, as greedy_walk keeps it
+      if (g == 0) log.greedy_paths = {{env.cell(0)}, {env.cell(1)}};
       Action actions[2];
       AgentStep out[2];
       while (env.searching(0) && env.steps() < max_steps) {
         const auto& game = games_.at(env.cell(0), env.cell(1), !env.searching(1));
         actions[0] = most_likely(game.pi);
-        actions[1] = env.searching(1) ? most_likely(game.sigma) : Action::up;
+        const bool second = env.searching(1);
+        actions[1] = second ? most_likely(game.sigma) : Action::up;
         env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
+        if (g == 0) {
+          log.greedy_paths[0].push_back(out[0].cell);
+          if (second) log.greedy_paths[1].push_back(out[1].cell);
+        }
       }
       log.greedy.push_back(env.searching(0) ? max_steps : env.steps());
       log.greedy_arrived.push_back(!env.searching(0));
