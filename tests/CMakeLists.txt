@@ -53,7 +53,8 @@ swarmnav_test(experiment_tests
   experiment/hybrid_test.cpp
   experiment/physics_training_test.cpp)
 swarmnav_test(cli_tests
-  cli/cli_test.cpp)
+  cli/cli_test.cpp
+  cli/sweep_test.cpp)
 add_dependencies(cli_tests swarmnav)
 
 # the thesis worlds checked by an independent (Python) BFS and path count

@@ -16,15 +16,16 @@ namespace fs = std::filesystem;
 
 std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
   std::vector<SweepJob> jobs;
-  const int values = spec.vary.empty() ? 1 : static_cast<int>(spec.values.size());
   for (int w = 0; w < static_cast<int>(spec.worlds.size()); ++w)
     for (int n : spec.agents)
-      for (const std::string& algo : spec.algorithms.at(n))
-        for (int v = 0; v < values; ++v) {
-          SweepJob job{spec.worlds[w].name + "-" + std::to_string(n) + "a-" + algo, w, n, algo, spec.vary.empty() ? -1 : v};
-          if (job.value >= 0) job.id += "-" + spec.vary + "=" + spec.values[v];
-          jobs.push_back(std::move(job));
-        }
+      for (const std::string& algo : spec.algorithms.at(n)) {
+        const std::string id = spec.worlds[w].name + "-" + std::to_string(n) + "a-" + algo;
+        // without a study, the job at the base parameters; with one, a job per value of each
+        if (spec.vary.empty()) jobs.push_back({id, w, n, algo, -1, -1});
+        for (int s = 0; s < static_cast<int>(spec.vary.size()); ++s)
+          for (int v = 0; v < static_cast<int>(spec.vary[s].values.size()); ++v)
+            jobs.push_back({id + "-" + spec.vary[s].parameter + "=" + spec.vary[s].values[v], w, n, algo, s, v});
+      }
   return jobs;
 }
 
@@ -32,7 +33,7 @@ ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
   ParamSet set = spec.parameters;
   set.params.plan.agents = job.agents;
   set.params.plan.algo = job.algo;
-  if (job.value >= 0) set.apply_setting(spec.vary + "=" + spec.values[job.value], "vary");
+  if (job.study >= 0) set.apply_setting(spec.vary[job.study].parameter + "=" + spec.vary[job.study].values[job.value], "vary");
   return set.params;
 }
 

@@ -26,13 +26,16 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   SweepSpec spec;
   spec.name = string(o.required("name"));
   if (spec.name.empty() || spec.name.find('/') != std::string::npos) o.field("name").fail("must be a non-empty name without '/'");
+  if (o.has("description")) string(o.field("description"));
   // the worlds, each read and validated now: a bad one is named before any job runs
   const Field worlds = o.required("worlds");
+  std::vector<std::string> world_paths;
   if (array(worlds).empty() || worlds.value.size() > kMaxWorlds) worlds.fail("must list 1 to 10000 world files");
   for (std::size_t i = 0; i < worlds.value.size(); ++i) {
     const std::string file = string(worlds.at(i));
     const std::string path = (std::filesystem::path(base_dir) / file).lexically_normal().string();
     spec.world_files.push_back(file);
+    world_paths.push_back(path);
     spec.worlds.push_back(load_world(path));
     for (std::size_t j = 0; j < i; ++j)
       if (spec.worlds[j].name == spec.worlds[i].name) worlds.at(i).fail("a second world named " + spec.worlds[i].name);
@@ -53,21 +56,27 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
     spec.parameters.apply_spec_object(p.value, p.path, source);
   }
   if (o.has("vary")) {
-    Object vary(o.field("vary"));
     const Field v = o.field("vary");
-    if (v.value.size() != 1) v.fail("must name exactly one parameter");
-    spec.vary = v.value.begin().key();
-    const Field values = vary.required(spec.vary);
-    if (array(values).empty() || values.value.size() > kMaxValues) values.fail("must list 1 to 10000 values");
-    for (std::size_t i = 0; i < values.value.size(); ++i) {
-      spec.values.push_back(as_setting(values.at(i)));
-      // each value must be a valid setting of the parameter
-      ParamSet probe = spec.parameters;
-      probe.apply_setting(spec.vary + "=" + spec.values.back(), source + ": vary." + spec.vary + "[" + std::to_string(i) + "]");
+    Object vary(v);
+    if (v.value.empty()) v.fail("must name at least one parameter");
+    for (const auto& item : v.value.items()) {
+      SweepSpec::Study study{item.key(), {}};
+      const Field values = vary.required(study.parameter);
+      if (array(values).empty() || values.value.size() > kMaxValues) values.fail("must list 1 to 10000 values");
+      for (std::size_t i = 0; i < values.value.size(); ++i) {
+        study.values.push_back(as_setting(values.at(i)));
+        if (study.values.back().find('/') != std::string::npos) values.at(i).fail("a varied value names a job folder: no '/'");
+        // each value must be a valid setting of its parameter
+        ParamSet probe = spec.parameters;
+        probe.apply_setting(study.parameter + "=" + study.values.back(), source + ": " + values.at(i).path);
+        probe.check();
+      }
+      spec.vary.push_back(std::move(study));
     }
     vary.finish();
   }
   o.finish();
+  spec.parameters.check();
   // the canonical record: the spec as parsed, and every parameter of the base set
   ordered canonical;
   canonical["name"] = spec.name;
@@ -75,7 +84,13 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   canonical["agents"] = spec.agents;
   for (const auto& [n, names] : spec.algorithms) canonical["algorithms"][std::to_string(n)] = names;
   canonical["parameters"] = params_to_json(spec.parameters.params);
-  if (!spec.vary.empty()) canonical["vary"][spec.vary] = spec.values;
+  for (const SweepSpec::Study& study : spec.vary) canonical["vary"][study.parameter] = study.values;
+  // and each world's text, so that an edited world file is a different sweep too
+  for (std::size_t i = 0; i < spec.worlds.size(); ++i) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
+    for (unsigned char c : json_read::read_text(world_paths[i])) h = (h ^ c) * 0x100000001b3ULL;
+    canonical["world_hashes"].push_back(h);
+  }
   spec.canonical = canonical.dump(2) + "\n";
   return spec;
 }

@@ -4,7 +4,8 @@
 //   "agents":     agent counts, e.g. [1, 2, 4]
 //   "algorithms": per agent count, the algorithm names run with it, e.g. {"1": ["q", ...]}
 //   "parameters": parameters shared by every job (the names of a run's --spec)
-//   "vary":       optional, {"name": [values...]}: a parameter study, every job once per value
+//   "vary":       optional, {"name": [values...], ...}: a parameter study, one parameter at a
+//                 time: every job once per value of each (the others at their base values)
 // Errors name the file and the field; worlds are read and checked when the spec is.
 #pragma once
 
@@ -24,8 +25,11 @@ struct SweepSpec {
   std::vector<int> agents;
   std::map<int, std::vector<std::string>> algorithms;  // agent count -> names
   ParamSet parameters;
-  std::string vary;                 // a parameter name, or empty
-  std::vector<std::string> values;  // its values, as text for ParamSet::apply_setting
+  struct Study {
+    std::string parameter;
+    std::vector<std::string> values;  // as text for ParamSet::apply_setting
+  };
+  std::vector<Study> vary;          // empty: no parameter study
   std::string canonical;            // the spec as the sweep records it: a changed spec differs
 };
 

@@ -17,110 +17,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.hpp"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using namespace cli_test;
 
 namespace {
-
-struct Outcome {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-// single quotes keep the shell from touching the path
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string world(const std::string& name) { return std::string(SWARMNAV_WORLDS_DIR) + "/" + name + ".json"; }
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(line);
-  while (std::getline(in, part, sep)) parts.push_back(part);
-  return parts;
-}
-
-// every test gets a fresh directory under /tmp, and the binary runs with it as cwd
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const char* bin = std::getenv("SWARMNAV_BIN");
-    ASSERT_NE(bin, nullptr) << "SWARMNAV_BIN must hold the path of the swarmnav binary";
-    bin_ = bin;
-    ASSERT_TRUE(fs::exists(bin_)) << bin_;
-    std::string tmpl = "/tmp/swarmnav-cli-XXXXXX";
-    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!dir_.empty()) fs::remove_all(dir_, ec);
-  }
-
-  Outcome run(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd " + quoted(dir_.string()) + " && " + quoted(bin_) + " " + args + " >" +
-                            quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    Outcome o;
-    o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    o.out = read_file(out);
-    o.err = read_file(err);
-    fs::remove(out);
-    fs::remove(err);
-    return o;
-  }
-
-  // bad input: status 2, nothing on stdout, one "error: " line naming each of `names`, and
-  // the --out directory never made
-  void expect_bad_input(const std::string& args, const std::vector<std::string>& names) const {
-    SCOPED_TRACE(args);
-    const fs::path out = dir_ / "out";
-    const Outcome o = run(args + " --out " + quoted(out.string()));
-    EXPECT_EQ(o.status, 2);
-    EXPECT_EQ(o.out, "");
-    EXPECT_THAT(o.err, StartsWith("error: "));
-    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
-    EXPECT_TRUE(!o.err.empty() && o.err.back() == '\n') << o.err;
-    for (const std::string& name : names) EXPECT_THAT(o.err, HasSubstr(name));
-    EXPECT_FALSE(fs::exists(out)) << "bad input created " << out;
-  }
-
-  fs::path put(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    write_file(p, text);
-    return p;
-  }
-
-  std::string bin_;
-  fs::path dir_;
-};
-
 // small enough to keep the whole suite fast
 const std::string kSmallRun = " --runs 2 --attempts 20 --max-steps 500 --quiet";
 

@@ -1,0 +1,112 @@
+// swarmnav sweep end to end: every job's files, resume after kills, a changed spec refused,
+// progress lines on a pipe
+#include <csignal>
+#include <map>
+
+#include "cli_fixture.hpp"
+
+using namespace cli_test;
+
+namespace {
+
+// every file of a sweep directory but the timing files, by relative path
+std::map<std::string, std::string> result_bytes(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file() || e.path().filename() == "timing.json") continue;
+    out[fs::relative(e.path(), dir).string()] = read_file(e.path());
+  }
+  return out;
+}
+
+class Sweep : public Cli {
+ protected:
+  // three worlds (a moving goal among them) x {1, 2} agents x 2 algorithms = 12 jobs
+  fs::path spec(int runs = 6) const {
+    return put("small.json", R"({
+      "name": "small",
+      "worlds": [")" + world("case-1a") + R"(", ")" + world("case-2a") + R"(", ")" + world("case-3a") + R"("],
+      "agents": [1, 2],
+      "algorithms": {"1": ["q", "phe-q"], "2": ["sarsa", "q-swarm"]},
+      "parameters": {"runs": )" + std::to_string(runs) + R"(, "attempts": 150, "max_steps": 400, "seed": 3}
+    })");
+  }
+  // the sweep killed with `signal` after `seconds`; its exit status
+  int killed(const fs::path& spec_file, const fs::path& out, const char* signal, double seconds) const {
+    const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout -s " + signal + " " + std::to_string(seconds) + " " +
+                            quoted(bin_) + " sweep " + quoted(spec_file.string()) + " --threads 2 --out " + quoted(out.string()) +
+                            " >/dev/null 2>" + quoted((dir_ / "killed.err").string());
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+};
+
+}  // namespace
+
+TEST_F(Sweep, RunsEveryJobAndWritesProgressOnAPipe) {
+  const fs::path out = dir_ / "a";
+  const Outcome o = run("sweep " + quoted(spec().string()) + " --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("small: 12 jobs (12 run now, 0 finished before)"));
+  // stderr is a file here: one plain progress line per job, the last one 12/12
+  const std::vector<std::string> lines = lines_of(o.err);
+  ASSERT_EQ(lines.size(), 12u) << o.err;
+  EXPECT_THAT(lines.back(), StartsWith("sweep: 12/12 jobs, "));
+  // each job a whole run directory, named world-agents-algorithm
+  for (const char* id : {"case-1a-1a-q", "case-2a-1a-phe-q", "case-3a-2a-q-swarm", "case-3a-2a-sarsa"})
+    for (const char* file : {"curves.csv", "paths.csv", "summary.json", "timing.json"})
+      EXPECT_TRUE(fs::is_regular_file(out / "jobs" / id / file)) << id << "/" << file;
+  EXPECT_TRUE(fs::is_regular_file(out / "jobs" / "case-1a-2a-sarsa" / "agent_curves.csv"));
+  // run again: every job is found finished, nothing changes
+  const auto before = result_bytes(out);
+  const Outcome again = run("sweep " + quoted(spec().string()) + " --out " + quoted(out.string()));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_THAT(again.out, HasSubstr("(0 run now, 12 finished before)"));
+  EXPECT_EQ(result_bytes(out), before);
+}
+
+TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
+  // runs enough for the sweep to take seconds: the kills land in its middle
+  const fs::path file = spec(150), whole = dir_ / "whole", broken = dir_ / "broken";
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 2 --quiet --out " + quoted(whole.string())).status, 0);
+  // SIGKILL at growing times (each start resumes the last), then SIGINT, then to the end
+  killed(file, broken, "KILL", 0.4);
+  std::size_t finished = 0;
+  for (const auto& e : fs::directory_iterator(broken / "jobs")) finished += !e.path().filename().string().starts_with(".");
+  EXPECT_LT(finished, 12u) << "the first kill came after the end: the sweep is too short for this test";
+  for (double t : {0.5, 0.7}) killed(file, broken, "KILL", t);
+  const int interrupted = killed(file, broken, "INT", 0.5);
+  if (interrupted != 0) {  // it may have finished in time; otherwise it says how to resume
+    EXPECT_EQ(interrupted, 130);
+    EXPECT_THAT(read_file(dir_ / "killed.err"), HasSubstr("run the same command again to resume"));
+  }
+  const Outcome rest = run("sweep " + quoted(file.string()) + " --threads 2 --out " + quoted(broken.string()));
+  ASSERT_EQ(rest.status, 0) << rest.err;
+  // no staging folder left, and the same bytes as the sweep that ran through (timing aside)
+  for (const auto& e : fs::directory_iterator(broken / "jobs"))
+    EXPECT_FALSE(e.path().filename().string().starts_with(".staging-")) << e.path();
+  EXPECT_EQ(result_bytes(broken), result_bytes(whole));
+}
+
+TEST_F(Sweep, AChangedSpecIsRefusedAndBadSpecsAreNamed) {
+  const fs::path out = dir_ / "c";
+  ASSERT_EQ(run("sweep " + quoted(spec(2).string()) + " --quiet --out " + quoted(out.string())).status, 0);
+  // the same folder with another run count: refused, nothing mixed in
+  const auto before = result_bytes(out);
+  const Outcome o = run("sweep " + quoted(spec(3).string()) + " --out " + quoted(out.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_THAT(o.err, HasSubstr("holds the results of a different sweep"));
+  EXPECT_EQ(result_bytes(out), before);
+  // bad specs name the file and the field
+  const fs::path bad = put("bad.json", R"({"name": "b", "worlds": [")" + world("case-1a") +
+                                            R"("], "agents": [1], "algorithms": {"1": ["q"]}, "parameters": {"runs": 0}})");
+  expect_bad_input("sweep " + quoted(bad.string()), {"bad.json: runs: must be an integer"});
+  const fs::path nolist = put("nolist.json", R"({"name": "b", "worlds": [")" + world("case-1a") +
+                                                 R"("], "agents": [1, 2], "algorithms": {"1": ["q"]}})");
+  expect_bad_input("sweep " + quoted(nolist.string()), {"nolist.json: algorithms.2: missing"});
+  const fs::path noworld = put("noworld.json", R"({"name": "b", "worlds": ["absent.json"], "agents": [1], "algorithms": {"1": ["q"]}})");
+  expect_bad_input("sweep " + quoted(noworld.string()), {"absent.json"});
+  const fs::path swarm1 = put("swarm1.json", R"({"name": "b", "worlds": [")" + world("case-1a") +
+                                                 R"("], "agents": [1], "algorithms": {"1": ["q-swarm"]}})");
+  expect_bad_input("sweep " + quoted(swarm1.string()), {"q-swarm"});
+}
