@@ -51,7 +51,9 @@ swarmnav_test(experiment_tests
   experiment/experiment_test.cpp
   experiment/figures_test.cpp
   experiment/hybrid_test.cpp
-  experiment/physics_training_test.cpp)
+  experiment/physics_training_test.cpp
+  experiment/report_test.cpp
+  experiment/sweep_test.cpp)
 swarmnav_test(cli_tests
   cli/cli_test.cpp
   cli/sweep_test.cpp)
@@ -60,12 +62,17 @@ add_dependencies(cli_tests swarmnav)
 # the thesis worlds checked by an independent (Python) BFS and path count
 add_test(NAME worlds_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_worlds.py ${SWARMNAV_WORLDS_DIR})
 
-# every shipped experiment spec is accepted
+# every shipped run spec is accepted (sweep specs and claims: experiment/sweep_test.cpp)
 file(GLOB SWARMNAV_SPECS ${PROJECT_SOURCE_DIR}/experiments/*.json)
 foreach(spec IN LISTS SWARMNAV_SPECS)
   get_filename_component(stem ${spec} NAME_WE)
-  add_test(NAME spec_${stem} COMMAND swarmnav run --spec ${spec} --runs 2 --attempts 20 --quiet
-    --out ${CMAKE_CURRENT_BINARY_DIR}/spec_${stem})
+  file(READ ${spec} text)
+  string(FIND "${text}" "\"worlds\"" sweep)
+  string(FIND "${text}" "\"claims\"" claims)
+  if(sweep EQUAL -1 AND claims EQUAL -1)
+    add_test(NAME spec_${stem} COMMAND swarmnav run --spec ${spec} --runs 2 --attempts 20 --quiet
+      --out ${CMAKE_CURRENT_BINARY_DIR}/spec_${stem})
+  endif()
 endforeach()
 
 # the direction of dependence of DESIGN §2 on every #include (header-only crossings too)

@@ -6,6 +6,7 @@ add_library(swarmnav_cli
   figures_output.cpp
   inputs.cpp
   render_command.cpp
+  report_command.cpp
   run_command.cpp
   sweep_command.cpp
   validate_command.cpp

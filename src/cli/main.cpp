@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::add_export(app, action);
   cli::add_render(app, action);
   cli::add_sweep(app, action);
+  cli::add_report(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

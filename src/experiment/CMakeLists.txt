@@ -4,6 +4,7 @@ add_library(swarmnav_experiment
   experiment.cpp
   figures.cpp
   parallel.cpp
+  report.cpp
   sweep.cpp
   validation.cpp)
 target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::render swarmnav::core Threads::Threads

@@ -33,7 +33,7 @@ class Sweep : public Cli {
   }
   // the sweep killed with `signal` after `seconds`; its exit status
   int killed(const fs::path& spec_file, const fs::path& out, const char* signal, double seconds) const {
-    const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout -s " + signal + " " + std::to_string(seconds) + " " +
+    const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout --preserve-status -s " + signal + " " + std::to_string(seconds) + " " +
                             quoted(bin_) + " sweep " + quoted(spec_file.string()) + " --threads 2 --out " + quoted(out.string()) +
                             " >/dev/null 2>" + quoted((dir_ / "killed.err").string());
     const int raw = std::system(cmd.c_str());
@@ -76,7 +76,7 @@ TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
   EXPECT_LT(finished, 12u) << "the first kill came after the end: the sweep is too short for this test";
   for (double t : {0.5, 0.7}) killed(file, broken, "KILL", t);
   const int interrupted = killed(file, broken, "INT", 0.5);
-  if (interrupted != 0) {  // it may have finished in time; otherwise it says how to resume
+  if (interrupted != 0) {  // it may have finished in time; otherwise it stops and says how to resume
     EXPECT_EQ(interrupted, 130);
     EXPECT_THAT(read_file(dir_ / "killed.err"), HasSubstr("run the same command again to resume"));
   }
@@ -109,4 +109,31 @@ TEST_F(Sweep, AChangedSpecIsRefusedAndBadSpecsAreNamed) {
   const fs::path swarm1 = put("swarm1.json", R"({"name": "b", "worlds": [")" + world("case-1a") +
                                                  R"("], "agents": [1], "algorithms": {"1": ["q-swarm"]}})");
   expect_bad_input("sweep " + quoted(swarm1.string()), {"q-swarm"});
+}
+
+TEST_F(Sweep, ReportWritesTheClaimsTablesAndPlots) {
+  const fs::path out = dir_ / "r";
+  ASSERT_EQ(run("sweep " + quoted(spec(2).string()) + " --quiet --out " + quoted(out.string())).status, 0);
+  const fs::path claims = put("claims.json", R"({"claims": [
+    {"id": "a", "text": "case I(a) one agent: q and phe-q find 18", "worlds": ["case-1a"], "agents": [1],
+     "algorithms": ["q", "phe-q"], "metric": "greedy_length_mean", "test": "at_most", "threshold": 18.0},
+    {"id": "b", "text": "case I(a) four agents", "worlds": ["case-1a"], "agents": [4],
+     "algorithms": ["q"], "metric": "converged_length", "test": "at_least", "threshold": 1}]})");
+  const Outcome o = run("report " + quoted(out.string()) + " --claims " + quoted(claims.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string md = read_file(out / "REPORT.md");
+  EXPECT_NE(md.find("| case I(a) one agent: q and phe-q find 18 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| case I(a) four agents |  | case-1a 4a q missing | **not comparable** |"), std::string::npos) << md;
+  // a plot per case and agent count: 3 worlds x 2 counts
+  int plots = 0;
+  for (const auto& e : fs::directory_iterator(out)) plots += e.path().extension() == ".png";
+  EXPECT_EQ(plots, 6);
+  // a bad claims file is named, nothing written
+  const fs::path bad = put("bad-claims.json", R"({"claims": [{"id": "a", "text": "t", "worlds": ["w"], "agents": [1],
+    "algorithms": ["q"], "metric": "speed", "test": "at_most", "threshold": 1}]})");
+  fs::remove(out / "REPORT.md");
+  const Outcome b = run("report " + quoted(out.string()) + " --claims " + quoted(bad.string()));
+  EXPECT_EQ(b.status, 2);
+  EXPECT_THAT(b.err, HasSubstr("bad-claims.json: claims[0].metric: unknown metric speed"));
+  EXPECT_FALSE(fs::exists(out / "REPORT.md"));
 }

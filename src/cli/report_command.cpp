@@ -1,0 +1,33 @@
+// swarmnav report: REPORT.md and its plots for a sweep directory, the claims evaluated
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "experiment/report.hpp"
+
+namespace swarmnav::cli {
+
+namespace {
+struct ReportOptions {
+  std::string dir;
+  std::string claims = "experiments/claims.json";
+  bool quiet = false;
+};
+
+int report(const ReportOptions& o) {
+  const std::vector<std::string> files = write_report(o.dir, o.claims);
+  if (!o.quiet) std::printf("report: %s/REPORT.md (%zu files)\n", o.dir.c_str(), files.size());
+  return kOk;
+}
+}  // namespace
+
+void add_report(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("report", "write DIR/REPORT.md for a sweep: tables, curves, the thesis's claims");
+  auto o = std::make_shared<ReportOptions>();
+  cmd->add_option("dir", o->dir, "a sweep's output directory")->required();
+  cmd->add_option("--claims", o->claims, "the claims to evaluate (default experiments/claims.json)");
+  cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+  cmd->callback([&action, o] { action = [o] { return report(*o); }; });
+}
+
+}  // namespace swarmnav::cli

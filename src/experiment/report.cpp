@@ -1,0 +1,175 @@
+#include "experiment/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "io/atomic_file.hpp"
+#include "io/curves_csv.hpp"
+#include "render/image.hpp"
+#include "render/plot.hpp"
+
+namespace swarmnav {
+
+namespace {
+namespace fs = std::filesystem;
+
+std::string fixed(double v, int digits = 2) {
+  if (std::isinf(v)) return "never";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+const JobSummary* find_job(const std::vector<JobSummary>& jobs, const std::string& world, int agents, const std::string& algo) {
+  for (const JobSummary& j : jobs)
+    if (j.world == world && j.agents == agents && j.algorithm == algo) return &j;
+  return nullptr;
+}
+
+// the cases and agent counts in the order the jobs give them
+std::vector<std::pair<std::string, int>> groups_of(const std::vector<JobSummary>& jobs) {
+  std::vector<std::pair<std::string, int>> out;
+  std::set<std::pair<std::string, int>> seen;
+  for (const JobSummary& j : jobs)
+    if (seen.insert({j.world, j.agents}).second) out.push_back({j.world, j.agents});
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
+  return out;
+}
+}  // namespace
+
+std::string verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::reproduced: return "reproduced";
+    case Verdict::not_reproduced: return "not reproduced";
+    case Verdict::not_comparable: return "not comparable";
+  }
+  return "?";
+}
+
+ClaimResult evaluate_claim(const Claim& c, const std::vector<JobSummary>& jobs) {
+  ClaimResult r;
+  bool holds = true;
+  for (const std::string& world : c.worlds)
+    for (int agents : c.agents) {
+      // the values of this case and agent count
+      std::map<std::string, double> values;
+      for (const std::string& algo : c.algorithms) {
+        const JobSummary* j = find_job(jobs, world, agents, algo);
+        const std::optional<double> v = j ? metric_of(*j, c.metric) : std::nullopt;
+        if (!v) {
+          r.measured += (r.measured.empty() ? "" : "; ") + world + " " + std::to_string(agents) + "a " + algo + " missing";
+          r.verdict = Verdict::not_comparable;
+          return r;
+        }
+        values[algo] = *v;
+      }
+      std::string line = world + " " + std::to_string(agents) + "a:";
+      for (const std::string& algo : c.algorithms) line += " " + algo + " " + fixed(values[algo]);
+      r.measured += (r.measured.empty() ? "" : "; ") + line;
+      for (const auto& [algo, v] : values) {
+        if (c.test == ClaimTest::at_most) holds = holds && v <= c.threshold;
+        if (c.test == ClaimTest::at_least) holds = holds && v >= c.threshold;
+        if (c.test == ClaimTest::fewest) holds = holds && values[c.best] <= v;
+      }
+    }
+  r.verdict = holds ? Verdict::reproduced : Verdict::not_reproduced;
+  return r;
+}
+
+std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims) {
+  std::string md = "# " + name + ": reproduction report\n\n";
+  md += std::to_string(jobs.size()) + " jobs found. Every number is from the jobs' own summary.json and timing.json. ";
+  md += "Tables 6.2 and 6.3 of the thesis number their rows I-X: read here as the ten cases in order, I(a) ... IV(b).\n\n";
+  // claims first: the verdicts are what a reader came for
+  md += "## Claims\n\n| claim | thesis | measured | verdict | likeliest reason if not |\n|---|---|---|---|---|\n";
+  for (const Claim& c : claims) {
+    const ClaimResult r = evaluate_claim(c, jobs);
+    md += "| " + c.text + " | " + c.source + " | " + r.measured + " | **" + verdict_name(r.verdict) + "** | " +
+          (r.verdict == Verdict::not_reproduced ? c.if_not : "") + " |\n";
+  }
+  // per case and agent count: the summary table and its learning curves
+  md += "\n## Results per case and agent count\n";
+  for (const auto& [world, agents] : groups_of(jobs)) {
+    md += "\n### " + world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") + "\n\n";
+    md += "![curves](curves-" + world + "-" + std::to_string(agents) + "a.png)\n\n";
+    md += "| algorithm | optimal | greedy | optimal runs | converged | attempts to converge | cohesion | s per run |\n";
+    md += "|---|---|---|---|---|---|---|---|\n";
+    for (const JobSummary& j : jobs) {
+      if (j.world != world || j.agents != agents) continue;
+      md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + fixed(j.greedy_length_mean) + " | " +
+            fixed(100 * j.optimal_fraction, 0) + " % | " + fixed(j.converged_length) + " | " +
+            (j.attempts_to_converge ? std::to_string(*j.attempts_to_converge) : "never") + " | " +
+            (j.cohesion ? fixed(*j.cohesion) : "-") + " | " + fixed(j.seconds_per_run, 3) + " |\n";
+    }
+  }
+  // compute time laid out like tables 6.1-6.3: rows cases, columns algorithms, per agent count
+  std::set<int> counts;
+  for (const JobSummary& j : jobs) counts.insert(j.agents);
+  md += "\n## Compute time (seconds per run, one core)\n";
+  for (int agents : counts) {
+    std::vector<std::string> algos, worlds;
+    for (const JobSummary& j : jobs) {
+      if (j.agents != agents) continue;
+      if (std::find(algos.begin(), algos.end(), j.algorithm) == algos.end()) algos.push_back(j.algorithm);
+      if (std::find(worlds.begin(), worlds.end(), j.world) == worlds.end()) worlds.push_back(j.world);
+    }
+    // appended piece by piece: "..." + std::string&& trips gcc 12's -Wrestrict
+    md += "\n";
+    md += std::to_string(agents);
+    md += agents == 1 ? " agent:\n\n| case |" : " agents:\n\n| case |";
+    for (const std::string& a : algos) md += " " + a + " |";
+    md += "\n|---|";
+    for (std::size_t k = 0; k < algos.size(); ++k) md += "---|";
+    md += "\n";
+    for (const std::string& w : worlds) {
+      md += "| " + w + " |";
+      for (const std::string& a : algos) {
+        const JobSummary* j = find_job(jobs, w, agents, a);
+        md += " ";
+        md += j ? fixed(j->seconds_per_run, 3) : std::string("-");
+        md += " |";
+      }
+      md += "\n";
+    }
+  }
+  return md;
+}
+
+std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path) {
+  // every input read first: the jobs, the claims
+  const std::vector<JobSummary> jobs = read_job_summaries(dir + "/jobs");
+  const std::vector<Claim> claims = load_claims(claims_path);
+  std::vector<FileContent> files;
+  for (const auto& [world, agents] : groups_of(jobs)) {
+    render::PlotDef plot;
+    plot.title = world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") + ": steps to reach the goal";
+    double low = 1e300, high = 0;
+    for (const JobSummary& j : jobs) {
+      if (j.world != world || j.agents != agents) continue;
+      for (const CurveData& c : read_curves_csv(dir + "/jobs/" + j.id + "/curves.csv")) {
+        render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
+        for (std::size_t k = 0; k < c.attempt.size(); ++k) {
+          s.x.push_back(c.attempt[k]);
+          low = std::min(low, c.mean[k]);
+          high = std::max(high, c.mean[k]);
+        }
+        plot.series.push_back(std::move(s));
+      }
+    }
+    plot.log_y = low > 0 && high > 20 * low;
+    const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
+    files.push_back({dir + "/curves-" + world + "-" + std::to_string(agents) + "a.png", std::string(png.begin(), png.end())});
+  }
+  const std::string name = fs::path(dir).filename().string();
+  files.push_back({dir + "/REPORT.md", report_markdown(name.empty() ? "sweep" : name, jobs, claims)});
+  write_files_atomic(files);
+  std::vector<std::string> written;
+  for (const FileContent& f : files) written.push_back(f.path);
+  return written;
+}
+
+}  // namespace swarmnav

@@ -1,0 +1,36 @@
+// one finished sweep job read back (summary.json and timing.json of its folder): the numbers
+// a report compares, per job
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swarmnav {
+
+struct JobSummary {
+  std::string id;         // the job folder's name
+  std::string world;      // the world's name
+  std::string algorithm;  // the job's one algorithm
+  int agents = 1;
+  double optimal_length = 0.0;      // mean over goal cells
+  double greedy_length_mean = 0.0;  // after training
+  double optimal_fraction = 0.0;    // runs whose greedy path is optimal
+  double converged_length = 0.0;    // mean of the last 100 attempts of the mean curve
+  std::optional<int> attempts_to_converge;  // empty: the curve never settles
+  std::optional<double> cohesion;           // two agents or more
+  double seconds_per_run = 0.0;             // timing.json
+};
+
+// the job in folder `dir` (its name is the id); throws InputError naming the file and field
+JobSummary read_job_summary(const std::string& dir);
+// every finished job under `jobs_dir` (staging folders skipped), in name order
+std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir);
+
+// a metric of a job by name: greedy_length_mean, optimal_fraction, converged_length,
+// attempts_to_converge (a curve that never settles counts as +infinity), cohesion, seconds_per_run;
+// empty for an unknown name or a missing value
+std::optional<double> metric_of(const JobSummary& job, const std::string& metric);
+bool is_metric(const std::string& metric);
+
+}  // namespace swarmnav
