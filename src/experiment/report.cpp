@@ -8,7 +8,9 @@
 #include <set>
 
 #include "io/atomic_file.hpp"
+#include "experiment/figures.hpp"
 #include "io/curves_csv.hpp"
+#include "io/world_json.hpp"
 #include "render/image.hpp"
 #include "render/plot.hpp"
 
@@ -80,7 +82,8 @@ ClaimResult evaluate_claim(const Claim& c, const std::vector<JobSummary>& jobs) 
   return r;
 }
 
-std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims) {
+std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims,
+                            const std::set<std::string>& snapshots) {
   std::string md = "# " + name + ": reproduction report\n\n";
   md += std::to_string(jobs.size()) + " jobs found. Every number is from the jobs' own summary.json and timing.json. ";
   md += "Tables 6.2 and 6.3 of the thesis number their rows I-X: read here as the ten cases in order, I(a) ... IV(b).\n\n";
@@ -105,7 +108,18 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
             (j.attempts_to_converge ? std::to_string(*j.attempts_to_converge) : "never") + " | " +
             (j.cohesion ? fixed(*j.cohesion) : "-") + " | " + fixed(j.seconds_per_run, 3) + " |\n";
     }
+    // run 0's greedy paths, one snapshot per algorithm
+    std::string row;
+    for (const JobSummary& j : jobs)
+      if (j.world == world && j.agents == agents && snapshots.count(j.id)) row += "![" + j.algorithm + "](snapshot-" + j.id + ".png) ";
+    if (!row.empty()) md += "\nGreedy paths of run 0:\n\n" + row + "\n";
   }
+  // cohesion against the thesis's "agents move in a swarm": the mean pairwise Manhattan
+  // distance between agents still searching, per step (0: they move as one)
+  md += "\n## Cohesion (multi-agent jobs)\n\nMean pairwise Manhattan distance, in cells, between the agents still searching, "
+        "averaged over steps and runs; a swarm that moves together stays near 0.\n\n| case | agents | algorithm | cohesion |\n|---|---|---|---|\n";
+  for (const JobSummary& j : jobs)
+    if (j.cohesion) md += "| " + j.world + " | " + std::to_string(j.agents) + " | " + j.algorithm + " | " + fixed(*j.cohesion) + " |\n";
   // compute time laid out like tables 6.1-6.3: rows cases, columns algorithms, per agent count
   std::set<int> counts;
   for (const JobSummary& j : jobs) counts.insert(j.agents);
@@ -164,8 +178,21 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
     files.push_back({dir + "/curves-" + world + "-" + std::to_string(agents) + "a.png", std::string(png.begin(), png.end())});
   }
+  // each job's greedy paths, on its world as the sweep recorded it
+  std::set<std::string> snapshots;
+  std::map<std::string, WorldDef> worlds;
+  for (const JobSummary& j : jobs) {
+    const std::string world_file = dir + "/worlds/" + j.world + ".json";
+    if (!fs::exists(world_file)) continue;
+    if (!worlds.count(j.world)) worlds.emplace(j.world, load_world(world_file));
+    for (Figure& f : run_figures(worlds.at(j.world), dir + "/jobs/" + j.id, FigureOptions{512}))
+      if (f.name.starts_with("snapshot-")) {
+        files.push_back({dir + "/snapshot-" + j.id + ".png", std::string(f.png.begin(), f.png.end())});
+        snapshots.insert(j.id);
+      }
+  }
   const std::string name = fs::path(dir).filename().string();
-  files.push_back({dir + "/REPORT.md", report_markdown(name.empty() ? "sweep" : name, jobs, claims)});
+  files.push_back({dir + "/REPORT.md", report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots)});
   write_files_atomic(files);
   std::vector<std::string> written;
   for (const FileContent& f : files) written.push_back(f.path);

@@ -3,6 +3,7 @@
 // experiments/claims.json evaluated against the jobs found
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,13 @@ ClaimResult evaluate_claim(const Claim& claim, const std::vector<JobSummary>& jo
 std::string verdict_name(Verdict v);
 
 // the report's text; it links the plots write_report draws, curves-<world>-<agents>a.png
-std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims);
+// `snapshots`: the jobs (by id) whose path snapshot snapshot-<id>.png was drawn
+std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims,
+                            const std::set<std::string>& snapshots = {});
 
 // reads DIR/jobs/*, draws DIR/curves-<world>-<agents>a.png for every case and agent count
-// and writes DIR/REPORT.md (all atomically); returns the files written
+// and DIR/snapshot-<job>.png for every job whose world is in DIR/worlds/, and writes
+// DIR/REPORT.md (all atomically); returns the files written
 std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path);
 
 }  // namespace swarmnav

@@ -48,6 +48,12 @@ void claim_dir(const SweepSpec& spec, const std::string& dir, const std::string&
                                        "use another --out, or remove it to start over");
     return;
   }
+  // the worlds beside it, so that the directory is whole without the spec (the report draws them)
+  std::vector<FileContent> worlds;
+  for (std::size_t i = 0; i < spec.worlds.size(); ++i)
+    worlds.push_back({dir + "/worlds/" + spec.worlds[i].name + ".json", json_read::read_text(spec.world_paths[i])});
+  fs::create_directories(fs::path(dir) / "worlds");
+  write_files_atomic(worlds);
   write_file_atomic(record, spec.canonical);
 }
 }  // namespace

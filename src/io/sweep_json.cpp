@@ -29,7 +29,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   if (o.has("description")) string(o.field("description"));
   // the worlds, each read and validated now: a bad one is named before any job runs
   const Field worlds = o.required("worlds");
-  std::vector<std::string> world_paths;
+  std::vector<std::string>& world_paths = spec.world_paths;
   if (array(worlds).empty() || worlds.value.size() > kMaxWorlds) worlds.fail("must list 1 to 10000 world files");
   for (std::size_t i = 0; i < worlds.value.size(); ++i) {
     const std::string file = string(worlds.at(i));

@@ -20,7 +20,8 @@ namespace swarmnav {
 
 struct SweepSpec {
   std::string name;
-  std::vector<std::string> world_files;  // as resolved against the spec's folder
+  std::vector<std::string> world_files;  // as the spec names them
+  std::vector<std::string> world_paths;  // resolved against the spec's folder
   std::vector<WorldDef> worlds;
   std::vector<int> agents;
   std::map<int, std::vector<std::string>> algorithms;  // agent count -> names

@@ -124,10 +124,18 @@ TEST_F(Sweep, ReportWritesTheClaimsTablesAndPlots) {
   const std::string md = read_file(out / "REPORT.md");
   EXPECT_NE(md.find("| case I(a) one agent: q and phe-q find 18 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| case I(a) four agents |  | case-1a 4a q missing | **not comparable** |"), std::string::npos) << md;
-  // a plot per case and agent count: 3 worlds x 2 counts
-  int plots = 0;
-  for (const auto& e : fs::directory_iterator(out)) plots += e.path().extension() == ".png";
+  // a plot per case and agent count (3 worlds x 2 counts), a snapshot per job (12), from the
+  // worlds the sweep keeps beside its jobs
+  int plots = 0, snapshots = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    plots += e.path().filename().string().starts_with("curves-");
+    snapshots += e.path().filename().string().starts_with("snapshot-");
+  }
   EXPECT_EQ(plots, 6);
+  EXPECT_EQ(snapshots, 12);
+  EXPECT_TRUE(fs::is_regular_file(out / "worlds" / "case-3a.json"));
+  EXPECT_NE(md.find("![q](snapshot-case-1a-1a-q.png)"), std::string::npos);
+  EXPECT_NE(md.find("## Cohesion (multi-agent jobs)"), std::string::npos);
   // a bad claims file is named, nothing written
   const fs::path bad = put("bad-claims.json", R"({"claims": [{"id": "a", "text": "t", "worlds": ["w"], "agents": [1],
     "algorithms": ["q"], "metric": "speed", "test": "at_most", "threshold": 1}]})");

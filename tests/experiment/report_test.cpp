@@ -62,7 +62,8 @@ TEST(Report, HasEverySectionAndOneRowPerClaim) {
   const std::vector<Claim> claims = {optimal_claim(), fewest_claim()};
   const std::string md = report_markdown("t", jobs, claims);
   for (const char* section : {"## Claims", "## Results per case and agent count", "### case-1a, 1 agent", "### case-2a, 2 agents",
-                              "## Compute time (seconds per run, one core)", "curves-case-1a-1a.png"})
+                              "## Cohesion (multi-agent jobs)", "## Compute time (seconds per run, one core)",
+                              "curves-case-1a-1a.png"})
     EXPECT_NE(md.find(section), std::string::npos) << section;
   // one row per claim, each with its verdict; the reason only where it did not reproduce
   EXPECT_NE(md.find("| every method reaches 18 steps | ch. 6 | case-1a 1a: q 18.00 sarsa 18.50 | **not reproduced** | loops |"), std::string::npos) << md;
