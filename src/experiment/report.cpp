@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -10,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "experiment/figures.hpp"
 #include "io/curves_csv.hpp"
+#include "io/sweep_json.hpp"
 #include "io/world_json.hpp"
 #include "render/image.hpp"
 #include "render/plot.hpp"
@@ -178,6 +180,42 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
     files.push_back({dir + "/curves-" + world + "-" + std::to_string(agents) + "a.png", std::string(png.begin(), png.end())});
   }
+  // parameter studies: the converged length against each varied parameter, per case and
+  // agent count, one line per algorithm (numeric values only)
+  std::vector<std::string> study_plots;
+  for (const SweepSpec::Study& study : recorded_studies(dir)) {
+    std::vector<double> xs;
+    for (const std::string& v : study.values) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0') break;
+      xs.push_back(x);
+    }
+    if (xs.size() != study.values.size()) continue;
+    for (const auto& [world, agents] : groups_of(jobs)) {
+      render::PlotDef plot;
+      plot.title = world + ", " + std::to_string(agents) + "a: converged length against " + study.parameter;
+      plot.x_label = study.parameter;
+      plot.y_label = "converged length (steps)";
+      std::map<std::string, render::PlotSeries> series;
+      for (const JobSummary& j : jobs) {
+        if (j.world != world || j.agents != agents) continue;
+        for (std::size_t v = 0; v < study.values.size(); ++v)
+          if (j.id.ends_with("-" + study.parameter + "=" + study.values[v])) {
+            auto& s = series.try_emplace(j.algorithm, render::PlotSeries{j.algorithm, {}, {}, {}, {}, render::algorithm_colour(j.algorithm)}).first->second;
+            s.x.push_back(xs[v]);
+            s.mean.push_back(j.converged_length);
+          }
+      }
+      for (auto& [algo, s] : series)
+        if (s.x.size() > 1) plot.series.push_back(std::move(s));
+      if (plot.series.empty()) continue;
+      const std::string file = "study-" + world + "-" + std::to_string(agents) + "a-" + study.parameter + ".png";
+      const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
+      files.push_back({dir + "/" + file, std::string(png.begin(), png.end())});
+      study_plots.push_back(file);
+    }
+  }
   // each job's greedy paths, on its world as the sweep recorded it
   std::set<std::string> snapshots;
   std::map<std::string, WorldDef> worlds;
@@ -192,7 +230,12 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
       }
   }
   const std::string name = fs::path(dir).filename().string();
-  files.push_back({dir + "/REPORT.md", report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots)});
+  std::string md = report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots);
+  if (!study_plots.empty()) {
+    md += "\n## Parameter studies\n\nThe converged length against each varied parameter (the others at their base values).\n\n";
+    for (const std::string& f : study_plots) md += "![" + f + "](" + f + ")\n";
+  }
+  files.push_back({dir + "/REPORT.md", md});
   write_files_atomic(files);
   std::vector<std::string> written;
   for (const FileContent& f : files) written.push_back(f.path);

@@ -95,6 +95,22 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   return spec;
 }
 
+std::vector<SweepSpec::Study> recorded_studies(const std::string& dir) {
+  const std::string path = dir + "/sweep.json";
+  const json root = json_read::parse(json_read::read_text(path), path);
+  std::vector<SweepSpec::Study> out;
+  if (!root.is_object() || !root.contains("vary")) return out;
+  const Field vary{root.at("vary"), "vary", path};
+  if (!vary.value.is_object()) vary.fail("expected an object");
+  for (const auto& item : vary.value.items()) {
+    SweepSpec::Study s{item.key(), {}};
+    const Field values{item.value(), "vary." + item.key(), path};
+    for (std::size_t i = 0; i < array(values).size(); ++i) s.values.push_back(string(values.at(i)));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 SweepSpec load_sweep(const std::string& path) {
   return parse_sweep(json_read::read_text(path), path, std::filesystem::path(path).parent_path().string());
 }

@@ -35,6 +35,8 @@ struct SweepSpec {
 };
 
 SweepSpec parse_sweep(std::string_view text, const std::string& source, const std::string& base_dir);
+// the parameter studies of a sweep directory's record (DIR/sweep.json): what the report plots
+std::vector<SweepSpec::Study> recorded_studies(const std::string& dir);
 SweepSpec load_sweep(const std::string& path);
 
 }  // namespace swarmnav

@@ -145,3 +145,27 @@ TEST_F(Sweep, ReportWritesTheClaimsTablesAndPlots) {
   EXPECT_THAT(b.err, HasSubstr("bad-claims.json: claims[0].metric: unknown metric speed"));
   EXPECT_FALSE(fs::exists(out / "REPORT.md"));
 }
+
+TEST_F(Sweep, AParameterStudyRunsEveryValueAndIsPlotted) {
+  const fs::path file = put("study.json", R"({"name": "study", "worlds": [")" + world("case-1b") + R"("], "agents": [1],
+    "algorithms": {"1": ["q", "sarsa"]}, "parameters": {"runs": 2, "attempts": 100},
+    "vary": {"alpha": [0.05, 0.1, 0.2], "gamma": [0.9, 0.99]}})");
+  const fs::path out = dir_ / "s";
+  const Outcome o = run("sweep " + quoted(file.string()) + " --out " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("study: 10 jobs"));  // 2 algorithms x (3 + 2 values)
+  EXPECT_TRUE(fs::is_directory(out / "jobs" / "case-1b-1a-sarsa-alpha=0.2"));
+  // each job ran with its value, the other parameter at its base
+  const std::string summary = read_file(out / "jobs" / "case-1b-1a-q-gamma=0.9" / "summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"gamma\": 0.9,"));
+  EXPECT_THAT(summary, HasSubstr("\"alpha\": 0.1,"));
+  const fs::path claims = put("none.json", R"({"claims": []})");
+  ASSERT_EQ(run("report " + quoted(out.string()) + " --claims " + quoted(claims.string())).status, 0);
+  EXPECT_THAT(read_file(out / "REPORT.md"), HasSubstr("## Parameter studies"));
+  EXPECT_TRUE(fs::is_regular_file(out / "study-case-1b-1a-alpha.png"));
+  EXPECT_TRUE(fs::is_regular_file(out / "study-case-1b-1a-gamma.png"));
+  // a value its parameter refuses is named before anything runs
+  const fs::path bad = put("bad-study.json", R"({"name": "b", "worlds": [")" + world("case-1b") + R"("], "agents": [1],
+    "algorithms": {"1": ["q"]}, "vary": {"alpha": [0.1, 7]}})");
+  expect_bad_input("sweep " + quoted(bad.string()), {"vary.alpha[1]", "alpha"});
+}
