@@ -24,29 +24,25 @@ JobSummary read_job_summary(const std::string& dir) {
   JobSummary j;
   j.id = fs::path(dir).filename().string();
   const std::string summary_path = dir + "/summary.json", timing_path = dir + "/timing.json";
+  // json_read's Object names a missing key by its path (the files hold more keys than read here)
   const json summary = parse(read_text(summary_path), summary_path);
-  const Field root{summary, "", summary_path};
-  if (!summary.is_object()) root.fail("expected an object");
-  const auto field = [&](const json& obj, const std::string& key, const std::string& path) -> Field {
-    if (!obj.is_object() || !obj.contains(key)) throw InputError(summary_path, path, "missing");
-    return {obj.at(key), path, summary_path};
-  };
-  j.world = string(field(field(summary, "world", "world").value, "name", "world.name"));
-  j.agents = static_cast<int>(integer(field(field(summary, "parameters", "parameters").value, "agents", "parameters.agents"), 1, 1 << 20));
-  j.optimal_length = number(field(summary, "optimal_length", "optimal_length"));
-  const json& a = only_algorithm(field(summary, "algorithms", "algorithms"), j.algorithm);
-  const std::string p = "algorithms." + j.algorithm;
-  j.greedy_length_mean = number(field(a, "greedy_length_mean", p + ".greedy_length_mean"));
-  j.optimal_fraction = number(field(a, "optimal_fraction", p + ".optimal_fraction"));
-  j.converged_length = number(field(a, "converged_length", p + ".converged_length"));
-  const Field settles = field(a, "attempts_to_converge", p + ".attempts_to_converge");
+  Object top(Field{summary, "", summary_path});
+  j.world = string(Object(top.required("world")).required("name"));
+  j.agents = static_cast<int>(integer(Object(top.required("parameters")).required("agents"), 1, 1 << 20));
+  j.optimal_length = number(top.required("optimal_length"));
+  const Field algos = top.required("algorithms");
+  Object a(Field{only_algorithm(algos, j.algorithm), "algorithms." + j.algorithm, summary_path});
+  j.greedy_length_mean = number(a.required("greedy_length_mean"));
+  j.optimal_fraction = number(a.required("optimal_fraction"));
+  j.converged_length = number(a.required("converged_length"));
+  const Field settles = a.required("attempts_to_converge");
   if (!settles.value.is_null()) j.attempts_to_converge = static_cast<int>(integer(settles, 0, 1 << 30));
-  const Field cohesion = field(a, "cohesion", p + ".cohesion");
+  const Field cohesion = a.required("cohesion");
   if (!cohesion.value.is_null()) j.cohesion = number(cohesion);
   const json timing = parse(read_text(timing_path), timing_path);
   std::string timed;
-  const json& t = only_algorithm(Field{timing.contains("algorithms") ? timing.at("algorithms") : timing, "algorithms", timing_path}, timed);
-  j.seconds_per_run = number(Field{t.contains("seconds_per_run") ? t.at("seconds_per_run") : t, "algorithms." + timed + ".seconds_per_run", timing_path});
+  const Field timed_algos = Object(Field{timing, "", timing_path}).required("algorithms");
+  j.seconds_per_run = number(Object(Field{only_algorithm(timed_algos, timed), "algorithms." + timed, timing_path}).required("seconds_per_run"));
   return j;
 }
 
