@@ -12,8 +12,10 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
   if (start_cells_.empty()) throw std::invalid_argument("the world has no room for " + std::to_string(agents) + " agents");
   cells_.assign(agents, 0);
   searching_.assign(agents, 0);
-  agents_at_.assign(model.state_count(), 0);
-  obstacle_at_.assign(model.state_count(), 0);
+  // one cell more than the grid: the sentinel a moving obstacle's blocked move points at
+  agents_at_.assign(model.state_count() + 1, 0);
+  obstacle_at_.assign(model.state_count() + 1, 0);
+  obstacle_at_.back() = 1;
   for (std::size_t j = 0; j < model.mover_starts.size(); ++j)
     mover_rng_.push_back(stream_rng(seed, run, stream::obstacle(static_cast<int>(j))));
   goal_of_ = model.own_goals() ? model.agent_goals : std::vector<int>(agents, 0);
@@ -23,11 +25,6 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
 void GridEnv::set_goal(int cell) {
   goal_ = cell;
   if (!model_->own_goals()) std::fill(goal_of_.begin(), goal_of_.end(), cell);
-}
-
-bool GridEnv::is_goal(int cell) const {
-  if (!model_->own_goals()) return cell == goal_;
-  return std::find(goal_of_.begin(), goal_of_.end(), cell) != goal_of_.end();
 }
 
 void GridEnv::start_attempt() {
@@ -106,20 +103,24 @@ void GridEnv::move_obstacles() {
   const GridModel& m = *model_;
   // each obstacle in turn moves to a random free 4-neighbour inside its region, or stays;
   // never onto an agent, the goal or another obstacle
+  // (the options are written always and kept only when free, so the loop has no branch a
+  // random walk would mispredict; local pointers spare reloads through byte-store aliasing)
+  std::uint8_t* obstacle = obstacle_at_.data();
+  const std::uint16_t* agents = agents_at_.data();
   for (std::size_t j = 0; j < movers_.size(); ++j) {
     const int from = movers_[j];
+    const int* moves = m.mover_moves(static_cast<int>(j), from);
     int options[kActionCount];
     std::uint32_t count = 0;
     for (int a = 0; a < kActionCount; ++a) {
-      const int to = m.next[from * kActionCount + a];
-      if (to == kNoCell || obstacle_at_[to] || agents_at_[to] || is_goal(to)) continue;
-      if (!m.in_region(static_cast<int>(j), to)) continue;
-      options[count++] = to;
+      const int to = moves[a];
+      options[count] = to;
+      count += !(obstacle[to] | (agents[to] != 0) | is_goal(to));
     }
     if (count == 0) continue;
     const int to = options[mover_rng_[j].below(count)];
-    obstacle_at_[from] = 0;
-    obstacle_at_[to] = 1;
+    obstacle[from] = 0;
+    obstacle[to] = 1;
     movers_[j] = to;
   }
 }

@@ -86,6 +86,13 @@ class GridEnv {
   bool frozen_ = false;
 };
 
+inline bool GridEnv::is_goal(int cell) const {
+  if (!model_->own_goals()) return cell == goal_;
+  for (int g : goal_of_)
+    if (g == cell) return true;
+  return false;
+}
+
 inline void GridEnv::arrive(int agent, AgentStep& out) {
   out.reward = model_->rewards.goal;
   out.arrived = true;

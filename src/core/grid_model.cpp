@@ -35,13 +35,20 @@ GridModel GridModel::build(const WorldDef& world) {
     }
   }
 
-  for (const MovingObstacleDef& mover : world.moving_obstacles) {
+  // each moving obstacle's region as a mask, and its moves restricted to the region
+  const int cells = m.grid.cell_count();
+  const std::size_t movers = world.moving_obstacles.size();
+  m.mover_region_mask.assign(movers * cells, 0);
+  m.mover_next.assign(movers * cells * kActionCount, cells);
+  for (std::size_t j = 0; j < movers; ++j) {
+    const MovingObstacleDef& mover = world.moving_obstacles[j];
     m.mover_starts.push_back(m.grid.index(mover.start));
-    std::vector<int> region;
-    for (Cell c : mover.region) region.push_back(m.grid.index(c));
-    std::sort(region.begin(), region.end());
-    region.erase(std::unique(region.begin(), region.end()), region.end());
-    m.mover_region.push_back(std::move(region));
+    std::uint8_t* mask = &m.mover_region_mask[j * cells];
+    for (Cell c : mover.region) mask[m.grid.index(c)] = 1;
+    for (int k = 0; k < cells * kActionCount; ++k) {
+      const int to = m.next[k];
+      if (to != kNoCell && mask[to]) m.mover_next[j * cells * kActionCount + k] = to;
+    }
   }
   return m;
 }

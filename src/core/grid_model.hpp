@@ -23,7 +23,12 @@ struct GridModel {
   std::vector<std::uint8_t> fixed_blocked;
   std::vector<int> agent_starts, agent_goals; // worlds whose agents have their own start and goal
   std::vector<int> mover_starts;              // moving obstacle start cells
-  std::vector<std::vector<int>> mover_region; // sorted cell indices of each region
+  // [(mover * cells + cell) * 4 + action]: where a moving obstacle may step, or the sentinel
+  // `cells` (one past the last cell, always blocked in GridEnv) off its region, into a wall or a
+  // fixed obstacle: the per-step obstacle move, the hot loop of the dynamic cases, is then four
+  // lookups without a search or a branch
+  std::vector<int> mover_next;
+  std::vector<std::uint8_t> mover_region_mask;  // [mover * cells + cell]
 
   // a validated world in, the model out
   static GridModel build(const WorldDef& world);
@@ -31,9 +36,9 @@ struct GridModel {
   int state_count() const { return grid.cell_count(); }
   bool has_movers() const { return !mover_starts.empty(); }
   bool own_goals() const { return !agent_goals.empty(); }
-  bool in_region(int mover, int cell) const {
-    const auto& region = mover_region[mover];
-    return std::binary_search(region.begin(), region.end(), cell);
+  bool in_region(int mover, int cell) const { return mover_region_mask[mover * state_count() + cell] != 0; }
+  const int* mover_moves(int mover, int cell) const {
+    return &mover_next[(static_cast<std::size_t>(mover) * state_count() + cell) * kActionCount];
   }
   // the cells `agents` agents start on: all on the start cell, or with agents_block the first
   // cells in BFS order from the start (DESIGN §4), or the world's own agents' starts; empty if

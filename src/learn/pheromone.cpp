@@ -45,6 +45,12 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
 
 void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0f); }
 
+// built for AVX2 too, chosen at load time where the CPU has it: eight cells per instruction
+// instead of four; lane for lane the same IEEE multiplies, adds and minima (no FMA: the
+// build turns contraction off), so the bytes do not depend on the CPU
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void PheromoneField::step() {
   // a 5-point stencil over one contiguous run of the padded grid, from the first interior
   // cell to the last: the ring cells inside the run have both factors 0 and stay empty, as do
