@@ -5,6 +5,7 @@ add_library(swarmnav_experiment
   figures.cpp
   parallel.cpp
   report.cpp
+  report_tables.cpp
   sweep.cpp
   validation.cpp)
 target_link_libraries(swarmnav_experiment PUBLIC swarmnav::io swarmnav::learn swarmnav::physics swarmnav::render swarmnav::core Threads::Threads

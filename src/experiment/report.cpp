@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.hpp"
 #include "experiment/figures.hpp"
+#include "experiment/report_tables.hpp"
 #include "io/curves_csv.hpp"
 #include "io/sweep_json.hpp"
 #include "io/world_json.hpp"
@@ -20,29 +21,9 @@ namespace swarmnav {
 
 namespace {
 namespace fs = std::filesystem;
-
-std::string fixed(double v, int digits = 2) {
-  if (std::isinf(v)) return "never";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-const JobSummary* find_job(const std::vector<JobSummary>& jobs, const std::string& world, int agents, const std::string& algo) {
-  for (const JobSummary& j : jobs)
-    if (j.world == world && j.agents == agents && j.algorithm == algo) return &j;
-  return nullptr;
-}
-
-// the cases and agent counts in the order the jobs give them
-std::vector<std::pair<std::string, int>> groups_of(const std::vector<JobSummary>& jobs) {
-  std::vector<std::pair<std::string, int>> out;
-  std::set<std::pair<std::string, int>> seen;
-  for (const JobSummary& j : jobs)
-    if (seen.insert({j.world, j.agents}).second) out.push_back({j.world, j.agents});
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
-  return out;
-}
+using report::find_job;
+using report::fixed;
+using report::groups_of;
 }  // namespace
 
 std::string verdict_name(Verdict v) {
@@ -116,42 +97,10 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
       if (j.world == world && j.agents == agents && snapshots.count(j.id)) row += "![" + j.algorithm + "](snapshot-" + j.id + ".png) ";
     if (!row.empty()) md += "\nGreedy paths of run 0:\n\n" + row + "\n";
   }
-  // cohesion against the thesis's "agents move in a swarm": the mean pairwise Manhattan
-  // distance between agents still searching, per step (0: they move as one)
-  md += "\n## Cohesion (multi-agent jobs)\n\nMean pairwise Manhattan distance, in cells, between the agents still searching, "
-        "averaged over steps and runs; a swarm that moves together stays near 0.\n\n| case | agents | algorithm | cohesion |\n|---|---|---|---|\n";
-  for (const JobSummary& j : jobs)
-    if (j.cohesion) md += "| " + j.world + " | " + std::to_string(j.agents) + " | " + j.algorithm + " | " + fixed(*j.cohesion) + " |\n";
-  // compute time laid out like tables 6.1-6.3: rows cases, columns algorithms, per agent count
-  std::set<int> counts;
-  for (const JobSummary& j : jobs) counts.insert(j.agents);
-  md += "\n## Compute time (seconds per run, one core)\n";
-  for (int agents : counts) {
-    std::vector<std::string> algos, worlds;
-    for (const JobSummary& j : jobs) {
-      if (j.agents != agents) continue;
-      if (std::find(algos.begin(), algos.end(), j.algorithm) == algos.end()) algos.push_back(j.algorithm);
-      if (std::find(worlds.begin(), worlds.end(), j.world) == worlds.end()) worlds.push_back(j.world);
-    }
-    // appended piece by piece: "..." + std::string&& trips gcc 12's -Wrestrict
-    md += "\n";
-    md += std::to_string(agents);
-    md += agents == 1 ? " agent:\n\n| case |" : " agents:\n\n| case |";
-    for (const std::string& a : algos) md += " " + a + " |";
-    md += "\n|---|";
-    for (std::size_t k = 0; k < algos.size(); ++k) md += "---|";
-    md += "\n";
-    for (const std::string& w : worlds) {
-      md += "| " + w + " |";
-      for (const std::string& a : algos) {
-        const JobSummary* j = find_job(jobs, w, agents, a);
-        md += " ";
-        md += j ? fixed(j->seconds_per_run, 3) : std::string("-");
-        md += " |";
-      }
-      md += "\n";
-    }
-  }
+  md += report::goal_band_section(jobs);
+  md += report::twin_section(jobs);
+  md += report::cohesion_section(jobs);
+  md += report::compute_time_section(jobs);
   return md;
 }
 

@@ -6,6 +6,7 @@
 
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
+#include "experiment/validation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
@@ -27,6 +28,11 @@ std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
             jobs.push_back({id + "-" + spec.vary[s].parameter + "=" + spec.vary[s].values[v], w, n, algo, s, v});
       }
   return jobs;
+}
+
+bool has_twin(const SweepSpec& spec, const SweepJob& job) {
+  const WorldDef& w = spec.worlds[job.world];
+  return spec.twin_rollouts > 0 && job.study < 0 && w.moving_obstacles.empty() && !w.goal_moves();
 }
 
 ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
@@ -61,7 +67,11 @@ void claim_dir(const SweepSpec& spec, const std::string& dir, const std::string&
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
   // every job checked before any runs: an algorithm unknown for its agent count, a world too small
   const std::vector<SweepJob> jobs = sweep_jobs(spec);
-  for (const SweepJob& job : jobs) check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
+  for (const SweepJob& job : jobs) {
+    check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
+    if (has_twin(spec, job))
+      check_validation(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), spec.twin_rollouts, 1);
+  }
   claim_dir(spec, dir, flag);
   const fs::path root = fs::path(dir) / "jobs";
   fs::create_directories(root);
@@ -98,6 +108,12 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
     fs::remove_all(staging);
     fs::create_directories(staging);
     write_results(staging.string(), doc);
+    // the physical twin: the first runs' final policies (the same seeds) driven by robots
+    if (has_twin(spec, job)) {
+      const WorldDef& world = spec.worlds[job.world];
+      const ValidationReport twin = validate_on_robots(world, spec.world_files[job.world], params, spec.twin_rollouts, 1);
+      write_validation(staging.string(), world, params, twin);
+    }
     fs::rename(staging, root / job.id);
     const std::lock_guard<std::mutex> guard(lock);
     ++outcome.ran;

@@ -24,6 +24,8 @@ struct SweepJob {
 };
 
 std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);
+// whether a job also drives its policies with robots (SweepSpec::twin_rollouts)
+bool has_twin(const SweepSpec& spec, const SweepJob& job);
 // the parameters of one job: the spec's, its agent count and algorithm, its value
 ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job);
 

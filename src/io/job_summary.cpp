@@ -39,6 +39,37 @@ JobSummary read_job_summary(const std::string& dir) {
   if (!settles.value.is_null()) j.attempts_to_converge = static_cast<int>(integer(settles, 0, 1 << 30));
   const Field cohesion = a.required("cohesion");
   if (!cohesion.value.is_null()) j.cohesion = number(cohesion);
+  // a goal band: the per-goal evaluation beside the optima, in the same order
+  const Field optima = top.required("optimal_lengths");
+  if (a.has("greedy_by_goal")) {
+    const Field by_goal = a.field("greedy_by_goal");
+    if (array(by_goal).size() != array(optima).size()) by_goal.fail("expected one entry per optimal_lengths entry");
+    for (std::size_t g = 0; g < by_goal.value.size(); ++g) {
+      Object o(optima.at(g)), e(by_goal.at(g));
+      GoalResult r;
+      const Field cell = o.required("goal");
+      if (array(cell).size() != 2) cell.fail("expected [x, y]");
+      r.x = static_cast<int>(integer(cell.at(0), 0, 1 << 20));
+      r.y = static_cast<int>(integer(cell.at(1), 0, 1 << 20));
+      r.optimal = static_cast<int>(integer(o.required("length"), 0, 1 << 30));
+      r.greedy_length_mean = number(e.required("greedy_length_mean"));
+      r.optimal_fraction = number(e.required("optimal_fraction"));
+      j.goals.push_back(r);
+    }
+  }
+  const std::string twin_path = dir + "/validation.json";
+  if (fs::exists(twin_path)) {
+    const json twin = parse(read_text(twin_path), twin_path);
+    Object t(Field{twin, "", twin_path});
+    TwinResult r;
+    r.rollouts = static_cast<int>(integer(t.required("rollouts"), 1, 1 << 30));
+    r.success_rate = number(t.required("success_rate"));
+    r.steps_mean = number(t.required("steps_mean"));
+    r.grid_steps_mean = number(t.required("grid_steps_mean"));
+    r.collisions_per_rollout = number(t.required("collisions")) / r.rollouts;
+    r.transition_agreement = number(t.required("transition_agreement"));
+    j.twin = r;
+  }
   const json timing = parse(read_text(timing_path), timing_path);
   std::string timed;
   const Field timed_algos = Object(Field{timing, "", timing_path}).required("algorithms");
@@ -60,7 +91,8 @@ std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir) {
 
 bool is_metric(const std::string& m) {
   return m == "greedy_length_mean" || m == "optimal_fraction" || m == "converged_length" || m == "attempts_to_converge" ||
-         m == "cohesion" || m == "seconds_per_run";
+         m == "cohesion" || m == "seconds_per_run" || m == "twin_success_rate" || m == "twin_collisions" ||
+         m == "twin_agreement";
 }
 
 std::optional<double> metric_of(const JobSummary& j, const std::string& m) {
@@ -71,6 +103,10 @@ std::optional<double> metric_of(const JobSummary& j, const std::string& m) {
     return j.attempts_to_converge ? std::optional<double>(*j.attempts_to_converge) : std::numeric_limits<double>::infinity();
   if (m == "cohesion") return j.cohesion;
   if (m == "seconds_per_run") return j.seconds_per_run;
+  if (!j.twin) return std::nullopt;
+  if (m == "twin_success_rate") return j.twin->success_rate;
+  if (m == "twin_collisions") return j.twin->collisions_per_rollout;
+  if (m == "twin_agreement") return j.twin->transition_agreement;
   return std::nullopt;
 }
 

@@ -8,6 +8,23 @@
 
 namespace swarmnav {
 
+// one goal cell of a goal band: its optimum and the greedy evaluation there
+struct GoalResult {
+  int x = 0, y = 0;
+  int optimal = 0;
+  double greedy_length_mean = 0.0;
+  double optimal_fraction = 0.0;
+};
+
+// the physical twin (validation.json, when the sweep drove the policies with robots)
+struct TwinResult {
+  int rollouts = 0;
+  double success_rate = 0.0;
+  double steps_mean = 0.0, grid_steps_mean = 0.0;
+  double collisions_per_rollout = 0.0;
+  double transition_agreement = 0.0;
+};
+
 struct JobSummary {
   std::string id;         // the job folder's name
   std::string world;      // the world's name
@@ -20,6 +37,8 @@ struct JobSummary {
   std::optional<int> attempts_to_converge;  // empty: the curve never settles
   std::optional<double> cohesion;           // two agents or more
   double seconds_per_run = 0.0;             // timing.json
+  std::vector<GoalResult> goals;            // a goal band only: one per goal cell
+  std::optional<TwinResult> twin;           // validation.json, if the job has one
 };
 
 // the job in folder `dir` (its name is the id); throws InputError naming the file and field
@@ -28,8 +47,9 @@ JobSummary read_job_summary(const std::string& dir);
 std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir);
 
 // a metric of a job by name: greedy_length_mean, optimal_fraction, converged_length,
-// attempts_to_converge (a curve that never settles counts as +infinity), cohesion, seconds_per_run;
-// empty for an unknown name or a missing value
+// attempts_to_converge (a curve that never settles counts as +infinity), cohesion, seconds_per_run,
+// twin_success_rate, twin_collisions (per rollout), twin_agreement; empty for an unknown name
+// or a missing value
 std::optional<double> metric_of(const JobSummary& job, const std::string& metric);
 bool is_metric(const std::string& metric);
 

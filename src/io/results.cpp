@@ -120,6 +120,16 @@ std::string summary_json(const ResultsDoc& doc) {
                      {"q_abs_max", rounded(s.q_abs_max)},
                      {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)},
                      {"agent_converged_lengths", per_agent}};
+    // a goal band: the evaluation per goal cell, in the order of optimal_lengths (a fixed
+    // goal's summary keeps its bytes)
+    if (s.per_goal.size() > 1) {
+      ordered by_goal = ordered::array();
+      for (std::size_t g = 0; g < s.per_goal.size() && g < doc.optima.size(); ++g)
+        by_goal.push_back({{"goal", cell_json(grid, doc.optima[g].goal)},
+                           {"greedy_length_mean", rounded(s.per_goal[g].length_mean)},
+                           {"optimal_fraction", rounded(s.per_goal[g].optimal_fraction)}});
+      algos[s.name]["greedy_by_goal"] = by_goal;
+    }
   }
   j["algorithms"] = algos;
   return j.dump(2) + "\n";

@@ -10,7 +10,7 @@ namespace swarmnav {
 namespace {
 using namespace json_read;
 using ordered = nlohmann::ordered_json;
-constexpr int kMaxWorlds = 10'000, kMaxValues = 10'000;
+constexpr int kMaxWorlds = 10'000, kMaxValues = 10'000, kMaxTwinRollouts = 10'000;
 
 // a parameter value as --set would give it (strings bare, numbers as JSON writes them)
 std::string as_setting(const Field& f) {
@@ -75,6 +75,11 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
     }
     vary.finish();
   }
+  if (o.has("physical_twin")) {
+    Object twin(o.field("physical_twin"));
+    spec.twin_rollouts = static_cast<int>(integer(twin.required("rollouts"), 1, kMaxTwinRollouts));
+    twin.finish();
+  }
   o.finish();
   spec.parameters.check();
   // the canonical record: the spec as parsed, and every parameter of the base set
@@ -85,6 +90,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   for (const auto& [n, names] : spec.algorithms) canonical["algorithms"][std::to_string(n)] = names;
   canonical["parameters"] = params_to_json(spec.parameters.params);
   for (const SweepSpec::Study& study : spec.vary) canonical["vary"][study.parameter] = study.values;
+  if (spec.twin_rollouts > 0) canonical["physical_twin"]["rollouts"] = spec.twin_rollouts;
   // and each world's text, so that an edited world file is a different sweep too
   for (std::size_t i = 0; i < spec.worlds.size(); ++i) {
     std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a

@@ -31,6 +31,9 @@ struct SweepSpec {
     std::vector<std::string> values;  // as text for ParamSet::apply_setting
   };
   std::vector<Study> vary;          // empty: no parameter study
+  // the physical twin: every job on a static world (fixed obstacles and goal) at the base
+  // parameters also drives the final policies of its first `twin_rollouts` runs with robots
+  int twin_rollouts = 0;
   std::string canonical;            // the spec as the sweep records it: a changed spec differs
 };
 

@@ -84,17 +84,26 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     s.q_abs_max = std::max(s.q_abs_max, r.q_abs_max);
     cohesion_sum += r.cohesion_sum;
     cohesion_steps += r.cohesion_steps;
+    if (s.per_goal.size() < r.greedy.size()) s.per_goal.resize(r.greedy.size());
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
       greedy_sum += r.greedy[g];
       ++pairs;
       const bool arrived = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
-      optimal_pairs += (arrived && g < optimal.size() && r.greedy[g] == optimal[g]);
+      const bool is_optimal = arrived && g < optimal.size() && r.greedy[g] == optimal[g];
+      optimal_pairs += is_optimal;
+      s.per_goal[g].length_mean += r.greedy[g];
+      s.per_goal[g].optimal_fraction += is_optimal;
     }
   }
   if (!runs.empty())
     for (int i = 0; i < runs.front().agents && runs.front().agents > 1; ++i)
       s.agent_converged_lengths.push_back(converged_length(agent_curve(runs, i)));
   if (cohesion_steps > 0) s.cohesion = cohesion_sum / static_cast<double>(cohesion_steps);
+  // sums so far; every run evaluates every goal cell
+  for (GoalGreedy& g : s.per_goal) {
+    g.length_mean /= static_cast<double>(runs.size());
+    g.optimal_fraction /= static_cast<double>(runs.size());
+  }
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
     s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);

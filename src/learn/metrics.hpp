@@ -22,10 +22,17 @@ struct CurvePoint {
 inline constexpr int kConvergedWindow = 100;  // converged length: mean of the last 100 attempts
 inline constexpr int kSettleWindow = 50;      // attempts_to_converge: 50-attempt moving average
 
+// the greedy evaluation towards one goal cell, over runs
+struct GoalGreedy {
+  double length_mean = 0.0;       // a policy that never arrives counts as the cap
+  double optimal_fraction = 0.0;  // runs whose greedy makespan there is optimal
+};
+
 struct AlgorithmSummary {
   std::string name;
   double greedy_length_mean = 0.0;  // over runs and goal cells; a policy that never arrives counts as the cap
   double optimal_fraction = 0.0;    // (run, goal cell) pairs whose greedy makespan is optimal
+  std::vector<GoalGreedy> per_goal; // one per goal cell, in the order of RunLog::greedy
   double converged_length = 0.0;
   std::optional<int> attempts_to_converge;  // 1-based; none if the tail never settles
   double first_attempt_mean = 0.0;

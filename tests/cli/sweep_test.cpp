@@ -3,9 +3,12 @@
 #include <csignal>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_fixture.hpp"
 
 using namespace cli_test;
+using nlohmann::json;
 
 namespace {
 
@@ -168,4 +171,35 @@ TEST_F(Sweep, AParameterStudyRunsEveryValueAndIsPlotted) {
   const fs::path bad = put("bad-study.json", R"({"name": "b", "worlds": [")" + world("case-1b") + R"("], "agents": [1],
     "algorithms": {"1": ["q"]}, "vary": {"alpha": [0.1, 7]}})");
   expect_bad_input("sweep " + quoted(bad.string()), {"vary.alpha[1]", "alpha"});
+}
+
+TEST_F(Sweep, StaticCasesAreDrivenByRobotsAndGoalBandsReportedPerCell) {
+  const fs::path file = put("twin.json", R"({"name": "twin", "worlds": [")" + world("case-1a") + R"(", ")" + world("case-3a") + R"("],
+    "agents": [1], "algorithms": {"1": ["q"]}, "parameters": {"runs": 2, "attempts": 300, "max_steps": 400, "seed": 3},
+    "physical_twin": {"rollouts": 2}})");
+  const fs::path out = dir_ / "t";
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --quiet --out " + quoted(out.string())).status, 0);
+  // the static case has its twin, the moving-goal case none
+  const fs::path twin = out / "jobs" / "case-1a-1a-q" / "validation.json";
+  ASSERT_TRUE(fs::is_regular_file(twin));
+  EXPECT_TRUE(fs::is_regular_file(out / "jobs" / "case-1a-1a-q" / "poses.csv"));
+  EXPECT_FALSE(fs::exists(out / "jobs" / "case-3a-1a-q" / "validation.json"));
+  // the twin retrains runs 0 and 1 with the job's seeds: its cell-model makespan is the job's
+  const json v = json::parse(read_file(twin)), s = json::parse(read_file(out / "jobs" / "case-1a-1a-q" / "summary.json"));
+  EXPECT_EQ(v["rollouts"], 2);
+  EXPECT_DOUBLE_EQ(v["grid_steps_mean"].get<double>(), s["algorithms"]["q"]["greedy_length_mean"].get<double>());
+  // a goal band: one greedy evaluation per band cell (20 in case III(a)); a fixed goal none
+  const json band = json::parse(read_file(out / "jobs" / "case-3a-1a-q" / "summary.json"));
+  ASSERT_EQ(band["algorithms"]["q"]["greedy_by_goal"].size(), 20u);
+  EXPECT_EQ(band["algorithms"]["q"]["greedy_by_goal"][0]["goal"], json::parse("[0, 8]"));
+  EXPECT_FALSE(s["algorithms"]["q"].contains("greedy_by_goal"));
+  const fs::path claims = put("none.json", R"({"claims": []})");
+  ASSERT_EQ(run("report " + quoted(out.string()) + " --claims " + quoted(claims.string())).status, 0);
+  const std::string md = read_file(out / "REPORT.md");
+  EXPECT_THAT(md, HasSubstr("## Physical twin (static cases)"));
+  EXPECT_THAT(md, HasSubstr("| case-1a | 1 | q | 2 | "));
+  EXPECT_THAT(md, HasSubstr("## Goal bands: per goal cell"));
+  // the optimum to (0, 8) from (0, 0) in III(a) is 8 steps straight up (BFS by hand)
+  EXPECT_THAT(md, HasSubstr("| (0, 8) | 8 |"));
+  EXPECT_THAT(md, HasSubstr("Optimal makespan over the band: 8 to 18 steps"));
 }

@@ -69,3 +69,26 @@ TEST(Report, HasEverySectionAndOneRowPerClaim) {
   EXPECT_NE(md.find("| every method reaches 18 steps | ch. 6 | case-1a 1a: q 18.00 sarsa 18.50 | **not reproduced** | loops |"), std::string::npos) << md;
   EXPECT_NE(md.find("| sarsa in the fewest attempts | ch. 6 | case-1a 1a: q 900.00 sarsa 700.00 | **reproduced** |  |"), std::string::npos) << md;
 }
+
+TEST(Report, GoalBandAndPhysicalTwinSectionsAndTheirMetrics) {
+  std::vector<JobSummary> jobs = {job("case-3a", 1, "q", 30.0, 900), job("case-1a", 1, "q", 18.0, 700)};
+  jobs[0].goals = {{0, 8, 8, 8.0, 1.0}, {9, 9, 18, 5000.0, 0.0}};
+  jobs[1].twin = TwinResult{10, 0.9, 18.5, 18.0, 0.2, 0.995};
+  const std::string md = report_markdown("t", jobs, {});
+  EXPECT_NE(md.find("Optimal makespan over the band: 8 to 18 steps"), std::string::npos) << md;
+  EXPECT_NE(md.find("| (0, 8) | 8 | 8.0 (100 %) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| (9, 9) | 18 | 5000.0 (0 %) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| case-1a | 1 | q | 10 | 90 % | 18.0 | 18.5 | 0.20 | 99.5 % |"), std::string::npos) << md;
+  // the twin's numbers are claim metrics; a job without a twin cannot be compared
+  Claim twin = optimal_claim();
+  twin.algorithms = {"q"}, twin.metric = "twin_success_rate", twin.test = ClaimTest::at_least, twin.threshold = 1.0;
+  jobs[0].world = "case-3b";  // only the case-1a job is left for the claim
+  EXPECT_EQ(evaluate_claim(twin, jobs).verdict, Verdict::not_reproduced);
+  jobs[1].twin->success_rate = 1.0;
+  EXPECT_EQ(evaluate_claim(twin, jobs).verdict, Verdict::reproduced);
+  jobs[1].twin.reset();
+  EXPECT_EQ(evaluate_claim(twin, jobs).verdict, Verdict::not_comparable);
+  // without bands or twins, neither section
+  const std::string plain = report_markdown("t", jobs, {});
+  EXPECT_EQ(plain.find("## Physical twin"), std::string::npos);
+}

@@ -44,7 +44,30 @@ TEST(SweepSpec, TheSensitivityStudyVariesOneParameterAtATime) {
   }
 }
 
-TEST(SweepSpec, TheShippedClaimsParse) {
+TEST(SweepSpec, TheThesisMatrixDrivesItsStaticCasesWithRobots) {
+  const SweepSpec spec = load_sweep(kExperiments + "thesis.json");
+  EXPECT_GT(spec.twin_rollouts, 0);
+  // the static cases are I(a)-I(c): 3 x 16 jobs; no job of a moving case
+  int twins = 0;
+  for (const SweepJob& j : sweep_jobs(spec)) {
+    twins += has_twin(spec, j);
+    if (has_twin(spec, j)) {
+      EXPECT_TRUE(j.id.starts_with("case-1")) << j.id;
+    }
+  }
+  EXPECT_EQ(twins, 3 * 16);
+}
+
+TEST(SweepSpec, TheShippedClaimsSpeakOfJobsTheThesisMatrixHas) {
   const std::vector<Claim> claims = load_claims(kExperiments + "claims.json");
-  EXPECT_GE(claims.size(), 3u);
+  EXPECT_GE(claims.size(), 30u);
+  const SweepSpec spec = load_sweep(kExperiments + "thesis.json");
+  std::set<std::string> ids;
+  for (const SweepJob& j : sweep_jobs(spec)) ids.insert(j.id);
+  // a claim naming a job the sweep never runs would read "not comparable" for ever
+  for (const Claim& c : claims)
+    for (const std::string& w : c.worlds)
+      for (int n : c.agents)
+        for (const std::string& a : c.algorithms)
+          EXPECT_TRUE(ids.count(w + "-" + std::to_string(n) + "a-" + a)) << c.id << ": " << w << " " << n << " " << a;
 }

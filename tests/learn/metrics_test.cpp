@@ -54,6 +54,12 @@ TEST(Metrics, SummaryCountsOptimalPairs) {
   EXPECT_DOUBLE_EQ(s.greedy_length_mean, (18 + 20 + 18 + 25) / 4.0);
   EXPECT_DOUBLE_EQ(s.optimal_fraction, 3.0 / 4.0);
   EXPECT_DOUBLE_EQ(s.first_attempt_mean, 35.0);
+  // per goal cell: (18, 18) both optimal; (20, 25) one of two
+  ASSERT_EQ(s.per_goal.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.per_goal[0].length_mean, 18.0);
+  EXPECT_DOUBLE_EQ(s.per_goal[0].optimal_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(s.per_goal[1].length_mean, 22.5);
+  EXPECT_DOUBLE_EQ(s.per_goal[1].optimal_fraction, 0.5);
 }
 
 TEST(Metrics, CohesionIsTheStepWeightedMeanOverRuns) {
