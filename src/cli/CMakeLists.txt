@@ -5,6 +5,7 @@ add_library(swarmnav_cli
   export_command.cpp
   figures_output.cpp
   inputs.cpp
+  interrupt.cpp
   render_command.cpp
   report_command.cpp
   run_command.cpp

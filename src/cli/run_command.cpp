@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/figures_output.hpp"
 #include "cli/inputs.hpp"
+#include "cli/interrupt.hpp"
 #include "experiment/experiment.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
@@ -60,7 +61,14 @@ int run(const RunOptions& o) {
   prepare_output_dir(dir, "--out", kResultFiles);
   if (o.render) prepare_output_dir(dir + "/renders", "--out");
 
-  const ResultsDoc doc = run_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
+  // SIGINT or SIGTERM: the runs unwind between attempts and nothing is written
+  const SignalStop stop;
+  ResultsDoc doc;
+  try {
+    doc = run_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every, stop.flag()});
+  } catch (const Interrupted&) {
+    return stop.report("nothing was written to " + dir + "; run the same command again to start over");
+  }
   write_results(dir, doc);
   if (!o.quiet) print_table(doc, dir);
   if (o.render) {

@@ -3,11 +3,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "experiment/parallel.hpp"
 #include "experiment/sweep.hpp"
 
@@ -19,10 +19,6 @@ struct SweepOptionsCli {
   int threads = 0;
   bool quiet = false;
 };
-
-// SIGINT asks the sweep to start no new job; the one process-wide flag a signal can reach
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true); }
 
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
@@ -63,20 +59,17 @@ class ProgressBar {
 int sweep(const SweepOptionsCli& o) {
   const SweepSpec spec = load_sweep(o.spec);
   const std::string dir = o.out.empty() ? "results/" + spec.name : o.out;
-  interrupted.store(false);
-  std::signal(SIGINT, on_interrupt);
+  // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay
+  const SignalStop stop;
   auto bar = std::make_shared<ProgressBar>();
-  SweepOptions options{o.threads, &interrupted, nullptr};
+  SweepOptions options{o.threads, stop.flag(), nullptr};
   if (!o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };
   const auto t0 = std::chrono::steady_clock::now();
   const SweepOutcome r = run_sweep(spec, dir, "--out", options);
-  std::signal(SIGINT, SIG_DFL);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (r.stopped) {
-    std::fprintf(stderr, "\ninterrupted: %d of %d jobs finished (%d in this start); run the same command again to resume\n",
-                 r.ran + r.skipped, r.total, r.ran);
-    return 130;
-  }
+  if (r.stopped)
+    return stop.report(std::to_string(r.ran + r.skipped) + " of " + std::to_string(r.total) + " jobs finished (" +
+                       std::to_string(r.ran) + " in this start); run the same command again to resume");
   if (!o.quiet)
     std::printf("%s: %d jobs (%d run now, %d finished before) in %s on %d threads; results: %s/jobs/\n", spec.name.c_str(), r.total,
                 r.ran, r.skipped, clock_text(seconds).c_str(), resolve_threads(o.threads), dir.c_str());

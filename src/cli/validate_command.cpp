@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/figures_output.hpp"
 #include "cli/inputs.hpp"
+#include "cli/interrupt.hpp"
 #include "io/robot_json.hpp"
 #include "experiment/validation.hpp"
 #include "io/atomic_file.hpp"
@@ -27,7 +28,13 @@ int validate(const ValidateOptions& o) {
   check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
   prepare_output_dir(dir, "--out", kValidationFiles);
   if (o.render) prepare_output_dir(dir + "/renders", "--out");
-  const ValidationReport r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads);
+  const SignalStop stop;
+  ValidationReport r;
+  try {
+    r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads, stop.flag());
+  } catch (const Interrupted&) {
+    return stop.report("nothing was written to " + dir + "; run the same command again to start over");
+  }
   write_validation(dir, in.world, params, r);
   std::vector<Figure> figures;
   if (o.render) {

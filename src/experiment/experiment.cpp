@@ -34,16 +34,16 @@ void train_and_evaluate(Env& env, const GridModel& model, const AlgorithmDef& al
   const auto run_index = static_cast<std::uint64_t>(run);
   if (algo.joint == JointLearner::foe_q) {
     FoeQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log);
+    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop);
     trainer.evaluate(env, plan.max_steps, log);
     release_solver_thread_state();  // the worker thread may end with this job
   } else if (algo.joint == JointLearner::friend_q) {
     FriendQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log);
+    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop);
     evaluate_policy(env, trainer.policy(), plan.max_steps, log);
   } else {
     Trainer<Env> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0);
+    trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0, record.stop);
     greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
   }
 }
@@ -64,6 +64,7 @@ RunLog run_on_physics(const WorldDef& world, const GridModel& model, const Robot
   const auto t0 = Clock::now();
   physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run), {},
                           params.plan.noise);
+  env.set_stop(record.stop);  // a physical attempt can take minutes: polled every primitive
   RunLog log;
   train_and_evaluate(env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);

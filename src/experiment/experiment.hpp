@@ -8,6 +8,7 @@
 
 #include "core/grid_model.hpp"
 #include "core/robot_def.hpp"
+#include "core/stop.hpp"
 #include "core/transition_model.hpp"
 #include "core/world_def.hpp"
 #include "io/results.hpp"
@@ -17,9 +18,11 @@
 
 namespace swarmnav {
 
-// what to record beyond the curves (outputs only: results do not depend on it)
+// what to record beyond the curves, and when to give up (results do not depend on either)
 struct RecordOptions {
-  int pheromone_every = 0;  // Phe-* algorithms: run 0's field after every k-th attempt (0: never)
+  int pheromone_every = 0;         // Phe-* algorithms: run 0's field after every k-th attempt (0: never)
+  const StopFlag* stop = nullptr;  // set: the runs unwind with Interrupted (between attempts, or
+                                   // between primitives on the robots)
 };
 
 // one run of one algorithm on the cell model: training, then the greedy evaluation

@@ -102,17 +102,24 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
     if (options.stop && options.stop->load()) return;
     const SweepJob& job = jobs[todo[t]];
     const ExperimentParams params = job_params(spec, job);
-    const ResultsDoc doc = run_experiment(spec.worlds[job.world], spec.world_files[job.world], params, 1);
-    // staged whole, then renamed into place: a job exists complete or not at all
+    // staged whole, then renamed into place: a job exists complete or not at all; a stop
+    // abandons the job where it is (the next start runs it again)
     const fs::path staging = root / (".staging-" + job.id);
-    fs::remove_all(staging);
-    fs::create_directories(staging);
-    write_results(staging.string(), doc);
-    // the physical twin: the first runs' final policies (the same seeds) driven by robots
-    if (has_twin(spec, job)) {
-      const WorldDef& world = spec.worlds[job.world];
-      const ValidationReport twin = validate_on_robots(world, spec.world_files[job.world], params, spec.twin_rollouts, 1);
-      write_validation(staging.string(), world, params, twin);
+    try {
+      const ResultsDoc doc = run_experiment(spec.worlds[job.world], spec.world_files[job.world], params, 1, {0, options.stop});
+      fs::remove_all(staging);
+      fs::create_directories(staging);
+      write_results(staging.string(), doc);
+      // the physical twin: the first runs' final policies (the same seeds) driven by robots
+      if (has_twin(spec, job)) {
+        const WorldDef& world = spec.worlds[job.world];
+        const ValidationReport twin =
+            validate_on_robots(world, spec.world_files[job.world], params, spec.twin_rollouts, 1, options.stop);
+        write_validation(staging.string(), world, params, twin);
+      }
+    } catch (const Interrupted&) {
+      fs::remove_all(staging);
+      return;
     }
     fs::rename(staging, root / job.id);
     const std::lock_guard<std::mutex> guard(lock);

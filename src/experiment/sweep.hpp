@@ -36,7 +36,7 @@ struct SweepProgress {
 
 struct SweepOptions {
   int threads = 0;                                   // 0: every core
-  const std::atomic<bool>* stop = nullptr;           // set: no new job starts (SIGINT)
+  const std::atomic<bool>* stop = nullptr;           // set: running jobs are abandoned, no new one starts
   std::function<void(const SweepProgress&)> progress;  // after every job, from a worker
 };
 

@@ -36,7 +36,8 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
 }
 
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
-                                    const ExperimentParams& params, int rollouts, int threads) {
+                                    const ExperimentParams& params, int rollouts, int threads,
+                                    const StopFlag* stop) {
   check_validation(world, world_source, params, rollouts, threads);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
@@ -52,11 +53,12 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     GridEnv grid(model, plan.agents, plan.seed, run);
     Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run);
     RunLog log;
-    trainer.train(grid, plan.attempts, plan.max_steps, log);
+    trainer.train(grid, plan.attempts, plan.max_steps, log, 0, stop);
     Rollout& r = results[k];
     r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps);
     physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
     env.record_trace(true);
+    env.set_stop(stop);
     r.robots = greedy_walk(env, TablePolicy{trainer.tables()}, model.goal_cells.front(), plan.max_steps);
     r.stats = env.stats();
     r.sim_seconds = env.sim_time();

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/stop.hpp"
 #include "core/world_def.hpp"
 #include "io/validation.hpp"
 #include "learn/params.hpp"
@@ -15,7 +16,9 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
                       int rollouts, int threads);
 
 // check_validation, then the rollouts
+// (with `stop` set the rollouts unwind with Interrupted)
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
-                                    const ExperimentParams& params, int rollouts, int threads);
+                                    const ExperimentParams& params, int rollouts, int threads,
+                                    const StopFlag* stop = nullptr);
 
 }  // namespace swarmnav

@@ -91,8 +91,8 @@ class FriendQTrainer {
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
 
-  void train(Env& env, int attempts, int max_steps, RunLog& log) {
-    run_attempts(*this, env, 2, attempts, max_steps, log);
+  void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr) {
+    run_attempts(*this, env, 2, attempts, max_steps, log, stop);
     for (const JointTable& t : tables_)
       for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
   }

@@ -64,8 +64,8 @@ class Trainer {
 
   // a whole run: `attempts` attempts with learning carried over; with `field_every` > 0 and
   // a pheromone field, the field is recorded after every field_every-th attempt
-  void train(Env& env, int attempts, int max_steps, RunLog& log, int field_every = 0) {
-    run_attempts(*this, env, static_cast<int>(tables_.size()), attempts, max_steps, log, [&](int k) {
+  void train(Env& env, int attempts, int max_steps, RunLog& log, int field_every = 0, const StopFlag* stop = nullptr) {
+    run_attempts(*this, env, static_cast<int>(tables_.size()), attempts, max_steps, log, stop, [&](int k) {
       if (field_ && field_every > 0 && (k + 1) % field_every == 0) log.pheromone.push_back({k + 1, field_->levels()});
     });
     for (const QTable& t : tables_)

@@ -85,6 +85,7 @@ void PhysicsEnv::reset_frozen(int goal_cell) {
 }
 
 void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
+  throw_if_stopped(stop_);
   const int n = agent_count();
   std::vector<std::uint8_t> active(n, 0), hit(n, 0), done(n, 1);
   std::vector<int> from(n), predicted(n);

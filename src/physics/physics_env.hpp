@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/stop.hpp"
 #include "core/grid_env.hpp"
 #include "core/robot_def.hpp"
 #include "physics/arena.hpp"
@@ -77,6 +78,8 @@ class PhysicsEnv {
   // record every robot's pose after every step
   void record_trace(bool on) { recording_ = on; }
   const std::vector<TracePoint>& trace() const { return trace_; }
+  // set: step() throws Interrupted before its primitive (a physical attempt can take minutes)
+  void set_stop(const StopFlag* stop) { stop_ = stop; }
 
  private:
   Pose slot_pose(int agent, int cell, double heading) const;
@@ -94,6 +97,7 @@ class PhysicsEnv {
   PhysicsStats stats_;
   bool recording_ = false;
   std::vector<TracePoint> trace_;
+  const StopFlag* stop_ = nullptr;
 };
 
 }  // namespace swarmnav::physics
