@@ -11,6 +11,9 @@ endif()
 option(SWARMNAV_WERROR "treat warnings as errors" OFF)
 option(SWARMNAV_BUILD_TESTS "build the GoogleTest suite" ON)
 option(SWARMNAV_BUILD_BENCH "build the Google Benchmark programs" ON)
+set(SWARMNAV_SANITIZE "" CACHE STRING "instrument every target: address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE SWARMNAV_SANITIZE PROPERTY STRINGS "" address thread)
+option(SWARMNAV_FUZZ "build the libFuzzer targets (clang only; tests/fuzz)" OFF)
 
 # every dependency of the project is found here, once (DESIGN §2)
 include(cmake/dependencies.cmake)
@@ -18,6 +21,9 @@ include(cmake/dependencies.cmake)
 # the same bytes on every machine: no fused multiply-add contraction (-march or aarch64 would
 # otherwise fuse a + b*c differently and break exact ties between Q values)
 add_compile_options(-ffp-contract=off)
+
+# sanitizers for the whole build (scripts/test --sanitize); suppressions in tests/sanitizers/
+include(cmake/sanitizers.cmake)
 
 # warnings for our own targets only
 add_library(swarmnav_warnings INTERFACE)
@@ -40,4 +46,7 @@ if(SWARMNAV_BUILD_TESTS)
 endif()
 if(SWARMNAV_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SWARMNAV_FUZZ OR SWARMNAV_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -56,6 +56,7 @@ swarmnav_test(experiment_tests
   experiment/sweep_test.cpp)
 swarmnav_test(cli_tests
   cli/cli_test.cpp
+  cli/hostile_input_test.cpp
   cli/interrupt_test.cpp
   cli/sweep_test.cpp)
 add_dependencies(cli_tests swarmnav)

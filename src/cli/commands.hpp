@@ -10,6 +10,7 @@ namespace swarmnav::cli {
 inline constexpr int kOk = 0;
 inline constexpr int kInternalError = 1;
 inline constexpr int kBadInput = 2;
+inline constexpr int kNumericalFailure = 3;  // a guard caught a NaN or an infinity
 
 // registers the subcommand on `app`; `action` is set to the code to run when it is chosen
 using Action = std::function<int()>;

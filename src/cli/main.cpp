@@ -1,9 +1,11 @@
-// swarmnav: the command line. Exit status 0 ok, 2 bad input, 1 internal failure.
+// swarmnav: the command line. Exit status 0 ok, 2 bad input, 3 a numerical failure (a NaN or
+// an infinity the guards caught), 1 any other internal failure; 130/143 after SIGINT/SIGTERM.
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "core/numerical_error.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -38,6 +40,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return cli::kBadInput;
+  } catch (const NumericalError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return cli::kNumericalFailure;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << '\n';
     return cli::kInternalError;

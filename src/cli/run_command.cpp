@@ -59,6 +59,7 @@ int run(const RunOptions& o) {
   check_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
   const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
   prepare_output_dir(dir, "--out", kResultFiles);
+  refuse_another_run(dir, "--out", world, source, set.params);
   if (o.render) prepare_output_dir(dir + "/renders", "--out");
 
   // SIGINT or SIGTERM: the runs unwind between attempts and nothing is written

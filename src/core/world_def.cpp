@@ -52,6 +52,14 @@ std::optional<FieldError> check_obstacles(const WorldDef& w, const CellSet& goal
 
 // moving obstacles: a region inside the grid that holds a free start cell
 std::optional<FieldError> check_moving(const WorldDef& w, const CellSet& goals, const CellSet& fixed) {
+  // the model keeps a move table per mover over the whole grid: refuse before it is allocated
+  const auto mover_cells = static_cast<std::uint64_t>(w.moving_obstacles.size()) * static_cast<std::uint64_t>(w.size) *
+                           static_cast<std::uint64_t>(w.size);
+  if (mover_cells > kMaxMoverCells)
+    return FieldError{"moving_obstacles", std::to_string(w.moving_obstacles.size()) + " moving obstacles on " +
+                                              std::to_string(w.size) + "x" + std::to_string(w.size) +
+                                              " cells exceed the limit of " + std::to_string(kMaxMoverCells) +
+                                              " (moving obstacles × size²)"};
   CellSet starts;
   for (std::size_t i = 0; i < w.moving_obstacles.size(); ++i) {
     const MovingObstacleDef& m = w.moving_obstacles[i];

@@ -1,6 +1,7 @@
 // WorldDef: the plain, validated description of a cell world (DESIGN §1, §3)
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@ namespace swarmnav {
 
 inline constexpr int kMinGridSize = 2;
 inline constexpr int kMaxGridSize = 1000;
+// moving obstacles × cells: each mover's move table covers the grid (512 MiB at the limit)
+inline constexpr std::uint64_t kMaxMoverCells = 1ULL << 25;
 inline constexpr double kMaxReward = 1e6;  // |reward| bound: Q values stay far from overflow
 
 // a moving obstacle glides between 4-neighbours inside its region

@@ -120,6 +120,9 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
     } catch (const Interrupted&) {
       fs::remove_all(staging);
       return;
+    } catch (...) {
+      fs::remove_all(staging);  // a failed job leaves nothing behind either
+      throw;
     }
     fs::rename(staging, root / job.id);
     const std::lock_guard<std::mutex> guard(lock);

@@ -61,6 +61,11 @@ json parse(std::string_view text, const std::string& source) {
     const bool truncated = at >= text.size() || why.find("end of input") != std::string::npos;
     throw InputError(source, "", "line " + std::to_string(line) + ", column " + std::to_string(column) + ": not valid JSON" +
                                      (truncated ? " (truncated?)" : "") + ": " + why);
+  } catch (const json::exception& e) {
+    // the rest are refusals of valid syntax, such as a number beyond double ("1e400")
+    std::string why = e.what();
+    if (const auto p = why.find("] "); why.rfind("[json.exception", 0) == 0 && p != std::string::npos) why = why.substr(p + 2);
+    throw InputError(source, "", "not valid JSON: " + printable(why));
   }
 }
 

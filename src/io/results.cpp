@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/json_reader.hpp"
 #include "io/spec_json.hpp"
 
 namespace swarmnav {
@@ -165,6 +168,40 @@ void write_results(const std::string& dir, const ResultsDoc& doc) {
   // one must not leave that run's agent curves beside its own
   if (doc.params->plan.agents == 1) std::remove((dir + "/agent_curves.csv").c_str());
   if (!fields) std::remove((dir + "/pheromone.csv").c_str());
+}
+
+}  // namespace swarmnav
+
+namespace swarmnav {
+
+void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
+                        const std::string& world_source, const ExperimentParams& params) {
+  const std::string path = dir + "/summary.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return;
+  const std::string hint = "; remove it or choose another " + flag;
+  nlohmann::json old;
+  try {
+    old = json_read::parse(json_read::read_text(path), path);
+  } catch (const InputError&) {
+    throw InputError(flag, "", "'" + path + "' is not a swarmnav summary" + hint);
+  }
+  if (!old.is_object() || !old.contains("world") || !old.contains("parameters") || !old["world"].is_object())
+    throw InputError(flag, "", "'" + path + "' is not a swarmnav summary" + hint);
+  // the first difference names what makes it another run
+  const auto differs = [&](const std::string& key, const nlohmann::json& there, const nlohmann::json& here) {
+    throw InputError(flag, "", "'" + dir + "' holds another run (" + key + " " + there.dump() + " there, " + here.dump() +
+                                   " here)" + hint);
+  };
+  const nlohmann::json& w = old["world"];
+  if (w.value("name", nlohmann::json()) != nlohmann::json(world.name)) differs("world", w.value("name", nlohmann::json()), world.name);
+  if (w.value("source", nlohmann::json()) != nlohmann::json(world_source))
+    differs("world file", w.value("source", nlohmann::json()), world_source);
+  const nlohmann::json now = nlohmann::json::parse(params_to_json(params).dump());
+  const nlohmann::json& then = old["parameters"];
+  for (auto it = now.begin(); it != now.end(); ++it)
+    if (!then.is_object() || !then.contains(it.key()) || then[it.key()] != it.value())
+      differs(it.key(), then.is_object() ? then.value(it.key(), nlohmann::json()) : nlohmann::json(), it.value());
 }
 
 }  // namespace swarmnav

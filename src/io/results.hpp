@@ -46,6 +46,11 @@ std::string timing_json(const ResultsDoc& doc);
 // summary.json last
 void write_results(const std::string& dir, const ResultsDoc& doc);
 
+// InputError naming `flag` when `dir` holds the summary of another run (another world or
+// other parameters): results of two runs never mix in one folder; the same run may be redone
+void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
+                        const std::string& world_source, const ExperimentParams& params);
+
 // the names write_results may write
 inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "pheromone.csv", "paths.csv",
                                                   "timing.json", "summary.json"};

@@ -4,6 +4,7 @@
 
 #include "io/json_reader.hpp"
 #include "io/world_json.hpp"
+#include "learn/algorithm.hpp"
 
 namespace swarmnav {
 
@@ -48,7 +49,12 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   for (int n : spec.agents) {
     const Field list = algos.required(std::to_string(n));
     if (array(list).empty()) list.fail("must name at least one algorithm");
-    for (std::size_t i = 0; i < list.value.size(); ++i) spec.algorithms[n].push_back(string(list.at(i)));
+    for (std::size_t i = 0; i < list.value.size(); ++i) {
+      // a name unknown, or unfit for this agent count, is refused here, where the file names it
+      spec.algorithms[n].push_back(string(list.at(i)));
+      std::vector<const AlgorithmDef*> resolved;
+      if (auto e = resolve_algorithms(spec.algorithms[n].back(), n, resolved)) list.at(i).fail(e->message);
+    }
   }
   algos.finish();
   if (o.has("parameters")) {

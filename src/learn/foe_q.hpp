@@ -15,6 +15,7 @@
 
 #include "core/grid_env.hpp"
 #include "core/rng.hpp"
+#include "core/numerical_error.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/attempt_loop.hpp"
 #include "learn/exploration.hpp"
@@ -79,7 +80,9 @@ class FoeQTrainer {
       if (out[0].arrived) lengths[0] = env.steps();
       else target += params_.gamma * games_.at(env.cell(0), env.cell(1), !env.searching(1)).value;
       double& q = table_.row(s0, s1)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])];
-      q += params_.alpha * (target - q);
+      const double updated = q + params_.alpha * (target - q);
+      require_finite(updated, [&] { return joint_failure("Foe-Q", 0, index, env.steps(), updated); });
+      q = updated;
       games_.touch(s0, s1);
     }
     return env.searching(0) ? max_steps : env.steps();

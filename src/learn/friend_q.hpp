@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/grid_env.hpp"
 #include "core/rng.hpp"
+#include "core/numerical_error.hpp"
 #include "learn/attempt_loop.hpp"
 #include "learn/exploration.hpp"
 #include "learn/params.hpp"
@@ -20,6 +22,12 @@
 namespace swarmnav {
 
 inline constexpr int kJointActions = kActionCount * kActionCount;
+
+// where a joint Q value went non-finite, for NumericalError
+inline std::string joint_failure(const char* algo, int agent, int attempt, int step, double value) {
+  return std::string(algo) + ", agent " + std::to_string(agent) + ", attempt " + std::to_string(attempt) + ", step " +
+         std::to_string(step) + ": a joint Q value became " + number_text(value);
+}
 
 // one agent's table over joint states and joint actions: [(s0 * S + s1) * 16 + a0 * 4 + a1]
 struct JointTable {
@@ -83,7 +91,9 @@ class FriendQTrainer {
         if (out[i].arrived) lengths[i] = env.steps();
         else target += params_.gamma * max_joint(tables_[i].row(next[0], next[1]), after);
         double& q = tables_[i].row(s[0], s[1])[a];
-        q += params_.alpha * (target - q);
+        const double updated = q + params_.alpha * (target - q);
+        require_finite(updated, [&] { return joint_failure("Friend-Q", i, index, env.steps(), updated); });
+        q = updated;
       }
       s[0] = next[0];
       s[1] = next[1];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace swarmnav {
 
@@ -26,11 +27,18 @@ std::optional<FieldError> count_in(const char* name, long long value, long long 
   return std::nullopt;
 }
 
+// "0.5", "1e+09", "nan": short and exact enough for a message
+std::string shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::optional<FieldError> real_in(const char* name, double value, double lo, double hi, bool open_hi = false) {
   const bool ok = std::isfinite(value) && value >= lo && (open_hi ? value < hi : value <= hi);
   if (!ok)
-    return FieldError{name, "must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + (open_hi ? ")" : "]") +
-                                " (got " + std::to_string(value) + ")"};
+    return FieldError{name, "must be a finite number in [" + shown(lo) + ", " + shown(hi) + (open_hi ? ")" : "]") +
+                                " (got " + shown(value) + ")"};
   return std::nullopt;
 }
 

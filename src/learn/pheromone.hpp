@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/cell.hpp"
+#include "core/numerical_error.hpp"
 
 namespace swarmnav {
 
@@ -26,6 +28,8 @@ class PheromoneField {
   void clear();
   // aggregation capped at saturation
   void deposit(int cell, double amount) {
+    // the field is capped and its step is a weighted mean, so a finite deposit keeps it finite
+    require_finite(amount, [&] { return "pheromone deposit on cell " + std::to_string(cell) + " is " + number_text(amount); });
     float& p = level_[padded(cell)];
     const float v = p + static_cast<float>(amount);
     p = v > max_ ? max_ : v;

@@ -1,5 +1,9 @@
 #include "learn/swarm.hpp"
 
+#include <string>
+
+#include "core/numerical_error.hpp"
+
 namespace swarmnav {
 
 SwarmParams literature_swarm() {
@@ -22,6 +26,7 @@ Swarm::Swarm(int agents, int states, const SwarmParams& params)
 
 void Swarm::exchange(std::span<QTable> tables, std::span<const double> scores, std::span<Rng> rngs) {
   const int n = static_cast<int>(tables.size());
+  ++exchanges_;
   // personal bests, then the global best; a tie refreshes a best with the newer table, so the
   // global best looks only at the personal bests this exchange renewed (the global score is
   // never below an older one)
@@ -47,8 +52,17 @@ void Swarm::exchange(std::span<QTable> tables, std::span<const double> scores, s
     if (params_.draw == SwarmDraw::per_exchange) r1 = rngs[i].uniform01(), r2 = rngs[i].uniform01();
     for (std::size_t k = 0; k < q.size(); ++k) {
       if (params_.draw == SwarmDraw::per_entry) r1 = rngs[i].uniform01(), r2 = rngs[i].uniform01();
-      v[k] = params_.w * v[k] + params_.c1 * r1 * (p[k] - q[k]) + params_.c2 * r2 * (g[k] - q[k]);
-      q[k] += v[k];
+      const double vk = params_.w * v[k] + params_.c1 * r1 * (p[k] - q[k]) + params_.c2 * r2 * (g[k] - q[k]);
+      const double qk = q[k] + vk;
+      // |W| > 1 or large C1, C2 can make the velocities diverge: stop before a NaN is stored
+      require_finite(qk, [&] {
+        return "swarm exchange " + std::to_string(exchanges_) + ", agent " + std::to_string(i) + ": Q(state " +
+               std::to_string(k / kActionCount) + ", " + std::string(action_name(static_cast<Action>(k % kActionCount))) +
+               ") became " + number_text(qk) + " (velocity " + number_text(vk) +
+               "; swarm_w, swarm_c1 and swarm_c2 let the velocities diverge)";
+      });
+      v[k] = vk;
+      q[k] = qk;
     }
   }
 }

@@ -52,6 +52,7 @@ class Swarm {
   std::vector<double> personal_score_;
   QTable global_;
   double global_score_ = -std::numeric_limits<double>::infinity();
+  int exchanges_ = 0;  // exchanges so far, for NumericalError
 };
 
 }  // namespace swarmnav

@@ -10,10 +10,13 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/grid_env.hpp"
+#include "core/numerical_error.hpp"
 #include "core/rng.hpp"
+#include "core/world_def.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/attempt_loop.hpp"
 #include "learn/evaluate.hpp"
@@ -148,7 +151,10 @@ class Trainer {
           boot = bootstrap<target, phe>(t, o.cell, next, xi);
         }
         const int k = state_[i] * kActionCount + static_cast<int>(action_[i]);
-        t.q[k] += rate(t, k) * (o.reward + gamma * boot - t.q[k]);
+        // checked before it is stored: a NaN or an infinity never enters the table
+        const double updated = t.q[k] + rate(t, k) * (o.reward + gamma * boot - t.q[k]);
+        require_finite(updated, [&] { return q_failure(env, i, index, state_[i], action_[i], updated); });
+        t.q[k] = updated;
         if constexpr (target == TdTarget::sarsa) action_[i] = next;
         if constexpr (phe) entered_[i] = o.cell != state_[i];
         state_[i] = o.cell;
@@ -162,6 +168,15 @@ class Trainer {
       }
     }
     return env.searching_count() == 0 ? env.steps() : max_steps;
+  }
+
+  // where a Q value went non-finite, for NumericalError
+  std::string q_failure(const Env& env, int agent, int attempt, int state, Action a, double value) const {
+    std::string m(algo_.name);
+    m += ", agent " + std::to_string(agent) + ", attempt " + std::to_string(attempt) + ", step ";
+    m += std::to_string(env.steps()) + ": Q(" + to_string(env.model().grid.cell(state)) + ", ";
+    m += std::string(action_name(a)) + ") became " + number_text(value);
+    return m;
   }
 
   // phi_s on the cell entered; on arrival phi_n along the loop-free path home, at once

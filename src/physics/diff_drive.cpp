@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/numerical_error.hpp"
 
 namespace swarmnav::physics {
 
@@ -149,6 +152,48 @@ double DiffDriveRobot::speed() const {
 }
 
 double DiffDriveRobot::turn_rate() const { return chassis_->getAngularVelocity().z(); }
+
+namespace {
+bool finite(const btVector3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+std::string text(const btVector3& v) {
+  std::string t = "(";
+  t += number_text(v.x());
+  t += ", ";
+  t += number_text(v.y());
+  t += ", ";
+  t += number_text(v.z());
+  t += ")";
+  return t;
+}
+}  // namespace
+
+std::string DiffDriveRobot::non_finite_state() const {
+  // every body of the robot: a NaN in a wheel reaches the chassis through the hinge a step later
+  const btRigidBody* bodies[3] = {chassis_.get(), wheels_[0].get(), wheels_[1].get()};
+  const char* names[3] = {"chassis", "left wheel", "right wheel"};
+  for (int b = 0; b < 3; ++b) {
+    const btTransform& t = bodies[b]->getWorldTransform();
+    const btMatrix3x3& r = t.getBasis();  // the basis itself: a quaternion read from a NaN basis may look finite
+    const btVector3 v = bodies[b]->getLinearVelocity(), w = bodies[b]->getAngularVelocity();
+    std::string m = names[b];
+    if (!finite(t.getOrigin()) || !finite(r[0]) || !finite(r[1]) || !finite(r[2])) {
+      m += " pose: position ";
+      m += text(t.getOrigin());
+      m += ", heading ";
+      m += number_text(pose().heading);
+      return m;
+    }
+    if (!finite(v) || !finite(w)) {
+      m += " velocity: linear ";
+      m += text(v);
+      m += " m/s, angular ";
+      m += text(w);
+      m += " rad/s";
+      return m;
+    }
+  }
+  return {};
+}
 
 void DiffDriveRobot::wheel_speeds(double& left, double& right) const {
   // the axle in world coordinates is the chassis' local +y; a wheel rolling forward spins

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -48,6 +49,8 @@ class DiffDriveRobot {
   // the wheels' angular speeds relative to the chassis about the axle, rad/s, forward positive
   // (what wheel encoders measure)
   void wheel_speeds(double& left, double& right) const;
+  // "" while the pose and the velocities are finite, else what is not ("pose (nan, ...)")
+  std::string non_finite_state() const;
   const RobotDef& def() const { return def_; }
   bool owns(const void* body) const;
   // puts the robot at rest at `at` (a reset between attempts; never used inside a primitive);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/numerical_error.hpp"
 
 namespace swarmnav::physics {
 
@@ -86,6 +89,7 @@ void PhysicsEnv::reset_frozen(int goal_cell) {
 
 void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
   throw_if_stopped(stop_);
+  check_robots();  // a robot placed from outside (calibration, a client) is checked too
   const int n = agent_count();
   std::vector<std::uint8_t> active(n, 0), hit(n, 0), done(n, 1);
   std::vector<int> from(n), predicted(n);
@@ -153,7 +157,25 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
 void PhysicsEnv::advance() {
   arena_.step();
   ++stats_.physics_steps;
+  check_robots();
   for (auto& r : robots_) r->integrate_odometry(kStep);
+}
+
+void PhysicsEnv::check_robots() const {
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const std::string bad = robots_[i]->non_finite_state();
+    if (bad.empty()) continue;
+    // the engine's state is garbage from here on: stop, saying which robot and when
+    std::string m = "robot ";
+    m += std::to_string(i);
+    m += ", step ";
+    m += std::to_string(shadow_.steps());
+    m += " of the attempt (physics step ";
+    m += std::to_string(stats_.physics_steps);
+    m += "): ";
+    m += bad;
+    throw NumericalError(m);
+  }
 }
 
 void PhysicsEnv::glide_obstacles() {

@@ -83,6 +83,8 @@ class PhysicsEnv {
 
  private:
   Pose slot_pose(int agent, int cell, double heading) const;
+  // NumericalError naming the robot and the step if a pose or a velocity is not finite
+  void check_robots() const;
   void place_robots_at_start();
   void glide_obstacles();
   // one physics step, and every robot's odometry with it

@@ -422,19 +422,39 @@ TEST_F(Cli, DifferentSeedsGiveDifferentCurves) {
   EXPECT_NE(read_file(dir_ / "s7" / "curves.csv"), read_file(dir_ / "s8" / "curves.csv"));
 }
 
-TEST_F(Cli, ExistingOutDirectoryIsReused) {
-  // a second run into the same directory replaces the files whole
+TEST_F(Cli, TheSameRunMayBeRedoneButAnotherIsRefused) {
+  // the same command again replaces the files whole (same bytes); another run is refused
+  // before anything is written, naming what differs
   const fs::path out = dir_ / "res";
-  ASSERT_EQ(run("run --world " + quoted(world("case-1a")) + kSmallRun + " --seed 1 --out " + quoted(out.string())).status, 0);
-  ASSERT_EQ(run("run --world " + quoted(world("case-1a")) + kSmallRun + " --seed 2 --out " + quoted(out.string())).status, 0);
-  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
-  EXPECT_EQ(s.at("parameters").at("seed"), 2);
+  const std::string into = " --out " + quoted(out.string());
+  const std::string cmd = "run --world " + quoted(world("case-1a")) + kSmallRun;
+  ASSERT_EQ(run(cmd + " --seed 1" + into).status, 0);
+  const std::string curves = read_file(out / "curves.csv");
+  ASSERT_EQ(run(cmd + " --seed 1" + into).status, 0);
+  EXPECT_EQ(read_file(out / "curves.csv"), curves);
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.status, 2) << args;
+    EXPECT_EQ(o.err, "error: " + message + "\n") << args;
+  };
+  refused(cmd + " --seed 2" + into,
+          "--out: '" + out.string() + "' holds another run (seed 1 there, 2 here); remove it or choose another --out");
+  refused("run --world " + quoted(world("case-1b")) + kSmallRun + " --seed 1" + into,
+          "--out: '" + out.string() + "' holds another run (world \"case-1a\" there, \"case-1b\" here); remove it or choose another --out");
+  EXPECT_EQ(nlohmann::json::parse(read_file(out / "summary.json")).at("parameters").at("seed"), 1);
+  EXPECT_EQ(read_file(out / "curves.csv"), curves);
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(out)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
     ++files;
   }
   EXPECT_EQ(files, 4u);
+  // a summary.json that is not ours is not overwritten either
+  fs::create_directories(dir_ / "alien");
+  put("alien/summary.json", "{\"hello\": 1}");
+  refused(cmd + " --out " + quoted((dir_ / "alien").string()),
+          "--out: '" + (dir_ / "alien" / "summary.json").string() + "' is not a swarmnav summary; remove it or choose another --out");
+  EXPECT_EQ(read_file(dir_ / "alien" / "summary.json"), "{\"hello\": 1}");
 }
 
 TEST_F(Cli, AWorldWithItsOwnAgentsFixesTheirNumber) {

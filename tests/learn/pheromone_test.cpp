@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 using namespace swarmnav;
 
@@ -113,4 +115,26 @@ TEST(Pheromone, DiffusionIntoASaturatedCellIsCapped) {
   f.step();
   for (int i = 0; i < g.cell_count(); ++i) EXPECT_LE(f.level(i), 100.0);
   EXPECT_DOUBLE_EQ(f.level(g.index({1, 1})), 100.0);  // keeps 50, gets 4 x 12.5: 100, not more
+}
+
+TEST(Pheromone, ANonFiniteDepositIsRefusedAndTheFieldStaysFinite) {
+  const Grid grid{3};
+  const std::vector<std::uint8_t> blocked(9, 0);
+  PheromoneField field(grid, blocked, PheromoneParams{});
+  field.deposit(4, 1.0);
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    try {
+      field.deposit(4, bad);
+      ADD_FAILURE() << "no NumericalError for " << bad;
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("pheromone deposit on cell 4 is "), std::string::npos) << e.what();
+    }
+  }
+  // the field is a capped weighted mean of finite values: it stays finite step after step
+  for (int k = 0; k < 1000; ++k) {
+    field.deposit(4, 1e9);
+    field.step();
+  }
+  for (float v : field.levels()) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_LE(field.levels()[4], static_cast<float>(PheromoneParams{}.max));
 }

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include "core/numerical_error.hpp"
 
 using namespace swarmnav;
 
@@ -71,4 +74,33 @@ TEST(Swarm, ATiedScoreRefreshesThePersonalAndGlobalBest) {
   swarm.exchange(q, std::vector<double>{3.0, 1.0}, rngs);
   for (double v : swarm.personal_best(0).q) EXPECT_DOUBLE_EQ(v, 42.0);
   for (double v : swarm.global_best().q) EXPECT_DOUBLE_EQ(v, 42.0);
+}
+
+TEST(Swarm, DivergingVelocitiesStopWithAnErrorBeforeANaNIsStored) {
+  // W = 10 multiplies the velocities tenfold at every exchange: past about 300 exchanges
+  // they would overflow to inf and Q to inf - inf = nan
+  SwarmParams p;
+  p.w = 10.0, p.c1 = p.c2 = 100.0, p.draw = SwarmDraw::per_exchange;
+  Swarm swarm(2, 2, p);
+  std::vector<QTable> q = {QTable(2, 0.0, false), QTable(2, 0.0, false)};
+  for (int k = 0; k < 8; ++k) q[0].q[k] = k, q[1].q[k] = 10.0 + k;
+  const std::vector<double> scores = {1.0, 5.0};
+  std::vector<Rng> rngs = {Rng(1), Rng(2)};
+  int exchanges = 0;
+  std::string what;
+  try {
+    for (; exchanges < 1000; ++exchanges) swarm.exchange(q, scores, rngs);
+  } catch (const NumericalError& e) {
+    what = e.what();
+  }
+  ASSERT_LT(exchanges, 1000) << "the velocities never diverged";
+  // each exchange multiplies the velocities by at least |W| = 10 and at most |W| + C1 + C2 = 210:
+  // from O(1) to the 1.8e308 of a double takes between 308 / log10(210) = 133 and 308 exchanges
+  EXPECT_GE(exchanges, 130);
+  EXPECT_LE(exchanges, 310);
+  EXPECT_NE(what.find("numerical error: swarm exchange " + std::to_string(exchanges + 1) + ", agent 0: Q(state "),
+            std::string::npos) << what;
+  EXPECT_NE(what.find("swarm_w, swarm_c1 and swarm_c2 let the velocities diverge"), std::string::npos) << what;
+  for (const QTable& t : q)
+    for (double v : t.q) EXPECT_TRUE(std::isfinite(v));
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "../core/test_worlds.hpp"
 #include "core/optimum.hpp"
@@ -132,4 +134,41 @@ TEST(Trainer, TheTripHomeMarksExactlyTheLoopFreePath) {
   ASSERT_GT(steps, 4);  // it did wander
   for (int x = 0; x < 5; ++x) EXPECT_DOUBLE_EQ(t.field()->level(m.grid.index({x, 0})), p.pheromone.nest) << x;
   for (Cell c : w.obstacles) EXPECT_EQ(t.field()->level(m.grid.index(c)), 0.0);
+}
+
+namespace {
+// the cell model with one reward poisoned: what a broken environment (or a client's own) could
+// hand the learner
+struct PoisonedEnv : GridEnv {
+  using GridEnv::GridEnv;
+  int poison_at = 3;
+  double poison = std::numeric_limits<double>::quiet_NaN();
+  void step(std::span<const Action> actions, std::span<AgentStep> out) {
+    GridEnv::step(actions, out);
+    if (steps() == poison_at) out[0].reward = poison;
+  }
+};
+}  // namespace
+
+TEST(Trainer, ANonFiniteRewardStopsTheRunNamingAgentAttemptAndStep) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
+  for (const char* algo : {"q", "sarsa", "phe-q"}) {
+    for (double poison : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+      PoisonedEnv env(m, 1, 1, 0);
+      env.poison = poison;
+      Trainer<PoisonedEnv> t(*find_algorithm(algo), LearnParams{}, 1, m.state_count(), 1, 0);
+      RunLog log;
+      try {
+        t.train(env, 5, 500, log);
+        ADD_FAILURE() << algo << ": no NumericalError";
+      } catch (const NumericalError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("agent 0, attempt 0, step 3: Q((0, "), std::string::npos) << what;
+        EXPECT_NE(what.find(std::isnan(poison) ? "became nan" : "became inf"), std::string::npos) << what;
+      }
+      // the table holds no non-finite value: the guard stopped the update before the store
+      for (const QTable& q : t.tables())
+        for (double v : q.q) EXPECT_TRUE(std::isfinite(v)) << algo;
+    }
+  }
 }

@@ -4,8 +4,11 @@
 
 #include <chrono>
 #include <cstring>
+#include <limits>
+#include <string>
 
 #include "../core/test_worlds.hpp"
+#include "core/numerical_error.hpp"
 #include "io/robot_json.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/trainer.hpp"
@@ -186,4 +189,27 @@ TEST(PhysicsEnv, WheelNoiseIsSeededAndChangesTheMotion) {
   // the primitive closes its loop on the pose: still within its tolerance of the slot
   EXPECT_NEAR(a.x, 0.75, 0.005);
   EXPECT_NEAR(a.y, 1.25, 0.005);
+}
+
+TEST(PhysicsEnv, ANonFinitePoseStopsTheStepNamingTheRobotAndTheStep) {
+  // a robot put down with a NaN heading (a client's mistake): the next step refuses to run
+  // the engine on it and says which robot and when
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  const GridModel m = GridModel::build(w);
+  PhysicsEnv env(w, m, burger(), 2, 1, 0);
+  env.reset();
+  const Action up[2] = {Action::up, Action::up};
+  AgentStep out[2];
+  env.step(up, out);
+  env.place_robot(1, m.grid.index({0, 1}), std::numeric_limits<double>::quiet_NaN());
+  const std::string when = "numerical error: robot 1, step " + std::to_string(env.steps()) + " of the attempt (physics step " +
+                           std::to_string(env.stats().physics_steps) + "): ";
+  try {
+    env.step(up, out);
+    ADD_FAILURE() << "no NumericalError";
+  } catch (const NumericalError& e) {
+    // caught before the engine ran a single step on it
+    EXPECT_NE(std::string(e.what()).find(when), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("chassis pose"), std::string::npos) << e.what();
+  }
 }

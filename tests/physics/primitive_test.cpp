@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "io/robot_json.hpp"
 
@@ -92,4 +93,21 @@ TEST(Primitive, TheEngineMovesTheRobotWithinItsLimitsAndTheOdometryAgrees) {
   const Pose p = robot.pose();
   EXPECT_LT(std::hypot(p.x - odometry.x, p.y - odometry.y), 0.03);
   EXPECT_LT(std::abs(wrap_angle(p.heading - odometry.heading)), 3 * kPi / 180);
+}
+
+TEST(DiffDrive, ANonFiniteWheelSpeedShowsAsANonFiniteState) {
+  // the guard PhysicsEnv runs after every physics step: finite at rest, and it names the body
+  // once a NaN motor target has reached the engine
+  Arena arena(default_world(3), 1);
+  DiffDriveRobot robot(arena, burger(), {0.75, 0.75, 0.0});
+  EXPECT_EQ(robot.non_finite_state(), "");
+  robot.set_wheel_speeds(std::nan(""), std::nan(""));
+  std::string bad;
+  for (int k = 0; k < 10 && bad.empty(); ++k) {
+    arena.step();
+    bad = robot.non_finite_state();
+  }
+  // the motors' NaN reaches a wheel's velocity and, in the same step, its position
+  EXPECT_TRUE(bad.find(" velocity: linear (") != std::string::npos || bad.find(" pose: position (") != std::string::npos) << bad;
+  EXPECT_NE(bad.find("nan"), std::string::npos) << bad;
 }
