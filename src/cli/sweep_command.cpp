@@ -57,10 +57,11 @@ class ProgressBar {
 };
 
 int sweep(const SweepOptionsCli& o) {
+  // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay (set
+  // first, so that a signal while the spec and its worlds load is a clean stop too)
+  const SignalStop stop;
   const SweepSpec spec = load_sweep(o.spec);
   const std::string dir = o.out.empty() ? "results/" + spec.name : o.out;
-  // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay
-  const SignalStop stop;
   auto bar = std::make_shared<ProgressBar>();
   SweepOptions options{o.threads, stop.flag(), nullptr};
   if (!o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };

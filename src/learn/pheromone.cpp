@@ -48,7 +48,9 @@ void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0f); }
 // built for AVX2 too, chosen at load time where the CPU has it: eight cells per instruction
 // instead of four; lane for lane the same IEEE multiplies, adds and minima (no FMA: the
 // build turns contraction off), so the bytes do not depend on the CPU
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// (not under ThreadSanitizer: the clone's resolver runs during relocation, before TSan's
+// runtime is up, and its instrumented code crashes the program at load)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void PheromoneField::step() {

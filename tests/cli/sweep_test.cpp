@@ -75,10 +75,12 @@ TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
   // SIGKILL at growing times (each start resumes the last), then SIGINT, then to the end
   killed(file, broken, "KILL", 0.4);
   std::size_t finished = 0;
-  for (const auto& e : fs::directory_iterator(broken / "jobs")) finished += !e.path().filename().string().starts_with(".");
+  // (a slow start, under a sanitizer say, may be killed before it made its folder: also a kill point)
+  if (fs::exists(broken / "jobs"))
+    for (const auto& e : fs::directory_iterator(broken / "jobs")) finished += !e.path().filename().string().starts_with(".");
   EXPECT_LT(finished, 12u) << "the first kill came after the end: the sweep is too short for this test";
   for (double t : {0.5, 0.7}) killed(file, broken, "KILL", t);
-  const int interrupted = killed(file, broken, "INT", 0.5);
+  const int interrupted = killed(file, broken, "INT", 1.0);  // after the handler is set, even under a sanitizer
   if (interrupted != 0) {  // it may have finished in time; otherwise it stops and says how to resume
     EXPECT_EQ(interrupted, 130);
     EXPECT_THAT(read_file(dir_ / "killed.err"), HasSubstr("run the same command again to resume"));
