@@ -29,6 +29,18 @@ TEST(Experiment, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(curves_csv(one), curves_csv(five));
 }
 
+TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {
+  // Foe-Q solves an LP with GLPK in every worker thread: the same bytes on 1 and 3 threads
+  // (and, under scripts/test --sanitize, no data race reported by TSan)
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  ExperimentParams p = small(4, 30);
+  p.plan.agents = 2;
+  p.plan.algo = "foe-q";
+  const ResultsDoc one = run_experiment(w, "case-1a", p, 1), three = run_experiment(w, "case-1a", p, 3);
+  EXPECT_EQ(curves_csv(one), curves_csv(three));
+  EXPECT_EQ(summary_json(one), summary_json(three));
+}
+
 TEST(Experiment, DifferentSeedsGiveDifferentCurves) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   ExperimentParams p = small();
