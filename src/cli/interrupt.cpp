@@ -33,8 +33,6 @@ SignalStop::~SignalStop() {
 
 const StopFlag* SignalStop::flag() const { return &stop_requested; }
 
-int SignalStop::signal() const { return arrived; }
-
 int SignalStop::report(const std::string& what) const {
   const int signo = arrived != 0 ? static_cast<int>(arrived) : SIGINT;
   std::fprintf(stderr, "\ninterrupted by %s: %s\n", signo == SIGTERM ? "SIGTERM" : "SIGINT", what.c_str());

@@ -18,7 +18,6 @@ class SignalStop {
   SignalStop& operator=(const SignalStop&) = delete;
 
   const StopFlag* flag() const;
-  int signal() const;  // the signal that arrived, 0 if none
   // prints "interrupted by SIG...: <what>" on stderr; returns 128 + the signal number
   int report(const std::string& what) const;
 };

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -20,8 +21,12 @@ inline void require_finite(double value, Describe&& describe) {
     throw NumericalError(describe());
 }
 
+// a double for a message: "0.5", "1e+09", "nan", "-inf" (the one formatter of guards and
+// parameter checks)
 inline std::string number_text(double v) {
-  return std::isnan(v) ? "nan" : std::isinf(v) ? (v > 0 ? "inf" : "-inf") : std::to_string(v);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace swarmnav

@@ -5,11 +5,11 @@
 // same bytes as one that ran through
 #pragma once
 
-#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "core/stop.hpp"
 #include "io/sweep_json.hpp"
 
 namespace swarmnav {
@@ -36,7 +36,7 @@ struct SweepProgress {
 
 struct SweepOptions {
   int threads = 0;                                   // 0: every core
-  const std::atomic<bool>* stop = nullptr;           // set: running jobs are abandoned, no new one starts
+  const StopFlag* stop = nullptr;                    // set: running jobs are abandoned, no new one starts
   std::function<void(const SweepProgress&)> progress;  // after every job, from a worker
 };
 

@@ -170,10 +170,6 @@ void write_results(const std::string& dir, const ResultsDoc& doc) {
   if (!fields) std::remove((dir + "/pheromone.csv").c_str());
 }
 
-}  // namespace swarmnav
-
-namespace swarmnav {
-
 void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
                         const std::string& world_source, const ExperimentParams& params) {
   const std::string path = dir + "/summary.json";

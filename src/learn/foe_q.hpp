@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/grid_env.hpp"
-#include "core/rng.hpp"
 #include "core/numerical_error.hpp"
+#include "core/rng.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/attempt_loop.hpp"
 #include "learn/exploration.hpp"

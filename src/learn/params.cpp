@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "core/numerical_error.hpp"
 
 namespace swarmnav {
 
@@ -27,18 +28,11 @@ std::optional<FieldError> count_in(const char* name, long long value, long long 
   return std::nullopt;
 }
 
-// "0.5", "1e+09", "nan": short and exact enough for a message
-std::string shown(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::optional<FieldError> real_in(const char* name, double value, double lo, double hi, bool open_hi = false) {
   const bool ok = std::isfinite(value) && value >= lo && (open_hi ? value < hi : value <= hi);
   if (!ok)
-    return FieldError{name, "must be a finite number in [" + shown(lo) + ", " + shown(hi) + (open_hi ? ")" : "]") +
-                                " (got " + shown(value) + ")"};
+    return FieldError{name, "must be a finite number in [" + number_text(lo) + ", " + number_text(hi) + (open_hi ? ")" : "]") +
+                                " (got " + number_text(value) + ")"};
   return std::nullopt;
 }
 
