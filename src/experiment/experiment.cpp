@@ -150,54 +150,65 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
                          std::to_string(kMaxExperimentBytes >> 20) + " MiB (fewer runs, attempts, agents or threads)");
 }
 
-ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                          int threads, const RecordOptions& record) {
-  const auto t0 = Clock::now();
-  const RunPlan& plan = params.plan;
+ExperimentPlan::ExperimentPlan(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                               int threads, const RecordOptions& record)
+    : world_(world), world_source_(world_source), params_(params), record_(record) {
   check_experiment(world, world_source, params, threads, record);
-  std::vector<const AlgorithmDef*> algos;
-  resolve_algorithms(plan.algo, plan.agents, algos);
-  const GridModel model = GridModel::build(world);
-
-  // every (algorithm, run) pair is one job; each writes only its own slot
-  const std::size_t runs = static_cast<std::size_t>(plan.runs);
-  std::vector<RunLog> logs(algos.size() * runs);
+  const RunPlan& plan = params.plan;
+  resolve_algorithms(plan.algo, plan.agents, algos_);
+  model_ = GridModel::build(world);
+  if (plan.env == EnvKind::physics) robot_ = robot_for(plan.robot);
+  if (plan.env == EnvKind::model) transitions_ = load_transition_model(plan.model, world, world_source).model;
   // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread
-  bool foe = false;
-  for (const AlgorithmDef* a : algos) foe = foe || a->joint == JointLearner::foe_q;
-  if (foe && !solver_is_thread_safe()) threads = 1;
-  const bool physical = plan.env == EnvKind::physics;
-  const RobotDef robot = physical ? robot_for(plan.robot) : RobotDef{};
-  const bool sampled = plan.env == EnvKind::model;
-  const TransitionModel transitions = sampled ? load_transition_model(plan.model, world, world_source).model : TransitionModel{};
-  parallel_for(logs.size(), threads, [&](std::size_t job) {
-    const AlgorithmDef& algo = *algos[job / runs];
-    const int run = static_cast<int>(job % runs);
-    logs[job] = physical  ? run_on_physics(world, model, robot, algo, params, run, record)
-                : sampled ? run_on_model(model, transitions, algo, params, run, record)
-                          : run_on_grid(model, algo, params, run, record);
-  });
+  for (const AlgorithmDef* a : algos_) serial_ = serial_ || (a->joint == JointLearner::foe_q && !solver_is_thread_safe());
+}
 
+RunLog ExperimentPlan::run_unit(std::size_t k) const {
+  const std::size_t runs = static_cast<std::size_t>(params_.plan.runs);
+  const AlgorithmDef& algo = *algos_[k / runs];
+  const int run = static_cast<int>(k % runs);
+  switch (params_.plan.env) {
+    case EnvKind::physics: return run_on_physics(world_, model_, robot_, algo, params_, run, record_);
+    case EnvKind::model: return run_on_model(model_, transitions_, algo, params_, run, record_);
+    default: return run_on_grid(model_, algo, params_, run, record_);
+  }
+}
+
+ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, double wall_seconds) const {
+  const RunPlan& plan = params_.plan;
+  const std::size_t runs = static_cast<std::size_t>(plan.runs);
   ResultsDoc doc;
-  doc.world = &world;
-  doc.world_source = world_source;
-  doc.params = &params;
-  doc.optima = optimal_makespans(model, plan.agents);
+  doc.world = &world_;
+  doc.world_source = world_source_;
+  doc.params = &params_;
+  doc.optima = optimal_makespans(model_, plan.agents);
   // the optimum of the calibrated model itself: V*(start) by stochastic Q-iteration
-  if (sampled) doc.model_start_value = state_value(stochastic_q_iteration(transitions, params.learn.gamma), model.start);
+  if (plan.env == EnvKind::model)
+    doc.model_start_value = state_value(stochastic_q_iteration(transitions_, params_.learn.gamma), model_.start);
   std::vector<int> optimal;
   for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
-  for (std::size_t a = 0; a < algos.size(); ++a) {
+  for (std::size_t a = 0; a < algos_.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
-    AlgorithmResult result{summarize(std::string(algos[a]->name), mine, optimal), makespan_curve(mine), {},
+    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal), makespan_curve(mine), {},
                            std::move(logs[a * runs].pheromone), std::move(logs[a * runs].greedy_paths)};
     if (plan.agents > 1)
       for (int i = 0; i < plan.agents; ++i) result.agent_curves.push_back(agent_curve(mine, i));
     doc.algorithms.push_back(std::move(result));
   }
-  doc.threads = resolve_threads(threads);
-  doc.wall_seconds = seconds_since(t0);
+  doc.threads = threads;
+  doc.wall_seconds = wall_seconds;
   return doc;
+}
+
+ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                          int threads, const RecordOptions& record) {
+  const auto t0 = Clock::now();
+  const ExperimentPlan plan(world, world_source, params, threads, record);
+  // every unit writes only its own slot
+  std::vector<RunLog> logs(plan.units());
+  const int used = plan.max_threads(threads);
+  parallel_for(logs.size(), used, [&](std::size_t k) { logs[k] = plan.run_unit(k); });
+  return plan.assemble(std::move(logs), used, seconds_since(t0));
 }
 
 }  // namespace swarmnav

@@ -11,6 +11,7 @@
 #include "core/stop.hpp"
 #include "core/transition_model.hpp"
 #include "core/world_def.hpp"
+#include "experiment/parallel.hpp"
 #include "io/results.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/params.hpp"
@@ -48,7 +49,36 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                       int threads, const RecordOptions& record);
 
-// the whole experiment (check_experiment first)
+// an experiment cut into units, one run of one algorithm each, so that one pool can
+// interleave the units of many experiments (a sweep); the world and the parameters are the
+// caller's and must outlive the plan and the ResultsDoc it assembles (which points at them)
+class ExperimentPlan {
+ public:
+  // check_experiment first (InputError); `threads` only sizes the memory check
+  ExperimentPlan(const WorldDef& world, const std::string& world_source, const ExperimentParams& params, int threads,
+                 const RecordOptions& record = {});
+
+  std::size_t units() const { return algos_.size() * static_cast<std::size_t>(params_.plan.runs); }
+  // unit k: run k % runs of algorithm k / runs; any thread, any order (units share nothing)
+  RunLog run_unit(std::size_t k) const;
+  // at most this many threads may run units at once: Foe-Q's GLPK may not solve in parallel
+  int max_threads(int threads) const { return serial_ ? 1 : resolve_threads(threads); }
+  // the ResultsDoc of every unit's log, in unit order
+  ResultsDoc assemble(std::vector<RunLog> logs, int threads, double wall_seconds) const;
+
+ private:
+  const WorldDef& world_;
+  std::string world_source_;
+  const ExperimentParams& params_;
+  RecordOptions record_;
+  std::vector<const AlgorithmDef*> algos_;
+  GridModel model_;
+  RobotDef robot_;              // physics only
+  TransitionModel transitions_;  // model only
+  bool serial_ = false;
+};
+
+// the whole experiment: every unit of its plan on `threads` threads, then assembled
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                           int threads, const RecordOptions& record = {});
 

@@ -1,8 +1,12 @@
 #include "experiment/sweep.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <memory>
 #include <mutex>
+#include <utility>
 
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
@@ -64,8 +68,29 @@ void claim_dir(const SweepSpec& spec, const std::string& dir, const std::string&
 }
 }  // namespace
 
+namespace {
+using Clock = std::chrono::steady_clock;
+
+// one job of the sweep in flight: its plan, the logs of its units as they finish, and how
+// many are still to run (the worker that finishes the last one writes the job)
+struct PendingJob {
+  PendingJob(const SweepSpec& spec, const SweepJob& job, const StopFlag* stop)
+      : def(job), params(job_params(spec, job)),
+        plan(spec.worlds[job.world], spec.world_files[job.world], params, 1, {0, stop}),
+        logs(plan.units()), left(plan.units()) {}
+  SweepJob def;
+  ExperimentParams params;  // before plan: the plan holds a reference to it
+  ExperimentPlan plan;
+  std::vector<RunLog> logs;
+  std::atomic<std::size_t> left;
+  std::atomic<bool> started{false}, abandoned{false};
+  Clock::time_point start;
+};
+}  // namespace
+
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
-  // every job checked before any runs: an algorithm unknown for its agent count, a world too small
+  // every job checked before any runs (an algorithm unknown for its agent count, a world too
+  // small); the plans of the jobs still to run are kept
   const std::vector<SweepJob> jobs = sweep_jobs(spec);
   for (const SweepJob& job : jobs) {
     check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
@@ -94,28 +119,35 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
     return (w.goal_moves() ? 4 : w.moving_obstacles.empty() ? 1 : 2) * jobs[k].agents;
   };
   std::stable_sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+
+  // the pool takes units (one run of one job), not whole jobs, in that order: a long job's
+  // runs spread over every thread and no thread idles at the end while one job finishes
+  std::vector<std::unique_ptr<PendingJob>> pending;
+  std::vector<std::pair<std::size_t, std::size_t>> units;  // (pending job, its unit)
+  int threads = resolve_threads(options.threads);
+  for (std::size_t k : todo) {
+    pending.push_back(std::make_unique<PendingJob>(spec, jobs[k], options.stop));
+    threads = std::min(threads, pending.back()->plan.max_threads(threads));
+    for (std::size_t u = 0; u < pending.back()->plan.units(); ++u) units.emplace_back(pending.size() - 1, u);
+  }
   std::mutex lock;
   SweepProgress progress{outcome.skipped, outcome.total, outcome.skipped, ""};
-  // each job runs its runs on one thread; the jobs share the pool (the results of a job do
-  // not depend on the thread count, so neither do the sweep's)
-  parallel_for(todo.size(), options.threads, [&](std::size_t t) {
-    if (options.stop && options.stop->load()) return;
-    const SweepJob& job = jobs[todo[t]];
-    const ExperimentParams params = job_params(spec, job);
-    // staged whole, then renamed into place: a job exists complete or not at all; a stop
-    // abandons the job where it is (the next start runs it again)
-    const fs::path staging = root / (".staging-" + job.id);
+  // the job's files, staged whole and then renamed into place: a job exists complete or not
+  // at all; a stop abandons it where it is (the next start runs it again)
+  const auto finish = [&](PendingJob& job) {
+    const fs::path staging = root / (".staging-" + job.def.id);
     try {
-      const ResultsDoc doc = run_experiment(spec.worlds[job.world], spec.world_files[job.world], params, 1, {0, options.stop});
+      const double wall = std::chrono::duration<double>(Clock::now() - job.start).count();
+      const ResultsDoc doc = job.plan.assemble(std::move(job.logs), threads, wall);
       fs::remove_all(staging);
       fs::create_directories(staging);
       write_results(staging.string(), doc);
       // the physical twin: the first runs' final policies (the same seeds) driven by robots
-      if (has_twin(spec, job)) {
-        const WorldDef& world = spec.worlds[job.world];
+      if (has_twin(spec, job.def)) {
+        const WorldDef& world = spec.worlds[job.def.world];
         const ValidationReport twin =
-            validate_on_robots(world, spec.world_files[job.world], params, spec.twin_rollouts, 1, options.stop);
-        write_validation(staging.string(), world, params, twin);
+            validate_on_robots(world, spec.world_files[job.def.world], job.params, spec.twin_rollouts, 1, options.stop);
+        write_validation(staging.string(), world, job.params, twin);
       }
     } catch (const Interrupted&) {
       fs::remove_all(staging);
@@ -124,12 +156,26 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
       fs::remove_all(staging);  // a failed job leaves nothing behind either
       throw;
     }
-    fs::rename(staging, root / job.id);
+    fs::rename(staging, root / job.def.id);
     const std::lock_guard<std::mutex> guard(lock);
     ++outcome.ran;
     ++progress.done;
-    progress.last = job.id;
+    progress.last = job.def.id;
     if (options.progress) options.progress(progress);
+  };
+  // a unit's results do not depend on the thread that runs it, so the sweep's do not either
+  parallel_for(units.size(), threads, [&](std::size_t t) {
+    PendingJob& job = *pending[units[t].first];
+    if ((options.stop && options.stop->load()) || job.abandoned) return;
+    if (!job.started.exchange(true)) job.start = Clock::now();
+    try {
+      job.logs[units[t].second] = job.plan.run_unit(units[t].second);
+    } catch (const Interrupted&) {
+      job.abandoned = true;
+      return;
+    }
+    // the last unit's worker sees every other unit's log (the countdown orders them)
+    if (job.left.fetch_sub(1) == 1) finish(job);
   });
   outcome.stopped = outcome.ran + outcome.skipped < outcome.total;
   return outcome;

@@ -93,6 +93,21 @@ TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
   EXPECT_EQ(result_bytes(broken), result_bytes(whole));
 }
 
+TEST_F(Sweep, TheRunsOfOneJobSpreadOverThreadsWithTheSameBytes) {
+  // one job and three threads: the pool takes the job's runs, not the job, and the logs
+  // land in run order whichever thread ran them
+  const fs::path file = put("one.json", R"({
+      "name": "one", "worlds": [")" + world("case-3a") + R"("], "agents": [2], "algorithms": {"2": ["phe-sarsa"]},
+      "parameters": {"runs": 9, "attempts": 120, "max_steps": 400, "seed": 5}
+    })");
+  const fs::path serial = dir_ / "serial", spread = dir_ / "spread";
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 1 --quiet --out " + quoted(serial.string())).status, 0);
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 3 --quiet --out " + quoted(spread.string())).status, 0);
+  EXPECT_EQ(result_bytes(spread), result_bytes(serial));
+  const json timing = json::parse(read_file(spread / "jobs" / "case-3a-2a-phe-sarsa" / "timing.json"));
+  EXPECT_EQ(timing["threads"], 3);
+}
+
 TEST_F(Sweep, AChangedSpecIsRefusedAndBadSpecsAreNamed) {
   const fs::path out = dir_ / "c";
   ASSERT_EQ(run("sweep " + quoted(spec(2).string()) + " --quiet --out " + quoted(out.string())).status, 0);
