@@ -84,3 +84,11 @@ add_test(NAME layering_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check
 target_sources(render_tests PRIVATE render/gltf_export_test.cpp)
 target_link_libraries(render_tests PRIVATE assimp::assimp)
 target_sources(io_tests PRIVATE io/pose_trace_csv_test.cpp)
+
+# the Python API (tests/python mirrors src/python/swarmnav): pytest on the system Python,
+# the package imported from the build tree
+if(SWARMNAV_PYTHON)
+  add_test(NAME python_api COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python_api PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SWARMNAV_TEST_ENV};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -62,6 +62,7 @@ class PhysicsEnv {
   int searching_count() const { return shadow_.searching_count(); }
   int goal() const { return shadow_.goal(); }
   int steps() const { return shadow_.steps(); }
+  const std::vector<int>& obstacle_cells() const { return shadow_.obstacle_cells(); }
   const GridModel& model() const { return shadow_.model(); }
 
   // the physical view

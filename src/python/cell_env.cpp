@@ -1,0 +1,132 @@
+#include "python/cell_env.hpp"
+
+#include <stdexcept>
+
+#include "io/input_error.hpp"
+#include "io/robot_json.hpp"
+#include "io/spec_json.hpp"
+#include "io/world_json.hpp"
+#include "physics/physics_env.hpp"
+#include "render/gl_draw.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/snapshot.hpp"
+
+namespace swarmnav::python {
+
+CellEnv::CellEnv(const CellEnvDef& def) : max_steps_(def.max_steps) {
+  // the world and the settings are read and checked as `swarmnav run` reads them
+  source_ = def.world.empty() ? kEmbeddedWorldSource : def.world;
+  world_ = def.world.empty() ? parse_world(embedded_default_world(), source_) : load_world(def.world);
+  ParamSet set;
+  for (const std::string& s : def.settings) set.apply_setting(s, "settings");
+  set.apply_setting("agents=" + std::to_string(def.agents), "agents");
+  set.apply_setting("env=" + def.env, "env");
+  set.check();
+  params_ = set.params;
+  if (params_.plan.env == EnvKind::model) throw InputError("env", "", "must be grid or physics (got model)");
+  if (def.max_steps < 1) throw InputError("max_steps", "", "must be at least 1 (got " + std::to_string(def.max_steps) + ")");
+  model_ = GridModel::build(world_);
+  if (model_.start_cells(def.agents).empty())
+    throw InputError(source_, "agents", "no room for " + std::to_string(def.agents) + " agents, one per free cell");
+  physical_ = params_.plan.env == EnvKind::physics;
+  if (physical_) robot_ = robot_for(params_.plan.robot);
+  outcome_.resize(def.agents);
+  actions_.resize(def.agents);
+  was_searching_.resize(def.agents);
+  paths_.resize(def.agents);
+  rebuild(0);
+}
+
+CellEnv::~CellEnv() = default;
+
+// the one place that chooses between the cell model and the robots
+template <class F>
+decltype(auto) CellEnv::with_env(F&& f) const {
+  return physical_ ? f(*physics_) : f(*grid_);
+}
+
+void CellEnv::rebuild(std::uint64_t seed) {
+  // run 0 of `seed`: the streams `swarmnav run --seed` gives its first run
+  if (physical_)
+    physics_ = std::make_unique<physics::PhysicsEnv>(world_, model_, robot_, agents(), seed, 0, physics::PrimitiveParams{},
+                                                     params_.plan.noise);
+  else
+    grid_ = std::make_unique<GridEnv>(model_, agents(), seed, 0);
+}
+
+void CellEnv::reset(std::optional<std::uint64_t> seed) {
+  if (seed) rebuild(*seed);
+  if (physical_) physics_->reset();
+  else grid_->reset();
+  for (int i = 0; i < agents(); ++i) {
+    outcome_[i] = {cell(i), 0.0, false};
+    paths_[i].assign(1, cell(i));
+  }
+  started_ = true;
+}
+
+void CellEnv::step(std::span<const int> actions) {
+  if (!started_) throw std::invalid_argument("step() before reset(): call reset() first");
+  if (done()) throw std::invalid_argument("the episode has ended: call reset() first");
+  if (static_cast<int>(actions.size()) != agents())
+    throw std::invalid_argument("expected " + std::to_string(agents()) + " actions (got " + std::to_string(actions.size()) + ")");
+  for (int i = 0; i < agents(); ++i) {
+    if (actions[i] < 0 || actions[i] >= kActionCount)
+      throw std::invalid_argument("action must be 0 (up), 1 (down), 2 (left) or 3 (right) (got " + std::to_string(actions[i]) + ")");
+    actions_[i] = static_cast<Action>(actions[i]);
+  }
+  // the outcomes of agents that arrived earlier stay as they were: no reward, no move
+  for (int i = 0; i < agents(); ++i) was_searching_[i] = searching(i);
+  if (physical_) physics_->step(actions_, outcome_);
+  else grid_->step(actions_, outcome_);
+  for (int i = 0; i < agents(); ++i) {
+    if (!was_searching_[i]) outcome_[i] = {outcome_[i].cell, 0.0, false};
+    else paths_[i].push_back(outcome_[i].cell);
+  }
+}
+
+int CellEnv::cell(int agent) const {
+  return with_env([&](const auto& e) { return e.cell(agent); });
+}
+bool CellEnv::searching(int agent) const {
+  return with_env([&](const auto& e) { return e.searching(agent); });
+}
+int CellEnv::steps() const {
+  return with_env([](const auto& e) { return e.steps(); });
+}
+int CellEnv::goal() const {
+  return with_env([](const auto& e) { return e.goal(); });
+}
+bool CellEnv::done() const {
+  return with_env([&](const auto& e) { return e.searching_count() == 0 || e.steps() >= max_steps_; });
+}
+bool CellEnv::truncated() const {
+  return with_env([&](const auto& e) { return e.searching_count() > 0 && e.steps() >= max_steps_; });
+}
+
+render::Image CellEnv::render(int size) {
+  if (size < 64 || size > 4096) throw std::invalid_argument("render size must be in 64..4096 (got " + std::to_string(size) + ")");
+  // the world as it is now: moving obstacles on their current cells, the current goal
+  WorldDef now = world_;
+  const std::vector<int>& movers = with_env([](const auto& e) -> const std::vector<int>& { return e.obstacle_cells(); });
+  for (std::size_t j = 0; j < movers.size() && j < now.moving_obstacles.size(); ++j)
+    now.moving_obstacles[j].start = model_.grid.cell(movers[j]);
+  if (world_.goal_moves() && !world_.own_goals()) {
+    now.goal.motion = GoalMotion::fixed;  // drawn as one goal cell, the band still shaded
+    now.goal.cell = model_.grid.cell(goal());
+  }
+  render::SnapshotDef def;
+  def.title = world_.name + ", step " + std::to_string(steps());
+  def.size = size;
+  for (int i = 0; i < agents(); ++i) {
+    render::AgentPath path{i, {}};
+    for (int c : paths_[i]) path.cells.push_back(model_.grid.cell(c));
+    def.paths.push_back(std::move(path));
+  }
+  const render::DrawList list = render::snapshot_draw_list(now, def);
+  if (!gl_ || gl_->width() != list.width || gl_->height() != list.height)
+    gl_ = std::make_unique<render::OsmesaContext>(list.width, list.height);
+  return render::draw_picture(*gl_, list);
+}
+
+}  // namespace swarmnav::python

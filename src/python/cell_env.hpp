@@ -1,0 +1,95 @@
+// CellEnv: one world and its agents behind the flat reset/step contract the Python module
+// exposes (Gymnasium and PettingZoo style), on the exact cell model or on robots in Bullet.
+// The learner sees what the thesis's learners see: each agent's cell, its reward, whether it
+// arrived; the env owns the seeding (a reset with a seed starts the streams of run 0 of that
+// seed, as `swarmnav run --seed` does) and the step cap (truncation).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/grid_env.hpp"
+#include "core/grid_model.hpp"
+#include "core/robot_def.hpp"
+#include "core/world_def.hpp"
+#include "learn/params.hpp"
+#include "render/image.hpp"
+
+namespace swarmnav::physics {
+class PhysicsEnv;
+}
+namespace swarmnav::render {
+class OsmesaContext;
+}
+
+namespace swarmnav::python {
+
+struct CellEnvDef {
+  std::string world;                  // a world file; empty: the built-in case I(a)
+  int agents = 1;
+  std::string env = "grid";           // grid | physics
+  int max_steps = 5000;               // an episode is truncated at this step
+  std::vector<std::string> settings;  // name=value, as `swarmnav run --set` (robot, wheel_noise, ...)
+};
+
+class CellEnv {
+ public:
+  // reads and checks everything (InputError naming the file or the setting)
+  explicit CellEnv(const CellEnvDef& def);
+  ~CellEnv();
+  CellEnv(const CellEnv&) = delete;
+  CellEnv& operator=(const CellEnv&) = delete;
+
+  // a new episode; with a seed, the random streams restart from it (goal draws, moving
+  // obstacles, robot noise), without one they go on
+  void reset(std::optional<std::uint64_t> seed = {});
+  // actions[i] of every agent (those no longer searching are ignored); std::invalid_argument
+  // for an action outside 0..3 or a step after the episode ended
+  void step(std::span<const int> actions);
+
+  int agents() const { return static_cast<int>(outcome_.size()); }
+  int side() const { return model_.grid.n; }
+  int cell(int agent) const;
+  bool searching(int agent) const;
+  bool done() const;       // every agent arrived, or the cap was reached
+  bool truncated() const;  // the cap reached with an agent still searching
+  int steps() const;
+  int goal() const;
+  int max_steps() const { return max_steps_; }
+  const AgentStep& outcome(int agent) const { return outcome_[agent]; }
+  bool collided(int agent) const { return outcome_[agent].reward == model_.rewards.collision; }
+  const WorldDef& world() const { return world_; }
+  const std::string& world_source() const { return source_; }
+  bool physical() const { return physical_; }
+
+  // a top-down picture of the moment: obstacles where they are now, the goal, each agent's
+  // cells since the reset (OSMesa off-screen, `size` pixels square)
+  render::Image render(int size);
+
+ private:
+  template <class F>
+  decltype(auto) with_env(F&& f) const;
+  void rebuild(std::uint64_t seed);
+
+  WorldDef world_;
+  std::string source_;
+  ExperimentParams params_;
+  GridModel model_;
+  RobotDef robot_;
+  bool physical_ = false;
+  int max_steps_ = 5000;
+  std::unique_ptr<GridEnv> grid_;
+  std::unique_ptr<physics::PhysicsEnv> physics_;
+  std::vector<AgentStep> outcome_;
+  std::vector<Action> actions_;
+  std::vector<std::uint8_t> was_searching_;
+  std::vector<std::vector<int>> paths_;  // per agent, its cells since the reset
+  std::unique_ptr<render::OsmesaContext> gl_;
+  bool started_ = false;
+};
+
+}  // namespace swarmnav::python
