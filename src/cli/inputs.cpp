@@ -1,5 +1,7 @@
 #include "cli/inputs.hpp"
 
+#include <utility>
+
 #include "io/world_json.hpp"
 
 namespace swarmnav::cli {
@@ -27,9 +29,9 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
 
 Inputs read_inputs(const InputOptions& o) {
   Inputs in;
-  const bool embedded = o.world.empty();
-  in.source = embedded ? kEmbeddedWorldSource : o.world;
-  in.world = embedded ? parse_world(embedded_default_world(), in.source) : load_world(o.world);
+  LoadedWorld loaded = load_world_or_default(o.world);
+  in.world = std::move(loaded.world);
+  in.source = std::move(loaded.source);
   if (!o.swarm_preset.empty()) in.set.apply_swarm_preset(o.swarm_preset, "--swarm-preset");
   if (!o.spec.empty()) in.set.apply_spec_file(o.spec);
   for (const std::string& s : o.settings) in.set.apply_setting(s, "--set");

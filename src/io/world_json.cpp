@@ -124,4 +124,9 @@ WorldDef parse_world(std::string_view text, const std::string& source) {
 
 WorldDef load_world(const std::string& path) { return parse_world(json_read::read_text(path), path); }
 
+LoadedWorld load_world_or_default(const std::string& path) {
+  if (path.empty()) return {parse_world(embedded_default_world(), kEmbeddedWorldSource), kEmbeddedWorldSource};
+  return {load_world(path), path};
+}
+
 }  // namespace swarmnav

@@ -17,4 +17,12 @@ WorldDef parse_world(std::string_view text, const std::string& source);
 std::string_view embedded_default_world();
 inline constexpr const char* kEmbeddedWorldSource = "<embedded case-1a>";
 
+// a world file, or the embedded case I(a) for an empty path; `source` what errors and
+// summaries name it by
+struct LoadedWorld {
+  WorldDef world;
+  std::string source;
+};
+LoadedWorld load_world_or_default(const std::string& path);
+
 }  // namespace swarmnav

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "experiment/experiment.hpp"
 #include "io/input_error.hpp"
 #include "io/robot_json.hpp"
 #include "io/spec_json.hpp"
@@ -13,21 +14,28 @@
 
 namespace swarmnav::python {
 
-CellEnv::CellEnv(const CellEnvDef& def) : max_steps_(def.max_steps) {
-  // the world and the settings are read and checked as `swarmnav run` reads them
-  source_ = def.world.empty() ? kEmbeddedWorldSource : def.world;
-  world_ = def.world.empty() ? parse_world(embedded_default_world(), source_) : load_world(def.world);
+EnvInputs read_env_inputs(const CellEnvDef& def) {
+  LoadedWorld loaded = load_world_or_default(def.world);
   ParamSet set;
-  for (const std::string& s : def.settings) set.apply_setting(s, "settings");
+  for (const std::string& s : def.settings) {
+    const std::string name = s.substr(0, s.find('='));
+    for (const char* own : {"algo", "agents", "runs", "attempts", "seed", "env", "max_steps"})
+      if (name == own)
+        throw InputError("settings", name, "is not a setting of an env (seeds go to reset(seed=...); agents, env, max_steps are arguments)");
+    set.apply_setting(s, "settings");
+  }
   set.apply_setting("agents=" + std::to_string(def.agents), "agents");
   set.apply_setting("env=" + def.env, "env");
+  set.apply_setting("max_steps=" + std::to_string(def.max_steps), "max_steps");
   set.check();
-  params_ = set.params;
-  if (params_.plan.env == EnvKind::model) throw InputError("env", "", "must be grid or physics (got model)");
-  if (def.max_steps < 1) throw InputError("max_steps", "", "must be at least 1 (got " + std::to_string(def.max_steps) + ")");
+  if (set.params.plan.env == EnvKind::model) throw InputError("env", "", "must be grid or physics (got model)");
+  // what `swarmnav run` refuses for a world and its agents (room, own goals, robot size)
+  check_experiment(loaded.world, loaded.source, set.params, 1, {});
+  return {std::move(loaded.world), std::move(loaded.source), set.params};
+}
+
+CellEnv::CellEnv(const CellEnvDef& def) : in_(read_env_inputs(def)) {
   model_ = GridModel::build(world_);
-  if (model_.start_cells(def.agents).empty())
-    throw InputError(source_, "agents", "no room for " + std::to_string(def.agents) + " agents, one per free cell");
   physical_ = params_.plan.env == EnvKind::physics;
   if (physical_) robot_ = robot_for(params_.plan.robot);
   outcome_.resize(def.agents);
@@ -98,10 +106,10 @@ int CellEnv::goal() const {
   return with_env([](const auto& e) { return e.goal(); });
 }
 bool CellEnv::done() const {
-  return with_env([&](const auto& e) { return e.searching_count() == 0 || e.steps() >= max_steps_; });
+  return with_env([&](const auto& e) { return e.searching_count() == 0 || e.steps() >= max_steps(); });
 }
 bool CellEnv::truncated() const {
-  return with_env([&](const auto& e) { return e.searching_count() > 0 && e.steps() >= max_steps_; });
+  return with_env([&](const auto& e) { return e.searching_count() > 0 && e.steps() >= max_steps(); });
 }
 
 render::Image CellEnv::render(int size) {

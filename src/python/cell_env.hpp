@@ -36,6 +36,16 @@ struct CellEnvDef {
   std::vector<std::string> settings;  // name=value, as `swarmnav run --set` (robot, wheel_noise, ...)
 };
 
+// the world and parameters of an env, read and checked as `swarmnav run` checks them
+// (InputError naming the file or the setting); the settings may not hold what belongs to
+// an experiment or to reset() (algo, agents, runs, attempts, seed, env, max_steps)
+struct EnvInputs {
+  WorldDef world;
+  std::string source;
+  ExperimentParams params;
+};
+EnvInputs read_env_inputs(const CellEnvDef& def);
+
 class CellEnv {
  public:
   // reads and checks everything (InputError naming the file or the setting)
@@ -59,11 +69,11 @@ class CellEnv {
   bool truncated() const;  // the cap reached with an agent still searching
   int steps() const;
   int goal() const;
-  int max_steps() const { return max_steps_; }
+  int max_steps() const { return params_.plan.max_steps; }
   const AgentStep& outcome(int agent) const { return outcome_[agent]; }
   bool collided(int agent) const { return outcome_[agent].reward == model_.rewards.collision; }
   const WorldDef& world() const { return world_; }
-  const std::string& world_source() const { return source_; }
+  const std::string& world_source() const { return in_.source; }
   bool physical() const { return physical_; }
 
   // a top-down picture of the moment: obstacles where they are now, the goal, each agent's
@@ -75,13 +85,12 @@ class CellEnv {
   decltype(auto) with_env(F&& f) const;
   void rebuild(std::uint64_t seed);
 
-  WorldDef world_;
-  std::string source_;
-  ExperimentParams params_;
+  EnvInputs in_;
+  const WorldDef& world_ = in_.world;
+  const ExperimentParams& params_ = in_.params;
   GridModel model_;
   RobotDef robot_;
   bool physical_ = false;
-  int max_steps_ = 5000;
   std::unique_ptr<GridEnv> grid_;
   std::unique_ptr<physics::PhysicsEnv> physics_;
   std::vector<AgentStep> outcome_;

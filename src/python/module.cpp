@@ -5,9 +5,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include "core/numerical_error.hpp"
+#include "core/stop.hpp"
 #include "experiment/experiment.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
@@ -33,9 +38,9 @@ std::span<std::uint8_t> bytes_of(py::array_t<bool>& a) {
 // the vector env with the model it steps on
 struct PyVectorEnv {
   PyVectorEnv(const std::string& world_file, int num_envs, int max_steps, std::uint64_t seed)
-      : world(world_file.empty() ? parse_world(embedded_default_world(), kEmbeddedWorldSource) : load_world(world_file)),
-        model(GridModel::build(world)), env(model, num_envs, max_steps, seed) {}
-  WorldDef world;
+      : in(read_env_inputs({world_file, 1, "grid", max_steps, {}})),
+        model(GridModel::build(in.world)), env(model, num_envs, max_steps, seed) {}
+  EnvInputs in;
   GridModel model;
   VectorGridEnv env;
 };
@@ -54,18 +59,41 @@ py::array_t<double> curve_array(const std::vector<CurvePoint>& curve) {
   return a;
 }
 
-// one experiment as `swarmnav run` makes it: summary.json's text and the curves
+// one experiment as `swarmnav run` makes it: summary.json's text and the curves. It runs on
+// its own thread while this one, every 50 ms, lets Python see a Ctrl-C: then the runs are
+// stopped between attempts and KeyboardInterrupt is raised
 py::tuple run_experiment_py(const std::string& world_file, const std::vector<std::string>& settings, int threads) {
-  const std::string source = world_file.empty() ? kEmbeddedWorldSource : world_file;
-  const WorldDef world = world_file.empty() ? parse_world(embedded_default_world(), source) : load_world(world_file);
+  const LoadedWorld in = load_world_or_default(world_file);
   ParamSet set;
   for (const std::string& s : settings) set.apply_setting(s, "run");
   set.check();
+  check_experiment(in.world, in.source, set.params, threads, {});
+  StopFlag stop{false};
   ResultsDoc doc;
-  {
-    const py::gil_scoped_release unlocked;  // the runs use their own threads
-    doc = run_experiment(world, source, set.params, threads);
+  std::exception_ptr failure;
+  std::atomic<bool> done{false};
+  std::thread worker([&] {
+    try {
+      doc = run_experiment(in.world, in.source, set.params, threads, RecordOptions{0, &stop});
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    done = true;
+  });
+  bool interrupted = false;
+  while (!done) {
+    {
+      const py::gil_scoped_release unlocked;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (!interrupted && PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      stop = true;
+    }
   }
+  worker.join();
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
+  if (failure) std::rethrow_exception(failure);
   py::dict curves, agent_curves;
   for (const AlgorithmResult& a : doc.algorithms) {
     curves[py::str(a.summary.name)] = curve_array(a.curve);

@@ -9,17 +9,18 @@ VectorGridEnv::VectorGridEnv(const GridModel& model, int num_envs, int max_steps
     : model_(&model), max_steps_(max_steps) {
   if (num_envs < 1) throw std::invalid_argument("num_envs must be at least 1 (got " + std::to_string(num_envs) + ")");
   if (max_steps < 1) throw std::invalid_argument("max_steps must be at least 1 (got " + std::to_string(max_steps) + ")");
-  std::vector<std::int32_t> ignored(num_envs);
-  reset(seed, ignored);
+  // built now, reset by the first reset(): VectorEnv(seed=s).reset() is reset(seed=s)
+  for (int k = 0; k < num_envs; ++k) envs_.emplace_back(model, 1, seed, static_cast<std::uint64_t>(k));
 }
 
 void VectorGridEnv::reset(std::optional<std::uint64_t> seed, std::span<std::int32_t> cells) {
   // env k: the streams of run k of the seed
-  if (seed || envs_.empty()) {
+  if (seed) {
+    const std::size_t count = envs_.size();
     envs_.clear();
-    envs_.reserve(cells.size());
-    for (std::size_t k = 0; k < cells.size(); ++k) envs_.emplace_back(*model_, 1, seed.value_or(0), k);
+    for (std::size_t k = 0; k < count; ++k) envs_.emplace_back(*model_, 1, *seed, k);
   }
+  started_ = true;
   for (std::size_t k = 0; k < envs_.size(); ++k) {
     envs_[k].reset();
     cells[k] = envs_[k].cell(0);
@@ -27,6 +28,7 @@ void VectorGridEnv::reset(std::optional<std::uint64_t> seed, std::span<std::int3
 }
 
 void VectorGridEnv::step(std::span<const std::int64_t> actions, const VectorStep& out) {
+  if (!started_) throw std::invalid_argument("step() before reset(): call reset() first");
   if (actions.size() != envs_.size())
     throw std::invalid_argument("expected " + std::to_string(envs_.size()) + " actions (got " + std::to_string(actions.size()) + ")");
   // all checked before any env moves: a refused call changes nothing

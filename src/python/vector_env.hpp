@@ -27,7 +27,7 @@ struct VectorStep {
 
 class VectorGridEnv {
  public:
-  // the model must outlive the env
+  // the model must outlive the env; the first reset() starts the episodes
   VectorGridEnv(const GridModel& model, int num_envs, int max_steps, std::uint64_t seed);
 
   // new episodes everywhere; with a seed the envs start again from its streams, without one
@@ -43,7 +43,7 @@ class VectorGridEnv {
  private:
   const GridModel* model_;
   int max_steps_;
-  std::uint64_t seed_ = 0;
+  bool started_ = false;
   std::vector<GridEnv> envs_;
 };
 

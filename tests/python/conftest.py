@@ -14,6 +14,17 @@ WORLDS = pathlib.Path(os.environ.get("SWARMNAV_WORLDS", ROOT / "worlds"))
 MOVES = {0: (0, 1), 1: (0, -1), 2: (-1, 0), 3: (1, 0)}
 
 
+def cli_binary():
+    """The swarmnav CLI: $SWARMNAV_BIN (ctest sets it), else the one of the build tree the
+    imported package comes from (<build>/python/swarmnav -> <build>/src/cli/swarmnav)."""
+    import swarmnav
+
+    if os.environ.get("SWARMNAV_BIN"):
+        return os.environ["SWARMNAV_BIN"]
+    candidate = pathlib.Path(swarmnav.__file__).resolve().parents[2] / "src" / "cli" / "swarmnav"
+    return str(candidate) if candidate.exists() else None
+
+
 def world_file(name):
     return str(WORLDS / f"{name}.json")
 

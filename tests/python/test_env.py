@@ -60,6 +60,17 @@ def test_bad_inputs_are_value_errors_naming_the_field(tmp_path):
         swarmnav.make(world_file("case-1a"), env="model")
     with pytest.raises(ValueError, match="alpha"):
         swarmnav.make(world_file("case-1a"), alpha=2)
+    with pytest.raises(ValueError, match="seed"):  # a seed is reset()'s, not silently ignored
+        swarmnav.make(world_file("case-1a"), seed=5)
+    with pytest.raises(ValueError, match="integer"):
+        env = swarmnav.make(world_file("case-1a"))
+        env.reset()
+        env.step(1.7)
+    # the world's own checks, as the CLI's: a world of two agents with their own goals
+    with pytest.raises(ValueError, match="defines 2 agents"):
+        swarmnav.make(world_file("corridor-headon"))
+    with pytest.raises(ValueError, match="does not fit"):
+        swarmnav.parallel_env(world_file("case-1a"), agents=64, env="physics")
 
 
 def trajectory(env, seed, actions):
@@ -93,11 +104,13 @@ def test_the_same_seed_gives_the_same_trajectory_among_moving_obstacles():
 def test_rgb_array_render_is_an_image_of_the_world(case_1a):
     env = swarmnav.make(case_1a, render_mode="rgb_array", render_size=256)
     env.reset(seed=0)
+    first = env.render()
     env.step(0)
     frame = env.render()
     assert isinstance(frame, np.ndarray) and frame.dtype == np.uint8 and frame.shape == (256, 256, 3)
     colours = np.unique(frame.reshape(-1, 3), axis=0)
     assert len(colours) > 8  # grid, obstacles, start, goal, path, text: not a blank frame
+    assert first.shape == frame.shape and (first != frame).any()  # the step shows (path, title)
     assert swarmnav.make(case_1a).render() is None  # no render_mode, no picture
 
 

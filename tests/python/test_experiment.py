@@ -2,21 +2,19 @@
 
 import csv
 import json
-import os
-import pathlib
 import subprocess
 
 import numpy as np
 import pytest
 
 import swarmnav
-from conftest import world_file
+from conftest import cli_binary, world_file
 
 
 def cli(*args):
-    binary = os.environ.get("SWARMNAV_BIN")
+    binary = cli_binary()
     if not binary:
-        pytest.skip("SWARMNAV_BIN not set (ctest sets it)")
+        pytest.skip("no swarmnav binary: set SWARMNAV_BIN (ctest does)")
     subprocess.run([binary, *args], check=True, capture_output=True)
 
 

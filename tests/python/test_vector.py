@@ -19,6 +19,7 @@ def test_arrival_resets_in_the_same_step_and_reports_the_final_cell(case_1a):
         assert terminated.dtype == np.bool_ and not truncated.any()
     assert terminated.all() and (rewards == 100.0).all()
     assert (infos["final_obs"] == index(goal, n)).all() and (obs == index(start, n)).all()
+    assert infos["_final_obs"].all()
     # the next step belongs to the new episode
     obs, rewards, terminated, _, _ = vec.step(np.full(8, path[0]))
     assert not terminated.any() and (rewards == -1.0).all()
@@ -54,6 +55,18 @@ def test_env_zero_is_the_single_env_of_the_same_seed():
             break
 
 
+def test_the_constructor_seed_is_the_first_reset_seed():
+    world = world_file("case-3a")  # a moving goal: every reset draws one
+    a, b = swarmnav.VectorEnv(world, num_envs=4, seed=7), swarmnav.VectorEnv(world, num_envs=4, seed=99)
+    a.reset()
+    b.reset(seed=7)
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        actions = rng.integers(0, 4, size=4)
+        ra, rb = a.step(actions), b.step(actions)
+        assert all((x == y).all() for x, y in zip(ra[:4], rb[:4]))
+
+
 def test_bad_actions_are_refused_and_change_nothing(case_1a):
     vec = swarmnav.VectorEnv(case_1a, num_envs=3)
     vec.reset(seed=0)
@@ -61,5 +74,9 @@ def test_bad_actions_are_refused_and_change_nothing(case_1a):
         vec.step(np.array([0, 0, 7]))
     with pytest.raises(ValueError, match="expected 3 actions"):
         vec.step(np.array([0, 0]))
+    with pytest.raises(ValueError, match="integer"):
+        vec.step(np.array([0.9, 3.99, 0.0]))
+    with pytest.raises(ValueError, match="step.. before reset"):
+        swarmnav.VectorEnv(case_1a, num_envs=3).step(np.array([0, 0, 0]))
     obs, rewards, _, _, _ = vec.step(np.array([0, 0, 0]))
     assert (obs == index((0, 1), 10)).all()  # the refused call moved no env

@@ -19,6 +19,13 @@ except ImportError:
 ACTIONS = ("up", "down", "left", "right")
 
 
+def checked_action(action):
+    """An integer action (an int or a NumPy integer); 1.7 is refused rather than cut to 1."""
+    if isinstance(action, bool) or int(action) != action:
+        raise ValueError(f"an action is an integer 0..3 (got {action!r})")
+    return int(action)
+
+
 def cell_info(core, agent):
     """What info holds for one agent after a reset or a step."""
     n = core.side
@@ -49,7 +56,7 @@ class CellWorldEnv(_Base):
         return self._core.cell(0), cell_info(self._core, 0)
 
     def step(self, action):
-        self._core.step([int(action)])
+        self._core.step([checked_action(action)])
         c = self._core
         return c.cell(0), c.reward(0), c.arrived(0), c.truncated, cell_info(c, 0)
 

@@ -7,10 +7,10 @@ from . import _core
 from ._settings import as_settings, world_path
 
 
-def run(world=None, algo="q", agents=1, runs=100, seed=1, attempts=2500, max_steps=5000, threads=0, **params):
+def run(world=None, algo="all", agents=1, runs=100, seed=1, attempts=2500, max_steps=5000, threads=0, **params):
     """Train `algo` (a name, a comma-separated list, or "all") for `runs` runs on `world`.
 
-    Any parameter of `swarmnav run --help-params` may be passed by name (alpha=0.2,
+    The defaults are `swarmnav run`'s. Any parameter of `swarmnav run --help-params` may be passed by name (alpha=0.2,
     env="physics", ...). Returns a dict: "summary", summary.json as a dict; "curves", per
     algorithm an attempts x 4 array of the makespan's mean, std, min and max over the runs;
     "agent_curves", per algorithm a list of such arrays, one per agent (two agents or more)."""

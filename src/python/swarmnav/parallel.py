@@ -5,7 +5,7 @@ ends the episode (truncated); `possible_agents` never changes."""
 
 from . import _core
 from ._settings import as_settings, world_path
-from .env import cell_info
+from .env import cell_info, checked_action
 from .spaces import Discrete
 
 
@@ -52,7 +52,7 @@ class ParallelCellWorldEnv:
         if unknown:
             raise ValueError(f"unknown agent {', '.join(map(str, unknown))}")
         # agents that have left take no part: their action is ignored by the core
-        self._core.step([int(actions.get(a, 0)) for a in self.possible_agents])
+        self._core.step([checked_action(actions.get(a, 0)) for a in self.possible_agents])
         c = self._core
         live = self.agents
         obs = {a: c.cell(self._index[a]) for a in live}

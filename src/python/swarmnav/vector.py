@@ -2,8 +2,8 @@
 
 step(actions) -> (obs, rewards, terminations, truncations, infos): int32, float64, bool, bool
 arrays of length K. An env whose episode ends starts the next one in the same call (Gymnasium's
-"same-step" auto-reset): obs holds the new episode's start cell and infos["final_obs"] the cell
-the episode ended in. Env k uses the random streams of run k of the seed."""
+"same-step" auto-reset): obs holds the new episode's start cell, infos["final_obs"] the cell
+the episode ended in and infos["_final_obs"] which envs that concerns. Env k uses the random streams of run k of the seed."""
 
 from . import _core
 from ._settings import world_path
@@ -24,8 +24,14 @@ class VectorEnv:
         return obs, {}
 
     def step(self, actions):
+        import numpy as np
+
+        actions = np.asarray(actions)
+        if actions.ndim != 1 or actions.dtype.kind not in "iu":
+            raise ValueError(f"actions must be a 1-D integer array (got {actions.dtype} of shape {actions.shape})")
         obs, rewards, terminated, truncated, final_obs = self._core.step(actions)
-        return obs, rewards, terminated, truncated, {"final_obs": final_obs}
+        # "_final_obs" marks the envs whose episode ended (Gymnasium's mask convention)
+        return obs, rewards, terminated, truncated, {"final_obs": final_obs, "_final_obs": terminated | truncated}
 
     def close(self):
         pass
