@@ -15,12 +15,13 @@ ALLOWED = {
     "physics": ({"core", "physics"}, {"btBulletDynamicsCommon", "BulletDynamics/", "BulletCollision/", "LinearMath/", "Eigen/"}),
     "render": ({"core", "render"}, {"GL/", "assimp/", "cairo", "png", "Eigen/"}),
     "experiment": ({"core", "learn", "io", "physics", "render", "experiment"}, set()),
-    "cli": ({"core", "learn", "io", "physics", "render", "experiment", "cli"}, {"CLI/", "nlohmann/"}),
+    "cli": ({"core", "learn", "io", "physics", "render", "experiment", "mpi", "cli"}, {"CLI/", "nlohmann/"}),
+    "mpi": ({"core", "learn", "io", "experiment", "mpi"}, {"mpi.h"}),
     # the Python module: a front end beside cli (it never includes cli), pybind11 its own
     "python": ({"core", "learn", "io", "physics", "render", "experiment", "python"}, {"pybind11/"}),
 }
 THIRD_PARTY = ("nlohmann/", "CLI/", "GL/", "assimp/", "btBullet", "Bullet", "LinearMath/", "Eigen/", "cairo", "png",
-               "glpk", "benchmark/", "gtest/", "pybind11/")
+               "glpk", "benchmark/", "gtest/", "pybind11/", "mpi.h")
 MODULES = set(ALLOWED)
 
 root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent / "src")

@@ -4,12 +4,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${SWARMNAV_BUILD_DIR:-$root/build}"
 
 install_packages() {
-  # the one list of Debian packages, scripts/packages.txt; install only the missing ones
+  # the one list of Debian packages, scripts/packages.txt (or the list given); install only
+  # the missing ones
+  local list="${1:-$root/scripts/packages.txt}"
   local missing=()
   while read -r pkg; do
     [[ -z "$pkg" || "$pkg" == \#* ]] && continue
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
-  done < "$root/scripts/packages.txt"
+  done < "$list"
   ((${#missing[@]} == 0)) && return 0
   echo "installing: ${missing[*]}" >&2
   local sudo=()

@@ -92,3 +92,10 @@ if(SWARMNAV_PYTHON)
   set_tests_properties(python_api PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SWARMNAV_TEST_ENV};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# the MPI sweep (-DSWARMNAV_MPI=ON; scripts/test --mpi): mpirun drives the binary
+if(SWARMNAV_MPI)
+  swarmnav_test(mpi_tests mpi/mpi_sweep_test.cpp)
+  add_dependencies(mpi_tests swarmnav)
+  target_compile_definitions(mpi_tests PRIVATE SWARMNAV_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -1,6 +1,4 @@
 // swarmnav sweep: every job of a sweep spec on a thread pool, resumable, with a progress bar
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -8,55 +6,20 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/sweep_progress.hpp"
 #include "experiment/parallel.hpp"
 #include "experiment/sweep.hpp"
+#ifdef SWARMNAV_WITH_MPI
+#include "mpi/mpi_sweep.hpp"
+#endif
 
 namespace swarmnav::cli {
 
 namespace {
-struct SweepOptionsCli {
-  std::string spec, out;
-  int threads = 0;
-  bool quiet = false;
-};
-
-std::string clock_text(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s / 60 % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  return buf;
-}
-
-// one line per finished job on a pipe or file; a bar redrawn in place on a terminal
-class ProgressBar {
- public:
-  ProgressBar() : terminal_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
-  void operator()(const SweepProgress& p) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const int ran = p.done - p.skipped;
-    const double rate = elapsed > 0 ? ran / elapsed : 0.0;
-    const std::string eta = rate > 0 ? clock_text((p.total - p.done) / rate) : "?";
-    if (terminal_) {
-      constexpr int kWidth = 30;
-      const int filled = p.total ? kWidth * p.done / p.total : kWidth;
-      std::fprintf(stderr, "\r[%s%s] %d/%d jobs  %.2f/s  ETA %s  %-40.40s", std::string(filled, '#').c_str(),
-                   std::string(kWidth - filled, '.').c_str(), p.done, p.total, rate, eta.c_str(), p.last.c_str());
-      if (p.done == p.total) std::fprintf(stderr, "\n");
-    } else {
-      std::fprintf(stderr, "sweep: %d/%d jobs, %.2f jobs/s, ETA %s (%s)\n", p.done, p.total, rate, eta.c_str(), p.last.c_str());
-    }
-    std::fflush(stderr);
-  }
-
- private:
-  bool terminal_;
-  std::chrono::steady_clock::time_point start_;
-};
-
-int sweep(const SweepOptionsCli& o) {
+int sweep(const SweepCliOptions& o) {
+#ifdef SWARMNAV_WITH_MPI
+  if (mpi::launched_by_mpi()) return sweep_over_ranks(o);
+#endif
   // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay (set
   // first, so that a signal while the spec and its worlds load is a clean stop too)
   const SignalStop stop;
@@ -80,7 +43,7 @@ int sweep(const SweepOptionsCli& o) {
 
 void add_sweep(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("sweep", "run every job of a sweep spec (worlds x agents x algorithms), resumable");
-  auto o = std::make_shared<SweepOptionsCli>();
+  auto o = std::make_shared<SweepCliOptions>();
   cmd->add_option("spec", o->spec, "sweep spec (JSON), e.g. experiments/thesis.json")->required();
   cmd->add_option("--out", o->out, "output directory (default results/<sweep name>)");
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));

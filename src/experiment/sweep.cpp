@@ -86,96 +86,121 @@ struct PendingJob {
   std::atomic<bool> started{false}, abandoned{false};
   Clock::time_point start;
 };
+
+// runs unit k of a job; false when a stop abandoned it, true when it was the job's last
+bool run_unit(PendingJob& job, std::size_t k, const StopFlag* stop) {
+  if ((stop && stop->load()) || job.abandoned) return false;
+  if (!job.started.exchange(true)) job.start = Clock::now();
+  try {
+    job.logs[k] = job.plan.run_unit(k);
+  } catch (const Interrupted&) {
+    job.abandoned = true;
+    return false;
+  }
+  // the last unit's worker sees every other unit's log (the countdown orders them)
+  return job.left.fetch_sub(1) == 1;
+}
+
+// the job's files, staged whole and then renamed into place: a job exists complete or not
+// at all; a stop abandons it where it is (the next start runs it again); false if it did
+bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int threads, const StopFlag* stop) {
+  const fs::path staging = root / (".staging-" + job.def.id);
+  try {
+    const double wall = std::chrono::duration<double>(Clock::now() - job.start).count();
+    const ResultsDoc doc = job.plan.assemble(std::move(job.logs), threads, wall);
+    fs::remove_all(staging);
+    fs::create_directories(staging);
+    write_results(staging.string(), doc);
+    // the physical twin: the first runs' final policies (the same seeds) driven by robots
+    if (has_twin(spec, job.def)) {
+      const WorldDef& world = spec.worlds[job.def.world];
+      const ValidationReport twin =
+          validate_on_robots(world, spec.world_files[job.def.world], job.params, spec.twin_rollouts, 1, stop);
+      write_validation(staging.string(), world, job.params, twin);
+    }
+  } catch (const Interrupted&) {
+    fs::remove_all(staging);
+    return false;
+  } catch (...) {
+    fs::remove_all(staging);  // a failed job leaves nothing behind either
+    throw;
+  }
+  fs::rename(staging, root / job.def.id);
+  return true;
+}
 }  // namespace
 
-SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
-  // every job checked before any runs (an algorithm unknown for its agent count, a world too
-  // small); the plans of the jobs still to run are kept
-  const std::vector<SweepJob> jobs = sweep_jobs(spec);
-  for (const SweepJob& job : jobs) {
+void check_sweep(const SweepSpec& spec) {
+  // an algorithm unknown for its agent count, a world too small: refused before anything runs
+  for (const SweepJob& job : sweep_jobs(spec)) {
     check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
     if (has_twin(spec, job))
       check_validation(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), spec.twin_rollouts, 1);
   }
+}
+
+SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag) {
+  check_sweep(spec);
   claim_dir(spec, dir, flag);
   const fs::path root = fs::path(dir) / "jobs";
   fs::create_directories(root);
   // what an earlier start left: finished jobs stay, half-staged ones go
   for (const auto& entry : fs::directory_iterator(root))
     if (entry.path().filename().string().starts_with(".staging-")) fs::remove_all(entry.path());
-  std::vector<std::size_t> todo;
-  SweepOutcome outcome;
-  outcome.total = static_cast<int>(jobs.size());
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    if (fs::exists(root / jobs[k].id))
-      ++outcome.skipped;
+  SweepState state{sweep_jobs(spec), {}, 0};
+  for (std::size_t k = 0; k < state.jobs.size(); ++k) {
+    if (fs::exists(root / state.jobs[k].id))
+      ++state.skipped;
     else
-      todo.push_back(k);
+      state.todo.push_back(k);
   }
   // the likely longest first, so that no long job starts last: a moving goal or moving
   // obstacles keep attempts near the step cap (README), and more agents take longer
   const auto cost = [&](std::size_t k) {
-    const WorldDef& w = spec.worlds[jobs[k].world];
-    return (w.goal_moves() ? 4 : w.moving_obstacles.empty() ? 1 : 2) * jobs[k].agents;
+    const WorldDef& w = spec.worlds[state.jobs[k].world];
+    return (w.goal_moves() ? 4 : w.moving_obstacles.empty() ? 1 : 2) * state.jobs[k].agents;
   };
-  std::stable_sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  std::stable_sort(state.todo.begin(), state.todo.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  return state;
+}
 
+bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads, const StopFlag* stop) {
+  PendingJob pending(spec, job, stop);
+  const int used = pending.plan.max_threads(threads);
+  std::atomic<bool> last{false};
+  parallel_for(pending.plan.units(), used, [&](std::size_t k) {
+    if (run_unit(pending, k, stop)) last = true;
+  });
+  return last && write_job(spec, pending, fs::path(dir) / "jobs", used, stop);
+}
+
+SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
+  const SweepState state = open_sweep(spec, dir, flag);
+  const fs::path root = fs::path(dir) / "jobs";
+  SweepOutcome outcome;
+  outcome.total = static_cast<int>(state.jobs.size());
+  outcome.skipped = state.skipped;
   // the pool takes units (one run of one job), not whole jobs, in that order: a long job's
   // runs spread over every thread and no thread idles at the end while one job finishes
   std::vector<std::unique_ptr<PendingJob>> pending;
   std::vector<std::pair<std::size_t, std::size_t>> units;  // (pending job, its unit)
   int threads = resolve_threads(options.threads);
-  for (std::size_t k : todo) {
-    pending.push_back(std::make_unique<PendingJob>(spec, jobs[k], options.stop));
+  for (std::size_t k : state.todo) {
+    pending.push_back(std::make_unique<PendingJob>(spec, state.jobs[k], options.stop));
     threads = std::min(threads, pending.back()->plan.max_threads(threads));
     for (std::size_t u = 0; u < pending.back()->plan.units(); ++u) units.emplace_back(pending.size() - 1, u);
   }
   std::mutex lock;
   SweepProgress progress{outcome.skipped, outcome.total, outcome.skipped, ""};
-  // the job's files, staged whole and then renamed into place: a job exists complete or not
-  // at all; a stop abandons it where it is (the next start runs it again)
-  const auto finish = [&](PendingJob& job) {
-    const fs::path staging = root / (".staging-" + job.def.id);
-    try {
-      const double wall = std::chrono::duration<double>(Clock::now() - job.start).count();
-      const ResultsDoc doc = job.plan.assemble(std::move(job.logs), threads, wall);
-      fs::remove_all(staging);
-      fs::create_directories(staging);
-      write_results(staging.string(), doc);
-      // the physical twin: the first runs' final policies (the same seeds) driven by robots
-      if (has_twin(spec, job.def)) {
-        const WorldDef& world = spec.worlds[job.def.world];
-        const ValidationReport twin =
-            validate_on_robots(world, spec.world_files[job.def.world], job.params, spec.twin_rollouts, 1, options.stop);
-        write_validation(staging.string(), world, job.params, twin);
-      }
-    } catch (const Interrupted&) {
-      fs::remove_all(staging);
-      return;
-    } catch (...) {
-      fs::remove_all(staging);  // a failed job leaves nothing behind either
-      throw;
-    }
-    fs::rename(staging, root / job.def.id);
+  // a unit's results do not depend on the thread that runs it, so the sweep's do not either
+  parallel_for(units.size(), threads, [&](std::size_t t) {
+    PendingJob& job = *pending[units[t].first];
+    if (!run_unit(job, units[t].second, options.stop) || !write_job(spec, job, root, threads, options.stop)) return;
     const std::lock_guard<std::mutex> guard(lock);
     ++outcome.ran;
     ++progress.done;
     progress.last = job.def.id;
     if (options.progress) options.progress(progress);
-  };
-  // a unit's results do not depend on the thread that runs it, so the sweep's do not either
-  parallel_for(units.size(), threads, [&](std::size_t t) {
-    PendingJob& job = *pending[units[t].first];
-    if ((options.stop && options.stop->load()) || job.abandoned) return;
-    if (!job.started.exchange(true)) job.start = Clock::now();
-    try {
-      job.logs[units[t].second] = job.plan.run_unit(units[t].second);
-    } catch (const Interrupted&) {
-      job.abandoned = true;
-      return;
-    }
-    // the last unit's worker sees every other unit's log (the countdown orders them)
-    if (job.left.fetch_sub(1) == 1) finish(job);
   });
   outcome.stopped = outcome.ran + outcome.skipped < outcome.total;
   return outcome;

@@ -45,6 +45,24 @@ struct SweepOutcome {
   bool stopped = false;  // `stop` was set before every job had run
 };
 
+// the jobs of a sweep in DIR: all of them, those still to run (the likely longest first),
+// and how many an earlier start finished
+struct SweepState {
+  std::vector<SweepJob> jobs;
+  std::vector<std::size_t> todo;  // indices into jobs
+  int skipped = 0;
+};
+
+// every job checked against its world and parameters (InputError) before anything runs
+void check_sweep(const SweepSpec& spec);
+// check_sweep, then claims DIR (refusing a DIR that holds another sweep, InputError naming
+// `dir_flag`), clears what an interrupted start left half-staged, and lists what is left
+SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& dir_flag);
+// one job whole, its runs on `threads` threads, written into DIR/jobs/<id> (staged, then
+// renamed); false when `stop` abandoned it (nothing written). The MPI sweep's unit of work
+bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads,
+                   const StopFlag* stop);
+
 // refuses a DIR that holds a different sweep (InputError naming `dir_flag`), records the spec
 // in DIR/sweep.json, then runs every job not yet finished
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& dir_flag,

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,6 +63,16 @@ inline std::vector<std::string> split(const std::string& line, char sep) {
   std::istringstream in(line);
   while (std::getline(in, part, sep)) parts.push_back(part);
   return parts;
+}
+
+// every file of a sweep directory but the timing files, by relative path
+inline std::map<std::string, std::string> result_bytes(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file() || e.path().filename() == "timing.json") continue;
+    out[fs::relative(e.path(), dir).string()] = read_file(e.path());
+  }
+  return out;
 }
 
 // every test gets a fresh directory under /tmp, and the binary runs with it as cwd

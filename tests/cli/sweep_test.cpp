@@ -1,7 +1,6 @@
 // swarmnav sweep end to end: every job's files, resume after kills, a changed spec refused,
 // progress lines on a pipe
 #include <csignal>
-#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -11,16 +10,6 @@ using namespace cli_test;
 using nlohmann::json;
 
 namespace {
-
-// every file of a sweep directory but the timing files, by relative path
-std::map<std::string, std::string> result_bytes(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().filename() == "timing.json") continue;
-    out[fs::relative(e.path(), dir).string()] = read_file(e.path());
-  }
-  return out;
-}
 
 class Sweep : public Cli {
  protected:
