@@ -65,6 +65,18 @@ inline std::vector<std::string> split(const std::string& line, char sep) {
   return parts;
 }
 
+// the small sweep of the sweep tests: three worlds (a moving goal among them) x {1, 2}
+// agents x 2 algorithms = 12 jobs of `runs` runs
+inline std::string small_sweep_spec(int runs) {
+  return R"({
+      "name": "small",
+      "worlds": [")" + world("case-1a") + R"(", ")" + world("case-2a") + R"(", ")" + world("case-3a") + R"("],
+      "agents": [1, 2],
+      "algorithms": {"1": ["q", "phe-q"], "2": ["sarsa", "q-swarm"]},
+      "parameters": {"runs": )" + std::to_string(runs) + R"(, "attempts": 150, "max_steps": 400, "seed": 3}
+    })";
+}
+
 // every file of a sweep directory but the timing files, by relative path
 inline std::map<std::string, std::string> result_bytes(const fs::path& dir) {
   std::map<std::string, std::string> out;

@@ -13,16 +13,7 @@ namespace {
 
 class Sweep : public Cli {
  protected:
-  // three worlds (a moving goal among them) x {1, 2} agents x 2 algorithms = 12 jobs
-  fs::path spec(int runs = 6) const {
-    return put("small.json", R"({
-      "name": "small",
-      "worlds": [")" + world("case-1a") + R"(", ")" + world("case-2a") + R"(", ")" + world("case-3a") + R"("],
-      "agents": [1, 2],
-      "algorithms": {"1": ["q", "phe-q"], "2": ["sarsa", "q-swarm"]},
-      "parameters": {"runs": )" + std::to_string(runs) + R"(, "attempts": 150, "max_steps": 400, "seed": 3}
-    })");
-  }
+  fs::path spec(int runs = 6) const { return put("small.json", small_sweep_spec(runs)); }
   // the sweep killed with `signal` after `seconds`; its exit status
   int killed(const fs::path& spec_file, const fs::path& out, const char* signal, double seconds) const {
     const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout --preserve-status -s " + signal + " " + std::to_string(seconds) + " " +

@@ -11,16 +11,7 @@ namespace {
 
 class MpiSweep : public Cli {
  protected:
-  // three worlds (a moving goal among them) x {1, 2} agents x 2 algorithms = 12 jobs
-  fs::path spec(int runs) const {
-    return put("small.json", R"({
-      "name": "small",
-      "worlds": [")" + world("case-1a") + R"(", ")" + world("case-2a") + R"(", ")" + world("case-3a") + R"("],
-      "agents": [1, 2],
-      "algorithms": {"1": ["q", "phe-q"], "2": ["sarsa", "q-swarm"]},
-      "parameters": {"runs": )" + std::to_string(runs) + R"(, "attempts": 150, "max_steps": 400, "seed": 3}
-    })");
-  }
+  fs::path spec(int runs) const { return put("small.json", small_sweep_spec(runs)); }
   // the command line of `ranks` ranks of one thread each (as root OpenMPI wants its consent;
   // beyond the 2 cores here, --oversubscribe)
   std::string mpirun(int ranks, const fs::path& spec_file, const fs::path& out) const {

@@ -42,3 +42,12 @@ def test_a_missing_action_is_refused(case_1a):
     env.reset(seed=0)
     with pytest.raises(ValueError, match="agent_1"):
         env.step({"agent_0": 0})
+
+
+def test_rgb_array_render_draws_every_agent(case_1a):
+    env = swarmnav.parallel_env(case_1a, agents=2, render_mode="rgb_array", render_size=128)
+    env.reset(seed=0)
+    env.step({"agent_0": 0, "agent_1": 3})
+    frame = env.render()
+    assert frame.shape == (128, 128, 3) and frame.dtype.name == "uint8"
+    assert swarmnav.parallel_env(case_1a, agents=2).render() is None

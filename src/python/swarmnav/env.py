@@ -34,7 +34,25 @@ def cell_info(core, agent):
             "collision": core.collided(agent) if core.steps > 0 else False}
 
 
-class CellWorldEnv(_Base):
+class Rendering:
+    """render_mode and render() of the envs: an RGB array of the moment, or nothing."""
+
+    def _set_render(self, render_mode, render_size):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode must be None or 'rgb_array' (got {render_mode!r})")
+        self.render_mode = render_mode
+        self.render_size = int(render_size)
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        return self._core.render(self.render_size)
+
+    def close(self):
+        pass
+
+
+class CellWorldEnv(Rendering, _Base):
     """swarmnav.make(world, env="grid" | "physics", ...) builds one: the exact cell model, or
     a differential-drive robot in Bullet executing each action (the cell its real pose ends in
     is the observation)."""
@@ -42,11 +60,8 @@ class CellWorldEnv(_Base):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
     def __init__(self, world=None, env="grid", render_mode=None, max_steps=5000, render_size=512, **settings):
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode must be None or 'rgb_array' (got {render_mode!r})")
         self._core = _core.CellEnv(world_path(world), 1, env, int(max_steps), as_settings(settings))
-        self.render_mode = render_mode
-        self.render_size = int(render_size)
+        self._set_render(render_mode, render_size)
         self.action_space = Discrete(4)
         self.observation_space = Discrete(self._core.side ** 2)
         self.spec_world = world
@@ -59,14 +74,6 @@ class CellWorldEnv(_Base):
         self._core.step([checked_action(action)])
         c = self._core
         return c.cell(0), c.reward(0), c.arrived(0), c.truncated, cell_info(c, 0)
-
-    def render(self):
-        if self.render_mode != "rgb_array":
-            return None
-        return self._core.render(self.render_size)
-
-    def close(self):
-        pass
 
     @property
     def unwrapped(self):

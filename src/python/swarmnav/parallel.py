@@ -5,19 +5,16 @@ ends the episode (truncated); `possible_agents` never changes."""
 
 from . import _core
 from ._settings import as_settings, world_path
-from .env import cell_info, checked_action
+from .env import Rendering, cell_info, checked_action
 from .spaces import Discrete
 
 
-class ParallelCellWorldEnv:
+class ParallelCellWorldEnv(Rendering):
     metadata = {"render_modes": ["rgb_array"], "name": "swarmnav_cell_world_v0", "is_parallelizable": True}
 
     def __init__(self, world=None, agents=2, env="grid", render_mode=None, max_steps=5000, render_size=512, **settings):
-        if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode must be None or 'rgb_array' (got {render_mode!r})")
         self._core = _core.CellEnv(world_path(world), int(agents), env, int(max_steps), as_settings(settings))
-        self.render_mode = render_mode
-        self.render_size = int(render_size)
+        self._set_render(render_mode, render_size)
         self.possible_agents = [f"agent_{i}" for i in range(int(agents))]
         self.agents = []
         self._index = {name: i for i, name in enumerate(self.possible_agents)}
@@ -62,14 +59,6 @@ class ParallelCellWorldEnv:
         infos = {a: cell_info(c, self._index[a]) for a in live}
         self.agents = [a for a in live if not (terminations[a] or truncations[a])]
         return obs, rewards, terminations, truncations, infos
-
-    def render(self):
-        if self.render_mode != "rgb_array":
-            return None
-        return self._core.render(self.render_size)
-
-    def close(self):
-        pass
 
     def state(self):
         """Every agent's cell, in possible_agents order (arrived agents keep their goal cell)."""
