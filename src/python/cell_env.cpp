@@ -35,9 +35,9 @@ EnvInputs read_env_inputs(const CellEnvDef& def) {
 }
 
 CellEnv::CellEnv(const CellEnvDef& def) : in_(read_env_inputs(def)) {
-  model_ = GridModel::build(world_);
-  physical_ = params_.plan.env == EnvKind::physics;
-  if (physical_) robot_ = robot_for(params_.plan.robot);
+  model_ = GridModel::build(in_.world);
+  physical_ = in_.params.plan.env == EnvKind::physics;
+  if (physical_) robot_ = robot_for(in_.params.plan.robot);
   outcome_.resize(def.agents);
   actions_.resize(def.agents);
   was_searching_.resize(def.agents);
@@ -56,8 +56,8 @@ decltype(auto) CellEnv::with_env(F&& f) const {
 void CellEnv::rebuild(std::uint64_t seed) {
   // run 0 of `seed`: the streams `swarmnav run --seed` gives its first run
   if (physical_)
-    physics_ = std::make_unique<physics::PhysicsEnv>(world_, model_, robot_, agents(), seed, 0, physics::PrimitiveParams{},
-                                                     params_.plan.noise);
+    physics_ = std::make_unique<physics::PhysicsEnv>(in_.world, model_, robot_, agents(), seed, 0, physics::PrimitiveParams{},
+                                                     in_.params.plan.noise);
   else
     grid_ = std::make_unique<GridEnv>(model_, agents(), seed, 0);
 }
@@ -115,16 +115,16 @@ bool CellEnv::truncated() const {
 render::Image CellEnv::render(int size) {
   if (size < 64 || size > 4096) throw std::invalid_argument("render size must be in 64..4096 (got " + std::to_string(size) + ")");
   // the world as it is now: moving obstacles on their current cells, the current goal
-  WorldDef now = world_;
+  WorldDef now = in_.world;
   const std::vector<int>& movers = with_env([](const auto& e) -> const std::vector<int>& { return e.obstacle_cells(); });
   for (std::size_t j = 0; j < movers.size() && j < now.moving_obstacles.size(); ++j)
     now.moving_obstacles[j].start = model_.grid.cell(movers[j]);
-  if (world_.goal_moves() && !world_.own_goals()) {
+  if (in_.world.goal_moves() && !in_.world.own_goals()) {
     now.goal.motion = GoalMotion::fixed;  // drawn as one goal cell, the band still shaded
     now.goal.cell = model_.grid.cell(goal());
   }
   render::SnapshotDef def;
-  def.title = world_.name + ", step " + std::to_string(steps());
+  def.title = in_.world.name + ", step " + std::to_string(steps());
   def.size = size;
   for (int i = 0; i < agents(); ++i) {
     render::AgentPath path{i, {}};

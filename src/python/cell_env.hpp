@@ -69,10 +69,10 @@ class CellEnv {
   bool truncated() const;  // the cap reached with an agent still searching
   int steps() const;
   int goal() const;
-  int max_steps() const { return params_.plan.max_steps; }
+  int max_steps() const { return in_.params.plan.max_steps; }
   const AgentStep& outcome(int agent) const { return outcome_[agent]; }
   bool collided(int agent) const { return outcome_[agent].reward == model_.rewards.collision; }
-  const WorldDef& world() const { return world_; }
+  const WorldDef& world() const { return in_.world; }
   const std::string& world_source() const { return in_.source; }
   bool physical() const { return physical_; }
 
@@ -86,8 +86,6 @@ class CellEnv {
   void rebuild(std::uint64_t seed);
 
   EnvInputs in_;
-  const WorldDef& world_ = in_.world;
-  const ExperimentParams& params_ = in_.params;
   GridModel model_;
   RobotDef robot_;
   bool physical_ = false;
