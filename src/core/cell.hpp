@@ -18,6 +18,11 @@ struct Cell {
 enum class Action : std::uint8_t { up = 0, down = 1, left = 2, right = 3 };
 
 inline constexpr int kActionCount = 4;
+
+// a flag of the step loops (an agent searching, a cell held), kept in a whole word: a byte
+// would be a char type, and the compiler must assume a store through a char type may change
+// any object, so it would reload every member and pointer after each such store
+using Flag = std::uint32_t;
 inline constexpr std::array<Action, kActionCount> kActions = {Action::up, Action::down, Action::left,
                                                               Action::right};
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/action_mask.hpp"
+
 namespace swarmnav {
 
 GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run)
@@ -16,15 +18,22 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
   agents_at_.assign(model.state_count() + 1, 0);
   obstacle_at_.assign(model.state_count() + 1, 0);
   obstacle_at_.back() = 1;
+  goal_at_.assign(model.state_count() + 1, 0);
   for (std::size_t j = 0; j < model.mover_starts.size(); ++j)
     mover_rng_.push_back(stream_rng(seed, run, stream::obstacle(static_cast<int>(j))));
   goal_of_ = model.own_goals() ? model.agent_goals : std::vector<int>(agents, 0);
+  if (model.own_goals())
+    for (int g : goal_of_) goal_at_[g] = 1;
   set_goal(model.goal_cells.front());
 }
 
 void GridEnv::set_goal(int cell) {
+  if (!model_->own_goals()) {
+    goal_at_[goal_] = 0;
+    goal_at_[cell] = 1;
+    std::fill(goal_of_.begin(), goal_of_.end(), cell);
+  }
   goal_ = cell;
-  if (!model_->own_goals()) std::fill(goal_of_.begin(), goal_of_.end(), cell);
 }
 
 void GridEnv::start_attempt() {
@@ -100,28 +109,33 @@ void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<Ag
 }
 
 void GridEnv::move_obstacles() {
-  const GridModel& m = *model_;
   // each obstacle in turn moves to a random free 4-neighbour inside its region, or stays;
   // never onto an agent, the goal or another obstacle
-  // (the options are written always and kept only when free, so the loop has no branch a
-  // random walk would mispredict; local pointers spare reloads through byte-store aliasing)
-  std::uint8_t* obstacle = obstacle_at_.data();
+  // (the free options are a mask, so the loop has no branch a random walk would mispredict;
+  // the arrays are read through locals, so that no store makes the compiler reload them)
+  Flag* obstacle = obstacle_at_.data();
   const std::uint16_t* agents = agents_at_.data();
-  for (std::size_t j = 0; j < movers_.size(); ++j) {
-    const int from = movers_[j];
-    const int* moves = m.mover_moves(static_cast<int>(j), from);
-    int options[kActionCount];
-    std::uint32_t count = 0;
+  const Flag* goal = goal_at_.data();
+  const int* table = model_->mover_next.data();
+  const std::size_t stride = static_cast<std::size_t>(model_->state_count()) * kActionCount;
+  int* movers = movers_.data();
+  Rng* rngs = mover_rng_.data();
+  const std::size_t count_of_movers = movers_.size();
+  for (std::size_t j = 0; j < count_of_movers; ++j) {
+    const int from = movers[j];
+    const int* moves = table + j * stride + static_cast<std::size_t>(from) * kActionCount;
+    ActionMask open = 0;
+#pragma GCC unroll 4
     for (int a = 0; a < kActionCount; ++a) {
       const int to = moves[a];
-      options[count] = to;
-      count += !(obstacle[to] | (agents[to] != 0) | is_goal(to));
+      open |= static_cast<ActionMask>(!(obstacle[to] | goal[to] | (agents[to] != 0))) << a;
     }
+    const std::uint32_t count = mask_size(open);
     if (count == 0) continue;
-    const int to = options[mover_rng_[j].below(count)];
+    const int to = moves[mask_member(open, rngs[j].below(count))];
     obstacle[from] = 0;
     obstacle[to] = 1;
-    movers_[j] = to;
+    movers[j] = to;
   }
 }
 

@@ -68,14 +68,15 @@ class GridEnv {
   void move_goal();
   void arrive(int agent, AgentStep& out);
   void set_goal(int cell);  // the shared goal, for every agent
-  bool is_goal(int cell) const;
+  bool is_goal(int cell) const { return goal_at_[cell] != 0; }
 
   const GridModel* model_;
   std::vector<int> start_cells_;
   std::vector<int> cells_;
-  std::vector<std::uint8_t> searching_;
+  std::vector<Flag> searching_;
   std::vector<std::uint16_t> agents_at_;   // searching agents per cell
-  std::vector<std::uint8_t> obstacle_at_;  // moving obstacles per cell
+  std::vector<Flag> obstacle_at_;      // moving obstacles per cell
+  std::vector<Flag> goal_at_;          // 1 on the goal (or on every agent's own goal)
   std::vector<int> movers_;
   std::vector<Rng> mover_rng_;
   Rng goal_rng_;
@@ -85,13 +86,6 @@ class GridEnv {
   int searching_count_ = 0;
   bool frozen_ = false;
 };
-
-inline bool GridEnv::is_goal(int cell) const {
-  if (!model_->own_goals()) return cell == goal_;
-  for (int g : goal_of_)
-    if (g == cell) return true;
-  return false;
-}
 
 inline void GridEnv::arrive(int agent, AgentStep& out) {
   out.reward = model_->rewards.goal;

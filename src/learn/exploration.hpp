@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+
+#include "core/action_mask.hpp"
 
 #include "core/rng.hpp"
 #include "learn/params.hpp"
@@ -23,14 +26,14 @@ struct Explorer {
 };
 
 // a greedy action, ties broken uniformly at random
+// (the stream is drawn exactly when there is more than one greedy action)
 inline Action greedy_random_ties(const double* row, Rng& rng) {
   const double best = max_value(row);
-  int ties[kActionCount];
-  std::uint32_t count = 0;
-  for (int a = 0; a < kActionCount; ++a)
-    if (row[a] == best) ties[count++] = a;
+  ActionMask ties = 0;
+  for (int a = 0; a < kActionCount; ++a) ties |= static_cast<ActionMask>(row[a] == best) << a;
+  const std::uint32_t count = mask_size(ties);
   if (count == 0) return Action::up;  // a NaN row (inputs are bounded so that none arises)
-  return static_cast<Action>(count == 1 ? ties[0] : ties[rng.below(count)]);
+  return static_cast<Action>(mask_member(ties, count == 1 ? 0 : rng.below(count)));
 }
 
 // p(a) proportional to exp(Q(s,a) / temperature), shifted by the maximum for stability
@@ -47,7 +50,8 @@ inline Action boltzmann(const double* row, double temperature, Rng& rng) {
   return static_cast<Action>(kActionCount - 1);
 }
 
-inline Action select_action(const double* row, const Explorer& x, Rng& rng) {
+// (inlined at its three call sites in the step loop: a call there costs more than the choice)
+[[gnu::always_inline]] inline Action select_action(const double* row, const Explorer& x, Rng& rng) {
   if (x.kind == Exploration::boltzmann) return boltzmann(row, x.temperature, rng);
   if (rng.uniform01() < x.epsilon) return static_cast<Action>(rng.below(kActionCount));
   return greedy_random_ties(row, rng);

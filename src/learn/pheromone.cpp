@@ -7,7 +7,11 @@ namespace swarmnav {
 PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p)
     : grid_(grid), width_(grid.n + 2), max_(static_cast<float>(p.max)) {
   const double keep = 1.0 - p.evaporation, share = keep * p.diffusion / 4.0;
-  const std::size_t cells = static_cast<std::size_t>(width_) * width_;
+  // the stencil runs from the first interior cell in whole blocks; the slack past the padded
+  // grid holds no pheromone and has both factors 0, like the ring, so it stays empty
+  const int first = width_ + 1, last = grid.n * width_ + grid.n;
+  blocks_ = (last - first + kBlock) / kBlock;
+  const std::size_t cells = static_cast<std::size_t>(first + blocks_ * kBlock + width_);
   level_.assign(cells, 0.0f);
   next_.assign(cells, 0.0f);
   self_.assign(cells, 0.0f);
@@ -24,7 +28,6 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
     gain_[c] = static_cast<float>(share);
   }
   // the neighbourhoods N_a, for every cell and action (blocked cells included: they are states)
-  hood_start_.push_back(0);
   for (int i = 0; i < grid.cell_count(); ++i) {
     const Cell s = grid.cell(i);
     for (Action a : kActions) {
@@ -37,7 +40,7 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
         hood_.push_back(padded(grid.index(c)));
         ++count;
       }
-      hood_start_.push_back(static_cast<int>(hood_.size()));
+      hood_.insert(hood_.end(), kHood - count, 0);
       hood_scale_.push_back(count == 0 ? 0.0 : 1.0 / (count * p.max));
     }
   }
@@ -45,26 +48,39 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
 
 void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0f); }
 
-// built for AVX2 too, chosen at load time where the CPU has it: eight cells per instruction
-// instead of four; lane for lane the same IEEE multiplies, adds and minima (no FMA: the
-// build turns contraction off), so the bytes do not depend on the CPU
+namespace {
+
+// one block of the stencil: out = min(self * in + gain * (sum of the 4 neighbours), cap);
+// `out` is another array than the others, which __restrict tells the compiler (else it
+// checks for overlap at every block)
+[[gnu::always_inline]] inline void stencil_block(const float* __restrict in, float* __restrict out,
+                                                 const float* __restrict self, const float* __restrict gain, int w,
+                                                 float cap, int count) {
+  for (int l = 0; l < count; ++l) {
+    const float around = in[l - 1] + in[l + 1] + in[l - w] + in[l + w];
+    const float v = self[l] * in[l] + gain[l] * around;
+    out[l] = v < cap ? v : cap;
+  }
+}
+
+}  // namespace
+
+// built for AVX-512 and AVX2 too, chosen at load time where the CPU has them: a block is
+// one instruction instead of four; lane for lane the same IEEE multiplies, adds and minima
+// (no FMA: the build turns contraction off), so the bytes do not depend on the CPU
 // (not under ThreadSanitizer: the clone's resolver runs during relocation, before TSan's
 // runtime is up, and its instrumented code crashes the program at load)
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void PheromoneField::step() {
   // a 5-point stencil over one contiguous run of the padded grid, from the first interior
-  // cell to the last: the ring cells inside the run have both factors 0 and stay empty, as do
-  // blocked cells, and one long loop vectorises better than n short ones
-  const int w = width_;
-  const int first = w + 1, last = grid_.n * w + grid_.n;
-  const float* in = level_.data();
-  float* out = next_.data();
-  for (int c = first; c <= last; ++c) {
-    const float around = in[c - 1] + in[c + 1] + in[c - w] + in[c + w];
-    const float v = self_[c] * in[c] + gain_[c] * around;
-    out[c] = v < max_ ? v : max_;
+  // cell on, in whole blocks: the ring and slack cells inside the run have both factors 0
+  // and stay empty, as do blocked cells, and fixed-size blocks vectorise with no remainder
+  const int w = width_, first = w + 1;
+  for (int b = 0; b < blocks_; ++b) {
+    const int c = first + b * kBlock;
+    stencil_block(&level_[c], &next_[c], &self_[c], &gain_[c], w, max_, kBlock);
   }
   level_.swap(next_);
 }

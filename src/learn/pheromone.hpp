@@ -42,8 +42,9 @@ class PheromoneField {
   // neighbours, counting only cells inside the grid that are not fixed obstacles (thesis 5.1)
   double belief(int cell, Action a) const {
     const int k = cell * kActionCount + static_cast<int>(a);
+    const int* hood = &hood_[static_cast<std::size_t>(k) * kHood];
     float sum = 0.0f;
-    for (int j = hood_start_[k]; j < hood_start_[k + 1]; ++j) sum += level_[hood_[j]];
+    for (int j = 0; j < kHood; ++j) sum += level_[hood[j]];  // adding an empty cell adds +0
     return static_cast<double>(sum) * hood_scale_[k];
   }
 
@@ -57,14 +58,19 @@ class PheromoneField {
 
   Grid grid_;
   int width_;                       // n + 2: a ring of blocked cells makes the walls
+  int blocks_;                      // the stencil's run of cells, in blocks of kBlock
   // single precision: the stencil then runs four cells per SIMD instruction, and a level in
   // [0, 100] needs no more than float's 7 digits
   float max_;
-  std::vector<float> level_, next_;
+  static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
+  std::vector<float> level_, next_;  // padded cells, then slack for the last block
   std::vector<float> self_;         // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
   std::vector<float> gain_;         // per padded cell: (1 - e) d / 4, 0 where blocked
   std::vector<std::uint8_t> free_;  // per padded cell
-  std::vector<int> hood_start_, hood_;  // N_a of every (cell, action), as padded indices
+  // N_a of every (cell, action): kHood padded indices, the missing ones filled with cell 0,
+  // a ring corner the stencil never writes, so that every belief is the same five loads
+  static constexpr int kHood = 5;
+  std::vector<int> hood_;
   std::vector<double> hood_scale_;      // 1 / (|N_a| Phi_max), 0 when N_a is empty
 };
 

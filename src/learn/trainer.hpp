@@ -83,8 +83,8 @@ class Trainer {
   const Swarm* swarm() const { return swarm_ ? &*swarm_ : nullptr; }
 
  private:
-  double rate(QTable& t, int k) {
-    if (alpha_schedule_ == AlphaSchedule::constant) return params_.alpha;
+  // the 1/(1 + n) rate of a visit-counting schedule, counting this visit
+  static double visit_rate(QTable& t, int k) {
     std::uint32_t& n = t.visits[k];
     const double a = 1.0 / (1.0 + static_cast<double>(n));
     n += n != UINT32_MAX;  // saturate: a wrap would reset the rate to 1
@@ -114,59 +114,73 @@ class Trainer {
   int run_attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
     const int n = static_cast<int>(tables_.size());
     const Explorer x = Explorer::at_attempt(params_, index);
-    const double gamma = params_.gamma, d = params_.swarm.d;
+    const double gamma = params_.gamma, d = params_.swarm.d, alpha = params_.alpha;
+    const bool constant_rate = alpha_schedule_ == AlphaSchedule::constant, score_attempts = score_attempts_;
     [[maybe_unused]] const double xi =
         phe ? params_.xi.at(params_.xi_of == XiBasis::attempts ? index : static_cast<double>(arrivals_)) : 0.0;
+    // the per-agent arrays through locals: a store of a Q value or a reward may alias any
+    // double member, and the compiler would reload every member after it
+    QTable* tables = tables_.data();
+    Rng* rngs = rngs_.data();
+    int* state = state_.data();
+    Action* action = action_.data();
+    AgentStep* out = out_.data();
+    Flag* was_searching = was_searching_.data();
+    Score* score = score_.data();
+    std::int64_t steps_taken = 0, arrivals = 0;
     env.reset();
     for (int i = 0; i < n; ++i) {
-      state_[i] = env.cell(i);
+      state[i] = env.cell(i);
       lengths[i] = max_steps;
-      score_[i] = {};
-      if constexpr (phe) paths_[i].restart(state_[i]);
+      score[i] = {};
+      if constexpr (phe) paths_[i].restart(state[i]);
       // SARSA chooses its first action before the first step (thesis Algorithm 3.5)
-      if constexpr (target == TdTarget::sarsa) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
+      if constexpr (target == TdTarget::sarsa) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
     }
     while (env.searching_count() > 0 && env.steps() < max_steps) {
       for (int i = 0; i < n; ++i) {
-        was_searching_[i] = env.searching(i);
+        was_searching[i] = env.searching(i);
         if constexpr (target == TdTarget::q_max)
-          if (was_searching_[i]) action_[i] = select_action(tables_[i].row(state_[i]), x, rngs_[i]);
+          if (was_searching[i]) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
       }
       env.step(action_, out_);
       if (n > 1) add_cohesion(env);
       for (int i = 0; i < n; ++i) {
-        if (!was_searching_[i]) continue;
-        ++agent_steps;
-        QTable& t = tables_[i];
-        const AgentStep& o = out_[i];
-        if (score_attempts_) score_[i].add(o.reward, d);
+        if (!was_searching[i]) continue;
+        ++steps_taken;
+        QTable& t = tables[i];
+        const AgentStep& o = out[i];
+        if (score_attempts) score[i].add(o.reward, d);
         // the bootstrap term: none at the goal, else the max (Q) or the next action (SARSA)
         double boot = 0.0;
         [[maybe_unused]] Action next = Action::up;
         if (o.arrived) {
           lengths[i] = env.steps();
-          ++arrivals_;
+          ++arrivals;
         } else {
-          if constexpr (target == TdTarget::sarsa) next = select_action(t.row(o.cell), x, rngs_[i]);
+          if constexpr (target == TdTarget::sarsa) next = select_action(t.row(o.cell), x, rngs[i]);
           boot = bootstrap<target, phe>(t, o.cell, next, xi);
         }
-        const int k = state_[i] * kActionCount + static_cast<int>(action_[i]);
+        const int k = state[i] * kActionCount + static_cast<int>(action[i]);
+        const double rate = constant_rate ? alpha : visit_rate(t, k);
         // checked before it is stored: a NaN or an infinity never enters the table
-        const double updated = t.q[k] + rate(t, k) * (o.reward + gamma * boot - t.q[k]);
-        require_finite(updated, [&] { return q_failure(env, i, index, state_[i], action_[i], updated); });
+        const double updated = t.q[k] + rate * (o.reward + gamma * boot - t.q[k]);
+        require_finite(updated, [&] { return q_failure(env, i, index, state[i], action[i], updated); });
         t.q[k] = updated;
-        if constexpr (target == TdTarget::sarsa) action_[i] = next;
-        if constexpr (phe) entered_[i] = o.cell != state_[i];
-        state_[i] = o.cell;
+        if constexpr (target == TdTarget::sarsa) action[i] = next;
+        if constexpr (phe) entered_[i] = o.cell != state[i];
+        state[i] = o.cell;
       }
       // every agent learnt against the field as the step found it; now they all deposit, then
       // the field evaporates and diffuses (so no agent sees another's trail of the same step)
       if constexpr (phe) {
         for (int i = 0; i < n; ++i)
-          if (was_searching_[i]) lay_trail(i, out_[i]);
+          if (was_searching[i]) lay_trail(i, out[i]);
         field_->step();
       }
     }
+    agent_steps += steps_taken;
+    arrivals_ += arrivals;
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
 
@@ -215,12 +229,18 @@ class Trainer {
 
   // cohesion (DESIGN §3): the mean pairwise Manhattan distance of the agents still searching
   void add_cohesion(const Env& env) {
-    const int side = env.model().grid.n;
+    if (cell_x_.empty()) {  // every cell's coordinates, once: no division in the step loop
+      const Grid& grid = env.model().grid;
+      for (int c = 0; c < grid.cell_count(); ++c) {
+        cell_x_.push_back(grid.cell(c).x);
+        cell_y_.push_back(grid.cell(c).y);
+      }
+    }
     int m = 0;
     for (int i = 0; i < env.agent_count(); ++i) {
-      if (!env.searching(i)) continue;
-      coord_x_[m] = env.cell(i) % side;  // coordinates once per agent, not once per pair
-      coord_y_[m++] = env.cell(i) / side;
+      coord_x_[m] = cell_x_[env.cell(i)];  // written always, kept only for a searching agent
+      coord_y_[m] = cell_y_[env.cell(i)];
+      m += env.searching(i);
     }
     if (m < 2) return;
     long long distance = 0;
@@ -237,10 +257,11 @@ class Trainer {
   std::vector<Rng> rngs_;
   std::vector<LoopFreePath> paths_;
   std::vector<int> state_;
-  std::vector<int> coord_x_, coord_y_;
+  std::vector<int> coord_x_, coord_y_;  // of the agents still searching, this step
+  std::vector<int> cell_x_, cell_y_;    // of every cell
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
-  std::vector<std::uint8_t> was_searching_, entered_;
+  std::vector<Flag> was_searching_, entered_;
   std::vector<Score> score_;
   std::optional<PheromoneField> field_;
   std::optional<Swarm> swarm_;
