@@ -34,6 +34,22 @@ void train_run(benchmark::State& state, const char* algo_name, const char* world
   state.counters["steps_per_run"] = benchmark::Counter(static_cast<double>(steps) / static_cast<double>(state.iterations()));
 }
 
+// one evaporation-and-diffusion step of a pheromone field on the 10x10 grid of case IV(b)
+// (its five fixed obstacles), after enough deposits that no cell is empty
+void BM_PheromoneStep(benchmark::State& state) {
+  const WorldDef world = load_world(std::string(SWARMNAV_WORLDS_DIR) + "/case-4b.json");
+  const GridModel model = GridModel::build(world);
+  PheromoneField field(model.grid, model.fixed_blocked, PheromoneParams{});
+  for (int c = 0; c < model.state_count(); c += 7) field.deposit(c, 50.0);
+  for (int k = 0; k < 100; ++k) field.step();
+  for (auto _ : state) {
+    field.step();
+    benchmark::ClobberMemory();
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PheromoneStep);
+
 }  // namespace
 
 // every algorithm, with args: agents, attempts per run (the thesis's 2500)
