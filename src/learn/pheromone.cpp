@@ -5,11 +5,11 @@
 namespace swarmnav {
 
 PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p)
-    : grid_(grid), width_(grid.n + 2), max_(static_cast<float>(p.max)) {
+    : grid_(grid), width_(grid.n + 2), origin_((kBlock - (grid.n + 3) % kBlock) % kBlock), max_(static_cast<float>(p.max)) {
   const double keep = 1.0 - p.evaporation, share = keep * p.diffusion / 4.0;
   // the stencil runs from the first interior cell in whole blocks; the slack past the padded
   // grid holds no pheromone and has both factors 0, like the ring, so it stays empty
-  const int first = width_ + 1, last = grid.n * width_ + grid.n;
+  const int first = padded(0), last = padded(grid.cell_count() - 1);
   blocks_ = (last - first + kBlock) / kBlock;
   const std::size_t cells = static_cast<std::size_t>(first + blocks_ * kBlock + width_);
   level_.assign(cells, 0.0f);
@@ -77,7 +77,7 @@ void PheromoneField::step() {
   // a 5-point stencil over one contiguous run of the padded grid, from the first interior
   // cell on, in whole blocks: the ring and slack cells inside the run have both factors 0
   // and stay empty, as do blocked cells, and fixed-size blocks vectorise with no remainder
-  const int w = width_, first = w + 1;
+  const int w = width_, first = padded(0);  // on a cache line
   for (int b = 0; b < blocks_; ++b) {
     const int c = first + b * kBlock;
     stencil_block(&level_[c], &next_[c], &self_[c], &gain_[c], w, max_, kBlock);

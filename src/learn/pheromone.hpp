@@ -9,6 +9,7 @@
 
 #include "core/cell.hpp"
 #include "core/numerical_error.hpp"
+#include "learn/aligned_allocator.hpp"
 
 namespace swarmnav {
 
@@ -54,21 +55,26 @@ class PheromoneField {
   const Grid& grid() const { return grid_; }
 
  private:
-  int padded(int cell) const { return (cell / grid_.n + 1) * width_ + cell % grid_.n + 1; }
+  int padded(int cell) const { return origin_ + (cell / grid_.n + 1) * width_ + cell % grid_.n + 1; }
 
   Grid grid_;
   int width_;                       // n + 2: a ring of blocked cells makes the walls
+  int origin_;                      // empty cells before the padded grid, so that the
+                                    // stencil's blocks start on cache lines
   int blocks_;                      // the stencil's run of cells, in blocks of kBlock
   // single precision: the stencil then runs four cells per SIMD instruction, and a level in
   // [0, 100] needs no more than float's 7 digits
   float max_;
   static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
-  std::vector<float> level_, next_;  // padded cells, then slack for the last block
-  std::vector<float> self_;         // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
-  std::vector<float> gain_;         // per padded cell: (1 - e) d / 4, 0 where blocked
+  // aligned to cache lines: with malloc's 16 bytes a block's loads and stores would straddle
+  // lines differently from run to run (measured: 27 or 51 ns a step, by the address)
+  using Levels = std::vector<float, AlignedAllocator<float, kBlock * sizeof(float)>>;
+  Levels level_, next_;             // padded cells, then slack for the last block
+  Levels self_;                     // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
+  Levels gain_;                     // per padded cell: (1 - e) d / 4, 0 where blocked
   std::vector<std::uint8_t> free_;  // per padded cell
-  // N_a of every (cell, action): kHood padded indices, the missing ones filled with cell 0,
-  // a ring corner the stencil never writes, so that every belief is the same five loads
+  // N_a of every (cell, action): kHood padded indices, the missing ones filled with index 0,
+  // a cell before the stencil's run that it never writes, so that every belief is the same five loads
   static constexpr int kHood = 5;
   std::vector<int> hood_;
   std::vector<double> hood_scale_;      // 1 / (|N_a| Phi_max), 0 when N_a is empty
