@@ -17,6 +17,7 @@ swarmnav_test(core_tests
   core/transition_model_test.cpp
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
+  learn/cohesion_test.cpp
   learn/exploration_test.cpp
   learn/friend_q_test.cpp
   learn/foe_q_test.cpp

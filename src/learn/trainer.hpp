@@ -19,6 +19,7 @@
 #include "core/world_def.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/attempt_loop.hpp"
+#include "learn/cohesion.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/exploration.hpp"
 #include "learn/loop_free_path.hpp"
@@ -42,8 +43,6 @@ class Trainer {
       paths_.emplace_back(states);
     }
     state_.resize(agents);
-    coord_x_.resize(agents);
-    coord_y_.resize(agents);
     action_.resize(agents);
     out_.resize(agents);
     was_searching_.resize(agents);
@@ -56,6 +55,7 @@ class Trainer {
   // one attempt from reset to the last arrival or the cap; lengths[i] gets agent i's steps
   int attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
     if (algo_.pheromone && !field_) field_.emplace(env.model().grid, env.model().fixed_blocked, params_.pheromone);
+    if (tables_.size() > 1 && !cohesion_) cohesion_.emplace(env.model().grid, static_cast<int>(tables_.size()));
     const bool sarsa = algo_.target == TdTarget::sarsa;
     const int steps = algo_.pheromone ? (sarsa ? run_attempt<TdTarget::sarsa, true>(env, index, max_steps, lengths, agent_steps)
                                                : run_attempt<TdTarget::q_max, true>(env, index, max_steps, lengths, agent_steps))
@@ -73,8 +73,10 @@ class Trainer {
     });
     for (const QTable& t : tables_)
       for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
-    log.cohesion_sum = cohesion_sum_;
-    log.cohesion_steps = cohesion_steps_;
+    if (cohesion_) {
+      log.cohesion_sum = cohesion_->sum();
+      log.cohesion_steps = cohesion_->steps();
+    }
   }
 
   std::span<const QTable> tables() const { return tables_; }
@@ -144,7 +146,7 @@ class Trainer {
           if (was_searching[i]) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
       }
       env.step(action_, out_);
-      if (n > 1) add_cohesion(env);
+      if (cohesion_) cohesion_->add(env);
       for (int i = 0; i < n; ++i) {
         if (!was_searching[i]) continue;
         ++steps_taken;
@@ -227,29 +229,6 @@ class Trainer {
     }
   }
 
-  // cohesion (DESIGN §3): the mean pairwise Manhattan distance of the agents still searching
-  void add_cohesion(const Env& env) {
-    if (cell_x_.empty()) {  // every cell's coordinates, once: no division in the step loop
-      const Grid& grid = env.model().grid;
-      for (int c = 0; c < grid.cell_count(); ++c) {
-        cell_x_.push_back(grid.cell(c).x);
-        cell_y_.push_back(grid.cell(c).y);
-      }
-    }
-    int m = 0;
-    for (int i = 0; i < env.agent_count(); ++i) {
-      coord_x_[m] = cell_x_[env.cell(i)];  // written always, kept only for a searching agent
-      coord_y_[m] = cell_y_[env.cell(i)];
-      m += env.searching(i);
-    }
-    if (m < 2) return;
-    long long distance = 0;
-    for (int i = 0; i < m; ++i)
-      for (int j = i + 1; j < m; ++j) distance += std::abs(coord_x_[i] - coord_x_[j]) + std::abs(coord_y_[i] - coord_y_[j]);
-    cohesion_sum_ += static_cast<double>(distance) / (m * (m - 1) / 2);
-    ++cohesion_steps_;
-  }
-
   AlgorithmDef algo_;
   LearnParams params_;
   AlphaSchedule alpha_schedule_;
@@ -257,8 +236,6 @@ class Trainer {
   std::vector<Rng> rngs_;
   std::vector<LoopFreePath> paths_;
   std::vector<int> state_;
-  std::vector<int> coord_x_, coord_y_;  // of the agents still searching, this step
-  std::vector<int> cell_x_, cell_y_;    // of every cell
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
   std::vector<Flag> was_searching_, entered_;
@@ -267,8 +244,7 @@ class Trainer {
   std::optional<Swarm> swarm_;
   bool score_attempts_ = false;
   std::int64_t arrivals_ = 0;
-  double cohesion_sum_ = 0.0;
-  std::int64_t cohesion_steps_ = 0;
+  std::optional<CohesionMeter> cohesion_;  // with two agents or more
 };
 
 }  // namespace swarmnav
