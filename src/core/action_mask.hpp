@@ -16,7 +16,7 @@ namespace detail {
 constexpr std::array<std::uint8_t, 16> mask_sizes() {
   std::array<std::uint8_t, 16> t{};
   for (unsigned m = 0; m < 16; ++m)
-    for (int a = 0; a < kActionCount; ++a) t[m] += (m >> a) & 1u;
+    for (int a = 0; a < kActionCount; ++a) t[m] = static_cast<std::uint8_t>(t[m] + ((m >> a) & 1u));
   return t;
 }
 // [mask * 4 + k]: the k-th set bit of mask, lowest first (0 where mask has fewer bits)
