@@ -116,14 +116,12 @@ void GridEnv::move_obstacles() {
   Flag* obstacle = obstacle_at_.data();
   const std::uint16_t* agents = agents_at_.data();
   const Flag* goal = goal_at_.data();
-  const int* table = model_->mover_next.data();
-  const std::size_t stride = static_cast<std::size_t>(model_->state_count()) * kActionCount;
   int* movers = movers_.data();
   Rng* rngs = mover_rng_.data();
   const std::size_t count_of_movers = movers_.size();
   for (std::size_t j = 0; j < count_of_movers; ++j) {
     const int from = movers[j];
-    const int* moves = table + j * stride + static_cast<std::size_t>(from) * kActionCount;
+    const int* moves = model_->mover_moves(static_cast<int>(j), from);
     ActionMask open = 0;
 #pragma GCC unroll 4
     for (int a = 0; a < kActionCount; ++a) {

@@ -75,8 +75,8 @@ class GridEnv {
   std::vector<int> cells_;
   std::vector<Flag> searching_;
   std::vector<std::uint16_t> agents_at_;   // searching agents per cell
-  std::vector<Flag> obstacle_at_;      // moving obstacles per cell
-  std::vector<Flag> goal_at_;          // 1 on the goal (or on every agent's own goal)
+  std::vector<Flag> obstacle_at_;          // moving obstacles per cell
+  std::vector<Flag> goal_at_;              // 1 on the goal (or on every agent's own goal)
   std::vector<int> movers_;
   std::vector<Rng> mover_rng_;
   Rng goal_rng_;

@@ -7,7 +7,6 @@
 #include <cstdint>
 
 #include "core/action_mask.hpp"
-
 #include "core/rng.hpp"
 #include "learn/params.hpp"
 #include "learn/q_table.hpp"

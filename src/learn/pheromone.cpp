@@ -15,15 +15,15 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
   level_.assign(cells, 0.0f);
   next_.assign(cells, 0.0f);
   self_.assign(cells, 0.0f);
-  free_.assign(cells, 0);
+  std::vector<std::uint8_t> is_free(cells, 0);  // per padded cell
   gain_.assign(cells, 0.0f);
-  for (int i = 0; i < grid.cell_count(); ++i) free_[padded(i)] = !blocked[i];
+  for (int i = 0; i < grid.cell_count(); ++i) is_free[padded(i)] = !blocked[i];
   const int offsets[kActionCount] = {width_, -width_, -1, 1};  // up, down, left, right
   for (int i = 0; i < grid.cell_count(); ++i) {
     const int c = padded(i);
-    if (!free_[c]) continue;
+    if (!is_free[c]) continue;
     int k = 0;
-    for (int off : offsets) k += free_[c + off];
+    for (int off : offsets) k += is_free[c + off];
     self_[c] = static_cast<float>(keep * (1.0 - p.diffusion * k / 4.0));
     gain_[c] = static_cast<float>(share);
   }

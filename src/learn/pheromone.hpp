@@ -62,8 +62,8 @@ class PheromoneField {
   int origin_;                      // empty cells before the padded grid, so that the
                                     // stencil's blocks start on cache lines
   int blocks_;                      // the stencil's run of cells, in blocks of kBlock
-  // single precision: the stencil then runs four cells per SIMD instruction, and a level in
-  // [0, 100] needs no more than float's 7 digits
+  // single precision: the stencil then runs sixteen cells per AVX-512 instruction, and a
+  // level in [0, 100] needs no more than float's 7 digits
   float max_;
   static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
   // aligned to cache lines: with malloc's 16 bytes a block's loads and stores would straddle
@@ -72,7 +72,6 @@ class PheromoneField {
   Levels level_, next_;             // padded cells, then slack for the last block
   Levels self_;                     // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
   Levels gain_;                     // per padded cell: (1 - e) d / 4, 0 where blocked
-  std::vector<std::uint8_t> free_;  // per padded cell
   // N_a of every (cell, action): kHood padded indices, the missing ones filled with index 0,
   // a cell before the stencil's run that it never writes, so that every belief is the same five loads
   static constexpr int kHood = 5;
