@@ -68,7 +68,6 @@ class GridEnv {
   void move_goal();
   void arrive(int agent, AgentStep& out);
   void set_goal(int cell);  // the shared goal, for every agent
-  bool is_goal(int cell) const { return goal_at_[cell] != 0; }
 
   const GridModel* model_;
   std::vector<int> start_cells_;
