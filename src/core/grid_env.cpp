@@ -15,22 +15,20 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
   cells_.assign(agents, 0);
   searching_.assign(agents, 0);
   // one cell more than the grid: the sentinel a moving obstacle's blocked move points at
-  agents_at_.assign(model.state_count() + 1, 0);
-  obstacle_at_.assign(model.state_count() + 1, 0);
-  obstacle_at_.back() = 1;
-  goal_at_.assign(model.state_count() + 1, 0);
+  occupancy_.assign(model.state_count() + 1, 0);
+  occupancy_.back() = kObstacle;
   for (std::size_t j = 0; j < model.mover_starts.size(); ++j)
     mover_rng_.push_back(stream_rng(seed, run, stream::obstacle(static_cast<int>(j))));
   goal_of_ = model.own_goals() ? model.agent_goals : std::vector<int>(agents, 0);
   if (model.own_goals())
-    for (int g : goal_of_) goal_at_[g] = 1;
+    for (int g : goal_of_) occupancy_[g] |= kGoal;
   set_goal(model.goal_cells.front());
 }
 
 void GridEnv::set_goal(int cell) {
   if (!model_->own_goals()) {
-    goal_at_[goal_] = 0;
-    goal_at_[cell] = 1;
+    occupancy_[goal_] &= ~kGoal;
+    occupancy_[cell] |= kGoal;
     std::fill(goal_of_.begin(), goal_of_.end(), cell);
   }
   goal_ = cell;
@@ -39,14 +37,14 @@ void GridEnv::set_goal(int cell) {
 void GridEnv::start_attempt() {
   // only cells of searching agents hold a count (arrived agents have left the grid)
   for (int i = 0; i < agent_count(); ++i)
-    if (searching_[i]) agents_at_[cells_[i]] = 0;
-  for (int c : movers_) obstacle_at_[c] = 0;
+    if (searching_[i]) occupancy_[cells_[i]] &= ~kAgents;
+  for (int c : movers_) occupancy_[c] &= ~kObstacle;
   movers_ = model_->mover_starts;
-  for (int c : movers_) obstacle_at_[c] = 1;
+  for (int c : movers_) occupancy_[c] |= kObstacle;
   for (int i = 0; i < agent_count(); ++i) {
     cells_[i] = start_cells_[i];
     searching_[i] = 1;
-    ++agents_at_[cells_[i]];
+    ++occupancy_[cells_[i]];
   }
   searching_count_ = agent_count();
   steps_ = 0;
@@ -71,20 +69,14 @@ void GridEnv::place_agents(std::span<const int> cells, std::span<const std::uint
   ++steps_;
   for (int i = 0; i < agent_count(); ++i) {
     if (!searching_[i]) continue;
-    --agents_at_[cells_[i]];
+    --occupancy_[cells_[i]];
     cells_[i] = cells[i];
-    ++agents_at_[cells_[i]];
+    ++occupancy_[cells_[i]];
     if (arrived[i]) {
       AgentStep ignored;
       arrive(i, ignored);
     }
   }
-}
-
-void GridEnv::advance_world() {
-  if (frozen_) return;
-  if (!movers_.empty()) move_obstacles();
-  if (model_->goal_motion == GoalMotion::per_step) move_goal();
 }
 
 void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out) {
@@ -100,9 +92,9 @@ void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<Ag
     const int to = target(from, actions[i]);
     o.cell = from;
     o.reward = to == kNoCell ? m.rewards.collision : m.rewards.step;
-    if (to == kNoCell || agents_at_[to] != 0) continue;
-    --agents_at_[from];
-    ++agents_at_[to];
+    if (to == kNoCell || (occupancy_[to] & kAgents) != 0) continue;
+    --occupancy_[from];
+    ++occupancy_[to];
     cells_[i] = o.cell = to;
     if (to == goal_of_[i]) arrive(i, o);
   }
@@ -110,12 +102,10 @@ void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<Ag
 
 void GridEnv::move_obstacles() {
   // each obstacle in turn moves to a random free 4-neighbour inside its region, or stays;
-  // never onto an agent, the goal or another obstacle
+  // never onto an agent, the goal or another obstacle: onto a cell whose occupancy is 0
   // (the free options are a mask, so the loop has no branch a random walk would mispredict;
   // the arrays are read through locals, so that no store makes the compiler reload them)
-  Flag* obstacle = obstacle_at_.data();
-  const std::uint16_t* agents = agents_at_.data();
-  const Flag* goal = goal_at_.data();
+  std::uint32_t* occupancy = occupancy_.data();
   int* movers = movers_.data();
   Rng* rngs = mover_rng_.data();
   const std::size_t count_of_movers = movers_.size();
@@ -124,15 +114,12 @@ void GridEnv::move_obstacles() {
     const int* moves = model_->mover_moves(static_cast<int>(j), from);
     ActionMask open = 0;
 #pragma GCC unroll 4
-    for (int a = 0; a < kActionCount; ++a) {
-      const int to = moves[a];
-      open |= static_cast<ActionMask>(!(obstacle[to] | goal[to] | (agents[to] != 0))) << a;
-    }
+    for (int a = 0; a < kActionCount; ++a) open |= static_cast<ActionMask>(occupancy[moves[a]] == 0) << a;
     const std::uint32_t count = mask_size(open);
     if (count == 0) continue;
     const int to = moves[mask_member(open, rngs[j].below(count))];
-    obstacle[from] = 0;
-    obstacle[to] = 1;
+    occupancy[from] &= ~kObstacle;
+    occupancy[to] |= kObstacle;
     movers[j] = to;
   }
 }
@@ -142,11 +129,11 @@ void GridEnv::move_goal() {
   // obstacle nor a searching agent (an agent is never put onto the goal)
   const auto& band = model_->goal_cells;
   int options_count = 0;
-  for (int c : band) options_count += (!obstacle_at_[c] && !agents_at_[c]);
+  for (int c : band) options_count += (occupancy_[c] & (kObstacle | kAgents)) == 0;
   if (options_count == 0) return;
   int pick = static_cast<int>(goal_rng_.below(static_cast<std::uint32_t>(options_count)));
   for (int c : band) {
-    if (obstacle_at_[c] || agents_at_[c]) continue;
+    if (occupancy_[c] & (kObstacle | kAgents)) continue;
     if (pick-- == 0) {
       set_goal(c);
       return;

@@ -60,7 +60,7 @@ class GridEnv {
   // the cell an action leads to, or kNoCell for a wall, a fixed or a moving obstacle
   int target(int from, Action a) const {
     const int to = model_->next[from * kActionCount + static_cast<int>(a)];
-    return to == kNoCell || obstacle_at_[to] ? kNoCell : to;
+    return to == kNoCell || (occupancy_[to] & kObstacle) ? kNoCell : to;
   }
   void start_attempt();
   void move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out);
@@ -73,9 +73,12 @@ class GridEnv {
   std::vector<int> start_cells_;
   std::vector<int> cells_;
   std::vector<Flag> searching_;
-  std::vector<std::uint16_t> agents_at_;   // searching agents per cell
-  std::vector<Flag> obstacle_at_;          // moving obstacles per cell
-  std::vector<Flag> goal_at_;              // 1 on the goal (or on every agent's own goal)
+  // per cell (and one sentinel cell past the grid, always an obstacle), what a move into it
+  // meets, in one word: a moving obstacle's options are then one load each
+  static constexpr std::uint32_t kAgents = 0xffff;     // the searching agents there, a count (at most 64)
+  static constexpr std::uint32_t kObstacle = 1u << 16;  // a moving obstacle
+  static constexpr std::uint32_t kGoal = 1u << 17;      // the goal (or any agent's own goal)
+  std::vector<std::uint32_t> occupancy_;
   std::vector<int> movers_;
   std::vector<Rng> mover_rng_;
   Rng goal_rng_;
@@ -91,7 +94,13 @@ inline void GridEnv::arrive(int agent, AgentStep& out) {
   out.arrived = true;
   searching_[agent] = 0;
   --searching_count_;
-  --agents_at_[cells_[agent]];  // an agent that arrives leaves the grid
+  --occupancy_[cells_[agent]];  // an agent that arrives leaves the grid
+}
+
+inline void GridEnv::advance_world() {
+  if (frozen_) return;
+  if (!movers_.empty()) move_obstacles();
+  if (model_->goal_motion == GoalMotion::per_step) move_goal();
 }
 
 inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
@@ -112,8 +121,8 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
         o.reward = m.rewards.collision;
         continue;
       }
-      --agents_at_[from];
-      ++agents_at_[to];
+      --occupancy_[from];
+      ++occupancy_[to];
       cells_[i] = o.cell = to;
       if (to == goal_of_[i]) arrive(i, o);
       else o.reward = m.rewards.step;

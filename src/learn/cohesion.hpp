@@ -12,7 +12,7 @@ namespace swarmnav {
 
 class CohesionMeter {
  public:
-  CohesionMeter(const Grid& grid, int agents) : x_(agents), y_(agents) {
+  explicit CohesionMeter(const Grid& grid) {
     // every cell's coordinates, once: no division in the step loop
     for (int c = 0; c < grid.cell_count(); ++c) {
       cell_x_.push_back(grid.cell(c).x);
@@ -21,18 +21,22 @@ class CohesionMeter {
   }
 
   // one step of an env with GridEnv's agent_count(), cell(i) and searching(i)
+  // (pairs straight from the env, no copy of the searching agents: it runs every step)
   template <class Env>
   void add(const Env& env) {
+    const int n = env.agent_count();
+    const int* cell_x = cell_x_.data();
+    const int* cell_y = cell_y_.data();
     int m = 0;
-    for (int i = 0; i < env.agent_count(); ++i) {
-      x_[m] = cell_x_[env.cell(i)];  // written always, kept only for a searching agent
-      y_[m] = cell_y_[env.cell(i)];
-      m += env.searching(i);
+    long long distance = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!env.searching(i)) continue;
+      ++m;
+      const int xi = cell_x[env.cell(i)], yi = cell_y[env.cell(i)];
+      for (int j = i + 1; j < n; ++j)
+        if (env.searching(j)) distance += std::abs(xi - cell_x[env.cell(j)]) + std::abs(yi - cell_y[env.cell(j)]);
     }
     if (m < 2) return;
-    long long distance = 0;
-    for (int i = 0; i < m; ++i)
-      for (int j = i + 1; j < m; ++j) distance += std::abs(x_[i] - x_[j]) + std::abs(y_[i] - y_[j]);
     sum_ += static_cast<double>(distance) / (m * (m - 1) / 2);
     ++steps_;
   }
@@ -42,7 +46,6 @@ class CohesionMeter {
 
  private:
   std::vector<int> cell_x_, cell_y_;  // of every cell
-  std::vector<int> x_, y_;            // of the agents searching, this step
   double sum_ = 0.0;
   std::int64_t steps_ = 0;
 };

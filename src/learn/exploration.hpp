@@ -25,8 +25,9 @@ struct Explorer {
 };
 
 // a greedy action, ties broken uniformly at random
-// (the stream is drawn exactly when there is more than one greedy action)
-inline Action greedy_random_ties(const double* row, Rng& rng) {
+// (the stream is drawn exactly when there is more than one greedy action; inlined into the
+// step loop like select_action)
+[[gnu::always_inline]] inline Action greedy_random_ties(const double* row, Rng& rng) {
   const double best = max_value(row);
   ActionMask ties = 0;
   for (int a = 0; a < kActionCount; ++a) ties |= static_cast<ActionMask>(row[a] == best) << a;

@@ -55,7 +55,7 @@ class Trainer {
   // one attempt from reset to the last arrival or the cap; lengths[i] gets agent i's steps
   int attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
     if (algo_.pheromone && !field_) field_.emplace(env.model().grid, env.model().fixed_blocked, params_.pheromone);
-    if (tables_.size() > 1 && !cohesion_) cohesion_.emplace(env.model().grid, static_cast<int>(tables_.size()));
+    if (tables_.size() > 1 && !cohesion_) cohesion_.emplace(env.model().grid);
     const bool sarsa = algo_.target == TdTarget::sarsa;
     const int steps = algo_.pheromone ? (sarsa ? run_attempt<TdTarget::sarsa, true>(env, index, max_steps, lengths, agent_steps)
                                                : run_attempt<TdTarget::q_max, true>(env, index, max_steps, lengths, agent_steps))

@@ -21,7 +21,7 @@ struct Agents {
 
 TEST(CohesionMeter, MeansThePairwiseManhattanDistancesOfTheAgentsStillSearching) {
   const Grid grid{10};
-  CohesionMeter meter(grid, 4);
+  CohesionMeter meter(grid);
   // (0,0), (2,0), (0,3) searching, (9,9) arrived: pairs 2, 3 and 2 + 3, mean 10/3
   meter.add(Agents{{0, 2, 30, 99}, {true, true, true, false}});
   // one agent searching: no pair, the step does not count
@@ -33,7 +33,7 @@ TEST(CohesionMeter, MeansThePairwiseManhattanDistancesOfTheAgentsStillSearching)
 }
 
 TEST(CohesionMeter, AgentsOnOneCellHaveCohesionZero) {
-  CohesionMeter meter(Grid{5}, 3);
+  CohesionMeter meter(Grid{5});
   meter.add(Agents{{12, 12, 12}, {true, true, true}});
   EXPECT_EQ(meter.steps(), 1);
   EXPECT_EQ(meter.sum(), 0.0);
