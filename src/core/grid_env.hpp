@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "core/branch_free.hpp"
 #include "core/grid_model.hpp"
 #include "core/rng.hpp"
 
@@ -116,16 +117,15 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
       o.arrived = false;
       const int from = cells_[i];
       const int to = target(from, actions[i]);
-      if (to == kNoCell) {
-        o.cell = from;
-        o.reward = m.rewards.collision;
-        continue;
-      }
+      // a refused move stays where it was and costs a collision, chosen without a branch
+      const bool refused = to == kNoCell;
+      const int now = pick(refused, from, to);
+      const double reward[2] = {m.rewards.step, m.rewards.collision};
       --occupancy_[from];
-      ++occupancy_[to];
-      cells_[i] = o.cell = to;
+      ++occupancy_[now];
+      cells_[i] = o.cell = now;
+      o.reward = reward[refused];
       if (to == goal_of_[i]) arrive(i, o);
-      else o.reward = m.rewards.step;
     }
   }
   advance_world();

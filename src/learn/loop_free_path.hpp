@@ -5,34 +5,39 @@
 #include <span>
 #include <vector>
 
+#include "core/branch_free.hpp"
+
 namespace swarmnav {
 
 class LoopFreePath {
  public:
   // a loop-free path visits each cell at most once, so `cells` slots always suffice
-  explicit LoopFreePath(int cells) : cells_(cells), position_(cells, -1) {}
+  explicit LoopFreePath(int cells) : cells_(cells), position_(cells, 0) {}
 
   void restart(int start) {
-    for (int k = 0; k < size_; ++k) position_[cells_[k]] = -1;
-    size_ = 0;
+    size_ = 0;  // every position is stale now: no clearing
     enter(start);
   }
 
-  // entering a cell already on the path erases the loop back to it
+  // entering a cell already on the path erases the loop back to it (re-entering the last
+  // cell, as a refused move does, changes nothing); no branch: on a random walk whether a
+  // cell is on the path is a coin toss the CPU would mispredict
   void enter(int cell) {
-    if (position_[cell] >= 0) {
-      while (cells_[size_ - 1] != cell) position_[cells_[--size_]] = -1;
-      return;
-    }
-    position_[cell] = size_;
-    cells_[size_++] = cell;
+    // position_ may be stale (left by an erased loop or an earlier attempt): it counts only
+    // if the path still holds the cell there
+    // (& rather than &&, which would be a branch; cells_[p] is always a slot of the array)
+    const int p = position_[cell];
+    const int at = pick((p < size_) & (cells_[p] == cell), p, size_);
+    cells_[at] = cell;
+    position_[cell] = at;
+    size_ = at + 1;
   }
 
   std::span<const int> cells() const { return {cells_.data(), static_cast<std::size_t>(size_)}; }
 
  private:
   std::vector<int> cells_;     // the path, in its first size_ slots
-  std::vector<int> position_;  // index of a cell in the path, -1 when off it
+  std::vector<int> position_;  // where a cell was last put in the path (valid if cells_ agrees)
   int size_ = 0;
 };
 

@@ -195,10 +195,12 @@ class Trainer {
     return m;
   }
 
-  // phi_s on the cell entered; on arrival phi_n along the loop-free path home, at once
+  // phi_s on the cell entered; on arrival phi_n along the loop-free path home, at once.
+  // A refused move enters nothing: it adds +0 to the cell the agent stays on and re-enters
+  // the path's last cell, which changes neither (and needs no branch, which the CPU would
+  // mispredict whenever the walk hits a wall)
   void lay_trail(int i, const AgentStep& o) {
-    if (!entered_[i]) return;  // refused moves enter nothing
-    field_->deposit(o.cell, params_.pheromone.search);
+    field_->deposit(o.cell, entered_[i] ? params_.pheromone.search : 0.0);
     paths_[i].enter(o.cell);
     if (o.arrived)
       for (int c : paths_[i].cells()) field_->deposit(c, params_.pheromone.nest);
