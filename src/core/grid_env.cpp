@@ -109,9 +109,12 @@ void GridEnv::move_obstacles() {
   int* movers = movers_.data();
   Rng* rngs = mover_rng_.data();
   const std::size_t count_of_movers = movers_.size();
-  for (std::size_t j = 0; j < count_of_movers; ++j) {
+  // GridModel::mover_moves walked with a pointer: obstacle j's table is j tables further on
+  const int* table = model_->mover_moves(0, 0);
+  const std::size_t table_size = static_cast<std::size_t>(model_->state_count()) * kActionCount;
+  for (std::size_t j = 0; j < count_of_movers; ++j, table += table_size) {
     const int from = movers[j];
-    const int* moves = model_->mover_moves(static_cast<int>(j), from);
+    const int* moves = table + from * kActionCount;
     ActionMask open = 0;
 #pragma GCC unroll 4
     for (int a = 0; a < kActionCount; ++a) open |= static_cast<ActionMask>(occupancy[moves[a]] == 0) << a;
