@@ -77,10 +77,17 @@ void PheromoneField::step() {
   // a 5-point stencil over one contiguous run of the padded grid, from the first interior
   // cell on, in whole blocks: the ring and slack cells inside the run have both factors 0
   // and stay empty, as do blocked cells, and fixed-size blocks vectorise with no remainder
-  const int w = width_, first = padded(0);  // on a cache line
-  for (int b = 0; b < blocks_; ++b) {
-    const int c = first + b * kBlock;
-    stencil_block(&level_[c], &next_[c], &self_[c], &gain_[c], w, max_, kBlock);
+  // (members through locals: a store to the field may alias a float member such as max_,
+  // which the compiler would otherwise reload for every block)
+  const int w = width_, first = padded(0), blocks = blocks_;  // first: on a cache line
+  const float cap = max_;
+  const float* in = level_.data() + first;
+  float* out = next_.data() + first;
+  const float* self = self_.data() + first;
+  const float* gain = gain_.data() + first;
+  for (int b = 0; b < blocks; ++b) {
+    const int c = b * kBlock;
+    stencil_block(in + c, out + c, self + c, gain + c, w, cap, kBlock);
   }
   level_.swap(next_);
 }

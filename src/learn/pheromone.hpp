@@ -67,7 +67,8 @@ class PheromoneField {
   float max_;
   static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
   // aligned to cache lines: with malloc's 16 bytes a block's loads and stores would straddle
-  // lines differently from run to run (measured: 27 or 51 ns a step, by the address)
+  // lines differently from run to run (the benchmark of one step alone still reads 21 or ~50 ns
+  // from one process to the next: README, Speed)
   using Levels = std::vector<float, AlignedAllocator<float, kBlock * sizeof(float)>>;
   Levels level_, next_;             // padded cells, then slack for the last block
   Levels self_;                     // per padded cell: (1 - e)(1 - d k / 4), 0 where blocked
