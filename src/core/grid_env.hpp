@@ -117,7 +117,8 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
       o.arrived = false;
       const int from = cells_[i];
       const int to = target(from, actions[i]);
-      // a refused move stays where it was and costs a collision, chosen without a branch
+      // a refused move stays where it was and costs a collision: its cell and reward are picked
+      // without a further branch (the wall-or-obstacle test in target() stays a branch: README)
       const bool refused = to == kNoCell;
       const int now = pick(refused, from, to);
       const double reward[2] = {m.rewards.step, m.rewards.collision};
