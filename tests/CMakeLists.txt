@@ -20,6 +20,7 @@ swarmnav_test(learn_tests
   learn/cohesion_test.cpp
   learn/exploration_test.cpp
   learn/friend_q_test.cpp
+  learn/lane_trainer_test.cpp
   learn/foe_q_test.cpp
   learn/loop_free_path_test.cpp
   learn/matrix_game_test.cpp

@@ -3,6 +3,7 @@
 // the same seed gives the same bytes with any compiler.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace swarmnav {
@@ -17,6 +18,8 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) {
 // xoshiro256** (Blackman & Vigna), seeded through splitmix64
 class Rng {
  public:
+  using State = std::array<std::uint64_t, 4>;
+
   explicit constexpr Rng(std::uint64_t seed = 0) {
     for (auto& word : s_) {
       seed = splitmix64(seed);
@@ -34,6 +37,15 @@ class Rng {
     s_[2] ^= t;
     s_[3] = rotl(s_[3], 45);
     return result;
+  }
+
+  // the four state words, and a generator resumed from them (for engines that step several
+  // streams at once in SIMD lanes and fall back to this class for a rare draw)
+  constexpr State state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  static constexpr Rng resumed(const State& s) {
+    Rng r;
+    for (int w = 0; w < 4; ++w) r.s_[w] = s[w];
+    return r;
   }
 
   // uniform in [0, 1) with 53 random bits

@@ -10,6 +10,7 @@
 #include "io/input_error.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/foe_q.hpp"
+#include "learn/lane_trainer.hpp"
 #include "learn/friend_q.hpp"
 #include "learn/matrix_game.hpp"
 #include "io/robot_json.hpp"
@@ -58,6 +59,31 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
   log.seconds = seconds_since(t0);
   return log;
 }
+
+namespace {
+// runs first .. first + count - 1 trained side by side in lanes, then evaluated one by one;
+// each run's compute time is the unit's share
+void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int first,
+                  std::span<RunLog> logs, const RecordOptions& record) {
+  const auto t0 = Clock::now();
+  const RunPlan& plan = params.plan;
+  std::vector<int> runs(logs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
+  std::vector<LaneRun> trained =
+      train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps, record.stop);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    // a fresh env: the greedy walks reset it and freeze its obstacles and goal, so that the
+    // state training left in it would not matter
+    GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(runs[r]));
+    greedy_evaluation(env, trained[r].tables, plan.max_steps, trained[r].log);
+  }
+  const double seconds = seconds_since(t0) / static_cast<double>(runs.size());
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    logs[r] = std::move(trained[r].log);
+    logs[r].seconds = seconds;
+  }
+}
+}  // namespace
 
 RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
                       const ExperimentParams& params, int run, const RecordOptions& record) {
@@ -161,16 +187,29 @@ ExperimentPlan::ExperimentPlan(const WorldDef& world, const std::string& world_s
   if (plan.env == EnvKind::model) transitions_ = load_transition_model(plan.model, world, world_source).model;
   // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread
   for (const AlgorithmDef* a : algos_) serial_ = serial_ || (a->joint == JointLearner::foe_q && !solver_is_thread_safe());
+  // the units: runs in groups of two lane loads where LaneTrainer takes the algorithm (a lane
+  // that finishes its run takes the next; the group's last runs leave some lanes idle), else one each
+  constexpr std::size_t kLaneGroup = 16;
+  const std::size_t runs = static_cast<std::size_t>(plan.runs);
+  for (std::size_t a = 0; a < algos_.size(); ++a) {
+    const bool lanes = record.lanes && plan.env == EnvKind::grid &&
+                       lane_trainer_supports(model_, *algos_[a], params.learn, plan.agents);
+    const std::size_t group = lanes ? kLaneGroup : 1;
+    for (std::size_t r = 0; r < runs; r += group) units_.push_back({a * runs + r, std::min(group, runs - r)});
+  }
 }
 
-RunLog ExperimentPlan::run_unit(std::size_t k) const {
+void ExperimentPlan::run_unit(std::size_t k, std::span<RunLog> logs) const {
+  const Unit& unit = units_[k];
   const std::size_t runs = static_cast<std::size_t>(params_.plan.runs);
-  const AlgorithmDef& algo = *algos_[k / runs];
-  const int run = static_cast<int>(k % runs);
+  const AlgorithmDef& algo = *algos_[unit.first / runs];
+  const int run = static_cast<int>(unit.first % runs);
+  RunLog& log = logs[unit.first];
+  if (unit.count > 1) return run_in_lanes(model_, algo, params_, run, logs.subspan(unit.first, unit.count), record_);
   switch (params_.plan.env) {
-    case EnvKind::physics: return run_on_physics(world_, model_, robot_, algo, params_, run, record_);
-    case EnvKind::model: return run_on_model(model_, transitions_, algo, params_, run, record_);
-    default: return run_on_grid(model_, algo, params_, run, record_);
+    case EnvKind::physics: log = run_on_physics(world_, model_, robot_, algo, params_, run, record_); break;
+    case EnvKind::model: log = run_on_model(model_, transitions_, algo, params_, run, record_); break;
+    default: log = run_on_grid(model_, algo, params_, run, record_);
   }
 }
 
@@ -205,9 +244,9 @@ ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source
   const auto t0 = Clock::now();
   const ExperimentPlan plan(world, world_source, params, threads, record);
   // every unit writes only its own slot
-  std::vector<RunLog> logs(plan.units());
+  std::vector<RunLog> logs(plan.slots());
   const int used = plan.max_threads(threads);
-  parallel_for(logs.size(), used, [&](std::size_t k) { logs[k] = plan.run_unit(k); });
+  parallel_for(plan.units(), used, [&](std::size_t k) { plan.run_unit(k, logs); });
   return plan.assemble(std::move(logs), used, seconds_since(t0));
 }
 

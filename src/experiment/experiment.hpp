@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct RecordOptions {
   int pheromone_every = 0;         // Phe-* algorithms: run 0's field after every k-th attempt (0: never)
   const StopFlag* stop = nullptr;  // set: the runs unwind with Interrupted (between attempts, or
                                    // between primitives on the robots)
+  bool lanes = true;               // cell-model runs LaneTrainer takes run eight at a time in SIMD
+                                   // lanes (the same bytes as one at a time: false, for tests)
 };
 
 // one run of one algorithm on the cell model: training, then the greedy evaluation
@@ -49,18 +52,22 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                       int threads, const RecordOptions& record);
 
-// an experiment cut into units, one run of one algorithm each, so that one pool can
-// interleave the units of many experiments (a sweep); the world and the parameters are the
-// caller's and must outlive the plan and the ResultsDoc it assembles (which points at them)
+// an experiment cut into units, one run of one algorithm each (or a few, in lanes), so that
+// one pool can interleave the units of many experiments (a sweep); the world and the
+// parameters are the caller's and must outlive the plan and the ResultsDoc it assembles
+// (which points at them)
 class ExperimentPlan {
  public:
   // check_experiment first (InputError); `threads` only sizes the memory check
   ExperimentPlan(const WorldDef& world, const std::string& world_source, const ExperimentParams& params, int threads,
                  const RecordOptions& record = {});
 
-  std::size_t units() const { return algos_.size() * static_cast<std::size_t>(params_.plan.runs); }
-  // unit k: run k % runs of algorithm k / runs; any thread, any order (units share nothing)
-  RunLog run_unit(std::size_t k) const;
+  // the logs of all units: run r of algorithm a in slot a * runs + r
+  std::size_t slots() const { return algos_.size() * static_cast<std::size_t>(params_.plan.runs); }
+  std::size_t units() const { return units_.size(); }
+  // unit k: one run, or several runs of one algorithm trained side by side in lanes; it
+  // writes its runs' slots of `logs` (size slots()) only; any thread, any order
+  void run_unit(std::size_t k, std::span<RunLog> logs) const;
   // at most this many threads may run units at once: Foe-Q's GLPK may not solve in parallel
   int max_threads(int threads) const { return serial_ ? 1 : resolve_threads(threads); }
   // the ResultsDoc of every unit's log, in unit order
@@ -76,6 +83,10 @@ class ExperimentPlan {
   RobotDef robot_;              // physics only
   TransitionModel transitions_;  // model only
   bool serial_ = false;
+  struct Unit {
+    std::size_t first = 0, count = 1;  // its slots
+  };
+  std::vector<Unit> units_;
 };
 
 // the whole experiment: every unit of its plan on `threads` threads, then assembled

@@ -77,7 +77,7 @@ struct PendingJob {
   PendingJob(const SweepSpec& spec, const SweepJob& job, const StopFlag* stop)
       : def(job), params(job_params(spec, job)),
         plan(spec.worlds[job.world], spec.world_files[job.world], params, 1, {0, stop}),
-        logs(plan.units()), left(plan.units()) {}
+        logs(plan.slots()), left(plan.units()) {}
   SweepJob def;
   ExperimentParams params;  // before plan: the plan holds a reference to it
   ExperimentPlan plan;
@@ -92,7 +92,7 @@ bool run_unit(PendingJob& job, std::size_t k, const StopFlag* stop) {
   if ((stop && stop->load()) || job.abandoned) return false;
   if (!job.started.exchange(true)) job.start = Clock::now();
   try {
-    job.logs[k] = job.plan.run_unit(k);
+    job.plan.run_unit(k, job.logs);
   } catch (const Interrupted&) {
     job.abandoned = true;
     return false;
@@ -180,8 +180,9 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
   SweepOutcome outcome;
   outcome.total = static_cast<int>(state.jobs.size());
   outcome.skipped = state.skipped;
-  // the pool takes units (one run of one job), not whole jobs, in that order: a long job's
-  // runs spread over every thread and no thread idles at the end while one job finishes
+  // the pool takes units (one run of one job, or a few in lanes), not whole jobs, in that
+  // order: a long job's runs spread over every thread and no thread idles at the end while
+  // one job finishes
   std::vector<std::unique_ptr<PendingJob>> pending;
   std::vector<std::pair<std::size_t, std::size_t>> units;  // (pending job, its unit)
   int threads = resolve_threads(options.threads);

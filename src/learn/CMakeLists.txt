@@ -3,6 +3,8 @@ add_library(swarmnav_learn
   algorithm.cpp
   foe_q.cpp
   friend_q.cpp
+  lane_step.cpp
+  lane_trainer.cpp
   matrix_game.cpp
   metrics.cpp
   pheromone.cpp

@@ -29,6 +29,25 @@ TEST(Experiment, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(curves_csv(one), curves_csv(five));
 }
 
+TEST(Experiment, RunsInLanesGiveTheBytesOfRunsOneByOne) {
+  // 21 runs: a unit of 16 in lanes and one of 5 (with lanes idle at its end); every
+  // algorithm of the case, those LaneTrainer takes and those it leaves to Trainer; the
+  // greedy evaluations, paths and curves of every run the same as with lanes off
+  for (const char* world : {"case-3b", "case-4a"}) {
+    const WorldDef w = fixtures::thesis_world(world);
+    ExperimentParams p = small(21, 150);
+    p.plan.agents = 2;
+    p.plan.max_steps = 600;
+    RecordOptions off;
+    off.lanes = false;
+    const ResultsDoc lanes = run_experiment(w, world, p, 2), single = run_experiment(w, world, p, 2, off);
+    EXPECT_EQ(curves_csv(lanes), curves_csv(single)) << world;
+    EXPECT_EQ(summary_json(lanes), summary_json(single)) << world;
+    EXPECT_EQ(agent_curves_csv(lanes), agent_curves_csv(single)) << world;
+    EXPECT_EQ(paths_csv(lanes), paths_csv(single)) << world;
+  }
+}
+
 TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {
   // Foe-Q solves an LP with GLPK in every worker thread: the same bytes on 1 and 3 threads
   // (and, under scripts/test --sanitize, no data race reported by TSan)

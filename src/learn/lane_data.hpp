@@ -1,0 +1,58 @@
+// the lane trainer's model (constant, shared by the lanes) and data (per lane, changing), and
+// its step kernel: internal to lane_trainer.cpp and lane_step.cpp
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "learn/lanes.hpp"
+
+namespace swarmnav::lanes {
+
+inline constexpr int kMaxAgents = 8;
+inline constexpr int kMaxMovers = 8;
+
+// what every lane shares: the GridModel's tables as 64-bit words (for gathers), the rewards
+// and the learner's constants
+struct LaneModel {
+  int agents = 1;
+  int movers = 0;
+  int cells = 0;      // also the sentinel a blocked obstacle move points at
+  int max_steps = 0;
+  bool sarsa = false;
+  double alpha = 0.1, gamma = 0.99;
+  double step_reward = -1.0, collision_reward = -100.0, goal_reward = 100.0;
+  std::vector<std::int64_t> next;        // GridModel::next
+  std::vector<std::int64_t> mover_next;  // GridModel::mover_next
+  std::vector<std::int64_t> cell_x, cell_y;
+};
+
+// every lane's env and learners, lane l of each vector belonging to the run in lane l
+struct alignas(64) LaneData {
+  // per agent: its cell, the state and action of its pending update, whether it searches,
+  // its steps this attempt (the cap until it arrives), SARSA's next action, its table's offset
+  I64 cell[kMaxAgents], state[kMaxAgents], action[kMaxAgents], searching[kMaxAgents];
+  I64 length[kMaxAgents], next[kMaxAgents], table[kMaxAgents];
+  RngLanes agent_rng[kMaxAgents];
+  I64 mover[kMaxMovers];
+  RngLanes mover_rng[kMaxMovers];
+  I64 goal, steps, live, agent_steps, cohesion_steps;
+  F64 epsilon, cohesion_sum;
+  // a Q value that went non-finite: where (the kernel returns at once, before storing it)
+  int bad_lane = -1, bad_agent = 0;
+  std::int64_t bad_state = 0, bad_action = 0;
+  double bad_value = 0.0;
+};
+
+// steps every live lane until one or more lanes end an attempt (or a Q value goes
+// non-finite); returns the mask of the lanes that ended. `q`: every lane's tables
+[[gnu::target(SWARMNAV_LANES_ISA)]] unsigned advance(const LaneModel& m, LaneData& d, double* q);
+
+// the rare draws Lemire's method rejects, redone lane by lane with Rng from the state the
+// kernel left (which it did not advance on those lanes)
+// (choice: the epsilon-greedy choice from row index `row` into q; mover: among the candidate
+// cells whose bits `open` holds)
+void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const I64& row, I64& action);
+void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[4], const I64& open);
+
+}  // namespace swarmnav::lanes

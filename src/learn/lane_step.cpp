@@ -1,0 +1,172 @@
+// the lane trainer's step, eight runs per instruction: GridEnv::step and Trainer's update
+// written once more over lanes, without a branch on any lane's data (a lane's condition is a
+// mask). Each block names the scalar code it mirrors; tests hold the two to the same bytes.
+#include <array>
+
+#include "core/action_mask.hpp"
+#include "learn/lane_data.hpp"
+
+namespace swarmnav::lanes {
+
+namespace {
+
+// detail::kMaskMembers as 64-bit words, for a gather
+constexpr std::array<std::int64_t, 64> members64() {
+  std::array<std::int64_t, 64> t{};
+  for (std::size_t k = 0; k < t.size(); ++k) t[k] = detail::kMaskMembers[k];
+  return t;
+}
+constexpr std::array<std::int64_t, 64> kMembers = members64();
+
+// select_action (epsilon-greedy, random ties) on the lanes of `on`, from q[row + a]: the
+// action goes to `action` and the stream advances on those lanes; the rest keep theirs
+SWARMNAV_LANES void choose(LaneData& d, int agent, const double* q, I64 row, I64 on, I64& action) {
+  RngLanes& rng = d.agent_rng[agent];
+  U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
+  const U64 first = next(s);  // the epsilon draw
+  const U64 once[4] = {s[0], s[1], s[2], s[3]};
+  const U64 second = next(s);  // the action or tie draw, kept only where one was needed
+  const I64 explore = uniform01(first) < d.epsilon;
+  const F64 r0 = gather(q, row), r1 = gather(q, row + 1), r2 = gather(q, row + 2), r3 = gather(q, row + 3);
+  F64 best = r0;  // max_value
+  best = r1 > best ? r1 : best;
+  best = r2 > best ? r2 : best;
+  best = r3 > best ? r3 : best;
+  const I64 t0 = r0 == best, t1 = r1 == best, t2 = r2 == best, t3 = r3 == best;
+  const I64 ties = (t0 & 1) | (t1 & 2) | (t2 & 4) | (t3 & 8);
+  const I64 count = to_int(t0) + to_int(t1) + to_int(t2) + to_int(t3);
+  // exploring: below(4); greedy: the only tie, or below(count) among several
+  const I64 drawn = explore | (count > 1);
+  const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
+  const I64 member = gather(kMembers.data(), ties * 4 + (select(drawn, k.value, I64{}) & 3));
+  const I64 commit = on & ~(drawn & k.reject);
+  action = select(commit, select(explore, k.value, member), action);
+  for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, select(drawn, s[w], once[w]), rng.s[w]);
+  if (const unsigned redo = bits(on & drawn & k.reject)) [[unlikely]]
+    redo_choice(d, agent, redo, q, row, action);
+}
+
+// GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
+// (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays
+SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
+  const I64 sentinel = splat(static_cast<std::int64_t>(m.cells));
+  for (int j = 0; j < m.movers; ++j) {
+    const I64 from = d.mover[j];
+    const I64 moves = (from + static_cast<std::int64_t>(j) * m.cells) * 4;
+    I64 c[4], open = I64{};
+    for (int a = 0; a < 4; ++a) {
+      c[a] = gather(m.mover_next.data(), moves + a);
+      I64 free = (c[a] != sentinel) & (c[a] != d.goal);
+      for (int i = 0; i < m.agents; ++i) free &= ~(d.searching[i] & (c[a] == d.cell[i]));
+      for (int o = 0; o < m.movers; ++o)
+        if (o != j) free &= c[a] != d.mover[o];
+      open |= free & (1 << a);
+    }
+    const I64 count = (open & 1) + ((open >> 1) & 1) + ((open >> 2) & 1) + ((open >> 3) & 1);
+    const I64 on = d.live & (count > 0);
+    RngLanes& rng = d.mover_rng[j];
+    U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
+    const Below k = below(next(s), count);
+    const I64 member = gather(kMembers.data(), open * 4 + (k.value & 3));
+    const I64 to = select(member == 0, c[0], select(member == 1, c[1], select(member == 2, c[2], c[3])));
+    const I64 commit = on & ~k.reject;
+    d.mover[j] = select(commit, to, from);
+    for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, s[w], rng.s[w]);
+    if (const unsigned redo = bits(on & k.reject)) [[unlikely]]
+      redo_mover(d, j, redo, c, open);
+  }
+}
+
+// CohesionMeter::add: the mean pairwise Manhattan distance of the searching agents, on the
+// lanes where two or more search
+SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
+  I64 x[kMaxAgents], y[kMaxAgents], searching = I64{}, distance = I64{};
+  for (int i = 0; i < m.agents; ++i) {
+    x[i] = gather(m.cell_x.data(), d.cell[i]);
+    y[i] = gather(m.cell_y.data(), d.cell[i]);
+    searching += to_int(d.searching[i]);
+  }
+  for (int i = 0; i < m.agents; ++i)
+    for (int j = i + 1; j < m.agents; ++j) {
+      const I64 dx = x[i] - x[j], dy = y[i] - y[j];
+      distance += d.searching[i] & d.searching[j] & (select(dx < 0, -dx, dx) + select(dy < 0, -dy, dy));
+    }
+  const I64 counted = d.live & (searching >= 2);
+  const F64 pairs = to_double(searching * (searching - 1) / 2);
+  d.cohesion_sum = select(counted, d.cohesion_sum + to_double(distance) / pairs, d.cohesion_sum);
+  d.cohesion_steps += to_int(counted);
+}
+
+}  // namespace
+
+unsigned advance(const LaneModel& m, LaneData& d, double* q) {
+  const int n = m.agents;
+  const I64 max_steps = splat(static_cast<std::int64_t>(m.max_steps));
+  for (;;) {
+    const I64 live = d.live;
+    I64 was[kMaxAgents], cell[kMaxAgents], arrived[kMaxAgents];
+    F64 reward[kMaxAgents];
+    // Q-learning chooses before the step (SARSA chose with its last update)
+    if (!m.sarsa)
+      for (int i = 0; i < n; ++i) choose(d, i, q, d.table[i] + d.cell[i] * 4, live & d.searching[i], d.action[i]);
+    d.steps = select(live, d.steps + 1, d.steps);
+    // GridEnv::step with shared cells: every searching agent moves against the obstacles as
+    // the step found them; a refused move stays and costs a collision; the goal ends its search
+    for (int i = 0; i < n; ++i) {
+      const I64 on = live & d.searching[i], from = d.cell[i];
+      const I64 to = gather(m.next.data(), from * 4 + d.action[i]);
+      I64 refused = to < 0;
+      for (int j = 0; j < m.movers; ++j) refused |= to == d.mover[j];
+      cell[i] = select(refused, from, to);
+      arrived[i] = on & (to == d.goal);
+      reward[i] = select(arrived[i], splat(m.goal_reward), select(refused, splat(m.collision_reward), splat(m.step_reward)));
+      was[i] = on;
+      d.cell[i] = select(on, cell[i], from);
+      d.searching[i] &= ~arrived[i];
+      d.length[i] = select(arrived[i], d.steps, d.length[i]);
+    }
+    if (m.movers > 0) move_obstacles(m, d);
+    if (n > 1) measure_cohesion(m, d);
+    // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
+    // boot 0 at the goal, else Q(s', a') of the next action (SARSA) or max_a' Q(s', a')
+    for (int i = 0; i < n; ++i) {
+      const I64 on = was[i];
+      const I64 row = d.table[i] + cell[i] * 4;
+      F64 boot;
+      if (m.sarsa) {
+        d.next[i] = I64{};  // an agent that arrived takes Action::up, as in Trainer
+        choose(d, i, q, row, on & ~arrived[i], d.next[i]);
+        boot = gather(q, row + d.next[i]);
+      } else {
+        boot = gather(q, row);
+        for (int a = 1; a < 4; ++a) {
+          const F64 v = gather(q, row + a);
+          boot = v > boot ? v : boot;
+        }
+      }
+      boot = select(arrived[i], F64{}, boot);
+      const I64 k = d.table[i] + d.state[i] * 4 + d.action[i];
+      const F64 old = gather(q, k);
+      const F64 updated = old + m.alpha * (reward[i] + m.gamma * boot - old);
+      if (const unsigned bad = bits(on & ~finite(updated))) [[unlikely]] {
+        const int l = __builtin_ctz(bad);
+        d.bad_lane = l;
+        d.bad_agent = i;
+        d.bad_state = d.state[i][l];
+        d.bad_action = d.action[i][l];
+        d.bad_value = updated[l];
+        return 0;
+      }
+      scatter(q, on, k, updated);
+      if (m.sarsa) d.action[i] = select(on, d.next[i], d.action[i]);
+      d.state[i] = select(on, cell[i], d.state[i]);
+      d.agent_steps += to_int(on);
+    }
+    // an attempt ends when every agent has arrived or at the cap
+    I64 searching = I64{};
+    for (int i = 0; i < n; ++i) searching |= d.searching[i];
+    if (const unsigned ended = bits(live & ((searching == 0) | (d.steps >= max_steps)))) return ended;
+  }
+}
+
+}  // namespace swarmnav::lanes

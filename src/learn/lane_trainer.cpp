@@ -1,0 +1,238 @@
+#include "learn/lane_trainer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/action_mask.hpp"
+#include "core/numerical_error.hpp"
+#include "core/rng.hpp"
+#include "core/world_def.hpp"
+#include "learn/exploration.hpp"
+#include "learn/lane_data.hpp"
+
+namespace swarmnav {
+
+using lanes::kLanes;
+
+bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
+                           bool cpu) {
+  if (algo.joint != JointLearner::none || algo.pheromone || algo.swarm) return false;
+  if (params.exploration != Exploration::epsilon_greedy || params.alpha_schedule != AlphaSchedule::constant) return false;
+  if (model.agents_block || model.own_goals() || model.goal_motion == GoalMotion::per_step) return false;
+  if (agents < 1 || agents > lanes::kMaxAgents || model.mover_starts.size() > lanes::kMaxMovers) return false;
+  if (!cpu) return true;
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+         __builtin_cpu_supports("avx512bw");
+}
+
+namespace lanes {
+
+void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const I64& row, I64& action) {
+  for (; lanes != 0; lanes &= lanes - 1) {
+    const int l = __builtin_ctz(lanes);
+    Rng rng = Rng::resumed(d.agent_rng[agent].lane(l));
+    const Explorer x{Exploration::epsilon_greedy, d.epsilon[l], 1.0};
+    action[l] = static_cast<std::int64_t>(select_action(q + row[l], x, rng));
+    d.agent_rng[agent].set_lane(l, rng.state());
+  }
+}
+
+void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[4], const I64& open) {
+  for (; lanes != 0; lanes &= lanes - 1) {
+    const int l = __builtin_ctz(lanes);
+    Rng rng = Rng::resumed(d.mover_rng[mover].lane(l));
+    const auto mask = static_cast<ActionMask>(open[l]);
+    d.mover[mover][l] = candidates[mask_member(mask, rng.below(mask_size(mask)))][l];
+    d.mover_rng[mover].set_lane(l, rng.state());
+  }
+}
+
+namespace {
+
+// the scalar side: lanes take runs, start and end attempts and runs, and keep the logs
+class LaneDriver {
+ public:
+  LaneDriver(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
+             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop)
+      : grid_(model), algo_(algo), params_(params), seed_(seed), attempts_(attempts), stop_(stop),
+        starts_(model.start_cells(agents)), data_(std::make_unique<LaneData>()) {
+    LaneModel& m = model_;
+    m.agents = agents;
+    m.movers = static_cast<int>(model.mover_starts.size());
+    m.cells = model.state_count();
+    m.max_steps = max_steps;
+    m.sarsa = algo.target == TdTarget::sarsa;
+    m.alpha = params.alpha;
+    m.gamma = params.gamma;
+    m.step_reward = model.rewards.step;
+    m.collision_reward = model.rewards.collision;
+    m.goal_reward = model.rewards.goal;
+    m.next.assign(model.next.begin(), model.next.end());
+    m.mover_next.assign(model.mover_next.begin(), model.mover_next.end());
+    for (int c = 0; c < m.cells; ++c) {
+      m.cell_x.push_back(model.grid.cell(c).x);
+      m.cell_y.push_back(model.grid.cell(c).y);
+    }
+    table_size_ = static_cast<std::size_t>(m.cells) * kActionCount;
+    q_.assign(table_size_ * kLanes * agents, params.q_init);
+    // every lane holds valid cells and actions from the start, so that an idle lane's gathers
+    // stay inside the tables
+    LaneData& d = *data_;
+    for (int l = 0; l < kLanes; ++l) {
+      for (int i = 0; i < agents; ++i) {
+        d.cell[i][l] = d.state[i][l] = starts_[i];
+        d.table[i][l] = static_cast<std::int64_t>(table_offset(l, i));
+      }
+      for (int j = 0; j < m.movers; ++j) d.mover[j][l] = model.mover_starts[j];
+    }
+  }
+
+  std::vector<LaneRun> train(std::span<const int> runs) {
+    runs_ = runs;
+    out_.assign(runs.size(), {});
+    for (int l = 0; l < kLanes; ++l) take_run(l);
+    LaneData& d = *data_;
+    while (any_live()) {
+      const unsigned ended = advance(model_, d, q_.data());
+      if (d.bad_lane >= 0) throw NumericalError(failure());
+      for (unsigned e = ended; e != 0; e &= e - 1) end_attempt(__builtin_ctz(e));
+    }
+    return std::move(out_);
+  }
+
+ private:
+  bool any_live() const {
+    for (int l = 0; l < kLanes; ++l)
+      if (data_->live[l] != 0) return true;
+    return false;
+  }
+
+  std::size_t table_offset(int lane, int agent) const {
+    return (static_cast<std::size_t>(lane) * model_.agents + agent) * table_size_;
+  }
+
+  // the next run into lane l, with its streams (those of Trainer and GridEnv) and fresh tables
+  void take_run(int l) {
+    LaneData& d = *data_;
+    if (next_run_ >= runs_.size()) {
+      d.live[l] = 0;
+      return;
+    }
+    slot_[l] = next_run_++;
+    const auto run = static_cast<std::uint64_t>(runs_[slot_[l]]);
+    for (int i = 0; i < model_.agents; ++i) {
+      d.agent_rng[i].set_lane(l, stream_rng(seed_, run, stream::agent(i)).state());
+      std::fill_n(q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)), table_size_, params_.q_init);
+    }
+    for (int j = 0; j < model_.movers; ++j) d.mover_rng[j].set_lane(l, stream_rng(seed_, run, stream::obstacle(j)).state());
+    goal_rng_[l] = stream_rng(seed_, run, stream::goal);
+    d.agent_steps[l] = d.cohesion_steps[l] = 0;
+    d.cohesion_sum[l] = 0.0;
+    RunLog& log = out_[slot_[l]].log;
+    log.agents = model_.agents;
+    log.makespan.resize(attempts_);
+    log.agent_length.resize(static_cast<std::size_t>(attempts_) * model_.agents);
+    attempt_[l] = 0;
+    start_attempt(l);
+  }
+
+  // GridEnv::reset and the start of Trainer::run_attempt, for lane l
+  void start_attempt(int l) {
+    throw_if_stopped(stop_);
+    LaneData& d = *data_;
+    d.epsilon[l] = Explorer::at_attempt(params_, attempt_[l]).epsilon;
+    d.steps[l] = 0;
+    for (int j = 0; j < model_.movers; ++j) d.mover[j][l] = grid_.mover_starts[j];
+    const auto& band = grid_.goal_cells;
+    d.goal[l] = grid_.goal_motion == GoalMotion::fixed ? band.front()
+                                                       : band[goal_rng_[l].below(static_cast<std::uint32_t>(band.size()))];
+    const Explorer x = Explorer::at_attempt(params_, attempt_[l]);
+    for (int i = 0; i < model_.agents; ++i) {
+      d.cell[i][l] = d.state[i][l] = starts_[i];
+      d.searching[i][l] = -1;
+      d.length[i][l] = model_.max_steps;
+      if (!model_.sarsa) continue;
+      // SARSA chooses its first action before the first step
+      Rng rng = Rng::resumed(d.agent_rng[i].lane(l));
+      d.action[i][l] = static_cast<std::int64_t>(select_action(&q_[table_offset(l, i) + starts_[i] * kActionCount], x, rng));
+      d.agent_rng[i].set_lane(l, rng.state());
+    }
+    d.live[l] = -1;
+  }
+
+  // the attempt's makespan and lengths into the log; then the next attempt, or the next run
+  void end_attempt(int l) {
+    LaneData& d = *data_;
+    RunLog& log = out_[slot_[l]].log;
+    const int k = attempt_[l];
+    bool all_arrived = true;
+    for (int i = 0; i < model_.agents; ++i) {
+      all_arrived = all_arrived && d.searching[i][l] == 0;
+      log.agent_length[static_cast<std::size_t>(k) * model_.agents + i] = static_cast<int>(d.length[i][l]);
+    }
+    log.makespan[k] = all_arrived ? static_cast<int>(d.steps[l]) : model_.max_steps;
+    if (++attempt_[l] < attempts_) return start_attempt(l);
+    end_run(l);
+    take_run(l);
+  }
+
+  void end_run(int l) {
+    const LaneData& d = *data_;
+    LaneRun& out = out_[slot_[l]];
+    out.log.agent_steps = d.agent_steps[l];
+    for (int i = 0; i < model_.agents; ++i) {
+      QTable t(model_.cells, params_.q_init, false);
+      std::copy_n(q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)), table_size_, t.q.begin());
+      for (double v : t.q) out.log.q_abs_max = std::max(out.log.q_abs_max, std::abs(v));
+      out.tables.push_back(std::move(t));
+    }
+    if (model_.agents > 1) {
+      out.log.cohesion_sum = d.cohesion_sum[l];
+      out.log.cohesion_steps = d.cohesion_steps[l];
+    }
+  }
+
+  // Trainer's message for a Q value gone non-finite
+  std::string failure() const {
+    const LaneData& d = *data_;
+    const int l = d.bad_lane;
+    std::string m(algo_.name);
+    m += ", agent " + std::to_string(d.bad_agent) + ", attempt " + std::to_string(attempt_[l]) + ", step ";
+    m += std::to_string(d.steps[l]) + ": Q(" + to_string(grid_.grid.cell(static_cast<int>(d.bad_state))) + ", ";
+    m += std::string(action_name(static_cast<Action>(d.bad_action))) + ") became " + number_text(d.bad_value);
+    return m;
+  }
+
+  const GridModel& grid_;
+  const AlgorithmDef& algo_;
+  const LearnParams& params_;
+  std::uint64_t seed_;
+  int attempts_;
+  const StopFlag* stop_;
+  std::vector<int> starts_;
+  LaneModel model_;
+  std::size_t table_size_ = 0;
+  std::vector<double> q_;  // [(lane * agents + agent) * cells * 4 + state * 4 + action]
+  std::unique_ptr<LaneData> data_;
+  std::span<const int> runs_;
+  std::size_t next_run_ = 0;
+  std::size_t slot_[kLanes] = {};  // the index into runs_ of each lane's run
+  int attempt_[kLanes] = {};
+  Rng goal_rng_[kLanes];
+  std::vector<LaneRun> out_;
+};
+
+}  // namespace
+}  // namespace lanes
+
+std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
+                                    int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
+                                    int max_steps, const StopFlag* stop) {
+  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop);
+  return driver.train(runs);
+}
+
+}  // namespace swarmnav

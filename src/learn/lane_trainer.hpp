@@ -1,0 +1,40 @@
+// LaneTrainer: the runs of one experiment trained eight at a time, one per SIMD lane, each lane
+// a GridEnv and a Trainer of its own stepped in lockstep with the others (a lane that ends an
+// attempt starts its next one; a lane that ends its run takes the next run). Each run's log and
+// tables are byte for byte those of Trainer<GridEnv> with the same seed and run index, which
+// tests check on every case it takes; it takes the configurations the thesis matrix spends its
+// time on, and `supports` says which (the rest, and any CPU without AVX-512, runs Trainer).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/grid_model.hpp"
+#include "core/stop.hpp"
+#include "learn/algorithm.hpp"
+#include "learn/params.hpp"
+#include "learn/q_table.hpp"
+#include "learn/run_log.hpp"
+
+namespace swarmnav {
+
+// one run's training: its log (no greedy evaluation yet) and its agents' final tables
+struct LaneRun {
+  RunLog log;
+  std::vector<QTable> tables;
+};
+
+// Q-learning or SARSA without pheromone or swarm, epsilon-greedy with a constant alpha, on a
+// world with shared cells and a goal fixed or drawn per attempt, at most 8 agents and 8 moving
+// obstacles, on a CPU with AVX-512 (F, DQ, VL, BW); `cpu` false skips the CPU check (tests)
+bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
+                           bool cpu = true);
+
+// trains runs[0..] of the experiment seeded `seed`; the result is in the order of `runs`.
+// Throws NumericalError as Trainer does, and Interrupted between attempts once `stop` is set.
+std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
+                                    int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
+                                    int max_steps, const StopFlag* stop = nullptr);
+
+}  // namespace swarmnav

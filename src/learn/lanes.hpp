@@ -1,0 +1,97 @@
+// eight runs side by side, one per 64-bit lane of an AVX-512 register: the vector types and
+// the few operations the lane trainer needs. Every operation is lane for lane what the scalar
+// code does (integer arithmetic, IEEE adds, multiplies and compares, no contraction), so a run
+// gives the same bytes in a lane as in Trainer. Internal to learn: only lane_trainer.cpp
+// includes it, and only its functions built for AVX-512 call these.
+#pragma once
+
+// GCC 12 warns inside the intrinsics' own headers (their "undefined" registers are
+// self-initialised on purpose): not in this code, so silenced for those lines only
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+
+#include <cstdint>
+
+#include "core/rng.hpp"
+
+// the instruction sets a lane kernel is built for (checked at run time before one runs)
+#define SWARMNAV_LANES_ISA "avx512f,avx512dq,avx512vl,avx512bw"
+#define SWARMNAV_LANES [[gnu::target(SWARMNAV_LANES_ISA), gnu::always_inline]] inline
+
+namespace swarmnav::lanes {
+
+inline constexpr int kLanes = 8;
+
+using I64 = std::int64_t __attribute__((vector_size(64)));   // also the lane masks: -1 or 0
+using U64 = std::uint64_t __attribute__((vector_size(64)));
+using F64 = double __attribute__((vector_size(64)));
+
+SWARMNAV_LANES I64 splat(std::int64_t v) { return I64{} + v; }
+SWARMNAV_LANES F64 splat(double v) { return F64{} + v; }
+SWARMNAV_LANES unsigned bits(I64 mask) { return _mm512_movepi64_mask(reinterpret_cast<__m512i>(mask)); }
+SWARMNAV_LANES I64 select(I64 mask, I64 a, I64 b) { return mask ? a : b; }
+SWARMNAV_LANES F64 select(I64 mask, F64 a, F64 b) { return mask ? a : b; }
+SWARMNAV_LANES U64 select(I64 mask, U64 a, U64 b) { return mask ? a : b; }
+
+SWARMNAV_LANES F64 gather(const double* base, I64 index) {
+  return reinterpret_cast<F64>(_mm512_i64gather_pd(reinterpret_cast<__m512i>(index), base, 8));
+}
+SWARMNAV_LANES I64 gather(const std::int64_t* base, I64 index) {
+  return reinterpret_cast<I64>(_mm512_i64gather_epi64(reinterpret_cast<__m512i>(index), base, 8));
+}
+// writes only the lanes of `mask` (indices of different lanes never collide: each lane owns its tables)
+SWARMNAV_LANES void scatter(double* base, I64 mask, I64 index, F64 v) {
+  _mm512_mask_i64scatter_pd(base, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(index),
+                            reinterpret_cast<__m512d>(v), 8);
+}
+
+SWARMNAV_LANES I64 to_int(I64 mask) { return mask & 1; }  // -1 -> 1
+SWARMNAV_LANES F64 to_double(I64 v) { return __builtin_convertvector(v, F64); }
+SWARMNAV_LANES I64 finite(F64 v) { return (v - v) == 0.0; }  // inf - inf and NaN are NaN
+
+// eight xoshiro256** streams: word w of lane l's state at s[w][l]
+struct RngLanes {
+  U64 s[4];
+  Rng::State lane(int l) const { return {s[0][l], s[1][l], s[2][l], s[3][l]}; }
+  void set_lane(int l, const Rng::State& st) {
+    for (int w = 0; w < 4; ++w) s[w][l] = st[w];
+  }
+};
+
+template <int k>
+SWARMNAV_LANES U64 rotl(U64 x) {
+  return reinterpret_cast<U64>(_mm512_rol_epi64(reinterpret_cast<__m512i>(x), k));
+}
+
+// Rng::next on every lane of a copy of the state (x * 5 and x * 9 as shifts and adds)
+SWARMNAV_LANES U64 next(U64 (&s)[4]) {
+  const U64 m = (s[1] << 2) + s[1];
+  const U64 r = rotl<7>(m);
+  const U64 result = (r << 3) + r;
+  const U64 t = s[1] << 17;
+  s[2] ^= s[0];
+  s[3] ^= s[1];
+  s[1] ^= s[2];
+  s[0] ^= s[3];
+  s[2] ^= t;
+  s[3] = rotl<45>(s[3]);
+  return result;
+}
+
+// Rng::uniform01 of a draw
+SWARMNAV_LANES F64 uniform01(U64 x) { return to_double(reinterpret_cast<I64>(x >> 11)) * 0x1.0p-53; }
+
+// Rng::below(n) of a draw for n in 0..4, without the rejection loop: `reject` marks the lanes
+// whose draw Lemire's method rejects (n = 3 and a low word of 0, once in 2^32 draws), which
+// the caller redoes with Rng itself
+struct Below {
+  I64 value, reject;
+};
+SWARMNAV_LANES Below below(U64 x, I64 n) {
+  const U64 m = reinterpret_cast<U64>(_mm512_mul_epu32(reinterpret_cast<__m512i>(x >> 32), reinterpret_cast<__m512i>(n)));
+  return {reinterpret_cast<I64>(m >> 32), (n == 3) & reinterpret_cast<I64>((m & 0xffffffffu) == 0)};
+}
+
+}  // namespace swarmnav::lanes
