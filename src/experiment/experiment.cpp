@@ -70,7 +70,8 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
   std::vector<int> runs(logs.size());
   for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
   std::vector<LaneRun> trained =
-      train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps, record.stop);
+      train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps,
+                     record.stop, record.pheromone_every);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     // a fresh env: the greedy walks reset it and freeze its obstacles and goal, so that the
     // state training left in it would not matter

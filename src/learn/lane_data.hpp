@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "learn/lanes.hpp"
+#include "learn/pheromone.hpp"
 
 namespace swarmnav::lanes {
 
 inline constexpr int kMaxAgents = 8;
 inline constexpr int kMaxMovers = 8;
+inline constexpr int kHoodBits = 12;  // a field of at most 4096 levels (a world up to 62 x 62)
 
 // what every lane shares: the GridModel's tables as 64-bit words (for gathers), the rewards
 // and the learner's constants
@@ -25,6 +27,13 @@ struct LaneModel {
   std::vector<std::int64_t> next;        // GridModel::next
   std::vector<std::int64_t> mover_next;  // GridModel::mover_next
   std::vector<std::int64_t> cell_x, cell_y;
+  // Phe-*: PheromoneField's layout as byte offsets into a lane's levels, its deposits and cap
+  bool pheromone = false;
+  std::vector<std::int64_t> level_offset;  // per cell
+  std::vector<std::int64_t> hood_packed;   // per (cell, action): N_a's kHood level indices, 12 bits each
+  std::vector<double> hood_scale;          // per (cell, action)
+  double search = 0.0, nest = 0.0;
+  float cap = 0.0f;
 };
 
 // every lane's env and learners, lane l of each vector belonging to the run in lane l
@@ -38,6 +47,14 @@ struct alignas(64) LaneData {
   RngLanes mover_rng[kMaxMovers];
   I64 goal, steps, live, agent_steps, cohesion_steps;
   F64 epsilon, cohesion_sum;
+  // Phe-*: each agent's LoopFreePath (size, and its arrays' offset into path_cells and
+  // path_position), every lane's field and the address of its levels, xi, arrivals so far
+  I64 path_size[kMaxAgents], path_base[kMaxAgents];
+  std::int64_t* path_cells = nullptr;
+  std::int64_t* path_position = nullptr;
+  PheromoneField* field[kLanes] = {};
+  I64 levels, arrivals;
+  F64 xi;
   // a Q value that went non-finite: where (the kernel returns at once, before storing it)
   int bad_lane = -1, bad_agent = 0;
   std::int64_t bad_state = 0, bad_action = 0;
@@ -54,5 +71,10 @@ struct alignas(64) LaneData {
 // cells whose bits `open` holds)
 void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const I64& row, I64& action);
 void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[4], const I64& open);
+
+// Phe-*: on arrival phi_n along agent's loop-free path home, lane by lane with
+// PheromoneField::deposit; and every live lane's field steps (its levels move: `levels` follows)
+void lay_home(LaneData& d, int agent, unsigned lanes, double nest);
+void step_fields(LaneData& d, unsigned lanes);
 
 }  // namespace swarmnav::lanes

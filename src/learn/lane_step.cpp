@@ -97,6 +97,52 @@ SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
   d.cohesion_steps += to_int(counted);
 }
 
+// PheromoneField::belief(cell, action): the float sum of the levels of N_a, times its scale
+SWARMNAV_LANES F64 belief(const LaneModel& m, const LaneData& d, I64 cell, I64 action) {
+  const I64 k = cell * 4 + action;
+  const I64 hood = gather(m.hood_packed.data(), k);  // one gather for the five indices
+  F32 sum = F32{};
+  for (int j = 0; j < PheromoneField::kHood; ++j)
+    sum += gather_at(d.levels + ((hood >> (kHoodBits * j)) & ((1 << kHoodBits) - 1)) * 4);
+  return __builtin_convertvector(sum, F64) * gather(m.hood_scale.data(), k);
+}
+
+// Trainer's bootstrap value of s' = `cell`: Q(s', a') [+ xi B(s', a')] for SARSA's next
+// action, max over a' of the same for Q-learning
+SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const double* q, I64 row, I64 cell, I64 next) {
+  if (m.sarsa) {
+    const F64 v = gather(q, row + next);
+    return m.pheromone ? v + d.xi * belief(m, d, cell, next) : v;
+  }
+  F64 best = F64{};
+  for (int a = 0; a < 4; ++a) {
+    const I64 action = splat(static_cast<std::int64_t>(a));
+    F64 v = gather(q, row + action);
+    if (m.pheromone) v = v + d.xi * belief(m, d, cell, action);
+    best = a == 0 ? v : (v > best ? v : best);
+  }
+  return best;
+}
+
+// Trainer::lay_trail: phi_s on the cell entered (+0 on a refused move), the cell onto the
+// agent's loop-free path (LoopFreePath::enter), on arrival phi_n along the path home
+SWARMNAV_LANES void lay_trail(const LaneModel& m, LaneData& d, int i, I64 on, I64 cell, I64 entered, I64 arrived) {
+  // PheromoneField::deposit: aggregation capped at saturation
+  const I64 at = d.levels + gather(m.level_offset.data(), cell);
+  const F32 level = gather_at(at) + __builtin_convertvector(select(entered, splat(m.search), F64{}), F32);
+  const F32 cap = F32{} + m.cap;
+  scatter_at(on, at, level > cap ? cap : level);
+  // LoopFreePath::enter: a cell already on the path (where its stale position agrees) cuts the loop back to it
+  const I64 base = d.path_base[i];
+  const I64 p = gather(d.path_position, base + cell);
+  const I64 held = gather(d.path_cells, base + p);
+  const I64 slot = select((p < d.path_size[i]) & (held == cell), p, d.path_size[i]);
+  scatter(d.path_cells, on, base + slot, cell);
+  scatter(d.path_position, on, base + cell, slot);
+  d.path_size[i] = select(on, slot + 1, d.path_size[i]);
+  if (const unsigned home = bits(on & arrived)) lay_home(d, i, home, m.nest);
+}
+
 }  // namespace
 
 unsigned advance(const LaneModel& m, LaneData& d, double* q) {
@@ -124,27 +170,21 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
       d.cell[i] = select(on, cell[i], from);
       d.searching[i] &= ~arrived[i];
       d.length[i] = select(arrived[i], d.steps, d.length[i]);
+      d.arrivals += to_int(arrived[i]);
     }
     if (m.movers > 0) move_obstacles(m, d);
     if (n > 1) measure_cohesion(m, d);
     // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
-    // boot 0 at the goal, else Q(s', a') of the next action (SARSA) or max_a' Q(s', a')
+    // boot 0 at the goal, else the bootstrap value of s'
+    I64 entered[kMaxAgents];
     for (int i = 0; i < n; ++i) {
       const I64 on = was[i];
       const I64 row = d.table[i] + cell[i] * 4;
-      F64 boot;
       if (m.sarsa) {
         d.next[i] = I64{};  // an agent that arrived takes Action::up, as in Trainer
         choose(d, i, q, row, on & ~arrived[i], d.next[i]);
-        boot = gather(q, row + d.next[i]);
-      } else {
-        boot = gather(q, row);
-        for (int a = 1; a < 4; ++a) {
-          const F64 v = gather(q, row + a);
-          boot = v > boot ? v : boot;
-        }
       }
-      boot = select(arrived[i], F64{}, boot);
+      const F64 boot = select(arrived[i], F64{}, bootstrap(m, d, q, row, cell[i], d.next[i]));
       const I64 k = d.table[i] + d.state[i] * 4 + d.action[i];
       const F64 old = gather(q, k);
       const F64 updated = old + m.alpha * (reward[i] + m.gamma * boot - old);
@@ -159,8 +199,15 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
       }
       scatter(q, on, k, updated);
       if (m.sarsa) d.action[i] = select(on, d.next[i], d.action[i]);
+      entered[i] = cell[i] != d.state[i];
       d.state[i] = select(on, cell[i], d.state[i]);
       d.agent_steps += to_int(on);
+    }
+    // every agent learnt against the field as the step found it; now they all deposit, then
+    // the field evaporates and diffuses
+    if (m.pheromone) {
+      for (int i = 0; i < n; ++i) lay_trail(m, d, i, was[i], cell[i], entered[i], arrived[i]);
+      step_fields(d, bits(live));
     }
     // an attempt ends when every agent has arrived or at the cap
     I64 searching = I64{};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/action_mask.hpp"
@@ -18,8 +19,17 @@ using lanes::kLanes;
 
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
                            bool cpu) {
-  if (algo.joint != JointLearner::none || algo.pheromone || algo.swarm) return false;
-  if (params.exploration != Exploration::epsilon_greedy || params.alpha_schedule != AlphaSchedule::constant) return false;
+  if (algo.joint != JointLearner::none || algo.swarm) return false;
+  // Phe-Q runs in lanes (train_in_lanes takes it, tests hold it to Trainer's bytes) but is
+  // slower there: its four beliefs per agent step are 24 gathers (case III(b), 4 agents,
+  // 16 runs x 1000 attempts: 1.05 s one run at a time, 1.51 s in lanes); so it is not taken
+  if (algo.pheromone && algo.target == TdTarget::q_max) return false;
+  const AlphaSchedule rate = algo.pheromone ? params.phe_alpha_schedule : params.alpha_schedule;
+  if (params.exploration != Exploration::epsilon_greedy || rate != AlphaSchedule::constant) return false;
+  // a deposit that is not finite is Trainer's to report; a field's level indices must fit
+  // kHoodBits (the padded grid, two lines of slack: see PheromoneField)
+  if (algo.pheromone && !(std::isfinite(params.pheromone.search) && std::isfinite(params.pheromone.nest))) return false;
+  if (algo.pheromone && (model.grid.n + 4) * (model.grid.n + 4) >= (1 << lanes::kHoodBits)) return false;
   if (model.agents_block || model.own_goals() || model.goal_motion == GoalMotion::per_step) return false;
   if (agents < 1 || agents > lanes::kMaxAgents || model.mover_starts.size() > lanes::kMaxMovers) return false;
   if (!cpu) return true;
@@ -50,14 +60,30 @@ void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[
   }
 }
 
+void lay_home(LaneData& d, int agent, unsigned lanes, double nest) {
+  for (; lanes != 0; lanes &= lanes - 1) {
+    const int l = __builtin_ctz(lanes);
+    const std::int64_t* path = d.path_cells + d.path_base[agent][l];
+    for (std::int64_t k = 0; k < d.path_size[agent][l]; ++k) d.field[l]->deposit(static_cast<int>(path[k]), nest);
+  }
+}
+
+void step_fields(LaneData& d, unsigned lanes) {
+  for (; lanes != 0; lanes &= lanes - 1) {
+    const int l = __builtin_ctz(lanes);
+    d.field[l]->step();
+    d.levels[l] = reinterpret_cast<std::intptr_t>(d.field[l]->level_data());
+  }
+}
+
 namespace {
 
 // the scalar side: lanes take runs, start and end attempts and runs, and keep the logs
 class LaneDriver {
  public:
   LaneDriver(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
-             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop)
-      : grid_(model), algo_(algo), params_(params), seed_(seed), attempts_(attempts), stop_(stop),
+             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every)
+      : grid_(model), algo_(algo), params_(params), seed_(seed), attempts_(attempts), stop_(stop), field_every_(field_every),
         starts_(model.start_cells(agents)), data_(std::make_unique<LaneData>()) {
     LaneModel& m = model_;
     m.agents = agents;
@@ -76,6 +102,7 @@ class LaneDriver {
       m.cell_x.push_back(model.grid.cell(c).x);
       m.cell_y.push_back(model.grid.cell(c).y);
     }
+    if (algo.pheromone) set_up_fields();
     table_size_ = static_cast<std::size_t>(m.cells) * kActionCount;
     q_.assign(table_size_ * kLanes * agents, params.q_init);
     // every lane holds valid cells and actions from the start, so that an idle lane's gathers
@@ -104,6 +131,42 @@ class LaneDriver {
   }
 
  private:
+  // the layout of a PheromoneField (every lane's is the same), and the paths' arrays
+  void set_up_fields() {
+    LaneModel& m = model_;
+    const PheromoneField field(grid_.grid, grid_.fixed_blocked, params_.pheromone);
+    m.pheromone = true;
+    for (int c = 0; c < m.cells; ++c) m.level_offset.push_back(std::int64_t{4} * field.level_index(c));
+    const std::vector<int>& hoods = field.hoods();
+    for (std::size_t k = 0; k < hoods.size(); k += PheromoneField::kHood) {
+      std::int64_t packed = 0;
+      for (int j = 0; j < PheromoneField::kHood; ++j) packed |= std::int64_t{hoods[k + j]} << (kHoodBits * j);
+      m.hood_packed.push_back(packed);
+    }
+    m.hood_scale = field.hood_scales();
+    m.search = params_.pheromone.search;
+    m.nest = params_.pheromone.nest;
+    m.cap = field.cap();
+    const std::size_t paths = static_cast<std::size_t>(kLanes) * m.agents * m.cells;
+    path_cells_.assign(paths, 0);
+    path_position_.assign(paths, 0);
+    LaneData& d = *data_;
+    d.path_cells = path_cells_.data();
+    d.path_position = path_position_.data();
+    for (int l = 0; l < kLanes; ++l) {
+      for (int i = 0; i < m.agents; ++i) d.path_base[i][l] = (std::int64_t{l} * m.agents + i) * m.cells;
+      // a field in every lane, a lane that never takes a run included: its gathers read it
+      new_field(l);
+    }
+  }
+
+  void new_field(int l) {
+    LaneData& d = *data_;
+    fields_[l].emplace(grid_.grid, grid_.fixed_blocked, params_.pheromone);
+    d.field[l] = &*fields_[l];
+    d.levels[l] = reinterpret_cast<std::intptr_t>(d.field[l]->level_data());
+  }
+
   bool any_live() const {
     for (int l = 0; l < kLanes; ++l)
       if (data_->live[l] != 0) return true;
@@ -129,7 +192,8 @@ class LaneDriver {
     }
     for (int j = 0; j < model_.movers; ++j) d.mover_rng[j].set_lane(l, stream_rng(seed_, run, stream::obstacle(j)).state());
     goal_rng_[l] = stream_rng(seed_, run, stream::goal);
-    d.agent_steps[l] = d.cohesion_steps[l] = 0;
+    if (model_.pheromone) new_field(l);
+    d.agent_steps[l] = d.cohesion_steps[l] = d.arrivals[l] = 0;
     d.cohesion_sum[l] = 0.0;
     RunLog& log = out_[slot_[l]].log;
     log.agents = model_.agents;
@@ -150,10 +214,17 @@ class LaneDriver {
     d.goal[l] = grid_.goal_motion == GoalMotion::fixed ? band.front()
                                                        : band[goal_rng_[l].below(static_cast<std::uint32_t>(band.size()))];
     const Explorer x = Explorer::at_attempt(params_, attempt_[l]);
+    if (model_.pheromone)
+      d.xi[l] = params_.xi.at(params_.xi_of == XiBasis::attempts ? attempt_[l] : static_cast<double>(d.arrivals[l]));
     for (int i = 0; i < model_.agents; ++i) {
       d.cell[i][l] = d.state[i][l] = starts_[i];
       d.searching[i][l] = -1;
       d.length[i][l] = model_.max_steps;
+      if (model_.pheromone) {  // LoopFreePath::restart: the path is the start cell alone
+        path_cells_[static_cast<std::size_t>(d.path_base[i][l])] = starts_[i];
+        path_position_[static_cast<std::size_t>(d.path_base[i][l] + starts_[i])] = 0;
+        d.path_size[i][l] = 1;
+      }
       if (!model_.sarsa) continue;
       // SARSA chooses its first action before the first step
       Rng rng = Rng::resumed(d.agent_rng[i].lane(l));
@@ -174,6 +245,8 @@ class LaneDriver {
       log.agent_length[static_cast<std::size_t>(k) * model_.agents + i] = static_cast<int>(d.length[i][l]);
     }
     log.makespan[k] = all_arrived ? static_cast<int>(d.steps[l]) : model_.max_steps;
+    if (model_.pheromone && field_every_ > 0 && runs_[slot_[l]] == 0 && (k + 1) % field_every_ == 0)
+      log.pheromone.push_back({k + 1, fields_[l]->levels()});
     if (++attempt_[l] < attempts_) return start_attempt(l);
     end_run(l);
     take_run(l);
@@ -212,6 +285,7 @@ class LaneDriver {
   std::uint64_t seed_;
   int attempts_;
   const StopFlag* stop_;
+  int field_every_;
   std::vector<int> starts_;
   LaneModel model_;
   std::size_t table_size_ = 0;
@@ -222,6 +296,8 @@ class LaneDriver {
   std::size_t slot_[kLanes] = {};  // the index into runs_ of each lane's run
   int attempt_[kLanes] = {};
   Rng goal_rng_[kLanes];
+  std::optional<PheromoneField> fields_[kLanes];         // Phe-*: each lane's run's field
+  std::vector<std::int64_t> path_cells_, path_position_;  // Phe-*: LoopFreePath's arrays, per lane and agent
   std::vector<LaneRun> out_;
 };
 
@@ -230,8 +306,8 @@ class LaneDriver {
 
 std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
                                     int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
-                                    int max_steps, const StopFlag* stop) {
-  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop);
+                                    int max_steps, const StopFlag* stop, int field_every) {
+  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every);
   return driver.train(runs);
 }
 

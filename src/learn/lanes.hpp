@@ -27,6 +27,7 @@ inline constexpr int kLanes = 8;
 using I64 = std::int64_t __attribute__((vector_size(64)));   // also the lane masks: -1 or 0
 using U64 = std::uint64_t __attribute__((vector_size(64)));
 using F64 = double __attribute__((vector_size(64)));
+using F32 = float __attribute__((vector_size(32)));  // eight floats: a pheromone level per lane
 
 SWARMNAV_LANES I64 splat(std::int64_t v) { return I64{} + v; }
 SWARMNAV_LANES F64 splat(double v) { return F64{} + v; }
@@ -45,6 +46,19 @@ SWARMNAV_LANES I64 gather(const std::int64_t* base, I64 index) {
 SWARMNAV_LANES void scatter(double* base, I64 mask, I64 index, F64 v) {
   _mm512_mask_i64scatter_pd(base, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(index),
                             reinterpret_cast<__m512d>(v), 8);
+}
+
+SWARMNAV_LANES void scatter(std::int64_t* base, I64 mask, I64 index, I64 v) {
+  _mm512_mask_i64scatter_epi64(base, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(index),
+                               reinterpret_cast<__m512i>(v), 8);
+}
+// floats at byte addresses, one per lane (each lane's pheromone field is an array of its own)
+SWARMNAV_LANES F32 gather_at(I64 address) {
+  return reinterpret_cast<F32>(_mm512_i64gather_ps(reinterpret_cast<__m512i>(address), nullptr, 1));
+}
+SWARMNAV_LANES void scatter_at(I64 mask, I64 address, F32 v) {
+  _mm512_mask_i64scatter_ps(nullptr, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(address),
+                            reinterpret_cast<__m256>(v), 1);
 }
 
 SWARMNAV_LANES I64 to_int(I64 mask) { return mask & 1; }  // -1 -> 1

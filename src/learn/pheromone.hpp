@@ -54,6 +54,16 @@ class PheromoneField {
   std::vector<float> levels() const;  // one per cell, row-major from the bottom row
   const Grid& grid() const { return grid_; }
 
+  // for LaneTrainer, which reads and deposits from SIMD lanes as belief() and deposit() do:
+  // the levels (another array after every step()), a cell's index into them, N_a as kHood
+  // indices per (cell, action) and its scale, and the cap
+  static constexpr int kHood = 5;
+  float* level_data() { return level_.data(); }
+  int level_index(int cell) const { return padded(cell); }
+  const std::vector<int>& hoods() const { return hood_; }
+  const std::vector<double>& hood_scales() const { return hood_scale_; }
+  float cap() const { return max_; }
+
  private:
   int padded(int cell) const { return origin_ + (cell / grid_.n + 1) * width_ + cell % grid_.n + 1; }
 
@@ -75,7 +85,6 @@ class PheromoneField {
   Levels gain_;                     // per padded cell: (1 - e) d / 4, 0 where blocked
   // N_a of every (cell, action): kHood padded indices, the missing ones filled with index 0,
   // a cell before the stencil's run that it never writes, so that every belief is the same five loads
-  static constexpr int kHood = 5;
   std::vector<int> hood_;
   std::vector<double> hood_scale_;      // 1 / (|N_a| Phi_max), 0 when N_a is empty
 };

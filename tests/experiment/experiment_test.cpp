@@ -38,13 +38,15 @@ TEST(Experiment, RunsInLanesGiveTheBytesOfRunsOneByOne) {
     ExperimentParams p = small(21, 150);
     p.plan.agents = 2;
     p.plan.max_steps = 600;
-    RecordOptions off;
+    RecordOptions on, off;
+    on.pheromone_every = off.pheromone_every = 50;
     off.lanes = false;
-    const ResultsDoc lanes = run_experiment(w, world, p, 2), single = run_experiment(w, world, p, 2, off);
+    const ResultsDoc lanes = run_experiment(w, world, p, 2, on), single = run_experiment(w, world, p, 2, off);
     EXPECT_EQ(curves_csv(lanes), curves_csv(single)) << world;
     EXPECT_EQ(summary_json(lanes), summary_json(single)) << world;
     EXPECT_EQ(agent_curves_csv(lanes), agent_curves_csv(single)) << world;
     EXPECT_EQ(paths_csv(lanes), paths_csv(single)) << world;
+    EXPECT_EQ(pheromone_csv(lanes), pheromone_csv(single)) << world;
   }
 }
 

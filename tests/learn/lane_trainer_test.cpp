@@ -12,13 +12,15 @@ using namespace swarmnav;
 
 namespace {
 
+constexpr int kFieldEvery = 25;  // run 0's pheromone field, recorded every 25 attempts
+
 // Trainer<GridEnv>'s log and tables of one run: what a lane must reproduce byte for byte
 LaneRun scalar_run(const GridModel& m, const AlgorithmDef& algo, const LearnParams& p, int agents, int run,
                    int attempts, int max_steps) {
   GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run));
   Trainer<GridEnv> t(algo, p, agents, m.state_count(), 7, static_cast<std::uint64_t>(run));
   LaneRun out;
-  t.train(env, attempts, max_steps, out.log);
+  t.train(env, attempts, max_steps, out.log, run == 0 ? kFieldEvery : 0);
   out.tables.assign(t.tables().begin(), t.tables().end());
   return out;
 }
@@ -32,6 +34,13 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
   EXPECT_TRUE(same_bits(lane.log.q_abs_max, scalar.log.q_abs_max)) << what;
   EXPECT_TRUE(same_bits(lane.log.cohesion_sum, scalar.log.cohesion_sum)) << what;
   EXPECT_EQ(lane.log.cohesion_steps, scalar.log.cohesion_steps) << what;
+  ASSERT_EQ(lane.log.pheromone.size(), scalar.log.pheromone.size()) << what;
+  for (std::size_t k = 0; k < lane.log.pheromone.size(); ++k) {
+    const auto &a = lane.log.pheromone[k].level, &b = scalar.log.pheromone[k].level;
+    EXPECT_EQ(lane.log.pheromone[k].attempt, scalar.log.pheromone[k].attempt) << what;
+    ASSERT_EQ(a.size(), b.size()) << what;
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << what << ", field at snapshot " << k;
+  }
   ASSERT_EQ(lane.tables.size(), scalar.tables.size()) << what;
   for (std::size_t i = 0; i < lane.tables.size(); ++i)
     EXPECT_EQ(std::memcmp(lane.tables[i].q.data(), scalar.tables[i].q.data(), lane.tables[i].q.size() * sizeof(double)), 0)
@@ -51,11 +60,16 @@ TEST(LaneTrainer, TakesTheConfigurationsItImplementsOnly) {
   LearnParams p;
   EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1, false));
   EXPECT_TRUE(lane_trainer_supports(movers, *find_algorithm("sarsa"), p, 4, false));
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 1, false));  // slower in lanes
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q-swarm"), p, 2, false));
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 9, false));
   p.alpha_schedule = AlphaSchedule::visits;
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1, false));
+  p = {};
+  p.phe_alpha_schedule = AlphaSchedule::visits;
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("sarsa"), p, 1, false));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
   p = {};
   p.exploration = Exploration::boltzmann;
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("sarsa"), p, 1, false));
@@ -63,27 +77,43 @@ TEST(LaneTrainer, TakesTheConfigurationsItImplementsOnly) {
 
 TEST(LaneTrainer, EveryRunIsTrainersRunByteForByte) {
   if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
-  // every kind of case (fixed goal, goal per attempt, moving obstacles), both targets, 1, 2
-  // and 4 agents; 11 runs, so that lanes take a second run and some lanes idle at the end;
-  // a short cap so that attempts both arrive and hit it
+  // every kind of case (fixed goal, goal per attempt, moving obstacles), both targets with
+  // and without pheromone, 1, 2 and 4 agents; 11 runs, so that lanes take a second run and
+  // some lanes idle at the end (run 0 records its field); a short cap so that attempts both
+  // arrive and hit it
   const std::vector<int> runs = [] {
     std::vector<int> r(11);
-    std::iota(r.begin(), r.end(), 3);
+    std::iota(r.begin(), r.end(), 0);
     return r;
   }();
   for (const char* world : {"case-1b", "case-3a", "case-4b"}) {
     const GridModel m = GridModel::build(fixtures::thesis_world(world));
-    for (const char* name : {"q", "sarsa"})
+    for (const char* name : {"q", "sarsa", "phe-q", "phe-sarsa"})
       for (int agents : {1, 2, 4}) {
         const AlgorithmDef& algo = *find_algorithm(name);
         const LearnParams p;
         const int attempts = 120, max_steps = 400;
-        const std::vector<LaneRun> lanes = train_in_lanes(m, algo, p, agents, 7, runs, attempts, max_steps);
+        const std::vector<LaneRun> lanes =
+            train_in_lanes(m, algo, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery);
         ASSERT_EQ(lanes.size(), runs.size());
         for (std::size_t r = 0; r < runs.size(); ++r)
           expect_same(lanes[r], scalar_run(m, algo, p, agents, runs[r], attempts, max_steps),
                       std::string(world) + " " + name + " " + std::to_string(agents) + " agents, run " +
                           std::to_string(runs[r]));
       }
+  }
+}
+
+TEST(LaneTrainer, FewerRunsThanLanesLeaveTheRestIdle) {
+  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+  // three runs: five lanes never take one (their gathers must still read valid memory)
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-4a"));
+  const std::vector<int> runs = {0, 1, 2};
+  for (const char* name : {"sarsa", "phe-sarsa"}) {
+    const std::vector<LaneRun> lanes =
+        train_in_lanes(m, *find_algorithm(name), {}, 2, 7, runs, 60, 300, nullptr, kFieldEvery);
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      expect_same(lanes[r], scalar_run(m, *find_algorithm(name), {}, 2, runs[r], 60, 300),
+                  std::string(name) + " run " + std::to_string(r));
   }
 }
