@@ -36,29 +36,53 @@ SWARMNAV_LANES I64 select(I64 mask, I64 a, I64 b) { return mask ? a : b; }
 SWARMNAV_LANES F64 select(I64 mask, F64 a, F64 b) { return mask ? a : b; }
 SWARMNAV_LANES U64 select(I64 mask, U64 a, U64 b) { return mask ? a : b; }
 
-SWARMNAV_LANES F64 gather(const double* base, I64 index) {
-  return reinterpret_cast<F64>(_mm512_i64gather_pd(reinterpret_cast<__m512i>(index), base, 8));
+// gathers and scatters as eight scalar loads or stores: on the AMD EPYC this was measured on,
+// AVX-512's own gather instruction takes 4.5 ns for eight words and its scatter 7.0 ns, eight
+// scalar loads through the stack 2.4 ns and eight stores 3.0 ns (a microbenchmark of random
+// indices into a 100 KB table, 2026-12-15)
+template <class T, class V>
+SWARMNAV_LANES V load_lanes(const T* base, I64 index) {
+  alignas(64) std::int64_t at[kLanes];
+  __builtin_memcpy(at, &index, sizeof at);
+  alignas(64) T out[kLanes];
+  for (int l = 0; l < kLanes; ++l) out[l] = base[at[l]];
+  V v;
+  __builtin_memcpy(&v, out, sizeof v);
+  return v;
 }
-SWARMNAV_LANES I64 gather(const std::int64_t* base, I64 index) {
-  return reinterpret_cast<I64>(_mm512_i64gather_epi64(reinterpret_cast<__m512i>(index), base, 8));
-}
-// writes only the lanes of `mask` (indices of different lanes never collide: each lane owns its tables)
-SWARMNAV_LANES void scatter(double* base, I64 mask, I64 index, F64 v) {
-  _mm512_mask_i64scatter_pd(base, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(index),
-                            reinterpret_cast<__m512d>(v), 8);
+// writes only the lanes of `mask`
+template <class T, class V>
+SWARMNAV_LANES void store_lanes(T* base, I64 mask, I64 index, V v) {
+  alignas(64) std::int64_t at[kLanes];
+  alignas(64) T value[kLanes];
+  __builtin_memcpy(at, &index, sizeof at);
+  __builtin_memcpy(value, &v, sizeof value);
+  const unsigned lanes = bits(mask);
+  for (int l = 0; l < kLanes; ++l)
+    if (lanes >> l & 1u) base[at[l]] = value[l];
 }
 
+SWARMNAV_LANES F64 gather(const double* base, I64 index) { return load_lanes<double, F64>(base, index); }
+SWARMNAV_LANES I64 gather(const std::int64_t* base, I64 index) { return load_lanes<std::int64_t, I64>(base, index); }
+// (indices of different lanes never collide: each lane owns its tables)
+SWARMNAV_LANES void scatter(double* base, I64 mask, I64 index, F64 v) { store_lanes<double, F64>(base, mask, index, v); }
 SWARMNAV_LANES void scatter(std::int64_t* base, I64 mask, I64 index, I64 v) {
-  _mm512_mask_i64scatter_epi64(base, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(index),
-                               reinterpret_cast<__m512i>(v), 8);
+  store_lanes<std::int64_t, I64>(base, mask, index, v);
 }
 // floats at byte addresses, one per lane (each lane's pheromone field is an array of its own)
 SWARMNAV_LANES F32 gather_at(I64 address) {
-  return reinterpret_cast<F32>(_mm512_i64gather_ps(reinterpret_cast<__m512i>(address), nullptr, 1));
+  alignas(64) std::int64_t at[kLanes];
+  __builtin_memcpy(at, &address, sizeof at);
+  F32 v;
+  for (int l = 0; l < kLanes; ++l) v[l] = *reinterpret_cast<const float*>(at[l]);
+  return v;
 }
 SWARMNAV_LANES void scatter_at(I64 mask, I64 address, F32 v) {
-  _mm512_mask_i64scatter_ps(nullptr, static_cast<__mmask8>(bits(mask)), reinterpret_cast<__m512i>(address),
-                            reinterpret_cast<__m256>(v), 1);
+  alignas(64) std::int64_t at[kLanes];
+  __builtin_memcpy(at, &address, sizeof at);
+  const unsigned lanes = bits(mask);
+  for (int l = 0; l < kLanes; ++l)
+    if (lanes >> l & 1u) *reinterpret_cast<float*>(at[l]) = v[l];
 }
 
 SWARMNAV_LANES I64 to_int(I64 mask) { return mask & 1; }  // -1 -> 1
