@@ -31,6 +31,13 @@ constexpr std::array<std::uint8_t, 64> mask_members() {
 }
 inline constexpr std::array<std::uint8_t, 16> kMaskSizes = mask_sizes();
 inline constexpr std::array<std::uint8_t, 64> kMaskMembers = mask_members();
+// the same 64 answers two bits each, [0] holding entries 0..31 (for SIMD lanes: a shift, no load)
+constexpr std::array<std::int64_t, 2> mask_member_bits() {
+  std::array<std::uint64_t, 2> t{};
+  for (unsigned k = 0; k < 64; ++k) t[k / 32] |= std::uint64_t{kMaskMembers[k]} << (2 * (k % 32));
+  return {static_cast<std::int64_t>(t[0]), static_cast<std::int64_t>(t[1])};
+}
+inline constexpr std::array<std::int64_t, 2> kMaskMemberBits = mask_member_bits();
 }  // namespace detail
 
 // how many actions the mask holds (a table: baseline x86-64 has no popcount instruction)

@@ -26,12 +26,13 @@ struct LaneModel {
   double step_reward = -1.0, collision_reward = -100.0, goal_reward = 100.0;
   std::vector<std::int64_t> next;        // GridModel::next
   std::vector<std::int64_t> mover_next;  // GridModel::mover_next
-  std::vector<std::int64_t> cell_x, cell_y;
+  std::int64_t n = 10;  // the grid's side
   // Phe-*: PheromoneField's layout as byte offsets into a lane's levels, its deposits and cap
   bool pheromone = false;
-  std::vector<std::int64_t> level_offset;  // per cell
-  std::vector<std::int64_t> hood_packed;   // per (cell, action): N_a's kHood level indices, 12 bits each
-  std::vector<double> hood_scale;          // per (cell, action)
+  std::int64_t level_origin = 0, level_row = 0;  // cell (x, y)'s level: origin + y row + x
+  std::vector<std::int64_t> hood_packed;  // per (cell, action): N_a's kHood level indices, 12 bits
+                                          // each, and |N_a| in the bits above
+  double scale_of_count[8] = {};          // 1 / (|N_a| Phi_max) by |N_a|
   double search = 0.0, nest = 0.0;
   float cap = 0.0f;
 };

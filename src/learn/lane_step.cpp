@@ -10,14 +10,6 @@ namespace swarmnav::lanes {
 
 namespace {
 
-// detail::kMaskMembers as 64-bit words, for a gather
-constexpr std::array<std::int64_t, 64> members64() {
-  std::array<std::int64_t, 64> t{};
-  for (std::size_t k = 0; k < t.size(); ++k) t[k] = detail::kMaskMembers[k];
-  return t;
-}
-constexpr std::array<std::int64_t, 64> kMembers = members64();
-
 // select_action (epsilon-greedy, random ties) on the lanes of `on`, from q[row + a]: the
 // action goes to `action` and the stream advances on those lanes; the rest keep theirs
 SWARMNAV_LANES void choose(LaneData& d, int agent, const double* q, I64 row, I64 on, I64& action) {
@@ -27,7 +19,9 @@ SWARMNAV_LANES void choose(LaneData& d, int agent, const double* q, I64 row, I64
   const U64 once[4] = {s[0], s[1], s[2], s[3]};
   const U64 second = next(s);  // the action or tie draw, kept only where one was needed
   const I64 explore = uniform01(first) < d.epsilon;
-  const F64 r0 = gather(q, row), r1 = gather(q, row + 1), r2 = gather(q, row + 2), r3 = gather(q, row + 3);
+  F64 r[4];
+  load_rows(q, row, r);
+  const F64 r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3];
   F64 best = r0;  // max_value
   best = r1 > best ? r1 : best;
   best = r2 > best ? r2 : best;
@@ -38,9 +32,9 @@ SWARMNAV_LANES void choose(LaneData& d, int agent, const double* q, I64 row, I64
   // exploring: below(4); greedy: the only tie, or below(count) among several
   const I64 drawn = explore | (count > 1);
   const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
-  const I64 member = gather(kMembers.data(), ties * 4 + (select(drawn, k.value, I64{}) & 3));
+  const I64 greedy = member(ties, select(drawn, k.value, I64{}));
   const I64 commit = on & ~(drawn & k.reject);
-  action = select(commit, select(explore, k.value, member), action);
+  action = select(commit, select(explore, k.value, greedy), action);
   for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, select(drawn, s[w], once[w]), rng.s[w]);
   if (const unsigned redo = bits(on & drawn & k.reject)) [[unlikely]]
     redo_choice(d, agent, redo, q, row, action);
@@ -67,8 +61,8 @@ SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
     RngLanes& rng = d.mover_rng[j];
     U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
     const Below k = below(next(s), count);
-    const I64 member = gather(kMembers.data(), open * 4 + (k.value & 3));
-    const I64 to = select(member == 0, c[0], select(member == 1, c[1], select(member == 2, c[2], c[3])));
+    const I64 a = member(open, k.value);
+    const I64 to = select(a == 0, c[0], select(a == 1, c[1], select(a == 2, c[2], c[3])));
     const I64 commit = on & ~k.reject;
     d.mover[j] = select(commit, to, from);
     for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, s[w], rng.s[w]);
@@ -77,13 +71,24 @@ SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
   }
 }
 
+// a cell's column and row: y = floor((cell + 1/2) / n), exact (the quotient is at least 1/(2n)
+// from an integer, far beyond rounding), x = cell - y n
+struct Xy {
+  I64 x, y;
+};
+SWARMNAV_LANES Xy cell_xy(const LaneModel& m, I64 cell) {
+  const I64 y = __builtin_convertvector((to_double(cell) + 0.5) * (1.0 / static_cast<double>(m.n)), I64);
+  return {cell - y * m.n, y};
+}
+
 // CohesionMeter::add: the mean pairwise Manhattan distance of the searching agents, on the
 // lanes where two or more search
 SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
   I64 x[kMaxAgents], y[kMaxAgents], searching = I64{}, distance = I64{};
   for (int i = 0; i < m.agents; ++i) {
-    x[i] = gather(m.cell_x.data(), d.cell[i]);
-    y[i] = gather(m.cell_y.data(), d.cell[i]);
+    const Xy at = cell_xy(m, d.cell[i]);
+    x[i] = at.x;
+    y[i] = at.y;
     searching += to_int(d.searching[i]);
   }
   for (int i = 0; i < m.agents; ++i)
@@ -104,7 +109,10 @@ SWARMNAV_LANES F64 belief(const LaneModel& m, const LaneData& d, I64 cell, I64 a
   F32 sum = F32{};
   for (int j = 0; j < PheromoneField::kHood; ++j)
     sum += gather_at(d.levels + ((hood >> (kHoodBits * j)) & ((1 << kHoodBits) - 1)) * 4);
-  return __builtin_convertvector(sum, F64) * gather(m.hood_scale.data(), k);
+  // the scale by |N_a|, the packed word's top bits, from a register
+  const __m512i count = reinterpret_cast<__m512i>(hood >> (kHoodBits * PheromoneField::kHood));
+  const F64 scale = reinterpret_cast<F64>(_mm512_permutexvar_pd(count, _mm512_loadu_pd(m.scale_of_count)));
+  return __builtin_convertvector(sum, F64) * scale;
 }
 
 // Trainer's bootstrap value of s' = `cell`: Q(s', a') [+ xi B(s', a')] for SARSA's next
@@ -114,11 +122,11 @@ SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const double
     const F64 v = gather(q, row + next);
     return m.pheromone ? v + d.xi * belief(m, d, cell, next) : v;
   }
-  F64 best = F64{};
+  F64 r[4], best = F64{};
+  load_rows(q, row, r);
   for (int a = 0; a < 4; ++a) {
-    const I64 action = splat(static_cast<std::int64_t>(a));
-    F64 v = gather(q, row + action);
-    if (m.pheromone) v = v + d.xi * belief(m, d, cell, action);
+    F64 v = r[a];
+    if (m.pheromone) v = v + d.xi * belief(m, d, cell, splat(static_cast<std::int64_t>(a)));
     best = a == 0 ? v : (v > best ? v : best);
   }
   return best;
@@ -128,7 +136,8 @@ SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const double
 // agent's loop-free path (LoopFreePath::enter), on arrival phi_n along the path home
 SWARMNAV_LANES void lay_trail(const LaneModel& m, LaneData& d, int i, I64 on, I64 cell, I64 entered, I64 arrived) {
   // PheromoneField::deposit: aggregation capped at saturation
-  const I64 at = d.levels + gather(m.level_offset.data(), cell);
+  const Xy xy = cell_xy(m, cell);
+  const I64 at = d.levels + (m.level_origin + xy.y * m.level_row + xy.x) * 4;
   const F32 level = gather_at(at) + __builtin_convertvector(select(entered, splat(m.search), F64{}), F32);
   const F32 cap = F32{} + m.cap;
   scatter_at(on, at, level > cap ? cap : level);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "core/action_mask.hpp"
@@ -98,10 +99,7 @@ class LaneDriver {
     m.goal_reward = model.rewards.goal;
     m.next.assign(model.next.begin(), model.next.end());
     m.mover_next.assign(model.mover_next.begin(), model.mover_next.end());
-    for (int c = 0; c < m.cells; ++c) {
-      m.cell_x.push_back(model.grid.cell(c).x);
-      m.cell_y.push_back(model.grid.cell(c).y);
-    }
+    m.n = model.grid.n;
     if (algo.pheromone) set_up_fields();
     table_size_ = static_cast<std::size_t>(m.cells) * kActionCount;
     q_.assign(table_size_ * kLanes * agents, params.q_init);
@@ -136,14 +134,28 @@ class LaneDriver {
     LaneModel& m = model_;
     const PheromoneField field(grid_.grid, grid_.fixed_blocked, params_.pheromone);
     m.pheromone = true;
-    for (int c = 0; c < m.cells; ++c) m.level_offset.push_back(std::int64_t{4} * field.level_index(c));
-    const std::vector<int>& hoods = field.hoods();
-    for (std::size_t k = 0; k < hoods.size(); k += PheromoneField::kHood) {
-      std::int64_t packed = 0;
-      for (int j = 0; j < PheromoneField::kHood; ++j) packed |= std::int64_t{hoods[k + j]} << (kHoodBits * j);
-      m.hood_packed.push_back(packed);
+    // a cell's level index is linear in its column and row (PheromoneField's padded rows)
+    m.level_origin = field.level_index(0);
+    m.level_row = m.n + 2;
+    for (int c = 0; c < m.cells; ++c) {
+      const Cell at = grid_.grid.cell(c);
+      if (field.level_index(c) != m.level_origin + at.y * m.level_row + at.x)
+        throw std::logic_error("LaneTrainer: PheromoneField's layout is not the padded rows it expects");
     }
-    m.hood_scale = field.hood_scales();
+    // N_a packed: its indices, and their count (the indices of missing cells are 0, a present
+    // one never is), whose scale the kernel takes from scale_of_count
+    const std::vector<int>& hoods = field.hoods();
+    const std::vector<double>& scales = field.hood_scales();
+    for (std::size_t k = 0; k < scales.size(); ++k) {
+      std::int64_t packed = 0, count = 0;
+      for (int j = 0; j < PheromoneField::kHood; ++j) {
+        const int index = hoods[k * PheromoneField::kHood + static_cast<std::size_t>(j)];
+        packed |= std::int64_t{index} << (kHoodBits * j);
+        count += index != 0;
+      }
+      m.hood_packed.push_back(packed | count << (kHoodBits * PheromoneField::kHood));
+      m.scale_of_count[count] = scales[k];
+    }
     m.search = params_.pheromone.search;
     m.nest = params_.pheromone.nest;
     m.cap = field.cap();

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 
+#include "core/action_mask.hpp"
 #include "core/rng.hpp"
 
 // the instruction sets a lane kernel is built for (checked at run time before one runs)
@@ -69,6 +70,25 @@ SWARMNAV_LANES void scatter(double* base, I64 mask, I64 index, F64 v) { store_la
 SWARMNAV_LANES void scatter(std::int64_t* base, I64 mask, I64 index, I64 v) {
   store_lanes<std::int64_t, I64>(base, mask, index, v);
 }
+// the four action values of each lane's row q[row + 0..3], as four vectors (r[a] holds every
+// lane's Q(s, a)): eight 32-byte loads and a transpose, cheaper than four gathers
+SWARMNAV_LANES __m512d row_pair(const double* a, const double* b) {  // a's row low, b's high
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(a)), _mm256_loadu_pd(b), 1);
+}
+SWARMNAV_LANES void load_rows(const double* q, I64 row, F64 (&r)[4]) {
+  alignas(64) std::int64_t at[kLanes];
+  __builtin_memcpy(at, &row, sizeof at);
+  const __m512d z0 = row_pair(q + at[0], q + at[2]), z1 = row_pair(q + at[1], q + at[3]);
+  const __m512d z2 = row_pair(q + at[4], q + at[6]), z3 = row_pair(q + at[5], q + at[7]);
+  // 128-bit chunks of lo02 = (l0 a0, l1 a0), (l0 a2, l1 a2), (l2 a0, l3 a0), (l2 a2, l3 a2), and so on
+  const __m512d lo01 = _mm512_unpacklo_pd(z0, z1), hi01 = _mm512_unpackhi_pd(z0, z1);
+  const __m512d lo45 = _mm512_unpacklo_pd(z2, z3), hi45 = _mm512_unpackhi_pd(z2, z3);
+  r[0] = reinterpret_cast<F64>(_mm512_shuffle_f64x2(lo01, lo45, 0x88));  // chunks 0, 2 of each
+  r[1] = reinterpret_cast<F64>(_mm512_shuffle_f64x2(hi01, hi45, 0x88));
+  r[2] = reinterpret_cast<F64>(_mm512_shuffle_f64x2(lo01, lo45, 0xdd));  // chunks 1, 3 of each
+  r[3] = reinterpret_cast<F64>(_mm512_shuffle_f64x2(hi01, hi45, 0xdd));
+}
+
 // floats at byte addresses, one per lane (each lane's pheromone field is an array of its own)
 SWARMNAV_LANES F32 gather_at(I64 address) {
   alignas(64) std::int64_t at[kLanes];
@@ -86,6 +106,12 @@ SWARMNAV_LANES void scatter_at(I64 mask, I64 address, F32 v) {
 }
 
 SWARMNAV_LANES I64 to_int(I64 mask) { return mask & 1; }  // -1 -> 1
+// the k-th action of a 4-bit mask (mask_member), from the 64 answers packed two bits each
+SWARMNAV_LANES I64 member(I64 mask, I64 k) {
+  const I64 at = mask * 4 + (k & 3);
+  const I64 word = select(at < 32, splat(detail::kMaskMemberBits[0]), splat(detail::kMaskMemberBits[1]));
+  return reinterpret_cast<I64>(reinterpret_cast<U64>(word) >> reinterpret_cast<U64>((at & 31) * 2)) & 3;
+}
 SWARMNAV_LANES F64 to_double(I64 v) { return __builtin_convertvector(v, F64); }
 SWARMNAV_LANES I64 finite(F64 v) { return (v - v) == 0.0; }  // inf - inf and NaN are NaN
 
