@@ -33,6 +33,9 @@ struct LaneModel {
   std::vector<std::int64_t> hood_packed;  // per (cell, action): N_a's kHood level indices, 12 bits
                                           // each, and |N_a| in the bits above
   double scale_of_count[8] = {};          // 1 / (|N_a| Phi_max) by |N_a|
+  // *-Swarm scored by its attempt: E <- d E + r every step
+  bool score_attempts = false;
+  double score_discount = 1.0;
   double search = 0.0, nest = 0.0;
   float cap = 0.0f;
 };
@@ -56,6 +59,7 @@ struct alignas(64) LaneData {
   PheromoneField* field[kLanes] = {};
   I64 levels, arrivals;
   F64 xi;
+  F64 score[kMaxAgents];  // *-Swarm: each agent's score of the attempt
   // a Q value that went non-finite: where (the kernel returns at once, before storing it)
   int bad_lane = -1, bad_agent = 0;
   std::int64_t bad_state = 0, bad_action = 0;

@@ -208,6 +208,7 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
       }
       scatter(q, on, k, updated);
       if (m.sarsa) d.action[i] = select(on, d.next[i], d.action[i]);
+      if (m.score_attempts) d.score[i] = select(on, d.score[i] * m.score_discount + reward[i], d.score[i]);
       entered[i] = cell[i] != d.state[i];
       d.state[i] = select(on, cell[i], d.state[i]);
       d.agent_steps += to_int(on);

@@ -12,7 +12,10 @@
 #include "core/rng.hpp"
 #include "core/world_def.hpp"
 #include "learn/exploration.hpp"
+#include "core/grid_env.hpp"
 #include "learn/lane_data.hpp"
+#include "learn/swarm.hpp"
+#include "learn/trainer.hpp"
 
 namespace swarmnav {
 
@@ -20,7 +23,7 @@ using lanes::kLanes;
 
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
                            bool cpu) {
-  if (algo.joint != JointLearner::none || algo.swarm) return false;
+  if (algo.joint != JointLearner::none) return false;
   // Phe-Q runs in lanes (train_in_lanes takes it, tests hold it to Trainer's bytes) but is
   // slower there: its four beliefs per agent step are 24 gathers (case III(b), 4 agents,
   // 16 runs x 1000 attempts: 1.05 s one run at a time, 1.51 s in lanes); so it is not taken
@@ -101,6 +104,10 @@ class LaneDriver {
     m.mover_next.assign(model.mover_next.begin(), model.mover_next.end());
     m.n = model.grid.n;
     if (algo.pheromone) set_up_fields();
+    if (algo.swarm) {
+      m.score_attempts = params.swarm.score == SwarmScore::attempt;
+      m.score_discount = params.swarm.d;
+    }
     table_size_ = static_cast<std::size_t>(m.cells) * kActionCount;
     q_.assign(table_size_ * kLanes * agents, params.q_init);
     // every lane holds valid cells and actions from the start, so that an idle lane's gathers
@@ -205,6 +212,7 @@ class LaneDriver {
     for (int j = 0; j < model_.movers; ++j) d.mover_rng[j].set_lane(l, stream_rng(seed_, run, stream::obstacle(j)).state());
     goal_rng_[l] = stream_rng(seed_, run, stream::goal);
     if (model_.pheromone) new_field(l);
+    if (algo_.swarm) swarms_[l].emplace(model_.agents, model_.cells, params_.swarm);
     d.agent_steps[l] = d.cohesion_steps[l] = d.arrivals[l] = 0;
     d.cohesion_sum[l] = 0.0;
     RunLog& log = out_[slot_[l]].log;
@@ -232,6 +240,7 @@ class LaneDriver {
       d.cell[i][l] = d.state[i][l] = starts_[i];
       d.searching[i][l] = -1;
       d.length[i][l] = model_.max_steps;
+      d.score[i][l] = 0.0;
       if (model_.pheromone) {  // LoopFreePath::restart: the path is the start cell alone
         path_cells_[static_cast<std::size_t>(d.path_base[i][l])] = starts_[i];
         path_position_[static_cast<std::size_t>(d.path_base[i][l] + starts_[i])] = 0;
@@ -257,11 +266,38 @@ class LaneDriver {
       log.agent_length[static_cast<std::size_t>(k) * model_.agents + i] = static_cast<int>(d.length[i][l]);
     }
     log.makespan[k] = all_arrived ? static_cast<int>(d.steps[l]) : model_.max_steps;
+    if (algo_.swarm && (k + 1) % params_.swarm.every == 0) exchange(l);
     if (model_.pheromone && field_every_ > 0 && runs_[slot_[l]] == 0 && (k + 1) % field_every_ == 0)
       log.pheromone.push_back({k + 1, fields_[l]->levels()});
     if (++attempt_[l] < attempts_) return start_attempt(l);
     end_run(l);
     take_run(l);
+  }
+
+  // Trainer::exchange for lane l: its tables and streams out of the lanes, through Swarm, back
+  void exchange(int l) {
+    LaneData& d = *data_;
+    const int n = model_.agents;
+    std::vector<QTable> tables(n, QTable(model_.cells, 0.0, false));
+    std::vector<Rng> rngs;
+    std::vector<Score> scores(n);
+    for (int i = 0; i < n; ++i) {
+      std::copy_n(q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)), table_size_, tables[i].q.begin());
+      rngs.push_back(Rng::resumed(d.agent_rng[i].lane(l)));
+      scores[i].value = d.score[i][l];
+    }
+    if (params_.swarm.score == SwarmScore::greedy) {
+      // a walk on an env of the lane's world: it resets the env and freezes its obstacles
+      if (!scratch_) scratch_.emplace(grid_, n, seed_, 0);
+      greedy_scores(*scratch_, tables, static_cast<int>(d.goal[l]), model_.max_steps, params_.swarm.d, scores);
+    }
+    std::vector<double> values(n);
+    for (int i = 0; i < n; ++i) values[i] = scores[i].value;
+    swarms_[l]->exchange(tables, values, rngs);
+    for (int i = 0; i < n; ++i) {
+      std::copy_n(tables[i].q.begin(), table_size_, q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)));
+      d.agent_rng[i].set_lane(l, rngs[i].state());
+    }
   }
 
   void end_run(int l) {
@@ -310,6 +346,8 @@ class LaneDriver {
   Rng goal_rng_[kLanes];
   std::optional<PheromoneField> fields_[kLanes];         // Phe-*: each lane's run's field
   std::vector<std::int64_t> path_cells_, path_position_;  // Phe-*: LoopFreePath's arrays, per lane and agent
+  std::optional<Swarm> swarms_[kLanes];                   // *-Swarm: each lane's run's swarm
+  std::optional<GridEnv> scratch_;                        // *-Swarm: the greedy walks' env
   std::vector<LaneRun> out_;
 };
 

@@ -31,6 +31,28 @@
 
 namespace swarmnav {
 
+// the swarm exchange's SwarmScore::greedy: every agent's score E of its greedy walk from the
+// start, obstacles frozen, towards `goal` (the goal of the attempt just made)
+template <class Env>
+void greedy_scores(Env& env, std::span<const QTable> tables, int goal, int max_steps, double d, std::span<Score> scores) {
+  const int n = static_cast<int>(tables.size());
+  const int horizon = greedy_horizon(env, max_steps, true);
+  std::vector<Action> actions(tables.size(), Action::up);
+  std::vector<AgentStep> out(tables.size());
+  std::vector<Flag> searching(tables.size());
+  env.reset_frozen(goal);
+  for (Score& s : scores) s = {};
+  while (env.searching_count() > 0 && env.steps() < horizon) {
+    for (int i = 0; i < n; ++i) {
+      searching[i] = env.searching(i);
+      if (searching[i]) actions[i] = greedy_action(tables[i].row(env.cell(i)));
+    }
+    env.step(actions, out);
+    for (int i = 0; i < n; ++i)
+      if (searching[i]) scores[i].add(out[i].reward, d);
+  }
+}
+
 template <class Env>
 class Trainer {
  public:
@@ -208,27 +230,10 @@ class Trainer {
 
   // scores every agent (its attempt, or a greedy rollout of its table) and exchanges
   void exchange(Env& env, int max_steps) {
-    if (params_.swarm.score == SwarmScore::greedy) greedy_scores(env, max_steps);
+    if (params_.swarm.score == SwarmScore::greedy) greedy_scores(env, tables_, env.goal(), max_steps, params_.swarm.d, score_);
     std::vector<double> scores(score_.size());
     for (std::size_t i = 0; i < scores.size(); ++i) scores[i] = score_[i].value;
     swarm_->exchange(tables_, scores, rngs_);
-  }
-
-  // every agent's greedy policy from the start, obstacles frozen, towards the current goal
-  void greedy_scores(Env& env, int max_steps) {
-    const int n = static_cast<int>(tables_.size());
-    const int horizon = greedy_horizon(env, max_steps, true);
-    env.reset_frozen(env.goal());
-    for (auto& s : score_) s = {};
-    while (env.searching_count() > 0 && env.steps() < horizon) {
-      for (int i = 0; i < n; ++i) {
-        was_searching_[i] = env.searching(i);
-        if (was_searching_[i]) action_[i] = greedy_action(tables_[i].row(env.cell(i)));
-      }
-      env.step(action_, out_);
-      for (int i = 0; i < n; ++i)
-        if (was_searching_[i]) score_[i].add(out_[i].reward, params_.swarm.d);
-    }
   }
 
   AlgorithmDef algo_;

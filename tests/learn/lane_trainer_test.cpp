@@ -62,7 +62,8 @@ TEST(LaneTrainer, TakesTheConfigurationsItImplementsOnly) {
   EXPECT_TRUE(lane_trainer_supports(movers, *find_algorithm("sarsa"), p, 4, false));
   EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 1, false));  // slower in lanes
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q-swarm"), p, 2, false));
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q-swarm"), p, 2, false));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("ffq"), p, 2, false));
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 9, false));
   p.alpha_schedule = AlphaSchedule::visits;
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1, false));
@@ -88,9 +89,10 @@ TEST(LaneTrainer, EveryRunIsTrainersRunByteForByte) {
   }();
   for (const char* world : {"case-1b", "case-3a", "case-4b"}) {
     const GridModel m = GridModel::build(fixtures::thesis_world(world));
-    for (const char* name : {"q", "sarsa", "phe-q", "phe-sarsa"})
+    for (const char* name : {"q", "sarsa", "phe-q", "phe-sarsa", "q-swarm", "sarsa-swarm", "phe-sarsa-swarm"})
       for (int agents : {1, 2, 4}) {
         const AlgorithmDef& algo = *find_algorithm(name);
+        if (agents < algo.min_agents) continue;
         const LearnParams p;
         const int attempts = 120, max_steps = 400;
         const std::vector<LaneRun> lanes =
@@ -114,6 +116,23 @@ TEST(LaneTrainer, FewerRunsThanLanesLeaveTheRestIdle) {
         train_in_lanes(m, *find_algorithm(name), {}, 2, 7, runs, 60, 300, nullptr, kFieldEvery);
     for (std::size_t r = 0; r < runs.size(); ++r)
       expect_same(lanes[r], scalar_run(m, *find_algorithm(name), {}, 2, runs[r], 60, 300),
+                  std::string(name) + " run " + std::to_string(r));
+  }
+}
+
+TEST(LaneTrainer, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
+  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+  // the swarm's other settings: E of the attempt just made, R1 and R2 per Q entry
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-3b"));
+  LearnParams p;
+  p.swarm.score = SwarmScore::attempt;
+  p.swarm.draw = SwarmDraw::per_entry;
+  p.swarm.every = 3;
+  const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  for (const char* name : {"q-swarm", "sarsa-swarm"}) {
+    const std::vector<LaneRun> lanes = train_in_lanes(m, *find_algorithm(name), p, 2, 7, runs, 80, 300);
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      expect_same(lanes[r], scalar_run(m, *find_algorithm(name), p, 2, runs[r], 80, 300),
                   std::string(name) + " run " + std::to_string(r));
   }
 }
