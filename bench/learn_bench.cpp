@@ -1,4 +1,5 @@
-// agent-steps per second per core of the tabular learners on thesis case I(a)
+// agent-steps per second per core of the tabular learners on thesis case I(a), and of eight
+// runs on case IV(b) one at a time (Trainer) against eight side by side in lanes (LaneTrainer)
 //   build/bench/learn_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -6,6 +7,7 @@
 #include "core/grid_model.hpp"
 #include "io/world_json.hpp"
 #include "learn/algorithm.hpp"
+#include "learn/lane_trainer.hpp"
 #include "learn/trainer.hpp"
 
 namespace {
@@ -32,6 +34,34 @@ void train_run(benchmark::State& state, const char* algo_name, const char* world
   }
   state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["steps_per_run"] = benchmark::Counter(static_cast<double>(steps) / static_cast<double>(state.iterations()));
+}
+
+// eight runs of `attempts` attempts on IV(b) (moving obstacles, attempts to the cap) per
+// iteration, one at a time or in lanes: the same agent-steps, so the rates compare directly
+void eight_runs(benchmark::State& state, const char* algo_name, bool lanes) {
+  const WorldDef world = load_world(std::string(SWARMNAV_WORLDS_DIR) + "/case-4b.json");
+  const GridModel model = GridModel::build(world);
+  const AlgorithmDef& algo = *find_algorithm(algo_name);
+  const int agents = static_cast<int>(state.range(0));
+  const int attempts = static_cast<int>(state.range(1));
+  const LearnParams params;
+  if (lanes && !lane_trainer_supports(model, algo, params, agents)) return state.SkipWithError("no lanes here");
+  const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7};
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    if (lanes) {
+      for (const LaneRun& r : train_in_lanes(model, algo, params, agents, 1, runs, attempts, 5000)) steps += r.log.agent_steps;
+      continue;
+    }
+    for (int run : runs) {
+      GridEnv env(model, agents, 1, static_cast<std::uint64_t>(run));
+      Trainer<GridEnv> trainer(algo, params, agents, model.state_count(), 1, static_cast<std::uint64_t>(run));
+      RunLog log;
+      trainer.train(env, attempts, 5000, log);
+      steps += log.agent_steps;
+    }
+  }
+  state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 // one evaporation-and-diffusion step of a pheromone field on the 10x10 grid of case IV(b)
@@ -65,5 +95,18 @@ SWARMNAV_BENCH(BM_QSwarm, "q-swarm", 2);
 SWARMNAV_BENCH(BM_SarsaSwarm, "sarsa-swarm", 2);
 SWARMNAV_BENCH(BM_PheQSwarm, "phe-q-swarm", 2);
 SWARMNAV_BENCH(BM_PheSarsaSwarm, "phe-sarsa-swarm", 2);
+
+#define SWARMNAV_LANE_BENCH(fn, algo, min_agents)                                          \
+  void fn##_OneAtATime(benchmark::State& s) { eight_runs(s, algo, false); }                 \
+  void fn##_InLanes(benchmark::State& s) { eight_runs(s, algo, true); }                     \
+  BENCHMARK(fn##_OneAtATime)                                                                \
+      ->ArgsProduct({min_agents == 1 ? std::vector<std::int64_t>{1, 2, 4} : std::vector<std::int64_t>{2, 4}, {300}}) \
+      ->Unit(benchmark::kMillisecond);                                                      \
+  BENCHMARK(fn##_InLanes)                                                                   \
+      ->ArgsProduct({min_agents == 1 ? std::vector<std::int64_t>{1, 2, 4} : std::vector<std::int64_t>{2, 4}, {300}}) \
+      ->Unit(benchmark::kMillisecond)
+SWARMNAV_LANE_BENCH(BM_EightSarsa, "sarsa", 1);
+SWARMNAV_LANE_BENCH(BM_EightPheSarsa, "phe-sarsa", 1);
+SWARMNAV_LANE_BENCH(BM_EightSarsaSwarm, "sarsa-swarm", 2);
 
 BENCHMARK_MAIN();

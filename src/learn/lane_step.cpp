@@ -10,17 +10,19 @@ namespace swarmnav::lanes {
 
 namespace {
 
-// select_action (epsilon-greedy, random ties) on the lanes of `on`, from q[row + a]: the
-// action goes to `action` and the stream advances on those lanes; the rest keep theirs
-SWARMNAV_LANES void choose(LaneData& d, int agent, const double* q, I64 row, I64 on, I64& action) {
+// r[a] of each lane: one of a row's four values, chosen without a load
+SWARMNAV_LANES F64 pick(const F64 (&r)[4], I64 a) { return select(a == 0, r[0], select(a == 1, r[1], select(a == 2, r[2], r[3]))); }
+
+// select_action (epsilon-greedy, random ties) on the lanes of `on`, from the row r = q[row + a]
+// (loaded by the caller, who uses it again): the action goes to `action` and the stream
+// advances on those lanes; the rest keep theirs
+SWARMNAV_LANES void choose(LaneData& d, int agent, const F64 (&r)[4], const double* q, I64 row, I64 on, I64& action) {
   RngLanes& rng = d.agent_rng[agent];
   U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
   const U64 first = next(s);  // the epsilon draw
   const U64 once[4] = {s[0], s[1], s[2], s[3]};
   const U64 second = next(s);  // the action or tie draw, kept only where one was needed
   const I64 explore = uniform01(first) < d.epsilon;
-  F64 r[4];
-  load_rows(q, row, r);
   const F64 r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3];
   F64 best = r0;  // max_value
   best = r1 > best ? r1 : best;
@@ -115,15 +117,11 @@ SWARMNAV_LANES F64 belief(const LaneModel& m, const LaneData& d, I64 cell, I64 a
   return __builtin_convertvector(sum, F64) * scale;
 }
 
-// Trainer's bootstrap value of s' = `cell`: Q(s', a') [+ xi B(s', a')] for SARSA's next
-// action, max over a' of the same for Q-learning
-SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const double* q, I64 row, I64 cell, I64 next) {
-  if (m.sarsa) {
-    const F64 v = gather(q, row + next);
-    return m.pheromone ? v + d.xi * belief(m, d, cell, next) : v;
-  }
-  F64 r[4], best = F64{};
-  load_rows(q, row, r);
+// Trainer's bootstrap value of s' = `cell` from its row r: Q(s', a') [+ xi B(s', a')] for
+// SARSA's next action, max over a' of the same for Q-learning
+SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const F64 (&r)[4], I64 cell, I64 next) {
+  if (m.sarsa) return m.pheromone ? pick(r, next) + d.xi * belief(m, d, cell, next) : pick(r, next);
+  F64 best = F64{};
   for (int a = 0; a < 4; ++a) {
     F64 v = r[a];
     if (m.pheromone) v = v + d.xi * belief(m, d, cell, splat(static_cast<std::int64_t>(a)));
@@ -161,9 +159,21 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
     const I64 live = d.live;
     I64 was[kMaxAgents], cell[kMaxAgents], arrived[kMaxAgents];
     F64 reward[kMaxAgents];
-    // Q-learning chooses before the step (SARSA chose with its last update)
-    if (!m.sarsa)
-      for (int i = 0; i < n; ++i) choose(d, i, q, d.table[i] + d.cell[i] * 4, live & d.searching[i], d.action[i]);
+    // Q(s, a) of each agent's pending update, loaded now, off the step's chain of loads
+    // (only its own update writes an agent's table): Q-learning chooses a from the row of s
+    // before the step, SARSA chose it with its last update
+    F64 old[kMaxAgents];
+    for (int i = 0; i < n; ++i) {
+      const I64 row = d.table[i] + d.state[i] * 4;
+      if (m.sarsa) {
+        old[i] = gather(q, row + d.action[i]);
+        continue;
+      }
+      F64 r[4];
+      load_rows(q, row, r);
+      choose(d, i, r, q, row, live & d.searching[i], d.action[i]);
+      old[i] = pick(r, d.action[i]);
+    }
     d.steps = select(live, d.steps + 1, d.steps);
     // GridEnv::step with shared cells: every searching agent moves against the obstacles as
     // the step found them; a refused move stays and costs a collision; the goal ends its search
@@ -189,14 +199,15 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
     for (int i = 0; i < n; ++i) {
       const I64 on = was[i];
       const I64 row = d.table[i] + cell[i] * 4;
+      F64 r[4];
+      load_rows(q, row, r);
       if (m.sarsa) {
         d.next[i] = I64{};  // an agent that arrived takes Action::up, as in Trainer
-        choose(d, i, q, row, on & ~arrived[i], d.next[i]);
+        choose(d, i, r, q, row, on & ~arrived[i], d.next[i]);
       }
-      const F64 boot = select(arrived[i], F64{}, bootstrap(m, d, q, row, cell[i], d.next[i]));
+      const F64 boot = select(arrived[i], F64{}, bootstrap(m, d, r, cell[i], d.next[i]));
       const I64 k = d.table[i] + d.state[i] * 4 + d.action[i];
-      const F64 old = gather(q, k);
-      const F64 updated = old + m.alpha * (reward[i] + m.gamma * boot - old);
+      const F64 updated = old[i] + m.alpha * (reward[i] + m.gamma * boot - old[i]);
       if (const unsigned bad = bits(on & ~finite(updated))) [[unlikely]] {
         const int l = __builtin_ctz(bad);
         d.bad_lane = l;

@@ -143,7 +143,7 @@ class LaneDriver {
     m.pheromone = true;
     // a cell's level index is linear in its column and row (PheromoneField's padded rows)
     m.level_origin = field.level_index(0);
-    m.level_row = m.n + 2;
+    m.level_row = field.level_row();
     for (int c = 0; c < m.cells; ++c) {
       const Cell at = grid_.grid.cell(c);
       if (field.level_index(c) != m.level_origin + at.y * m.level_row + at.x)

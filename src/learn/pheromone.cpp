@@ -5,7 +5,7 @@
 namespace swarmnav {
 
 PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p)
-    : grid_(grid), width_(grid.n + 2), origin_((kBlock - (grid.n + 3) % kBlock) % kBlock), max_(static_cast<float>(p.max)) {
+    : grid_(grid), width_(grid.n + 1), origin_((kBlock - (grid.n + 2) % kBlock) % kBlock), max_(static_cast<float>(p.max)) {
   const double keep = 1.0 - p.evaporation, share = keep * p.diffusion / 4.0;
   // the stencil runs from the first interior cell in whole blocks; the slack past the padded
   // grid holds no pheromone and has both factors 0, like the ring, so it stays empty

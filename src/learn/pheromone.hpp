@@ -60,6 +60,7 @@ class PheromoneField {
   static constexpr int kHood = 5;
   float* level_data() { return level_.data(); }
   int level_index(int cell) const { return padded(cell); }
+  int level_row() const { return width_; }  // level_index(x, y + 1) - level_index(x, y)
   const std::vector<int>& hoods() const { return hood_; }
   const std::vector<double>& hood_scales() const { return hood_scale_; }
   float cap() const { return max_; }
@@ -68,7 +69,9 @@ class PheromoneField {
   int padded(int cell) const { return origin_ + (cell / grid_.n + 1) * width_ + cell % grid_.n + 1; }
 
   Grid grid_;
-  int width_;                       // n + 2: a ring of blocked cells makes the walls
+  int width_;                       // n + 1: a ring of blocked cells makes the walls, one column of
+                                    // it both a row's right wall and the next row's left (the
+                                    // stencil then runs 7 blocks of 16 on a 10 x 10 grid, not 8)
   int origin_;                      // empty cells before the padded grid, so that the
                                     // stencil's blocks start on cache lines
   int blocks_;                      // the stencil's run of cells, in blocks of kBlock
