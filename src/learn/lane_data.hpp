@@ -26,6 +26,12 @@ struct LaneModel {
   double step_reward = -1.0, collision_reward = -100.0, goal_reward = 100.0;
   std::vector<std::int64_t> next;        // GridModel::next
   std::vector<std::int64_t> mover_next;  // GridModel::mover_next
+  // on a grid of at most 128 cells, the same two tables as bits in a register: bit cell * 4 + a
+  // set where the move leads to cell + delta[a] (else a wall, a fixed obstacle, off the region)
+  bool bit_boards = false;
+  std::int64_t delta[8] = {};             // up, down, left, right: +n, -n, -1, +1
+  std::int64_t agent_board[8] = {};
+  std::int64_t mover_board[kMaxMovers][8] = {};
   std::int64_t n = 10;  // the grid's side
   // Phe-*: PheromoneField's layout as byte offsets into a lane's levels, its deposits and cap
   bool pheromone = false;

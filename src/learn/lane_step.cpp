@@ -4,6 +4,7 @@
 #include <array>
 
 #include "core/action_mask.hpp"
+#include "core/grid_model.hpp"
 #include "learn/lane_data.hpp"
 
 namespace swarmnav::lanes {
@@ -42,6 +43,22 @@ SWARMNAV_LANES void choose(LaneData& d, int agent, const F64 (&r)[4], const doub
     redo_choice(d, agent, redo, q, row, action);
 }
 
+// the four bits of `cell` in a board of bit cell * 4 + a (a cell's four never straddle a word)
+SWARMNAV_LANES I64 board_bits(const std::int64_t (&board)[8], I64 cell) {
+  const __m512i word = _mm512_permutexvar_epi64(reinterpret_cast<__m512i>(cell >> 4), _mm512_loadu_si512(board));
+  return reinterpret_cast<I64>(reinterpret_cast<U64>(word) >> reinterpret_cast<U64>((cell & 15) * 4)) & 15;
+}
+SWARMNAV_LANES I64 delta_of(const LaneModel& m, I64 a) {
+  return reinterpret_cast<I64>(_mm512_permutexvar_epi64(reinterpret_cast<__m512i>(a), _mm512_loadu_si512(m.delta)));
+}
+
+// GridModel::next[cell * 4 + a] (kNoCell for a wall or a fixed obstacle)
+SWARMNAV_LANES I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
+  if (!m.bit_boards) return gather(m.next.data(), cell * 4 + a);
+  const I64 open = (board_bits(m.agent_board, cell) >> a) & 1;
+  return select(open != 0, cell + delta_of(m, a), splat(std::int64_t{kNoCell}));
+}
+
 // GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
 // (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays
 SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
@@ -50,8 +67,9 @@ SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
     const I64 from = d.mover[j];
     const I64 moves = (from + static_cast<std::int64_t>(j) * m.cells) * 4;
     I64 c[4], open = I64{};
+    const I64 region = m.bit_boards ? board_bits(m.mover_board[j], from) : I64{};
     for (int a = 0; a < 4; ++a) {
-      c[a] = gather(m.mover_next.data(), moves + a);
+      c[a] = m.bit_boards ? select(((region >> a) & 1) != 0, from + m.delta[a], sentinel) : gather(m.mover_next.data(), moves + a);
       I64 free = (c[a] != sentinel) & (c[a] != d.goal);
       for (int i = 0; i < m.agents; ++i) free &= ~(d.searching[i] & (c[a] == d.cell[i]));
       for (int o = 0; o < m.movers; ++o)
@@ -179,7 +197,7 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
     // the step found them; a refused move stays and costs a collision; the goal ends its search
     for (int i = 0; i < n; ++i) {
       const I64 on = live & d.searching[i], from = d.cell[i];
-      const I64 to = gather(m.next.data(), from * 4 + d.action[i]);
+      const I64 to = next_cell(m, from, d.action[i]);
       I64 refused = to < 0;
       for (int j = 0; j < m.movers; ++j) refused |= to == d.mover[j];
       cell[i] = select(refused, from, to);

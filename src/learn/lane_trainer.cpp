@@ -103,6 +103,7 @@ class LaneDriver {
     m.next.assign(model.next.begin(), model.next.end());
     m.mover_next.assign(model.mover_next.begin(), model.mover_next.end());
     m.n = model.grid.n;
+    set_up_boards(model);
     if (algo.pheromone) set_up_fields();
     if (algo.swarm) {
       m.score_attempts = params.swarm.score == SwarmScore::attempt;
@@ -184,6 +185,27 @@ class LaneDriver {
     fields_[l].emplace(grid_.grid, grid_.fixed_blocked, params_.pheromone);
     d.field[l] = &*fields_[l];
     d.levels[l] = reinterpret_cast<std::intptr_t>(d.field[l]->level_data());
+  }
+
+  // the move tables as bits, where the grid is small enough and every open move is a unit step
+  void set_up_boards(const GridModel& model) {
+    LaneModel& m = model_;
+    if (m.cells * kActionCount > 512) return;
+    const std::int64_t delta[kActionCount] = {m.n, -m.n, -1, 1};
+    std::copy_n(delta, kActionCount, m.delta);
+    const auto set = [&](std::int64_t* board, int to, int cell, int a, int closed) {
+      if (to == closed) return true;
+      board[(cell * kActionCount + a) / 64] |= std::int64_t{1} << ((cell * kActionCount + a) % 64);
+      return to == cell + delta[a];
+    };
+    bool unit_steps = true;
+    for (int c = 0; c < m.cells; ++c)
+      for (int a = 0; a < kActionCount; ++a) {
+        unit_steps = set(m.agent_board, model.next[c * kActionCount + a], c, a, kNoCell) && unit_steps;
+        for (int j = 0; j < m.movers; ++j)
+          unit_steps = set(m.mover_board[j], model.mover_moves(j, c)[a], c, a, m.cells) && unit_steps;
+      }
+    m.bit_boards = unit_steps;
   }
 
   bool any_live() const {

@@ -136,3 +136,19 @@ TEST(LaneTrainer, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
                   std::string(name) + " run " + std::to_string(r));
   }
 }
+
+TEST(LaneTrainer, GridsTooLargeForTheBitBoardsUseTheTables) {
+  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+  // case IV(b) on a 12 x 12 grid: 144 cells, 576 moves, more than a register's 512 bits
+  WorldDef w = fixtures::thesis_world("case-4b");
+  w.size = 12;
+  const GridModel m = GridModel::build(w);
+  const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  for (const char* name : {"q", "phe-sarsa"}) {
+    const std::vector<LaneRun> lanes =
+        train_in_lanes(m, *find_algorithm(name), {}, 2, 7, runs, 60, 400, nullptr, kFieldEvery);
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      expect_same(lanes[r], scalar_run(m, *find_algorithm(name), {}, 2, runs[r], 60, 400),
+                  std::string(name) + " run " + std::to_string(r));
+  }
+}
