@@ -213,29 +213,33 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
     if (n > 1) measure_cohesion(m, d);
     // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
     // boot 0 at the goal, else the bootstrap value of s'
-    I64 entered[kMaxAgents];
-    for (int i = 0; i < n; ++i) {
-      const I64 on = was[i];
-      const I64 row = d.table[i] + cell[i] * 4;
-      F64 r[4];
-      load_rows(q, row, r);
-      if (m.sarsa) {
+    // (in phases over all agents, each phase's loads independent of one another, so that the
+    // CPU overlaps them: agent by agent, each update's chain of loads would wait on the last)
+    F64 r[kMaxAgents][4], updated[kMaxAgents];
+    for (int i = 0; i < n; ++i) load_rows(q, d.table[i] + cell[i] * 4, r[i]);
+    if (m.sarsa)
+      for (int i = 0; i < n; ++i) {
         d.next[i] = I64{};  // an agent that arrived takes Action::up, as in Trainer
-        choose(d, i, r, q, row, on & ~arrived[i], d.next[i]);
+        choose(d, i, r[i], q, d.table[i] + cell[i] * 4, was[i] & ~arrived[i], d.next[i]);
       }
-      const F64 boot = select(arrived[i], F64{}, bootstrap(m, d, r, cell[i], d.next[i]));
-      const I64 k = d.table[i] + d.state[i] * 4 + d.action[i];
-      const F64 updated = old[i] + m.alpha * (reward[i] + m.gamma * boot - old[i]);
-      if (const unsigned bad = bits(on & ~finite(updated))) [[unlikely]] {
+    for (int i = 0; i < n; ++i) {
+      const F64 boot = select(arrived[i], F64{}, bootstrap(m, d, r[i], cell[i], d.next[i]));
+      updated[i] = old[i] + m.alpha * (reward[i] + m.gamma * boot - old[i]);
+    }
+    for (int i = 0; i < n; ++i)
+      if (const unsigned bad = bits(was[i] & ~finite(updated[i]))) [[unlikely]] {
         const int l = __builtin_ctz(bad);
         d.bad_lane = l;
         d.bad_agent = i;
         d.bad_state = d.state[i][l];
         d.bad_action = d.action[i][l];
-        d.bad_value = updated[l];
+        d.bad_value = updated[i][l];
         return 0;
       }
-      scatter(q, on, k, updated);
+    I64 entered[kMaxAgents];
+    for (int i = 0; i < n; ++i) {
+      const I64 on = was[i];
+      scatter(q, on, d.table[i] + d.state[i] * 4 + d.action[i], updated[i]);
       if (m.sarsa) d.action[i] = select(on, d.next[i], d.action[i]);
       if (m.score_attempts) d.score[i] = select(on, d.score[i] * m.score_discount + reward[i], d.score[i]);
       entered[i] = cell[i] != d.state[i];
