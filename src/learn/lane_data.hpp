@@ -14,8 +14,8 @@ inline constexpr int kMaxAgents = 8;
 inline constexpr int kMaxMovers = 8;
 inline constexpr int kHoodBits = 12;  // a field of at most 4096 levels (a world up to 62 x 62)
 
-// what every lane shares: the GridModel's tables as 64-bit words (for gathers), the rewards
-// and the learner's constants
+// what every lane shares: the GridModel's tables as 64-bit words (for loads by lane) or bit
+// boards, the rewards and the learner's constants
 struct LaneModel {
   int agents = 1;
   int movers = 0;
@@ -33,7 +33,7 @@ struct LaneModel {
   std::int64_t agent_board[8] = {};
   std::int64_t mover_board[kMaxMovers][8] = {};
   std::int64_t n = 10;  // the grid's side
-  // Phe-*: PheromoneField's layout as byte offsets into a lane's levels, its deposits and cap
+  // Phe-*: PheromoneField's layout as level indices (the deposits and cap further down)
   bool pheromone = false;
   std::int64_t level_origin = 0, level_row = 0;  // cell (x, y)'s level: origin + y row + x
   std::vector<std::int64_t> hood_packed;  // per (cell, action): N_a's kHood level indices, 12 bits
@@ -42,8 +42,8 @@ struct LaneModel {
   // *-Swarm scored by its attempt: E <- d E + r every step
   bool score_attempts = false;
   double score_discount = 1.0;
-  double search = 0.0, nest = 0.0;
-  float cap = 0.0f;
+  double search = 0.0, nest = 0.0;  // Phe-*: phi_s, phi_n
+  float cap = 0.0f;                 // Phe-*: Phi_max
 };
 
 // every lane's env and learners, lane l of each vector belonging to the run in lane l
