@@ -12,7 +12,9 @@ namespace swarmnav::lanes {
 namespace {
 
 // r[a] of each lane: one of a row's four values, chosen without a load
-SWARMNAV_LANES F64 pick(const F64 (&r)[4], I64 a) { return select(a == 0, r[0], select(a == 1, r[1], select(a == 2, r[2], r[3]))); }
+SWARMNAV_LANES F64 pick(const F64 (&r)[4], I64 a) {
+  return select(a == 0, r[0], select(a == 1, r[1], select(a == 2, r[2], r[3])));
+}
 
 // select_action (epsilon-greedy, random ties) on the lanes of `on`, from the row r = q[row + a]
 // (loaded by the caller, who uses it again): the action goes to `action` and the stream

@@ -47,6 +47,17 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
         << what << ", agent " << i;
 }
 
+// every run of `runs` trained in lanes against the same run trained by Trainer
+void expect_lanes_match(const GridModel& m, const char* algo, const LearnParams& p, int agents,
+                        const std::vector<int>& runs, int attempts, int max_steps, const std::string& what) {
+  const AlgorithmDef& def = *find_algorithm(algo);
+  const std::vector<LaneRun> lanes = train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery);
+  ASSERT_EQ(lanes.size(), runs.size()) << what;
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    expect_same(lanes[r], scalar_run(m, def, p, agents, runs[r], attempts, max_steps),
+                what + " " + algo + ", " + std::to_string(agents) + " agents, run " + std::to_string(runs[r]));
+}
+
 bool cpu_has_lanes() {
   const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
   return lane_trainer_supports(m, *find_algorithm("q"), {}, 1, true);
@@ -93,15 +104,7 @@ TEST(LaneTrainer, EveryRunIsTrainersRunByteForByte) {
       for (int agents : {1, 2, 4}) {
         const AlgorithmDef& algo = *find_algorithm(name);
         if (agents < algo.min_agents) continue;
-        const LearnParams p;
-        const int attempts = 120, max_steps = 400;
-        const std::vector<LaneRun> lanes =
-            train_in_lanes(m, algo, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery);
-        ASSERT_EQ(lanes.size(), runs.size());
-        for (std::size_t r = 0; r < runs.size(); ++r)
-          expect_same(lanes[r], scalar_run(m, algo, p, agents, runs[r], attempts, max_steps),
-                      std::string(world) + " " + name + " " + std::to_string(agents) + " agents, run " +
-                          std::to_string(runs[r]));
+        expect_lanes_match(m, name, {}, agents, runs, 120, 400, world);
       }
   }
 }
@@ -111,13 +114,7 @@ TEST(LaneTrainer, FewerRunsThanLanesLeaveTheRestIdle) {
   // three runs: five lanes never take one (their gathers must still read valid memory)
   const GridModel m = GridModel::build(fixtures::thesis_world("case-4a"));
   const std::vector<int> runs = {0, 1, 2};
-  for (const char* name : {"sarsa", "phe-sarsa"}) {
-    const std::vector<LaneRun> lanes =
-        train_in_lanes(m, *find_algorithm(name), {}, 2, 7, runs, 60, 300, nullptr, kFieldEvery);
-    for (std::size_t r = 0; r < runs.size(); ++r)
-      expect_same(lanes[r], scalar_run(m, *find_algorithm(name), {}, 2, runs[r], 60, 300),
-                  std::string(name) + " run " + std::to_string(r));
-  }
+  for (const char* name : {"sarsa", "phe-sarsa"}) expect_lanes_match(m, name, {}, 2, runs, 60, 300, "case-4a");
 }
 
 TEST(LaneTrainer, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
@@ -129,12 +126,7 @@ TEST(LaneTrainer, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
   p.swarm.draw = SwarmDraw::per_entry;
   p.swarm.every = 3;
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  for (const char* name : {"q-swarm", "sarsa-swarm"}) {
-    const std::vector<LaneRun> lanes = train_in_lanes(m, *find_algorithm(name), p, 2, 7, runs, 80, 300);
-    for (std::size_t r = 0; r < runs.size(); ++r)
-      expect_same(lanes[r], scalar_run(m, *find_algorithm(name), p, 2, runs[r], 80, 300),
-                  std::string(name) + " run " + std::to_string(r));
-  }
+  for (const char* name : {"q-swarm", "sarsa-swarm"}) expect_lanes_match(m, name, p, 2, runs, 80, 300, "case-3b");
 }
 
 TEST(LaneTrainer, GridsTooLargeForTheBitBoardsUseTheTables) {
@@ -144,11 +136,5 @@ TEST(LaneTrainer, GridsTooLargeForTheBitBoardsUseTheTables) {
   w.size = 12;
   const GridModel m = GridModel::build(w);
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  for (const char* name : {"q", "phe-sarsa"}) {
-    const std::vector<LaneRun> lanes =
-        train_in_lanes(m, *find_algorithm(name), {}, 2, 7, runs, 60, 400, nullptr, kFieldEvery);
-    for (std::size_t r = 0; r < runs.size(); ++r)
-      expect_same(lanes[r], scalar_run(m, *find_algorithm(name), {}, 2, runs[r], 60, 400),
-                  std::string(name) + " run " + std::to_string(r));
-  }
+  for (const char* name : {"q", "phe-sarsa"}) expect_lanes_match(m, name, {}, 2, runs, 60, 400, "case-4b 12 x 12");
 }
