@@ -1,6 +1,16 @@
 #include "learn/pheromone.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SWARMNAV_WIDE_STENCIL 1
+// GCC 12 warns inside the intrinsics' own headers (as in lanes.hpp)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#endif
 
 namespace swarmnav {
 
@@ -11,13 +21,19 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
   // grid holds no pheromone and has both factors 0, like the ring, so it stays empty
   const int first = padded(0), last = padded(grid.cell_count() - 1);
   blocks_ = (last - first + kBlock) / kBlock;
-  const std::size_t cells = static_cast<std::size_t>(first + blocks_ * kBlock + width_);
+  // (plus a block or a row past the run: step_in_registers() reads the block after the last,
+  // step_portable() the row above it)
+  const std::size_t cells = static_cast<std::size_t>(first + blocks_ * kBlock + std::max(width_, kBlock));
   level_.assign(cells, 0.0f);
   next_.assign(cells, 0.0f);
   self_.assign(cells, 0.0f);
   std::vector<std::uint8_t> is_free(cells, 0);  // per padded cell
   gain_.assign(cells, 0.0f);
   for (int i = 0; i < grid.cell_count(); ++i) is_free[padded(i)] = !blocked[i];
+#if SWARMNAV_WIDE_STENCIL
+  __builtin_cpu_init();
+  in_registers_ = width_ <= kBlock && __builtin_cpu_supports("avx512f");
+#endif
   const int offsets[kActionCount] = {width_, -width_, -1, 1};  // up, down, left, right
   for (int i = 0; i < grid.cell_count(); ++i) {
     const int c = padded(i);
@@ -65,18 +81,25 @@ namespace {
 
 }  // namespace
 
-// built for AVX-512 and AVX2 too, chosen at load time where the CPU has them: a block is
-// one instruction instead of four; lane for lane the same IEEE multiplies, adds and minima
-// (no FMA: the build turns contraction off), so the bytes do not depend on the CPU
-// (not under ThreadSanitizer: the clone's resolver runs during relocation, before TSan's
-// runtime is up, and its instrumented code crashes the program at load)
+// a 5-point stencil over one contiguous run of the padded grid, from the first interior cell
+// on, in whole blocks: the ring and slack cells inside the run have both factors 0 and stay
+// empty, as do blocked cells, and fixed-size blocks vectorise with no remainder. Both routes
+// below make the same IEEE adds, multiplies and minima in the same order (no FMA: the build
+// turns contraction off), so the bytes depend neither on the route nor on the CPU.
+void PheromoneField::step() {
+  if (in_registers_)
+    step_in_registers();
+  else
+    step_portable();
+}
+
+// built for AVX-512 and AVX2 too, chosen at load time where the CPU has them: a block is one
+// instruction instead of four (not under ThreadSanitizer: the clone's resolver runs during
+// relocation, before TSan's runtime is up, and its instrumented code crashes the program at load)
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void PheromoneField::step() {
-  // a 5-point stencil over one contiguous run of the padded grid, from the first interior
-  // cell on, in whole blocks: the ring and slack cells inside the run have both factors 0
-  // and stay empty, as do blocked cells, and fixed-size blocks vectorise with no remainder
+void PheromoneField::step_portable() {
   // (members through locals: a store to the field may alias a float member such as max_,
   // which the compiler would otherwise reload for every block)
   const int w = width_, first = padded(0), blocks = blocks_;  // first: on a cache line
@@ -91,6 +114,45 @@ void PheromoneField::step() {
   }
   level_.swap(next_);
 }
+
+#if SWARMNAV_WIDE_STENCIL
+// rows of at most 16 cells: a block's four neighbours all lie in the block, the one before
+// or the one after, so each is a two-register permute, and each block of levels is loaded
+// once, whole and aligned, then carried to the next block. The cell-by-cell route loads every
+// block five times, four of them across cache lines; and when a deposit was just written,
+// those loads wait for it each time (the store cannot be forwarded to a wider load):
+// 10.5 against 16 ns a step on the 10 x 10 grid (AMD EPYC, eight fields stepped in a row)
+[[gnu::target("avx512f")]] void PheromoneField::step_in_registers() {
+  const int w = width_, first = padded(0), blocks = blocks_;
+  const float* in = level_.data() + first;
+  float* out = next_.data() + first;
+  const float* self = self_.data() + first;
+  const float* gain = gain_.data() + first;
+  // the permutes' indices: 0-15 the first register's cells, 16-31 the second's
+  const __m512i cell = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i left = _mm512_add_epi32(cell, _mm512_set1_epi32(kBlock - 1));  // of (before, at)
+  const __m512i right = _mm512_add_epi32(cell, _mm512_set1_epi32(1));          // of (at, after)
+  const __m512i down = _mm512_add_epi32(cell, _mm512_set1_epi32(kBlock - w));  // of (before, at)
+  const __m512i up = _mm512_add_epi32(cell, _mm512_set1_epi32(w));             // of (at, after)
+  const __m512 cap = _mm512_set1_ps(max_);
+  __m512 before = _mm512_load_ps(in - kBlock), at = _mm512_load_ps(in);
+  for (int b = 0; b < blocks; ++b) {
+    const int c = b * kBlock;
+    const __m512 after = _mm512_load_ps(in + c + kBlock);
+    // in[l - 1] + in[l + 1] + in[l - w] + in[l + w], added in that order as stencil_block does
+    __m512 around = _mm512_add_ps(_mm512_permutex2var_ps(before, left, at), _mm512_permutex2var_ps(at, right, after));
+    around = _mm512_add_ps(around, _mm512_permutex2var_ps(before, down, at));
+    around = _mm512_add_ps(around, _mm512_permutex2var_ps(at, up, after));
+    const __m512 v = _mm512_add_ps(_mm512_mul_ps(_mm512_load_ps(self + c), at), _mm512_mul_ps(_mm512_load_ps(gain + c), around));
+    _mm512_store_ps(out + c, _mm512_min_ps(v, cap));  // v < cap ? v : cap, NaN included
+    before = at;
+    at = after;
+  }
+  level_.swap(next_);
+}
+#else
+void PheromoneField::step_in_registers() { step_portable(); }
+#endif
 
 double PheromoneField::total() const {
   double sum = 0.0;

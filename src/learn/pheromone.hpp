@@ -38,6 +38,10 @@ class PheromoneField {
   // one step of evaporation and diffusion: a cell keeps (1 - e)(1 - d k/4) of its own
   // pheromone and gets (1 - e) d/4 of each of its k free neighbours'; the result is capped
   void step();
+  // step() takes whole blocks in AVX-512 registers where the CPU has them and a padded row
+  // fits a block (n <= 15), else this route, cell by cell; the same bytes either way (tested)
+  void step_portable();
+  bool steps_in_registers() const { return in_registers_; }
 
   // belief B(s, a) = sum of Phi over N_a / (|N_a| Phi_max), N_a = the cell a leads to and its
   // neighbours, counting only cells inside the grid that are not fixed obstacles (thesis 5.1)
@@ -66,6 +70,7 @@ class PheromoneField {
   float cap() const { return max_; }
 
  private:
+  void step_in_registers();
   int padded(int cell) const { return origin_ + (cell / grid_.n + 1) * width_ + cell % grid_.n + 1; }
 
   Grid grid_;
@@ -78,6 +83,7 @@ class PheromoneField {
   // single precision: the stencil then runs sixteen cells per AVX-512 instruction, and a
   // level in [0, 100] needs no more than float's 7 digits
   float max_;
+  bool in_registers_ = false;       // step() takes step_in_registers()
   static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
   // aligned to cache lines: with malloc's 16 bytes a block's loads and stores would straddle
   // lines differently from run to run (the benchmark of one step alone still reads 21 or ~50 ns

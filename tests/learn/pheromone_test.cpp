@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rng.hpp"
+
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -137,4 +140,35 @@ TEST(Pheromone, ANonFiniteDepositIsRefusedAndTheFieldStaysFinite) {
   }
   for (float v : field.levels()) EXPECT_TRUE(std::isfinite(v));
   EXPECT_LE(field.levels()[4], static_cast<float>(PheromoneParams{}.max));
+}
+
+TEST(Pheromone, BothRoutesOfTheStepGiveTheSameBytes) {
+  // step() takes whole blocks in registers where it can (n <= 15 on an AVX-512 CPU); against
+  // the cell-by-cell route on grids of several widths (n = 15: a padded row fills a block;
+  // n = 16: too wide, both routes are the same), with obstacles, random deposits and the cap
+  for (int n : {3, 7, 10, 15, 16}) {
+    const Grid g{n};
+    std::vector<std::uint8_t> blocked = none(g);
+    for (int i = 0; i < g.cell_count(); i += 5) blocked[i] = 1;
+    PheromoneField fast(g, blocked, params(0.01, 0.3)), slow(g, blocked, params(0.01, 0.3));
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+    __builtin_cpu_init();
+    EXPECT_EQ(fast.steps_in_registers(), n <= 15 && __builtin_cpu_supports("avx512f")) << n;
+#endif
+    Rng rng(static_cast<std::uint64_t>(n));
+    for (int t = 0; t < 400; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(g.cell_count())));
+        if (blocked[cell]) continue;
+        const double amount = rng.uniform01() * (t % 50 == 0 ? 150.0 : 10.0);  // now and then past the cap
+        fast.deposit(cell, amount);
+        slow.deposit(cell, amount);
+      }
+      fast.step();
+      slow.step_portable();
+      const std::vector<float> a = fast.levels(), b = slow.levels();
+      ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "n = " << n << ", step " << t;
+    }
+    EXPECT_GT(fast.total(), 0.0);
+  }
 }
