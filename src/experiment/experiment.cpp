@@ -24,6 +24,20 @@ namespace swarmnav {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// the runs of one algorithm in lanes go in as few units as keep every thread busy, each a
+// whole number of lane loads: a lane that ends its run takes the next of its unit, and only
+// the unit's end leaves lanes idle, so the fewer ends the better (100 runs in units of 16
+// kept 81-94 % of the lanes busy, in one unit 95-97 %, measured on the thesis's cases)
+std::size_t lane_unit_runs(int runs, int threads) {
+  const std::size_t per_thread = (static_cast<std::size_t>(runs) + static_cast<std::size_t>(threads) - 1) / static_cast<std::size_t>(threads);
+  const std::size_t loads = (per_thread + kLaneWidth - 1) / kLaneWidth;
+  return std::max<std::size_t>(loads, 1) * kLaneWidth;
+}
+
+bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, const RecordOptions& record) {
+  return record.lanes && params.plan.env == EnvKind::grid && lane_trainer_supports(model, algo, params.learn, params.plan.agents);
+}
 }  // namespace
 
 namespace {
@@ -121,7 +135,15 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
   for (const AlgorithmDef* a : algos)  // joint learners: a table over joint states and actions
     if (a->joint != JointLearner::none) per_job = std::max(per_job, agents * states * states * kJointActions * 8);
   const std::uint64_t jobs = algos.size() * runs;
-  const std::uint64_t in_flight = std::min<std::uint64_t>(jobs, static_cast<std::uint64_t>(resolve_threads(threads)));
+  const int workers = resolve_threads(threads);
+  const std::uint64_t in_flight = std::min<std::uint64_t>(jobs, static_cast<std::uint64_t>(workers));
+  // a thread on a unit in lanes holds eight runs' state and the tables of every run of the
+  // unit until it ends (they are evaluated then)
+  std::uint64_t held = per_job;
+  const GridModel model = GridModel::build(world);
+  for (const AlgorithmDef* a : algos)
+    if (in_lanes(model, *a, params, record))
+      held = std::max(held, kLaneWidth * per_job + lane_unit_runs(params.plan.runs, workers) * agents * states * kActionCount * 8);
   // the logs of every run of every algorithm are held until the end
   const std::uint64_t logs = jobs * static_cast<std::uint64_t>(params.plan.attempts) * (agents + 1) * 4;
   // and the text of curves.csv (and agent_curves.csv): about 64 B a row
@@ -131,7 +153,7 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
   if (record.pheromone_every > 0)
     for (const AlgorithmDef* a : algos)
       if (a->pheromone) fields += static_cast<std::uint64_t>(params.plan.attempts / record.pheromone_every) * states * 28;
-  return in_flight * per_job + logs + text + fields;
+  return in_flight * held + logs + text + fields;
 }
 
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
@@ -188,14 +210,10 @@ ExperimentPlan::ExperimentPlan(const WorldDef& world, const std::string& world_s
   if (plan.env == EnvKind::model) transitions_ = load_transition_model(plan.model, world, world_source).model;
   // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread
   for (const AlgorithmDef* a : algos_) serial_ = serial_ || (a->joint == JointLearner::foe_q && !solver_is_thread_safe());
-  // the units: runs in groups of two lane loads where LaneTrainer takes the algorithm (a lane
-  // that finishes its run takes the next; the group's last runs leave some lanes idle), else one each
-  constexpr std::size_t kLaneGroup = 16;
+  // the units: one run each, or the runs of an algorithm that lanes take in lane_unit_runs groups
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
   for (std::size_t a = 0; a < algos_.size(); ++a) {
-    const bool lanes = record.lanes && plan.env == EnvKind::grid &&
-                       lane_trainer_supports(model_, *algos_[a], params.learn, plan.agents);
-    const std::size_t group = lanes ? kLaneGroup : 1;
+    const std::size_t group = in_lanes(model_, *algos_[a], params, record) ? lane_unit_runs(plan.runs, resolve_threads(threads)) : 1;
     for (std::size_t r = 0; r < runs; r += group) units_.push_back({a * runs + r, std::min(group, runs - r)});
   }
 }

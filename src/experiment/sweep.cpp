@@ -72,11 +72,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // one job of the sweep in flight: its plan, the logs of its units as they finish, and how
-// many are still to run (the worker that finishes the last one writes the job)
+// many are still to run (the worker that finishes the last one writes the job); `threads`
+// the job's share of the pool, which sizes its units in lanes (ExperimentPlan)
 struct PendingJob {
-  PendingJob(const SweepSpec& spec, const SweepJob& job, const StopFlag* stop)
+  PendingJob(const SweepSpec& spec, const SweepJob& job, int threads, const StopFlag* stop)
       : def(job), params(job_params(spec, job)),
-        plan(spec.worlds[job.world], spec.world_files[job.world], params, 1, {0, stop}),
+        plan(spec.worlds[job.world], spec.world_files[job.world], params, threads, {0, stop}),
         logs(plan.slots()), left(plan.units()) {}
   SweepJob def;
   ExperimentParams params;  // before plan: the plan holds a reference to it
@@ -165,7 +166,7 @@ SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::
 }
 
 bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads, const StopFlag* stop) {
-  PendingJob pending(spec, job, stop);
+  PendingJob pending(spec, job, threads, stop);
   const int used = pending.plan.max_threads(threads);
   std::atomic<bool> last{false};
   parallel_for(pending.plan.units(), used, [&](std::size_t k) {
@@ -180,14 +181,16 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
   SweepOutcome outcome;
   outcome.total = static_cast<int>(state.jobs.size());
   outcome.skipped = state.skipped;
-  // the pool takes units (one run of one job, or a few in lanes), not whole jobs, in that
-  // order: a long job's runs spread over every thread and no thread idles at the end while
-  // one job finishes
+  // the pool takes units (one run of one job, or a job's runs in lanes), in that order: the
+  // likely longest first, so that what is left for the end is short
   std::vector<std::unique_ptr<PendingJob>> pending;
   std::vector<std::pair<std::size_t, std::size_t>> units;  // (pending job, its unit)
   int threads = resolve_threads(options.threads);
+  // with a job for every thread, a job's runs in lanes go in one unit (the fewest idle lanes);
+  // with fewer jobs, each job's are split over the threads
+  const int share = state.todo.size() >= static_cast<std::size_t>(threads) ? 1 : threads;
   for (std::size_t k : state.todo) {
-    pending.push_back(std::make_unique<PendingJob>(spec, state.jobs[k], options.stop));
+    pending.push_back(std::make_unique<PendingJob>(spec, state.jobs[k], share, options.stop));
     threads = std::min(threads, pending.back()->plan.max_threads(threads));
     for (std::size_t u = 0; u < pending.back()->plan.units(); ++u) units.emplace_back(pending.size() - 1, u);
   }

@@ -20,6 +20,7 @@
 namespace swarmnav {
 
 using lanes::kLanes;
+static_assert(kLaneWidth == kLanes);
 
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
                            bool cpu) {

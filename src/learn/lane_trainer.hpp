@@ -19,6 +19,9 @@
 
 namespace swarmnav {
 
+// the runs a LaneTrainer steps at once, one per 64-bit lane of an AVX-512 register
+inline constexpr int kLaneWidth = 8;
+
 // one run's training: its log (no greedy evaluation yet) and its agents' final tables
 struct LaneRun {
   RunLog log;

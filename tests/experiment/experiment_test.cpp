@@ -6,6 +6,7 @@
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
+#include "learn/lane_trainer.hpp"
 
 using namespace swarmnav;
 
@@ -19,8 +20,9 @@ ExperimentParams small(int runs = 6, int attempts = 300) {
 }  // namespace
 
 TEST(Experiment, ResultsDoNotDependOnTheThreadCount) {
+  // 20 runs: in lanes one unit of 20 on one thread, 16 + 4 on two, 8 + 8 + 4 on five
   const WorldDef w = fixtures::thesis_world("case-2b");
-  const ExperimentParams p = small();
+  const ExperimentParams p = small(20, 200);
   const ResultsDoc one = run_experiment(w, "case-2b", p, 1);
   const ResultsDoc two = run_experiment(w, "case-2b", p, 2);
   const ResultsDoc five = run_experiment(w, "case-2b", p, 5);
@@ -48,6 +50,21 @@ TEST(Experiment, RunsInLanesGiveTheBytesOfRunsOneByOne) {
     EXPECT_EQ(paths_csv(lanes), paths_csv(single)) << world;
     EXPECT_EQ(pheromone_csv(lanes), pheromone_csv(single)) << world;
   }
+}
+
+TEST(Experiment, TheMemoryEstimateCountsWhatALaneUnitHolds) {
+  // by hand, SARSA, one agent on 10 x 10, 100 runs of 2500 attempts, two threads: a run holds
+  // 100 (4 (8 + 4 + 16) + 4) + 100 * 20 = 13 600 B; the logs 100 * 2500 * 2 * 4 = 2 000 000,
+  // the curves' text 2500 * 64 = 160 000. One run per thread: 2 * 13 600 + 2 160 000. In lanes
+  // a thread holds eight runs and the Q tables (3 200 B) of its unit's 56 runs: 2 * 288 000 + 2 160 000
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  ExperimentParams p = small(100, 2500);
+  p.plan.algo = "sarsa";
+  RecordOptions off;
+  off.lanes = false;
+  EXPECT_EQ(estimated_bytes(w, p, 2, off), 2u * 13600 + 2160000);
+  if (!lane_trainer_supports(GridModel::build(w), *find_algorithm("sarsa"), p.learn, 1)) GTEST_SKIP() << "no AVX-512";
+  EXPECT_EQ(estimated_bytes(w, p, 2, {}), 2u * (8 * 13600 + 56 * 3200) + 2160000);
 }
 
 TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {
