@@ -57,11 +57,11 @@ struct alignas(64) LaneData {
   RngLanes mover_rng[kMaxMovers];
   I64 goal, steps, live, agent_steps, cohesion_steps;
   F64 epsilon, cohesion_sum;
-  // Phe-*: each agent's LoopFreePath (size, and its arrays' offset into path_cells and
-  // path_position), every lane's field and the address of its levels, xi, arrivals so far
-  I64 path_size[kMaxAgents], path_base[kMaxAgents];
-  std::int64_t* path_cells = nullptr;
-  std::int64_t* path_position = nullptr;
+  // Phe-*: each agent's LoopFreePath (its start, and its exits' offset into path_exit),
+  // every lane's field and the address of its levels, xi, arrivals so far
+  std::int64_t start[kMaxAgents] = {};
+  I64 path_base[kMaxAgents];
+  std::int64_t* path_exit = nullptr;
   PheromoneField* field[kLanes] = {};
   I64 levels, arrivals;
   F64 xi;
@@ -83,9 +83,10 @@ struct alignas(64) LaneData {
 void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const I64& row, I64& action);
 void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[4], const I64& open);
 
-// Phe-*: on arrival phi_n along agent's loop-free path home, lane by lane with
-// PheromoneField::deposit; and every live lane's field steps (its levels move: `levels` follows)
-void lay_home(LaneData& d, int agent, unsigned lanes, double nest);
+// Phe-*: on arrival phi_n along agent's loop-free path home (from its start by the exits to
+// `cell`, where it arrived), lane by lane with PheromoneField::deposit; and every live lane's
+// field steps (its levels move: `levels` follows)
+void lay_home(LaneData& d, int agent, unsigned lanes, const I64& cell, double nest);
 void step_fields(LaneData& d, unsigned lanes);
 
 }  // namespace swarmnav::lanes

@@ -151,23 +151,17 @@ SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const F64 (&
 }
 
 // Trainer::lay_trail: phi_s on the cell entered (+0 on a refused move), the cell onto the
-// agent's loop-free path (LoopFreePath::enter), on arrival phi_n along the path home
-SWARMNAV_LANES void lay_trail(const LaneModel& m, LaneData& d, int i, I64 on, I64 cell, I64 entered, I64 arrived) {
+// agent's loop-free path (LoopFreePath::enter: the exit from the cell it left), on arrival
+// phi_n along the path home
+SWARMNAV_LANES void lay_trail(const LaneModel& m, LaneData& d, int i, I64 on, I64 left, I64 cell, I64 entered, I64 arrived) {
   // PheromoneField::deposit: aggregation capped at saturation
   const Xy xy = cell_xy(m, cell);
   const I64 at = d.levels + (m.level_origin + xy.y * m.level_row + xy.x) * 4;
   const F32 level = gather_at(at) + __builtin_convertvector(select(entered, splat(m.search), F64{}), F32);
   const F32 cap = F32{} + m.cap;
   scatter_at(on, at, level > cap ? cap : level);
-  // LoopFreePath::enter: a cell already on the path (where its stale position agrees) cuts the loop back to it
-  const I64 base = d.path_base[i];
-  const I64 p = gather(d.path_position, base + cell);
-  const I64 held = gather(d.path_cells, base + p);
-  const I64 slot = select((p < d.path_size[i]) & (held == cell), p, d.path_size[i]);
-  scatter(d.path_cells, on, base + slot, cell);
-  scatter(d.path_position, on, base + cell, slot);
-  d.path_size[i] = select(on, slot + 1, d.path_size[i]);
-  if (const unsigned home = bits(on & arrived)) lay_home(d, i, home, m.nest);
+  scatter(d.path_exit, on, d.path_base[i] + left, cell);
+  if (const unsigned home = bits(on & arrived)) lay_home(d, i, home, cell, m.nest);
 }
 
 }  // namespace
@@ -238,9 +232,10 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
         d.bad_value = updated[i][l];
         return 0;
       }
-    I64 entered[kMaxAgents];
+    I64 entered[kMaxAgents], left[kMaxAgents];
     for (int i = 0; i < n; ++i) {
       const I64 on = was[i];
+      left[i] = d.state[i];
       scatter(q, on, d.table[i] + d.state[i] * 4 + d.action[i], updated[i]);
       if (m.sarsa) d.action[i] = select(on, d.next[i], d.action[i]);
       if (m.score_attempts) d.score[i] = select(on, d.score[i] * m.score_discount + reward[i], d.score[i]);
@@ -251,7 +246,7 @@ unsigned advance(const LaneModel& m, LaneData& d, double* q) {
     // every agent learnt against the field as the step found it; now they all deposit, then
     // the field evaporates and diffuses
     if (m.pheromone) {
-      for (int i = 0; i < n; ++i) lay_trail(m, d, i, was[i], cell[i], entered[i], arrived[i]);
+      for (int i = 0; i < n; ++i) lay_trail(m, d, i, was[i], left[i], cell[i], entered[i], arrived[i]);
       step_fields(d, bits(live));
     }
     // an attempt ends when every agent has arrived or at the cap

@@ -65,11 +65,17 @@ void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[
   }
 }
 
-void lay_home(LaneData& d, int agent, unsigned lanes, double nest) {
+void lay_home(LaneData& d, int agent, unsigned lanes, const I64& cell, double nest) {
   for (; lanes != 0; lanes &= lanes - 1) {
     const int l = __builtin_ctz(lanes);
-    const std::int64_t* path = d.path_cells + d.path_base[agent][l];
-    for (std::int64_t k = 0; k < d.path_size[agent][l]; ++k) d.field[l]->deposit(static_cast<int>(path[k]), nest);
+    // LoopFreePath::for_each: a loop-free path visits each cell at most once
+    const std::int64_t* exit = d.path_exit + d.path_base[agent][l];
+    std::int64_t c = d.start[agent];
+    for (int k = 0; k < d.field[l]->grid().cell_count(); ++k) {
+      d.field[l]->deposit(static_cast<int>(c), nest);
+      if (c == cell[l]) break;
+      c = exit[c];
+    }
   }
 }
 
@@ -168,12 +174,11 @@ class LaneDriver {
     m.search = params_.pheromone.search;
     m.nest = params_.pheromone.nest;
     m.cap = field.cap();
-    const std::size_t paths = static_cast<std::size_t>(kLanes) * m.agents * m.cells;
-    path_cells_.assign(paths, 0);
-    path_position_.assign(paths, 0);
+    // LoopFreePath::restart needs nothing of the arrays: the start alone
+    path_exit_.assign(static_cast<std::size_t>(kLanes) * m.agents * m.cells, 0);
     LaneData& d = *data_;
-    d.path_cells = path_cells_.data();
-    d.path_position = path_position_.data();
+    d.path_exit = path_exit_.data();
+    for (int i = 0; i < m.agents; ++i) d.start[i] = starts_[i];
     for (int l = 0; l < kLanes; ++l) {
       for (int i = 0; i < m.agents; ++i) d.path_base[i][l] = (std::int64_t{l} * m.agents + i) * m.cells;
       // a field in every lane, a lane that never takes a run included: its gathers read it
@@ -264,11 +269,6 @@ class LaneDriver {
       d.searching[i][l] = -1;
       d.length[i][l] = model_.max_steps;
       d.score[i][l] = 0.0;
-      if (model_.pheromone) {  // LoopFreePath::restart: the path is the start cell alone
-        path_cells_[static_cast<std::size_t>(d.path_base[i][l])] = starts_[i];
-        path_position_[static_cast<std::size_t>(d.path_base[i][l] + starts_[i])] = 0;
-        d.path_size[i][l] = 1;
-      }
       if (!model_.sarsa) continue;
       // SARSA chooses its first action before the first step
       Rng rng = Rng::resumed(d.agent_rng[i].lane(l));
@@ -368,7 +368,7 @@ class LaneDriver {
   int attempt_[kLanes] = {};
   Rng goal_rng_[kLanes];
   std::optional<PheromoneField> fields_[kLanes];         // Phe-*: each lane's run's field
-  std::vector<std::int64_t> path_cells_, path_position_;  // Phe-*: LoopFreePath's arrays, per lane and agent
+  std::vector<std::int64_t> path_exit_;  // Phe-*: LoopFreePath's exits, per lane and agent
   std::optional<Swarm> swarms_[kLanes];                   // *-Swarm: each lane's run's swarm
   std::optional<GridEnv> scratch_;                        // *-Swarm: the greedy walks' env
   std::vector<LaneRun> out_;

@@ -2,43 +2,51 @@
 // that the return trip of Phe-* walks home along the agent's own path without its detours
 #pragma once
 
-#include <span>
+#include <stdexcept>
 #include <vector>
-
-#include "core/branch_free.hpp"
 
 namespace swarmnav {
 
+// Kept as each cell's last exit: chronological loop erasure of a walk w_0 .. w_T is the path
+// that starts at w_0 and goes from each of its cells to the cell the walk entered after its
+// last visit there, until w_T (Lawler's last-exit form). A step is then one store, with no
+// search and no branch; the path itself is read only on arrival.
 class LoopFreePath {
  public:
-  // a loop-free path visits each cell at most once, so `cells` slots always suffice
-  explicit LoopFreePath(int cells) : cells_(cells), position_(cells, 0) {}
+  explicit LoopFreePath(int cells) : exit_(cells, 0) {}
 
-  void restart(int start) {
-    size_ = 0;  // every position is stale now: no clearing
-    enter(start);
-  }
+  // a new walk from `start`: exits left by an earlier walk are never read (the path follows
+  // only cells this walk has left since, each by the exit it wrote last)
+  void restart(int start) { start_ = last_ = start; }
 
-  // entering a cell already on the path erases the loop back to it (re-entering the last
-  // cell, as a refused move does, changes nothing); no branch: on a random walk whether a
-  // cell is on the path is a coin toss the CPU would mispredict
+  // entering a cell from the last one; re-entering the last cell, as a refused move does,
+  // writes a self-exit that the walk's next move out of it overwrites, and the path never
+  // reads the current cell's exit
   void enter(int cell) {
-    // position_ may be stale (left by an erased loop or an earlier attempt): it counts only
-    // if the path still holds the cell there
-    // (& rather than &&, which would be a branch; cells_[p] is always a slot of the array)
-    const int p = position_[cell];
-    const int at = pick((p < size_) & (cells_[p] == cell), p, size_);
-    cells_[at] = cell;
-    position_[cell] = at;
-    size_ = at + 1;
+    exit_[last_] = cell;
+    last_ = cell;
   }
 
-  std::span<const int> cells() const { return {cells_.data(), static_cast<std::size_t>(size_)}; }
+  // the path's cells in order, from the start to the current cell
+  template <class F>
+  void for_each(F&& f) const {
+    int c = start_;
+    for (std::size_t k = 0; k < exit_.size(); ++k) {
+      f(c);
+      if (c == last_) return;
+      c = exit_[c];
+    }
+    throw std::logic_error("LoopFreePath: the exits do not lead to the current cell");  // not reachable
+  }
+  std::vector<int> cells() const {
+    std::vector<int> out;
+    for_each([&](int c) { out.push_back(c); });
+    return out;
+  }
 
  private:
-  std::vector<int> cells_;     // the path, in its first size_ slots
-  std::vector<int> position_;  // where a cell was last put in the path (valid if cells_ agrees)
-  int size_ = 0;
+  std::vector<int> exit_;  // per cell: the cell the walk entered after its last visit there
+  int start_ = 0, last_ = 0;
 };
 
 }  // namespace swarmnav

@@ -225,7 +225,7 @@ class Trainer {
     field_->deposit(o.cell, entered_[i] ? params_.pheromone.search : 0.0);
     paths_[i].enter(o.cell);
     if (o.arrived)
-      for (int c : paths_[i].cells()) field_->deposit(c, params_.pheromone.nest);
+      paths_[i].for_each([&](int c) { field_->deposit(c, params_.pheromone.nest); });
   }
 
   // scores every agent (its attempt, or a greedy rollout of its table) and exchanges

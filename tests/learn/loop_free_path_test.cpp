@@ -10,7 +10,7 @@
 using namespace swarmnav;
 
 namespace {
-std::vector<int> path_of(const LoopFreePath& p) { return {p.cells().begin(), p.cells().end()}; }
+std::vector<int> path_of(const LoopFreePath& p) { return p.cells(); }
 }  // namespace
 
 TEST(LoopFreePath, LoopsAreErasedAsTheyClose) {
