@@ -25,10 +25,11 @@ static_assert(kLaneWidth == kLanes);
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
                            bool cpu) {
   if (algo.joint != JointLearner::none) return false;
-  // Phe-Q runs in lanes (train_in_lanes takes it, tests hold it to Trainer's bytes) but is
-  // slower there: its four beliefs per agent step are 24 gathers (case III(b), 4 agents,
-  // 16 runs x 1000 attempts: 1.05 s one run at a time, 1.51 s in lanes); so it is not taken
-  if (algo.pheromone && algo.target == TdTarget::q_max) return false;
+  // Phe-Q's four beliefs per agent step are 24 loads by lane: with one or two agents the
+  // lanes still win, with more the field's step is too small a share to pay for them (16 runs
+  // x 1000 attempts, one core, min of 3: 1 agent III(b)/IV(b) 1.4x, 2 agents III(a)/IV(b)
+  // 1.1-1.2x, 4 agents III(b) 0.84x); train_in_lanes takes Phe-Q for any count (tested)
+  if (algo.pheromone && algo.target == TdTarget::q_max && agents > 2) return false;
   const AlphaSchedule rate = algo.pheromone ? params.phe_alpha_schedule : params.alpha_schedule;
   if (params.exploration != Exploration::epsilon_greedy || rate != AlphaSchedule::constant) return false;
   // a deposit that is not finite is Trainer's to report; a field's level indices must fit

@@ -29,14 +29,14 @@ struct LaneRun {
 };
 
 // whether LaneTrainer takes (and is faster for) a configuration: Q-learning, SARSA or
-// Phe-SARSA, with or without the swarm exchange, epsilon-greedy with a constant alpha, on a world with shared cells and
+// Phe-SARSA (Phe-Q with one or two agents), with or without the swarm exchange, epsilon-greedy with a constant alpha, on a world with shared cells and
 // a goal fixed or drawn per attempt, at most 8 agents and 8 moving obstacles, on a CPU with
 // AVX-512 (F, DQ, VL, BW); `cpu` false skips the CPU check (tests)
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
                            bool cpu = true);
 
-// trains runs[0..] of the experiment seeded `seed` (a configuration `supports` takes, or Phe-Q,
-// which it implements but leaves to Trainer as slower); the result is in the order of `runs`;
+// trains runs[0..] of the experiment seeded `seed` (a configuration `supports` takes, or Phe-Q
+// with more agents, which it implements but leaves to Trainer as slower); the result is in the order of `runs`;
 // with `field_every` > 0, run 0's pheromone field is recorded as Trainer::train records it.
 // Throws NumericalError as Trainer does, and Interrupted between attempts once `stop` is set.
 std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,

@@ -72,7 +72,8 @@ TEST(LaneTrainer, TakesTheConfigurationsItImplementsOnly) {
   EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1, false));
   EXPECT_TRUE(lane_trainer_supports(movers, *find_algorithm("sarsa"), p, 4, false));
   EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 1, false));  // slower in lanes
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 2, false));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 4, false));  // slower in lanes
   EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q-swarm"), p, 2, false));
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("ffq"), p, 2, false));
   EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 9, false));
