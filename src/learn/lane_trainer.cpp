@@ -14,6 +14,7 @@
 #include "learn/exploration.hpp"
 #include "core/grid_env.hpp"
 #include "learn/lane_data.hpp"
+#include "learn/loop_free_path.hpp"
 #include "learn/swarm.hpp"
 #include "learn/trainer.hpp"
 
@@ -69,14 +70,9 @@ void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[
 void lay_home(LaneData& d, int agent, unsigned lanes, const I64& cell, double nest) {
   for (; lanes != 0; lanes &= lanes - 1) {
     const int l = __builtin_ctz(lanes);
-    // LoopFreePath::for_each: a loop-free path visits each cell at most once
-    const std::int64_t* exit = d.path_exit + d.path_base[agent][l];
-    std::int64_t c = d.start[agent];
-    for (int k = 0; k < d.field[l]->grid().cell_count(); ++k) {
-      d.field[l]->deposit(static_cast<int>(c), nest);
-      if (c == cell[l]) break;
-      c = exit[c];
-    }
+    PheromoneField& field = *d.field[l];
+    follow_last_exits(d.path_exit + d.path_base[agent][l], static_cast<std::size_t>(field.grid().cell_count()),
+                      d.start[agent], cell[l], [&](std::int64_t c) { field.deposit(static_cast<int>(c), nest); });
   }
 }
 

@@ -2,6 +2,7 @@
 // that the return trip of Phe-* walks home along the agent's own path without its detours
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <vector>
 
@@ -11,6 +12,20 @@ namespace swarmnav {
 // that starts at w_0 and goes from each of its cells to the cell the walk entered after its
 // last visit there, until w_T (Lawler's last-exit form). A step is then one store, with no
 // search and no branch; the path itself is read only on arrival.
+// a path kept as last exits, walked: f on each cell from `start` by exit[c] to `end` (a
+// loop-free path visits each of the `cells` cells at most once); LaneTrainer's lanes keep
+// their paths in this form too
+template <class Cell, class F>
+void follow_last_exits(const Cell* exit, std::size_t cells, Cell start, Cell end, F&& f) {
+  Cell c = start;
+  for (std::size_t k = 0; k < cells; ++k) {
+    f(c);
+    if (c == end) return;
+    c = exit[c];
+  }
+  throw std::logic_error("LoopFreePath: the exits do not lead to the current cell");  // not reachable
+}
+
 class LoopFreePath {
  public:
   explicit LoopFreePath(int cells) : exit_(cells, 0) {}
@@ -30,13 +45,7 @@ class LoopFreePath {
   // the path's cells in order, from the start to the current cell
   template <class F>
   void for_each(F&& f) const {
-    int c = start_;
-    for (std::size_t k = 0; k < exit_.size(); ++k) {
-      f(c);
-      if (c == last_) return;
-      c = exit_[c];
-    }
-    throw std::logic_error("LoopFreePath: the exits do not lead to the current cell");  // not reachable
+    follow_last_exits(exit_.data(), exit_.size(), start_, last_, f);
   }
   std::vector<int> cells() const {
     std::vector<int> out;
