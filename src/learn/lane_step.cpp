@@ -62,7 +62,10 @@ SWARMNAV_LANES I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
 }
 
 // GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
-// (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays
+// (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays.
+// Each obstacle waits on where the one before it went: that comparison comes last, and the
+// chain from it to the next position is kept short (the count of open moves from a table,
+// the move as a permute of the deltas, not a cascade of selects)
 SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
   const I64 sentinel = splat(static_cast<std::int64_t>(m.cells));
   for (int j = 0; j < m.movers; ++j) {
@@ -75,16 +78,18 @@ SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
       I64 free = (c[a] != sentinel) & (c[a] != d.goal);
       for (int i = 0; i < m.agents; ++i) free &= ~(d.searching[i] & (c[a] == d.cell[i]));
       for (int o = 0; o < m.movers; ++o)
-        if (o != j) free &= c[a] != d.mover[o];
+        if (o != j && o != j - 1) free &= c[a] != d.mover[o];
+      if (j > 0) free &= c[a] != d.mover[j - 1];
       open |= free & (1 << a);
     }
-    const I64 count = (open & 1) + ((open >> 1) & 1) + ((open >> 2) & 1) + ((open >> 3) & 1);
+    // nibble `open` of a table of the bit counts of 0..15
+    const I64 count = reinterpret_cast<I64>(splat(std::int64_t{0x4332322132212110}) >> reinterpret_cast<U64>(open * 4)) & 15;
     const I64 on = d.live & (count > 0);
     RngLanes& rng = d.mover_rng[j];
     U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
     const Below k = below(next(s), count);
     const I64 a = member(open, k.value);
-    const I64 to = select(a == 0, c[0], select(a == 1, c[1], select(a == 2, c[2], c[3])));
+    const I64 to = m.bit_boards ? from + delta_of(m, a) : select(a == 0, c[0], select(a == 1, c[1], select(a == 2, c[2], c[3])));
     const I64 commit = on & ~k.reject;
     d.mover[j] = select(commit, to, from);
     for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, s[w], rng.s[w]);
@@ -104,24 +109,31 @@ SWARMNAV_LANES Xy cell_xy(const LaneModel& m, I64 cell) {
 }
 
 // CohesionMeter::add: the mean pairwise Manhattan distance of the searching agents, on the
-// lanes where two or more search
-SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
+// lanes where two or more search (kAgents > 0: that many agents, the loops unrolled at
+// compile time; 0: the model's count)
+template <int kAgents>
+SWARMNAV_LANES void measure_cohesion_of(const LaneModel& m, LaneData& d) {
+  const int n = kAgents > 0 ? kAgents : m.agents;
   I64 x[kMaxAgents], y[kMaxAgents], searching = I64{}, distance = I64{};
-  for (int i = 0; i < m.agents; ++i) {
+  for (int i = 0; i < n; ++i) {
     const Xy at = cell_xy(m, d.cell[i]);
     x[i] = at.x;
     y[i] = at.y;
     searching += to_int(d.searching[i]);
   }
-  for (int i = 0; i < m.agents; ++i)
-    for (int j = i + 1; j < m.agents; ++j) {
-      const I64 dx = x[i] - x[j], dy = y[i] - y[j];
-      distance += d.searching[i] & d.searching[j] & (select(dx < 0, -dx, dx) + select(dy < 0, -dy, dy));
-    }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) distance += d.searching[i] & d.searching[j] & (magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
   const I64 counted = d.live & (searching >= 2);
   const F64 pairs = to_double(searching * (searching - 1) / 2);
   d.cohesion_sum = select(counted, d.cohesion_sum + to_double(distance) / pairs, d.cohesion_sum);
   d.cohesion_steps += to_int(counted);
+}
+SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
+  switch (m.agents) {
+    case 2: return measure_cohesion_of<2>(m, d);
+    case 4: return measure_cohesion_of<4>(m, d);
+    default: return measure_cohesion_of<0>(m, d);
+  }
 }
 
 // PheromoneField::belief(cell, action): the float sum of the levels of N_a, times its scale

@@ -112,6 +112,7 @@ SWARMNAV_LANES I64 member(I64 mask, I64 k) {
   const I64 word = select(at < 32, splat(detail::kMaskMemberBits[0]), splat(detail::kMaskMemberBits[1]));
   return reinterpret_cast<I64>(reinterpret_cast<U64>(word) >> reinterpret_cast<U64>((at & 31) * 2)) & 3;
 }
+SWARMNAV_LANES I64 magnitude(I64 v) { return reinterpret_cast<I64>(_mm512_abs_epi64(reinterpret_cast<__m512i>(v))); }
 SWARMNAV_LANES F64 to_double(I64 v) { return __builtin_convertvector(v, F64); }
 SWARMNAV_LANES I64 finite(F64 v) { return (v - v) == 0.0; }  // inf - inf and NaN are NaN
 
