@@ -55,7 +55,8 @@ swarmnav_test(experiment_tests
   experiment/hybrid_test.cpp
   experiment/physics_training_test.cpp
   experiment/report_test.cpp
-  experiment/sweep_test.cpp)
+  experiment/sweep_test.cpp
+  experiment/validation_test.cpp)
 swarmnav_test(cli_tests
   cli/cli_test.cpp
   cli/hostile_input_test.cpp

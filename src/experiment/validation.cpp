@@ -1,6 +1,9 @@
 #include "experiment/validation.hpp"
 
+#include <array>
 #include <cmath>
+#include <mutex>
+#include <span>
 
 #include "core/grid_env.hpp"
 #include "core/grid_model.hpp"
@@ -20,7 +23,33 @@ struct Rollout {
   physics::PhysicsStats stats;
   double sim_seconds = 0.0;
   std::vector<physics::TracePoint> trace;
+  // every decision of the drive: agent, the cell it read, the action it took, in order
+  std::vector<std::array<int, 3>> decisions;
+  int same_as = -1;  // the earlier rollout whose drive this one repeats, if any
 };
+
+// TablePolicy, writing down each decision it makes
+struct RecordingPolicy {
+  static constexpr bool independent_tables = TablePolicy::independent_tables;
+  TablePolicy policy;
+  std::vector<std::array<int, 3>>* decisions;
+  template <class Env>
+  void operator()(const Env& env, std::span<Action> actions) const {
+    policy(env, actions);
+    for (int i = 0; i < env.agent_count(); ++i)
+      if (env.searching(i)) decisions->push_back({i, env.cell(i), static_cast<int>(actions[i])});
+  }
+};
+
+// whether `tables` would make every decision of a drive: then, from the same start, the
+// robots go exactly as they went (the engine is deterministic, and noise-free robots draw
+// nothing), so the drive's outcome is theirs without driving again
+bool repeats(std::span<const QTable> tables, const std::vector<std::array<int, 3>>& decisions) {
+  for (const auto& [agent, cell, action] : decisions)
+    if (static_cast<int>(greedy_action(tables[agent].row(cell))) != action) return false;
+  return true;
+}
+bool noise_free(const RobotNoise& n) { return n.wheel_noise == 0.0 && n.wheel_slip == 0.0 && n.wheel_radius_error == 0.0; }
 }  // namespace
 
 void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
@@ -37,7 +66,7 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
 
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
                                     const ExperimentParams& params, int rollouts, int threads,
-                                    const StopFlag* stop) {
+                                    const StopFlag* stop, bool reuse_drives) {
   check_validation(world, world_source, params, rollouts, threads);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
@@ -46,8 +75,12 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   const AlgorithmDef& algo = *algos[0];
   const RunPlan& plan = params.plan;
 
-  // each rollout: train on the cell model (run k), then drive the greedy policy with robots
+  // each rollout: train on the cell model (run k), then drive the greedy policy with robots,
+  // unless its policy makes every decision of a drive already done (a converged case's
+  // policies often agree along their path: 480 rollouts of the thesis sweep are 368 drives)
   std::vector<Rollout> results(static_cast<std::size_t>(rollouts));
+  std::mutex done_lock;
+  std::vector<int> done;  // the rollouts driven so far
   parallel_for(results.size(), threads, [&](std::size_t k) {
     const auto run = static_cast<std::uint64_t>(k);
     GridEnv grid(model, plan.agents, plan.seed, run);
@@ -56,13 +89,24 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     trainer.train(grid, plan.attempts, plan.max_steps, log, 0, stop);
     Rollout& r = results[k];
     r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps);
+    if (reuse_drives && noise_free(plan.noise)) {
+      const std::lock_guard<std::mutex> hold(done_lock);
+      for (int j : done)
+        if (repeats(trainer.tables(), results[j].decisions)) {
+          r.same_as = j;
+          return;
+        }
+    }
     physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
     env.record_trace(true);
     env.set_stop(stop);
-    r.robots = greedy_walk(env, TablePolicy{trainer.tables()}, model.goal_cells.front(), plan.max_steps);
+    r.robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables()}, &r.decisions}, model.goal_cells.front(),
+                           plan.max_steps);
     r.stats = env.stats();
     r.sim_seconds = env.sim_time();
     r.trace = env.trace();
+    const std::lock_guard<std::mutex> hold(done_lock);
+    done.push_back(static_cast<int>(k));
   });
 
   // gathered in rollout order: the same bytes whatever the thread count
@@ -71,10 +115,12 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   report.rollouts = rollouts;
   double steps = 0.0, grid_steps = 0.0, position = 0.0, heading = 0.0;
   for (std::size_t k = 0; k < results.size(); ++k) {
-    const Rollout& r = results[k];
+    const Rollout& driven = results[k];
+    const Rollout& r = driven.same_as < 0 ? driven : results[static_cast<std::size_t>(driven.same_as)];
+    report.drives += driven.same_as < 0;
     report.successes += r.robots.arrived;
     steps += r.robots.length;
-    grid_steps += r.grid.length;
+    grid_steps += driven.grid.length;
     report.primitives += r.stats.primitives;
     report.collisions += r.stats.collisions;
     report.robot_contact_steps += r.stats.robot_contacts;

@@ -16,9 +16,11 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
                       int rollouts, int threads);
 
 // check_validation, then the rollouts
-// (with `stop` set the rollouts unwind with Interrupted)
+// (with `stop` set the rollouts unwind with Interrupted; with `reuse_drives` and robots
+// without noise, a rollout whose policy makes every decision of an earlier drive takes that
+// drive's outcome instead of driving again: the same report either way, tested)
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
                                     const ExperimentParams& params, int rollouts, int threads,
-                                    const StopFlag* stop = nullptr);
+                                    const StopFlag* stop = nullptr, bool reuse_drives = true);
 
 }  // namespace swarmnav

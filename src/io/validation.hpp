@@ -26,6 +26,7 @@ struct ValidationReport {
   double heading_error_mean = 0.0, heading_error_max = 0.0;    // degrees
   double sim_seconds = 0.0;
   std::vector<PoseRow> poses;
+  int drives = 0;  // rollouts actually driven (the rest repeated one's decisions); not written
 };
 
 std::string validation_json(const WorldDef& world, const ExperimentParams& params, const ValidationReport& r);

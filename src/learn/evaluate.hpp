@@ -19,6 +19,7 @@ struct GreedyWalk {
 
 // independent learners: each agent's greedy action in its own table
 struct TablePolicy {
+  static constexpr bool independent_tables = true;  // each agent plays its own table
   std::span<const QTable> tables;
   template <class Env>
   void operator()(const Env& env, std::span<Action> actions) const {
@@ -33,6 +34,13 @@ template <class Env>
 constexpr bool deterministic_steps() {
   if constexpr (requires { Env::deterministic_steps; }) return Env::deterministic_steps;
   else return true;
+}
+
+// whether a policy says it plays each agent's own table (with a static `independent_tables`)
+template <class Policy>
+constexpr bool plays_own_tables() {
+  if constexpr (requires { Policy::independent_tables; }) return Policy::independent_tables;
+  else return false;
 }
 
 // how long a greedy walk may run: with shared cells, independent tables and deterministic
@@ -51,7 +59,7 @@ GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_st
                        std::vector<std::vector<int>>* paths = nullptr) {
   const int n = env.agent_count();
   env.reset_frozen(goal_cell);
-  const int horizon = greedy_horizon(env, max_steps, std::is_same_v<Policy, TablePolicy>);
+  const int horizon = greedy_horizon(env, max_steps, plays_own_tables<Policy>());
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
   // recording: each agent's cells, from its start; only the agents that moved get a cell

@@ -65,19 +65,24 @@ SWARMNAV_LANES I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
 // (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays.
 // Each obstacle waits on where the one before it went: that comparison comes last, and the
 // chain from it to the next position is kept short (the count of open moves from a table,
-// the move as a permute of the deltas, not a cascade of selects)
-SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
+// the move as a permute of the deltas, not a cascade of selects). kMovers, kAgents > 0: that
+// many, every loop unrolled at compile time (a loop of two or three turns nested in the
+// candidates' costs more in branches than its work); 0: the model's counts
+template <int kMovers, int kAgents>
+SWARMNAV_LANES void move_obstacles_of(const LaneModel& m, LaneData& d) {
+  const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
   const I64 sentinel = splat(static_cast<std::int64_t>(m.cells));
-  for (int j = 0; j < m.movers; ++j) {
+  for (int j = 0; j < movers; ++j) {
     const I64 from = d.mover[j];
     const I64 moves = (from + static_cast<std::int64_t>(j) * m.cells) * 4;
     I64 c[4], open = I64{};
     const I64 region = m.bit_boards ? board_bits(m.mover_board[j], from) : I64{};
+#pragma GCC unroll 4
     for (int a = 0; a < 4; ++a) {
       c[a] = m.bit_boards ? select(((region >> a) & 1) != 0, from + m.delta[a], sentinel) : gather(m.mover_next.data(), moves + a);
       I64 free = (c[a] != sentinel) & (c[a] != d.goal);
-      for (int i = 0; i < m.agents; ++i) free &= ~(d.searching[i] & (c[a] == d.cell[i]));
-      for (int o = 0; o < m.movers; ++o)
+      for (int i = 0; i < agents; ++i) free &= ~(d.searching[i] & (c[a] == d.cell[i]));
+      for (int o = 0; o < movers; ++o)
         if (o != j && o != j - 1) free &= c[a] != d.mover[o];
       if (j > 0) free &= c[a] != d.mover[j - 1];
       open |= free & (1 << a);
@@ -95,6 +100,18 @@ SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
     for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, s[w], rng.s[w]);
     if (const unsigned redo = bits(on & k.reject)) [[unlikely]]
       redo_mover(d, j, redo, c, open);
+  }
+}
+SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
+  // the thesis's worlds: two or three obstacles moving, one, two or four agents
+  switch (m.movers * 16 + m.agents) {
+    case 2 * 16 + 1: return move_obstacles_of<2, 1>(m, d);
+    case 2 * 16 + 2: return move_obstacles_of<2, 2>(m, d);
+    case 2 * 16 + 4: return move_obstacles_of<2, 4>(m, d);
+    case 3 * 16 + 1: return move_obstacles_of<3, 1>(m, d);
+    case 3 * 16 + 2: return move_obstacles_of<3, 2>(m, d);
+    case 3 * 16 + 4: return move_obstacles_of<3, 4>(m, d);
+    default: return move_obstacles_of<0, 0>(m, d);
   }
 }
 

@@ -1,0 +1,51 @@
+#include "experiment/validation.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/grid_model.hpp"
+#include "io/world_json.hpp"
+
+using namespace swarmnav;
+
+namespace {
+// 3 x 3 around one obstacle: start (0, 0), goal (2, 2), two shortest routes (over the top
+// left or the bottom right), so that of four converged policies at least two share a route
+WorldDef ring() { return parse_world(R"({"name": "ring", "size": 3, "obstacles": [[1, 1]]})", "ring.json"); }
+
+ExperimentParams q_learning(int agents) {
+  ExperimentParams p;
+  p.plan.algo = "q";
+  p.plan.agents = agents;
+  p.plan.attempts = 300;
+  return p;
+}
+
+void expect_same_report(const WorldDef& w, const ExperimentParams& p, const ValidationReport& a,
+                        const ValidationReport& b) {
+  EXPECT_EQ(validation_json(w, p, a), validation_json(w, p, b));
+  EXPECT_EQ(poses_csv(a), poses_csv(b));
+}
+}  // namespace
+
+TEST(Validation, AnEarlierDriveRepeatedIsTakenNotDrivenAndTheReportIsTheSame) {
+  const WorldDef w = ring();
+  for (int agents : {1, 2}) {
+    const ExperimentParams p = q_learning(agents);
+    const ValidationReport reused = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, true);
+    const ValidationReport driven = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, false);
+    EXPECT_EQ(driven.drives, 4);
+    EXPECT_LE(reused.drives, 3) << agents << " agents: four policies over two routes, none repeated";
+    EXPECT_GE(reused.drives, 1);
+    expect_same_report(w, p, reused, driven);
+    // and with two threads (a rollout may then find an earlier one still driving)
+    expect_same_report(w, p, validate_on_robots(w, "ring.json", p, 4, 2, nullptr, true), driven);
+  }
+}
+
+TEST(Validation, RobotsWithNoiseAreDrivenEveryTime) {
+  const WorldDef w = ring();
+  ExperimentParams p = q_learning(1);
+  p.plan.noise.wheel_noise = 0.01;  // draws from each run's own stream: no drive repeats another
+  const ValidationReport r = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, true);
+  EXPECT_EQ(r.drives, 4);
+}
