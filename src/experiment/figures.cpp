@@ -62,15 +62,9 @@ std::string steps_text(const std::vector<const PathData*>& walks) {
   for (const PathData* p : walks) longest = std::max(longest, p->cells.size() - 1);
   return std::to_string(longest) + " steps";
 }
-}  // namespace
 
-std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
-  // every input read before anything is drawn
-  const std::vector<PathData> paths = read_paths_csv(dir + "/paths.csv");
-  const std::vector<CurveData> curves = read_curves_csv(dir + "/curves.csv");
-  const bool fields = fs::exists(dir + "/pheromone.csv");
-  const std::vector<FieldData> pheromone = fields ? read_pheromone_csv(dir + "/pheromone.csv") : std::vector<FieldData>{};
-
+// snapshot-<algo>.png of each algorithm's greedy paths
+std::vector<Figure> draw_snapshots(const WorldDef& world, const std::vector<PathData>& paths, const FigureOptions& options) {
   std::vector<Figure> out;
   // one GL context serves every snapshot of the run
   render::OsmesaContext gl(options.size, options.size);
@@ -86,6 +80,22 @@ std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, c
     out.push_back({"snapshot-" + algo + ".png",
                    render::encode_png(render::draw_picture(gl, render::snapshot_draw_list(world, snapshot_of(title, walks, options.size))))});
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Figure> path_snapshots(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
+  return draw_snapshots(world, read_paths_csv(dir + "/paths.csv"), options);
+}
+
+std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
+  // every input read before anything is drawn
+  const std::vector<PathData> paths = read_paths_csv(dir + "/paths.csv");
+  const std::vector<CurveData> curves = read_curves_csv(dir + "/curves.csv");
+  const bool fields = fs::exists(dir + "/pheromone.csv");
+  const std::vector<FieldData> pheromone = fields ? read_pheromone_csv(dir + "/pheromone.csv") : std::vector<FieldData>{};
+  std::vector<Figure> out = draw_snapshots(world, paths, options);
   out.push_back({"curves.png", render::encode_png(render::plot_curves(curves_plot(world, curves, options.size)))});
   // pheromone fields over the grid, obstacles black
   const Grid grid = world.grid();

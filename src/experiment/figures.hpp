@@ -28,6 +28,8 @@ struct FigureOptions {
 // for every algorithm, curves.png, pheromone-<algo>-<attempt>.png for every recorded field;
 // throws InputError naming a malformed file
 std::vector<Figure> run_figures(const WorldDef& world, const std::string& results_dir, const FigureOptions& options = {});
+// the snapshots alone (what a sweep's report shows of each job)
+std::vector<Figure> path_snapshots(const WorldDef& world, const std::string& results_dir, const FigureOptions& options = {});
 
 // a robot as the figures and the glTF export draw it: its model, and its drawing mesh when
 // the model names one that can be found (the built-in robot's bare name only in ./models)

@@ -172,11 +172,10 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     const std::string world_file = dir + "/worlds/" + j.world + ".json";
     if (!fs::exists(world_file)) continue;
     if (!worlds.count(j.world)) worlds.emplace(j.world, load_world(world_file));
-    for (Figure& f : run_figures(worlds.at(j.world), dir + "/jobs/" + j.id, FigureOptions{512}))
-      if (f.name.starts_with("snapshot-")) {
-        files.push_back({dir + "/snapshot-" + j.id + ".png", std::string(f.png.begin(), f.png.end())});
-        snapshots.insert(j.id);
-      }
+    for (Figure& f : path_snapshots(worlds.at(j.world), dir + "/jobs/" + j.id, FigureOptions{512})) {
+      files.push_back({dir + "/snapshot-" + j.id + ".png", std::string(f.png.begin(), f.png.end())});
+      snapshots.insert(j.id);
+    }
   }
   const std::string name = fs::path(dir).filename().string();
   std::string md = report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots);

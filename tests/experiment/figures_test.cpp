@@ -45,6 +45,10 @@ TEST(Figures, ARunDirectoryGivesSnapshotsCurvesAndPheromoneMaps) {
   // same files, same bytes
   const std::vector<Figure> b = run_figures(w, dir.string(), small);
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].png, b[k].png) << a[k].name;
+  // the snapshots alone (a sweep report's) are the same two files
+  const std::vector<Figure> snapshots = path_snapshots(w, dir.string(), small);
+  ASSERT_EQ(names_of(snapshots), (std::vector<std::string>{"snapshot-q.png", "snapshot-phe-q.png"}));
+  for (std::size_t k = 0; k < snapshots.size(); ++k) EXPECT_EQ(snapshots[k].png, a[k].png) << a[k].name;
   // a damaged paths.csv is named, nothing drawn
   std::ofstream(dir / "paths.csv") << "algorithm,agent,step,x,y\nq,1,0,0,0\nq,1,5,0,0\n";
   try {
