@@ -184,6 +184,7 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     for (const std::string& f : study_plots) md += "![" + f + "](" + f + ")\n";
   }
   files.push_back({dir + "/REPORT.md", md});
+  prepare_output_dir(dir, "DIR");  // a killed report's temporaries go
   write_files_atomic(files);
   std::vector<std::string> written;
   for (const FileContent& f : files) written.push_back(f.path);

@@ -62,7 +62,7 @@ void claim_dir(const SweepSpec& spec, const std::string& dir, const std::string&
   std::vector<FileContent> worlds;
   for (std::size_t i = 0; i < spec.worlds.size(); ++i)
     worlds.push_back({dir + "/worlds/" + spec.worlds[i].name + ".json", json_read::read_text(spec.world_paths[i])});
-  fs::create_directories(fs::path(dir) / "worlds");
+  prepare_output_dir(dir + "/worlds", flag);
   write_files_atomic(worlds);
   write_file_atomic(record, spec.canonical);
 }

@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -21,10 +23,21 @@ namespace {
 
 namespace {
 
+// a temporary is its target's name, this tag, and mkstemp's six letters or digits
+constexpr std::string_view kTemporaryTag = ".tmp-";
+
+bool is_temporary_name(std::string_view name) {
+  const std::size_t tag = name.rfind(kTemporaryTag);
+  if (tag == std::string_view::npos || tag == 0 || name.size() != tag + kTemporaryTag.size() + 6) return false;
+  const std::string_view letters = name.substr(tag + kTemporaryTag.size());
+  return std::all_of(letters.begin(), letters.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
+}
+
 // writes content to a fresh temporary beside `path` and returns its name
 std::string stage(const std::string& path, std::string_view content) {
   // the temporary lives in the same directory, so rename() stays on one file system
-  std::string tmp = path + ".tmp-XXXXXX";
+  std::string tmp = path;
+  tmp.append(kTemporaryTag).append("XXXXXX");
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) fail(path, "cannot create a temporary file");
   std::size_t done = 0;
@@ -91,6 +104,10 @@ void prepare_output_dir(const std::string& dir, const std::string& flag, const s
     if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
       throw InputError(flag, "", "'" + target.string() + "' exists and is not a regular file");
   }
+  // a writer killed between staging and rename (SIGKILL cannot be caught) left its
+  // temporaries: they were never results, and a resumed run must not carry them
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_regular_file(ec) && is_temporary_name(entry.path().filename().string())) fs::remove(entry.path(), ec);
 }
 
 }  // namespace swarmnav

@@ -20,7 +20,8 @@ struct FileContent {
 void write_files_atomic(const std::vector<FileContent>& files);
 
 // creates `dir` and its parents; throws InputError naming `flag` if it is a file, is
-// unwritable, or holds one of `names` as something other than a regular file
+// unwritable, or holds one of `names` as something other than a regular file; removes the
+// temporaries (NAME.tmp-XXXXXX) that a killed writer left in `dir` (one writer per folder)
 void prepare_output_dir(const std::string& dir, const std::string& flag, const std::vector<std::string>& names = {});
 
 }  // namespace swarmnav

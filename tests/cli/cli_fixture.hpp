@@ -87,6 +87,19 @@ inline std::map<std::string, std::string> result_bytes(const fs::path& dir) {
   return out;
 }
 
+// two such listings equal, or the paths that tell them apart (not megabytes of contents)
+using ResultBytes = std::map<std::string, std::string>;
+inline ::testing::AssertionResult same_bytes(const ResultBytes& got, const ResultBytes& want) {
+  std::string diff;
+  for (const auto& [path, bytes] : got)
+    if (!want.count(path)) diff += " extra " + path + ";";
+    else if (want.at(path) != bytes) diff += " differs " + path + ";";
+  for (const auto& [path, bytes] : want)
+    if (!got.count(path)) diff += " missing " + path + ";";
+  if (diff.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "results not the same:" << diff;
+}
+
 // every test gets a fresh directory under /tmp, and the binary runs with it as cwd
 class Cli : public ::testing::Test {
  protected:

@@ -1,6 +1,7 @@
 // swarmnav sweep end to end: every job's files, resume after kills, a changed spec refused,
 // progress lines on a pipe
 #include <csignal>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -45,7 +46,7 @@ TEST_F(Sweep, RunsEveryJobAndWritesProgressOnAPipe) {
   const Outcome again = run("sweep " + quoted(spec().string()) + " --out " + quoted(out.string()));
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_THAT(again.out, HasSubstr("(0 run now, 12 finished before)"));
-  EXPECT_EQ(result_bytes(out), before);
+  EXPECT_TRUE(same_bytes(result_bytes(out), before));
 }
 
 TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
@@ -70,7 +71,26 @@ TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
   // no staging folder left, and the same bytes as the sweep that ran through (timing aside)
   for (const auto& e : fs::directory_iterator(broken / "jobs"))
     EXPECT_FALSE(e.path().filename().string().starts_with(".staging-")) << e.path();
-  EXPECT_EQ(result_bytes(broken), result_bytes(whole));
+  EXPECT_TRUE(same_bytes(result_bytes(broken), result_bytes(whole)));
+}
+
+TEST_F(Sweep, AStartKilledWhileWritingLeavesNoTemporaryInTheResults) {
+  // SIGKILL between a file's staging and its rename (the kill test above lands there only
+  // now and then): the sweep's record and a world staged, nothing renamed yet
+  const fs::path file = spec(2), whole = dir_ / "whole", broken = dir_ / "broken";
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --quiet --out " + quoted(whole.string())).status, 0);
+  fs::create_directories(broken / "worlds");
+  std::ofstream(broken / "sweep.json.tmp-Xy12Z9") << "{";
+  std::ofstream(broken / "worlds" / "case-1a.json.tmp-Qw34Er") << "{";
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --quiet --out " + quoted(broken.string())).status, 0);
+  EXPECT_TRUE(same_bytes(result_bytes(broken), result_bytes(whole)));
+  // the same for a killed report
+  std::ofstream(broken / "REPORT.md.tmp-Ab12Cd") << "#";
+  const fs::path claims = put("claims.json", R"({"claims": [{"id": "a", "text": "t", "worlds": ["case-1a"], "agents": [1],
+      "algorithms": ["q"], "metric": "converged_length", "test": "at_most", "threshold": 18.0}]})");
+  ASSERT_EQ(run("report " + quoted(broken.string()) + " --claims " + quoted(claims.string())).status, 0);
+  EXPECT_FALSE(fs::exists(broken / "REPORT.md.tmp-Ab12Cd"));
+  EXPECT_TRUE(fs::is_regular_file(broken / "REPORT.md"));
 }
 
 TEST_F(Sweep, TheRunsOfOneJobSpreadOverThreadsWithTheSameBytes) {
@@ -83,7 +103,7 @@ TEST_F(Sweep, TheRunsOfOneJobSpreadOverThreadsWithTheSameBytes) {
   const fs::path serial = dir_ / "serial", spread = dir_ / "spread";
   ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 1 --quiet --out " + quoted(serial.string())).status, 0);
   ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 3 --quiet --out " + quoted(spread.string())).status, 0);
-  EXPECT_EQ(result_bytes(spread), result_bytes(serial));
+  EXPECT_TRUE(same_bytes(result_bytes(spread), result_bytes(serial)));
   const json timing = json::parse(read_file(spread / "jobs" / "case-3a-2a-phe-sarsa" / "timing.json"));
   EXPECT_EQ(timing["threads"], 3);
 }
@@ -96,7 +116,7 @@ TEST_F(Sweep, AChangedSpecIsRefusedAndBadSpecsAreNamed) {
   const Outcome o = run("sweep " + quoted(spec(3).string()) + " --out " + quoted(out.string()));
   EXPECT_EQ(o.status, 2);
   EXPECT_THAT(o.err, HasSubstr("holds the results of a different sweep"));
-  EXPECT_EQ(result_bytes(out), before);
+  EXPECT_TRUE(same_bytes(result_bytes(out), before));
   // bad specs name the file and the field
   const fs::path bad = put("bad.json", R"({"name": "b", "worlds": [")" + world("case-1a") +
                                             R"("], "agents": [1], "algorithms": {"1": ["q"]}, "parameters": {"runs": 0}})");

@@ -60,7 +60,7 @@ TEST_F(MpiSweep, TwoAndThreeRanksWriteTheThreadPoolsBytes) {
     const fs::path out = dir_ / ("ranks-" + std::to_string(ranks));
     const Outcome o = shell(mpirun(ranks, file, out));
     ASSERT_EQ(o.status, 0) << o.err;
-    EXPECT_EQ(result_bytes(out), result_bytes(pool));
+    EXPECT_TRUE(same_bytes(result_bytes(out), result_bytes(pool)));
     // the closing line, on rank 0 alone, counts every rank's jobs: each ran at least one
     EXPECT_EQ(std::count(o.out.begin(), o.out.end(), '\n'), 1) << o.out;
     const std::vector<int> jobs = jobs_per_rank(o.out);
@@ -97,7 +97,7 @@ TEST_F(MpiSweep, AKilledRankLosesOnlyItsJobAndTheSweepResumes) {
   EXPECT_THAT(again.out, HasSubstr(std::to_string(finished) + " finished before"));
   for (const auto& e : fs::directory_iterator(out / "jobs"))
     EXPECT_FALSE(e.path().filename().string().starts_with(".staging-")) << e.path();
-  EXPECT_EQ(result_bytes(out), result_bytes(pool));
+  EXPECT_TRUE(same_bytes(result_bytes(out), result_bytes(pool)));
 }
 
 TEST_F(MpiSweep, BadInputIsOneLineFromRankZero) {
