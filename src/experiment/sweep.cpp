@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -104,7 +105,9 @@ bool run_unit(PendingJob& job, std::size_t k, const StopFlag* stop) {
 
 // the job's files, staged whole and then renamed into place: a job exists complete or not
 // at all; a stop abandons it where it is (the next start runs it again); false if it did
-bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int threads, const StopFlag* stop) {
+// (`drives`: the twin's drives so far in the job's world with its agent count, or null)
+bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int threads, const StopFlag* stop,
+               DriveCache* drives) {
   const fs::path staging = root / (".staging-" + job.def.id);
   try {
     const double wall = std::chrono::duration<double>(Clock::now() - job.start).count();
@@ -116,7 +119,7 @@ bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int
     if (has_twin(spec, job.def)) {
       const WorldDef& world = spec.worlds[job.def.world];
       const ValidationReport twin =
-          validate_on_robots(world, spec.world_files[job.def.world], job.params, spec.twin_rollouts, 1, stop);
+          validate_on_robots(world, spec.world_files[job.def.world], job.params, spec.twin_rollouts, 1, stop, true, drives);
       write_validation(staging.string(), world, job.params, twin);
     }
   } catch (const Interrupted&) {
@@ -172,7 +175,7 @@ bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string
   parallel_for(pending.plan.units(), used, [&](std::size_t k) {
     if (run_unit(pending, k, stop)) last = true;
   });
-  return last && write_job(spec, pending, fs::path(dir) / "jobs", used, stop);
+  return last && write_job(spec, pending, fs::path(dir) / "jobs", used, stop, nullptr);
 }
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
@@ -194,12 +197,22 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
     threads = std::min(threads, pending.back()->plan.max_threads(threads));
     for (std::size_t u = 0; u < pending.back()->plan.units(); ++u) units.emplace_back(pending.size() - 1, u);
   }
+  // the twin's drives, shared by the jobs of a world and agent count (they differ only in the
+  // learner: the robot, seed and step cap are the sweep's; studies have no twin)
+  std::map<std::pair<int, int>, DriveCache> drives;
+  for (const auto& job : pending)
+    if (has_twin(spec, job->def)) drives.try_emplace({job->def.world, job->def.agents});
+  const auto drives_of = [&](const SweepJob& job) {
+    const auto at = drives.find({job.world, job.agents});
+    return at == drives.end() ? nullptr : &at->second;
+  };
   std::mutex lock;
   SweepProgress progress{outcome.skipped, outcome.total, outcome.skipped, ""};
   // a unit's results do not depend on the thread that runs it, so the sweep's do not either
   parallel_for(units.size(), threads, [&](std::size_t t) {
     PendingJob& job = *pending[units[t].first];
-    if (!run_unit(job, units[t].second, options.stop) || !write_job(spec, job, root, threads, options.stop)) return;
+    if (!run_unit(job, units[t].second, options.stop) || !write_job(spec, job, root, threads, options.stop, drives_of(job.def)))
+      return;
     const std::lock_guard<std::mutex> guard(lock);
     ++outcome.ran;
     ++progress.done;

@@ -17,15 +17,42 @@
 
 namespace swarmnav {
 
-namespace {
-struct Rollout {
-  GreedyWalk grid, robots;
+struct DriveCache::Drive {
+  GreedyWalk robots;
   physics::PhysicsStats stats;
   double sim_seconds = 0.0;
   std::vector<physics::TracePoint> trace;
   // every decision of the drive: agent, the cell it read, the action it took, in order
   std::vector<std::array<int, 3>> decisions;
-  int same_as = -1;  // the earlier rollout whose drive this one repeats, if any
+};
+
+DriveCache::DriveCache() = default;
+DriveCache::~DriveCache() = default;
+
+std::shared_ptr<const DriveCache::Drive> DriveCache::find(std::span<const QTable> tables) const {
+  const std::lock_guard<std::mutex> hold(lock_);
+  for (const auto& drive : drives_) {
+    bool same = true;
+    for (const auto& [agent, cell, action] : drive->decisions)
+      if (static_cast<int>(greedy_action(tables[agent].row(cell))) != action) {
+        same = false;
+        break;
+      }
+    if (same) return drive;
+  }
+  return nullptr;
+}
+
+void DriveCache::add(std::shared_ptr<const Drive> drive) {
+  const std::lock_guard<std::mutex> hold(lock_);
+  drives_.push_back(std::move(drive));
+}
+
+namespace {
+struct Rollout {
+  GreedyWalk grid;
+  std::shared_ptr<const DriveCache::Drive> drive;  // its own, or the earlier one it repeats
+  bool drove = false;
 };
 
 // TablePolicy, writing down each decision it makes
@@ -41,14 +68,6 @@ struct RecordingPolicy {
   }
 };
 
-// whether `tables` would make every decision of a drive: then, from the same start, the
-// robots go exactly as they went (the engine is deterministic, and noise-free robots draw
-// nothing), so the drive's outcome is theirs without driving again
-bool repeats(std::span<const QTable> tables, const std::vector<std::array<int, 3>>& decisions) {
-  for (const auto& [agent, cell, action] : decisions)
-    if (static_cast<int>(greedy_action(tables[agent].row(cell))) != action) return false;
-  return true;
-}
 bool noise_free(const RobotNoise& n) { return n.wheel_noise == 0.0 && n.wheel_slip == 0.0 && n.wheel_radius_error == 0.0; }
 }  // namespace
 
@@ -66,7 +85,7 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
 
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
                                     const ExperimentParams& params, int rollouts, int threads,
-                                    const StopFlag* stop, bool reuse_drives) {
+                                    const StopFlag* stop, bool reuse_drives, DriveCache* drives) {
   check_validation(world, world_source, params, rollouts, threads);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
@@ -74,13 +93,14 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   const RobotDef robot = robot_for(params.plan.robot);
   const AlgorithmDef& algo = *algos[0];
   const RunPlan& plan = params.plan;
+  DriveCache own;
+  DriveCache& cache = drives ? *drives : own;
+  const bool reuse = reuse_drives && noise_free(plan.noise);
 
   // each rollout: train on the cell model (run k), then drive the greedy policy with robots,
   // unless its policy makes every decision of a drive already done (a converged case's
-  // policies often agree along their path: 480 rollouts of the thesis sweep are 368 drives)
+  // policies often agree along their path: 480 rollouts of the thesis sweep are 333 drives)
   std::vector<Rollout> results(static_cast<std::size_t>(rollouts));
-  std::mutex done_lock;
-  std::vector<int> done;  // the rollouts driven so far
   parallel_for(results.size(), threads, [&](std::size_t k) {
     const auto run = static_cast<std::uint64_t>(k);
     GridEnv grid(model, plan.agents, plan.seed, run);
@@ -89,24 +109,19 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     trainer.train(grid, plan.attempts, plan.max_steps, log, 0, stop);
     Rollout& r = results[k];
     r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps);
-    if (reuse_drives && noise_free(plan.noise)) {
-      const std::lock_guard<std::mutex> hold(done_lock);
-      for (int j : done)
-        if (repeats(trainer.tables(), results[j].decisions)) {
-          r.same_as = j;
-          return;
-        }
-    }
+    if (reuse && (r.drive = cache.find(trainer.tables()))) return;
     physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
     env.record_trace(true);
     env.set_stop(stop);
-    r.robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables()}, &r.decisions}, model.goal_cells.front(),
-                           plan.max_steps);
-    r.stats = env.stats();
-    r.sim_seconds = env.sim_time();
-    r.trace = env.trace();
-    const std::lock_guard<std::mutex> hold(done_lock);
-    done.push_back(static_cast<int>(k));
+    auto drive = std::make_shared<DriveCache::Drive>();
+    drive->robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables()}, &drive->decisions},
+                                model.goal_cells.front(), plan.max_steps);
+    drive->stats = env.stats();
+    drive->sim_seconds = env.sim_time();
+    drive->trace = env.trace();
+    r.drive = drive;
+    r.drove = true;
+    if (reuse) cache.add(std::move(drive));
   });
 
   // gathered in rollout order: the same bytes whatever the thread count
@@ -115,12 +130,11 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   report.rollouts = rollouts;
   double steps = 0.0, grid_steps = 0.0, position = 0.0, heading = 0.0;
   for (std::size_t k = 0; k < results.size(); ++k) {
-    const Rollout& driven = results[k];
-    const Rollout& r = driven.same_as < 0 ? driven : results[static_cast<std::size_t>(driven.same_as)];
-    report.drives += driven.same_as < 0;
+    const DriveCache::Drive& r = *results[k].drive;
+    report.drives += results[k].drove;
     report.successes += r.robots.arrived;
     steps += r.robots.length;
-    grid_steps += driven.grid.length;
+    grid_steps += results[k].grid.length;
     report.primitives += r.stats.primitives;
     report.collisions += r.stats.collisions;
     report.robot_contact_steps += r.stats.robot_contacts;

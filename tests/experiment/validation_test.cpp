@@ -49,3 +49,19 @@ TEST(Validation, RobotsWithNoiseAreDrivenEveryTime) {
   const ValidationReport r = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, true);
   EXPECT_EQ(r.drives, 4);
 }
+
+TEST(Validation, ACacheSharedByTwoLearnersReusesTheFirstOnesDrivesWithTheSameReports) {
+  // Q-learning and SARSA converge to the same two routes: SARSA's rollouts find Q's drives
+  const WorldDef w = ring();
+  const ExperimentParams q = q_learning(1);
+  ExperimentParams sarsa = q;
+  sarsa.plan.algo = "sarsa";
+  const ValidationReport alone = validate_on_robots(w, "ring.json", sarsa, 4, 1, nullptr, false);
+  DriveCache shared;
+  const ValidationReport first = validate_on_robots(w, "ring.json", q, 4, 2, nullptr, true, &shared);
+  const ValidationReport second = validate_on_robots(w, "ring.json", sarsa, 4, 2, nullptr, true, &shared);
+  EXPECT_GE(first.drives, 1);
+  EXPECT_EQ(second.drives, 0) << "every route SARSA takes, Q drove first";
+  expect_same_report(w, sarsa, second, alone);
+  expect_same_report(w, q, first, validate_on_robots(w, "ring.json", q, 4, 1, nullptr, false));
+}
