@@ -10,7 +10,7 @@ namespace swarmnav::cli {
 namespace {
 struct ReportOptions {
   std::string dir;
-  std::string claims = "experiments/claims.json";
+  std::string claims;  // empty: the thesis's, built in
   bool quiet = false;
 };
 
@@ -25,7 +25,7 @@ void add_report(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("report", "write DIR/REPORT.md for a sweep: tables, curves, the thesis's claims");
   auto o = std::make_shared<ReportOptions>();
   cmd->add_option("dir", o->dir, "a sweep's output directory")->required();
-  cmd->add_option("--claims", o->claims, "the claims to evaluate (default experiments/claims.json)");
+  cmd->add_option("--claims", o->claims, "the claims to evaluate (default: the thesis's, experiments/claims.json as built)");
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->callback([&action, o] { action = [o] { return report(*o); }; });
 }

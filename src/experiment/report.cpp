@@ -107,7 +107,8 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
 std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path) {
   // every input read first: the jobs, the claims
   const std::vector<JobSummary> jobs = read_job_summaries(dir + "/jobs");
-  const std::vector<Claim> claims = load_claims(claims_path);
+  const std::vector<Claim> claims = claims_path.empty() ? parse_claims(embedded_thesis_claims(), "experiments/claims.json (built in)")
+                                                       : load_claims(claims_path);
   std::vector<FileContent> files;
   for (const auto& [world, agents] : groups_of(jobs)) {
     render::PlotDef plot;

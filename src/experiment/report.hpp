@@ -30,7 +30,8 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
 
 // reads DIR/jobs/*, draws DIR/curves-<world>-<agents>a.png for every case and agent count
 // and DIR/snapshot-<job>.png for every job whose world is in DIR/worlds/, and writes
-// DIR/REPORT.md (all atomically); returns the files written
-std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path);
+// DIR/REPORT.md (all atomically), with the claims of `claims_path` (empty: the thesis's,
+// built in); returns the files written
+std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path = {});
 
 }  // namespace swarmnav

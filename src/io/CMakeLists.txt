@@ -1,9 +1,10 @@
 # io: JSON <-> worlds and experiment specs (errors name the field), result files, atomic writes
 file(READ ${SWARMNAV_WORLDS_DIR}/case-1a.json SWARMNAV_DEFAULT_WORLD)
 file(READ ${PROJECT_SOURCE_DIR}/models/turtlebot3-burger.json SWARMNAV_DEFAULT_ROBOT)
+file(READ ${PROJECT_SOURCE_DIR}/experiments/claims.json SWARMNAV_THESIS_CLAIMS)
 configure_file(embedded_world.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARMNAV_WORLDS_DIR}/case-1a.json
-  ${PROJECT_SOURCE_DIR}/models/turtlebot3-burger.json)
+  ${PROJECT_SOURCE_DIR}/models/turtlebot3-burger.json ${PROJECT_SOURCE_DIR}/experiments/claims.json)
 
 add_library(swarmnav_io
   atomic_file.cpp

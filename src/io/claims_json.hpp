@@ -28,5 +28,7 @@ struct Claim {
 // `{"claims": [...]}`; throws InputError naming the file and the field
 std::vector<Claim> parse_claims(std::string_view text, const std::string& source);
 std::vector<Claim> load_claims(const std::string& path);
+// experiments/claims.json as the binary was built (the thesis's claims): report's default
+std::string_view embedded_thesis_claims();
 
 }  // namespace swarmnav

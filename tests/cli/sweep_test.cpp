@@ -93,6 +93,19 @@ TEST_F(Sweep, AStartKilledWhileWritingLeavesNoTemporaryInTheResults) {
   EXPECT_TRUE(fs::is_regular_file(broken / "REPORT.md"));
 }
 
+TEST_F(Sweep, ReportWithoutClaimsFileEvaluatesTheThesisClaimsBuiltIn) {
+  // run far from the repository: the thesis's claims come with the binary, one row each
+  const fs::path out = dir_ / "r";
+  ASSERT_EQ(run("sweep " + quoted(spec(2).string()) + " --quiet --out " + quoted(out.string())).status, 0);
+  const Outcome o = run("report " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const json thesis = json::parse(read_file(fs::path(SWARMNAV_WORLDS_DIR) / ".." / "experiments" / "claims.json"));
+  const std::string md = read_file(out / "REPORT.md");
+  ASSERT_GT(thesis["claims"].size(), 30u);
+  for (const json& c : thesis["claims"])
+    EXPECT_NE(md.find("| " + c["text"].get<std::string>() + " |"), std::string::npos) << c["id"];
+}
+
 TEST_F(Sweep, TheRunsOfOneJobSpreadOverThreadsWithTheSameBytes) {
   // one job and three threads: the pool takes the job's runs, not the job, and the logs
   // land in run order whichever thread ran them
