@@ -29,17 +29,19 @@ struct DriveCache::Drive {
 DriveCache::DriveCache() = default;
 DriveCache::~DriveCache() = default;
 
+namespace {
+// whether `tables` make every decision of a drive
+bool repeats(std::span<const QTable> tables, const DriveCache::Drive& drive) {
+  for (const auto& [agent, cell, action] : drive.decisions)
+    if (static_cast<int>(greedy_action(tables[agent].row(cell))) != action) return false;
+  return true;
+}
+}  // namespace
+
 std::shared_ptr<const DriveCache::Drive> DriveCache::find(std::span<const QTable> tables) const {
   const std::lock_guard<std::mutex> hold(lock_);
-  for (const auto& drive : drives_) {
-    bool same = true;
-    for (const auto& [agent, cell, action] : drive->decisions)
-      if (static_cast<int>(greedy_action(tables[agent].row(cell))) != action) {
-        same = false;
-        break;
-      }
-    if (same) return drive;
-  }
+  for (const auto& drive : drives_)
+    if (repeats(tables, *drive)) return drive;
   return nullptr;
 }
 
