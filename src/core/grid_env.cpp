@@ -92,6 +92,7 @@ void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<Ag
     const int to = target(from, actions[i]);
     o.cell = from;
     o.reward = to == kNoCell ? m.rewards.collision : m.rewards.step;
+    o.collided = to == kNoCell;
     if (to == kNoCell || (occupancy_[to] & kAgents) != 0) continue;
     --occupancy_[from];
     ++occupancy_[to];

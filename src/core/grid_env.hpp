@@ -18,6 +18,7 @@ struct AgentStep {
   int cell = 0;          // its state: the cell it is in
   double reward = 0.0;
   bool arrived = false;  // it entered the goal on this step
+  bool collided = false; // it hit a wall or an obstacle (the collision reward), whatever the rewards' values
 };
 
 class GridEnv {
@@ -126,6 +127,7 @@ inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> 
       ++occupancy_[now];
       cells_[i] = o.cell = now;
       o.reward = reward[refused];
+      o.collided = refused;
       if (to == goal_of_[i]) arrive(i, o);
     }
   }

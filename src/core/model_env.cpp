@@ -35,6 +35,8 @@ void ModelEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
     s.cell = cells_[i] = o.cell;
     s.reward = o.reward;
     s.arrived = o.cell == shadow_.goal_of(i);
+    // a transition file records an outcome by its cell and reward: a collision is its reward
+    s.collided = o.reward == shadow_.model().rewards.collision;
     arrived_[i] = s.arrived ? 1 : 0;
   }
   shadow_.place_agents(cells_, arrived_);

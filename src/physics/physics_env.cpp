@@ -145,7 +145,8 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
     o.cell = cells[i];
     arrived[i] = !hit[i] && cells[i] == shadow_.goal_of(i);
     o.arrived = arrived[i] != 0;
-    o.reward = hit[i] ? model_->rewards.collision : o.arrived ? model_->rewards.goal : model_->rewards.step;
+    o.collided = hit[i] != 0;
+    o.reward = o.collided ? model_->rewards.collision : o.arrived ? model_->rewards.goal : model_->rewards.step;
   }
   shadow_.place_agents(cells, arrived);
   shadow_.advance_world();

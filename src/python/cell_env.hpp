@@ -71,7 +71,7 @@ class CellEnv {
   int goal() const;
   int max_steps() const { return in_.params.plan.max_steps; }
   const AgentStep& outcome(int agent) const { return outcome_[agent]; }
-  bool collided(int agent) const { return outcome_[agent].reward == model_.rewards.collision; }
+  bool collided(int agent) const { return outcome_[agent].collided; }
   const WorldDef& world() const { return in_.world; }
   const std::string& world_source() const { return in_.source; }
   bool physical() const { return physical_; }

@@ -56,6 +56,32 @@ TEST(GridEnv, RewardsForStepWallObstacleAndGoal) {
   EXPECT_EQ(env.steps(), 8);
 }
 
+// a collision is what happened, not its price: with a collision that costs what a step costs,
+// only the refused moves are flagged (a wall, a fixed obstacle; with blocking agents, not a
+// move refused for another agent's cell)
+TEST(GridEnv, CollisionsAreFlaggedWhateverTheirReward) {
+  WorldDef w = small_world();
+  w.rewards.collision = w.rewards.step;
+  const GridModel m = GridModel::build(w);
+  GridEnv env(m, 1, 1, 0);
+  env.reset();
+  std::vector<bool> flagged;
+  for (Action a : {Action::left, Action::right, Action::up, Action::down, Action::down})
+    flagged.push_back(step1(env, a).collided);
+  // left: the wall; right: the obstacle at (1, 0); up: free; down: back; down: the wall
+  EXPECT_EQ(flagged, (std::vector<bool>{true, true, false, false, true}));
+
+  w = default_world(5);
+  w.agents_block = true;
+  const GridModel b = GridModel::build(w);
+  GridEnv blocking(b, 2, 1, 0);
+  blocking.reset();  // agents at (0, 0) and (0, 1)
+  std::vector<AgentStep> out(2);
+  blocking.step(std::vector<Action>{Action::up, Action::left}, out);  // into agent 1; agent 1 into the wall
+  EXPECT_FALSE(out[0].collided);
+  EXPECT_TRUE(out[1].collided);
+}
+
 TEST(GridEnv, EveryWallOfTheBorderRefusesTheMove) {
   const GridModel m = GridModel::build(default_world(3));
   for (int i = 0; i < m.state_count(); ++i) {

@@ -1,5 +1,7 @@
 """The single-agent, Gymnasium-style env (src/python/swarmnav/env.py)."""
 
+import json
+import pathlib
 import random
 
 import numpy as np
@@ -38,6 +40,17 @@ def test_a_wall_costs_100_and_the_agent_stays(case_1a):
     env.reset(seed=0)
     obs, reward, terminated, truncated, info = env.step(1)  # down from (0, 0): the wall
     assert (obs, reward, terminated, truncated, info["collision"]) == (0, -100.0, False, False, True)
+
+
+def test_a_collision_is_flagged_even_when_it_costs_what_a_step_costs(tmp_path):
+    world = json.loads(pathlib.Path(world_file("case-1a")).read_text())
+    world["rewards"] = {"goal": 100.0, "collision": -1.0, "step": -1.0}
+    path = tmp_path / "cheap-walls.json"
+    path.write_text(json.dumps(world))
+    env = swarmnav.make(str(path))
+    env.reset(seed=0)
+    seen = [(r[1], r[4]["collision"]) for r in (env.step(a) for a in (0, 2, 1))]  # up, left (wall), down
+    assert seen == [(-1.0, False), (-1.0, True), (-1.0, False)]
 
 
 def test_the_step_cap_truncates_and_a_finished_episode_refuses_steps(case_1a):
