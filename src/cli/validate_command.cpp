@@ -9,6 +9,7 @@
 #include "io/robot_json.hpp"
 #include "experiment/validation.hpp"
 #include "io/atomic_file.hpp"
+#include "io/results.hpp"
 
 namespace swarmnav::cli {
 
@@ -27,6 +28,7 @@ int validate(const ValidateOptions& o) {
   const ExperimentParams& params = in.set.params;
   check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
   prepare_output_dir(dir, "--out", kValidationFiles);
+  refuse_another_run(dir, "--out", in.world, in.source, params);
   if (o.render) prepare_output_dir(dir + "/renders", "--out");
   const SignalStop stop;
   ValidationReport r;

@@ -170,34 +170,50 @@ void write_results(const std::string& dir, const ResultsDoc& doc) {
   if (!fields) std::remove((dir + "/pheromone.csv").c_str());
 }
 
-void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
-                        const std::string& world_source, const ExperimentParams& params) {
-  const std::string path = dir + "/summary.json";
+namespace {
+
+// InputError when the record `name` in `dir` (summary.json of run, validation.json of
+// validate) is not one of ours or is of another world or other parameters
+void refuse_another_record(const std::string& dir, const std::string& name, const std::string& what,
+                           const std::string& flag, const WorldDef& world, const std::string& world_source,
+                           const ExperimentParams& params) {
+  const std::string path = dir + "/" + name;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return;
   const std::string hint = "; remove it or choose another " + flag;
+  const InputError alien(flag, "", "'" + path + "' is not a swarmnav " + what + hint);
   nlohmann::json old;
   try {
     old = json_read::parse(json_read::read_text(path), path);
   } catch (const InputError&) {
-    throw InputError(flag, "", "'" + path + "' is not a swarmnav summary" + hint);
+    throw alien;
   }
-  if (!old.is_object() || !old.contains("world") || !old.contains("parameters") || !old["world"].is_object())
-    throw InputError(flag, "", "'" + path + "' is not a swarmnav summary" + hint);
+  if (!old.is_object() || !old.contains("world") || !old.contains("parameters")) throw alien;
+  // a summary's world is its name and file; a validation names the world only
+  const nlohmann::json& w = old["world"];
+  if (!(w.is_object() || w.is_string())) throw alien;
   // the first difference names what makes it another run
   const auto differs = [&](const std::string& key, const nlohmann::json& there, const nlohmann::json& here) {
     throw InputError(flag, "", "'" + dir + "' holds another run (" + key + " " + there.dump() + " there, " + here.dump() +
                                    " here)" + hint);
   };
-  const nlohmann::json& w = old["world"];
-  if (w.value("name", nlohmann::json()) != nlohmann::json(world.name)) differs("world", w.value("name", nlohmann::json()), world.name);
-  if (w.value("source", nlohmann::json()) != nlohmann::json(world_source))
+  const nlohmann::json name_there = w.is_object() ? w.value("name", nlohmann::json()) : w;
+  if (name_there != nlohmann::json(world.name)) differs("world", name_there, world.name);
+  if (w.is_object() && w.value("source", nlohmann::json()) != nlohmann::json(world_source))
     differs("world file", w.value("source", nlohmann::json()), world_source);
   const nlohmann::json now = nlohmann::json::parse(params_to_json(params).dump());
   const nlohmann::json& then = old["parameters"];
   for (auto it = now.begin(); it != now.end(); ++it)
     if (!then.is_object() || !then.contains(it.key()) || then[it.key()] != it.value())
       differs(it.key(), then.is_object() ? then.value(it.key(), nlohmann::json()) : nlohmann::json(), it.value());
+}
+
+}  // namespace
+
+void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
+                        const std::string& world_source, const ExperimentParams& params) {
+  refuse_another_record(dir, "summary.json", "summary", flag, world, world_source, params);
+  refuse_another_record(dir, "validation.json", "validation", flag, world, world_source, params);
 }
 
 }  // namespace swarmnav

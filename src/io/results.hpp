@@ -46,8 +46,9 @@ std::string timing_json(const ResultsDoc& doc);
 // summary.json last
 void write_results(const std::string& dir, const ResultsDoc& doc);
 
-// InputError naming `flag` when `dir` holds the summary of another run (another world or
-// other parameters): results of two runs never mix in one folder; the same run may be redone
+// InputError naming `flag` when `dir` holds the summary (run) or the validation (validate) of
+// another run (another world or other parameters): results of two runs never mix in one
+// folder; the same run may be redone, and validated beside its own results
 void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
                         const std::string& world_source, const ExperimentParams& params);
 

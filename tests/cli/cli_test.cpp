@@ -503,6 +503,40 @@ TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
                    {"--localization: localization: "});
 }
 
+TEST_F(Cli, AValidationGoesBesideItsOwnRunOnly) {
+  // validate writes beside the results of its own run (the same world and parameters), and
+  // neither command writes beside another run's record: refused before anything is written
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.status, 2) << args;
+    EXPECT_EQ(o.err, "error: " + message + "\n") << args;
+  };
+  const std::string flags = " --algo q --runs 2 --quiet --out ";
+  const fs::path both = dir_ / "both", alone = dir_ / "alone", alien = dir_ / "alien";
+  const std::string run_1c = "run --world " + quoted(world("case-1c")) + flags, run_1b = "run --world " + quoted(world("case-1b")) + flags;
+  const std::string validate_1c = "validate --world " + quoted(world("case-1c")) + " --rollouts 1" + flags;
+  const std::string validate_1b = "validate --world " + quoted(world("case-1b")) + " --rollouts 1" + flags;
+  ASSERT_EQ(run(run_1c + quoted(both.string())).status, 0);
+  ASSERT_EQ(run(validate_1c + quoted(both.string())).status, 0);
+  EXPECT_TRUE(fs::exists(both / "validation.json"));
+  const std::string validation = read_file(both / "validation.json");
+  const std::string hint = "; remove it or choose another --out";
+  refused(validate_1b + quoted(both.string()),
+          "--out: '" + both.string() + "' holds another run (world \"case-1c\" there, \"case-1b\" here)" + hint);
+  refused(validate_1c + quoted(both.string()) + " --seed 2", "--out: '" + both.string() + "' holds another run (seed 1 there, 2 here)" + hint);
+  EXPECT_EQ(read_file(both / "validation.json"), validation);
+  // a run beside another world's validation
+  ASSERT_EQ(run(validate_1c + quoted(alone.string())).status, 0);
+  refused(run_1b + quoted(alone.string()),
+          "--out: '" + alone.string() + "' holds another run (world \"case-1c\" there, \"case-1b\" here)" + hint);
+  EXPECT_FALSE(fs::exists(alone / "summary.json"));
+  // a validation.json that is not ours
+  fs::create_directories(alien);
+  put("alien/validation.json", "[1, 2]");
+  refused(validate_1c + quoted(alien.string()), "--out: '" + (alien / "validation.json").string() + "' is not a swarmnav validation" + hint);
+  EXPECT_EQ(read_file(alien / "validation.json"), "[1, 2]");
+}
+
 TEST_F(Cli, ValidateWithNoiseReportsItsSettingsAndTheAgreement) {
   // wheels 5 % off their size (std) and the controller on its odometry: the settings are
   // echoed and the drift shows in the pose error (the agreement drop itself is tested in
@@ -530,6 +564,10 @@ TEST_F(Cli, CalibrateWritesTheModelAndRunTrainsOnIt) {
   const nlohmann::json j = nlohmann::json::parse(read_file(model));
   EXPECT_EQ(j.at("world"), "ring");
   EXPECT_EQ(j.at("pairs").size(), 28u);
+  // a model may replace a model: the same command again writes the same bytes
+  const std::string first = read_file(model);
+  ASSERT_EQ(run("calibrate --world " + quoted(w.string()) + " --samples 1 --quiet --out " + quoted(model.string())).status, 0);
+  EXPECT_EQ(read_file(model), first);
   // the model drives a run: the greedy path is the BFS optimum of 4
   const fs::path out = dir_ / "run";
   const Outcome r = run("run --world " + quoted(w.string()) + " --env model --model " + quoted(model.string()) +
@@ -549,6 +587,12 @@ TEST_F(Cli, CalibrateRefusesBadInputAndWritesNothing) {
   expect_bad_input("calibrate" + on + " --samples 1 --set alpha=0.5", {"--set", "alpha"});
   expect_bad_input("calibrate" + on + " --samples 1 --set wheel_noise=2", {"--set", "wheel_noise"});
   expect_bad_input("calibrate --world " + quoted(world("case-2a")) + " --samples 1", {"case-2a.json", "moving_obstacles"});
+  // --out names a file of another kind: refused, the file kept
+  const fs::path other = put("notes.json", "{\"mine\": true}");
+  const Outcome o = run("calibrate" + on + " --samples 1 --out " + quoted(other.string()));
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(o.err, "error: --out: '" + other.string() + "' is not a swarmnav transition model; remove it or choose another --out\n");
+  EXPECT_EQ(read_file(other), "{\"mine\": true}");
 }
 
 TEST_F(Cli, RunOnAMalformedModelNamesTheField) {
