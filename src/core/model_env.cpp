@@ -6,7 +6,7 @@ namespace swarmnav {
 
 ModelEnv::ModelEnv(const GridModel& model, const TransitionModel& transitions, int agents, std::uint64_t seed,
                    std::uint64_t run)
-    : transitions_(&transitions), shadow_(model, agents, seed, run) {
+    : ShadowedEnv(model, agents, seed, run), transitions_(&transitions) {
   if (transitions.grid.n != model.grid.n) throw std::invalid_argument("the transition model is for another grid size");
   if (model.has_movers() || model.goal_motion != GoalMotion::fixed || (model.agents_block && agents > 1))
     throw std::invalid_argument("a transition model cannot carry moving obstacles, a moving goal or blocking agents");

@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "core/grid_env.hpp"
+#include "core/shadowed_env.hpp"
 #include "core/rng.hpp"
 #include "core/transition_model.hpp"
 
 namespace swarmnav {
 
-class ModelEnv {
+class ModelEnv : public ShadowedEnv {
  public:
   // a step's outcome is random: greedy walks may repeat a cell and still arrive
   static constexpr bool deterministic_steps = false;
@@ -29,19 +30,11 @@ class ModelEnv {
   void reset_frozen(int goal_cell) { shadow_.reset_frozen(goal_cell); }
   void step(std::span<const Action> actions, std::span<AgentStep> out);
 
-  int agent_count() const { return shadow_.agent_count(); }
-  int state_count() const { return shadow_.state_count(); }
-  int cell(int agent) const { return shadow_.cell(agent); }
-  bool searching(int agent) const { return shadow_.searching(agent); }
-  int searching_count() const { return shadow_.searching_count(); }
-  int goal() const { return shadow_.goal(); }
-  int steps() const { return shadow_.steps(); }
-  const GridModel& model() const { return shadow_.model(); }
+  // (the cell-model view: ShadowedEnv's)
   const TransitionModel& transitions() const { return *transitions_; }
 
  private:
   const TransitionModel* transitions_;
-  GridEnv shadow_;
   std::vector<Rng> rngs_;
   std::vector<int> cells_;
   std::vector<std::uint8_t> arrived_;

@@ -35,9 +35,9 @@ Slot slot_of(int robot, int robots, double cell_size) {
 
 PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents,
                        std::uint64_t seed, std::uint64_t run, const PrimitiveParams& primitive, const RobotNoise& noise)
-    : model_(&model),
+    : ShadowedEnv(model, agents, seed, run),
+      model_(&model),
       arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
-      shadow_(model, agents, seed, run),
       primitives_(agents, MotionPrimitive(primitive)) {
   contacts_.hit.assign(agents, 0);
   contacts_.touched.assign(agents, 0);

@@ -11,6 +11,7 @@
 
 #include "core/stop.hpp"
 #include "core/grid_env.hpp"
+#include "core/shadowed_env.hpp"
 #include "core/robot_def.hpp"
 #include "physics/arena.hpp"
 #include "physics/diff_drive.hpp"
@@ -45,7 +46,7 @@ Slot slot_of(int robot, int robots, double cell_size);
 // the side of a slot square, for the size check of DESIGN §4
 double slot_side(int robots, double cell_size);
 
-class PhysicsEnv {
+class PhysicsEnv : public ShadowedEnv {
  public:
   PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents, std::uint64_t seed,
              std::uint64_t run, const PrimitiveParams& primitive = {}, const RobotNoise& noise = {});
@@ -54,16 +55,7 @@ class PhysicsEnv {
   void reset_frozen(int goal_cell);
   void step(std::span<const Action> actions, std::span<AgentStep> out);
 
-  // the cell-model view, exactly as GridEnv's
-  int agent_count() const { return shadow_.agent_count(); }
-  int state_count() const { return shadow_.state_count(); }
-  int cell(int agent) const { return shadow_.cell(agent); }
-  bool searching(int agent) const { return shadow_.searching(agent); }
-  int searching_count() const { return shadow_.searching_count(); }
-  int goal() const { return shadow_.goal(); }
-  int steps() const { return shadow_.steps(); }
-  const std::vector<int>& obstacle_cells() const { return shadow_.obstacle_cells(); }
-  const GridModel& model() const { return shadow_.model(); }
+  // (the cell-model view, exactly as GridEnv's: ShadowedEnv's)
 
   // the physical view
   Pose pose(int agent) const { return robots_[agent]->pose(); }
@@ -93,7 +85,6 @@ class PhysicsEnv {
 
   const GridModel* model_;
   Arena arena_;
-  GridEnv shadow_;
   std::vector<std::unique_ptr<DiffDriveRobot>> robots_;
   std::vector<MotionPrimitive> primitives_;
   Arena::Contacts contacts_;
