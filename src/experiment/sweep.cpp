@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -134,17 +135,29 @@ bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int
 }
 }  // namespace
 
-void check_sweep(const SweepSpec& spec) {
+void check_sweep(const SweepSpec& spec, int at_once) {
   // an algorithm unknown for its agent count, a world too small: refused before anything runs
+  std::vector<std::uint64_t> bytes;
   for (const SweepJob& job : sweep_jobs(spec)) {
     check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
     if (has_twin(spec, job))
       check_validation(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), spec.twin_rollouts, 1);
+    bytes.push_back(estimated_bytes(spec.worlds[job.world], job_params(spec, job), 1, {}));
   }
+  // the jobs that run at once hold their memory together: the largest of them must fit too
+  const std::size_t n = std::min(bytes.size(), static_cast<std::size_t>(std::max(1, at_once)));
+  std::partial_sort(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n), bytes.end(), std::greater<>());
+  std::uint64_t together = 0;
+  for (std::size_t k = 0; k < n; ++k) together += bytes[k];
+  if (together > kMaxExperimentBytes)
+    throw InputError("--threads", "",
+                     "the sweep's " + std::to_string(n) + " largest jobs at once would need about " +
+                         std::to_string((together >> 20) + 1) + " MiB, more than the limit of " +
+                         std::to_string(kMaxExperimentBytes >> 20) + " MiB (fewer threads, runs, attempts or agents)");
 }
 
-SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag) {
-  check_sweep(spec);
+SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, int at_once) {
+  check_sweep(spec, at_once);
   claim_dir(spec, dir, flag);
   const fs::path root = fs::path(dir) / "jobs";
   fs::create_directories(root);
@@ -179,7 +192,7 @@ bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string
 }
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
-  const SweepState state = open_sweep(spec, dir, flag);
+  const SweepState state = open_sweep(spec, dir, flag, resolve_threads(options.threads));
   const fs::path root = fs::path(dir) / "jobs";
   SweepOutcome outcome;
   outcome.total = static_cast<int>(state.jobs.size());

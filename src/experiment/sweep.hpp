@@ -53,11 +53,13 @@ struct SweepState {
   int skipped = 0;
 };
 
-// every job checked against its world and parameters (InputError) before anything runs
-void check_sweep(const SweepSpec& spec);
+// every job checked against its world and parameters (InputError) before anything runs, and
+// the memory of the `at_once` largest jobs together (jobs that run side by side; InputError
+// naming --threads)
+void check_sweep(const SweepSpec& spec, int at_once = 1);
 // check_sweep, then claims DIR (refusing a DIR that holds another sweep, InputError naming
 // `dir_flag`), clears what an interrupted start left half-staged, and lists what is left
-SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& dir_flag);
+SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& dir_flag, int at_once = 1);
 // one job whole, its runs on `threads` threads, written into DIR/jobs/<id> (staged, then
 // renamed); false when `stop` abandoned it (nothing written). The MPI sweep's unit of work
 bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads,

@@ -142,6 +142,13 @@ TEST_F(Sweep, AChangedSpecIsRefusedAndBadSpecsAreNamed) {
   const fs::path swarm1 = put("swarm1.json", R"({"name": "b", "worlds": [")" + world("case-1a") +
                                                  R"("], "agents": [1], "algorithms": {"1": ["q-swarm"]}})");
   expect_bad_input("sweep " + quoted(swarm1.string()), {"q-swarm"});
+  // jobs that run side by side hold their memory together: two jobs of about 7 GiB each (64
+  // agents' tables on a 1000 x 1000 grid) pass one by one, not two at once
+  const fs::path big = put("big.json", R"({"name": "big", "size": 1000})");
+  const fs::path twice = put("twice.json", R"({"name": "t", "worlds": [")" + big.string() +
+                                               R"("], "agents": [64], "algorithms": {"64": ["q", "sarsa"]}, "parameters": {"runs": 1, "attempts": 1}})");
+  expect_bad_input("sweep " + quoted(twice.string()) + " --threads 2",
+                   {"--threads: the sweep's 2 largest jobs at once would need about", "more than the limit of 8192 MiB"});
 }
 
 TEST_F(Sweep, ReportWritesTheClaimsTablesAndPlots) {
