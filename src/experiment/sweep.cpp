@@ -181,14 +181,25 @@ SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::
   return state;
 }
 
-bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads, const StopFlag* stop) {
+SweepDrives::SweepDrives(const SweepSpec& spec, std::span<const SweepJob> jobs) {
+  for (const SweepJob& job : jobs)
+    if (has_twin(spec, job)) caches_.try_emplace({job.world, job.agents});
+}
+
+DriveCache* SweepDrives::of(const SweepJob& job) {
+  const auto at = caches_.find({job.world, job.agents});
+  return at == caches_.end() ? nullptr : &at->second;
+}
+
+bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads, const StopFlag* stop,
+                   SweepDrives* drives) {
   PendingJob pending(spec, job, threads, stop);
   const int used = pending.plan.max_threads(threads);
   std::atomic<bool> last{false};
   parallel_for(pending.plan.units(), used, [&](std::size_t k) {
     if (run_unit(pending, k, stop)) last = true;
   });
-  return last && write_job(spec, pending, fs::path(dir) / "jobs", used, stop, nullptr);
+  return last && write_job(spec, pending, fs::path(dir) / "jobs", used, stop, drives ? drives->of(job) : nullptr);
 }
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, const SweepOptions& options) {
@@ -210,21 +221,13 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
     threads = std::min(threads, pending.back()->plan.max_threads(threads));
     for (std::size_t u = 0; u < pending.back()->plan.units(); ++u) units.emplace_back(pending.size() - 1, u);
   }
-  // the twin's drives, shared by the jobs of a world and agent count (they differ only in the
-  // learner: the robot, seed and step cap are the sweep's; studies have no twin)
-  std::map<std::pair<int, int>, DriveCache> drives;
-  for (const auto& job : pending)
-    if (has_twin(spec, job->def)) drives.try_emplace({job->def.world, job->def.agents});
-  const auto drives_of = [&](const SweepJob& job) {
-    const auto at = drives.find({job.world, job.agents});
-    return at == drives.end() ? nullptr : &at->second;
-  };
+  SweepDrives drives(spec, state.jobs);
   std::mutex lock;
   SweepProgress progress{outcome.skipped, outcome.total, outcome.skipped, ""};
   // a unit's results do not depend on the thread that runs it, so the sweep's do not either
   parallel_for(units.size(), threads, [&](std::size_t t) {
     PendingJob& job = *pending[units[t].first];
-    if (!run_unit(job, units[t].second, options.stop) || !write_job(spec, job, root, threads, options.stop, drives_of(job.def)))
+    if (!run_unit(job, units[t].second, options.stop) || !write_job(spec, job, root, threads, options.stop, drives.of(job.def)))
       return;
     const std::lock_guard<std::mutex> guard(lock);
     ++outcome.ran;

@@ -6,10 +6,13 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/stop.hpp"
+#include "experiment/validation.hpp"
 #include "io/sweep_json.hpp"
 
 namespace swarmnav {
@@ -60,10 +63,23 @@ void check_sweep(const SweepSpec& spec, int at_once = 1);
 // check_sweep, then claims DIR (refusing a DIR that holds another sweep, InputError naming
 // `dir_flag`), clears what an interrupted start left half-staged, and lists what is left
 SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& dir_flag, int at_once = 1);
+// the twin's drives, shared by the jobs of a world and agent count (they differ only in the
+// learner: the robot, seed and step cap are the sweep's; studies have no twin). Made for a
+// list of jobs at once, so that jobs on several threads only look their cache up
+class SweepDrives {
+ public:
+  SweepDrives(const SweepSpec& spec, std::span<const SweepJob> jobs);
+  DriveCache* of(const SweepJob& job);  // null for a job without the twin
+
+ private:
+  std::map<std::pair<int, int>, DriveCache> caches_;  // by (world, agents)
+};
+
 // one job whole, its runs on `threads` threads, written into DIR/jobs/<id> (staged, then
 // renamed); false when `stop` abandoned it (nothing written). The MPI sweep's unit of work
+// (`drives`: the twin's drives of the jobs run before, or null)
 bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads,
-                   const StopFlag* stop);
+                   const StopFlag* stop, SweepDrives* drives = nullptr);
 
 // refuses a DIR that holds a different sweep (InputError naming `dir_flag`), records the spec
 // in DIR/sweep.json, then runs every job not yet finished

@@ -83,12 +83,13 @@ MpiSweepOutcome work(const SweepSpec& spec, const std::vector<SweepJob>& jobs, c
                      const SweepOptions& options) {
   MpiSweepOutcome outcome;
   outcome.sweep.total = static_cast<int>(jobs.size());
+  SweepDrives drives(spec, jobs);  // this rank's: its jobs share the twin's drives
   for (int finished = kNone;;) {
     MPI_Send(&finished, 1, MPI_INT, 0, kAskTag, MPI_COMM_WORLD);
     int job = kNone;
     MPI_Recv(&job, 1, MPI_INT, 0, kJobTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (job == kNone) break;
-    finished = run_sweep_job(spec, jobs[job], dir, options.threads, options.stop) ? job : kAbandoned;
+    finished = run_sweep_job(spec, jobs[job], dir, options.threads, options.stop, &drives) ? job : kAbandoned;
     outcome.sweep.ran += finished >= 0;
   }
   outcome.sweep.stopped = options.stop && options.stop->load();
@@ -128,8 +129,9 @@ MpiSweepOutcome lead(const Session& session, const SweepSpec& spec, const SweepS
   // a failure here stops the handing out; the other ranks end their jobs, then it is rethrown
   std::exception_ptr failure;
   try {
+    SweepDrives drives(spec, state.jobs);
     for (int job; (job = dispenser.take()) != kNone;)
-      if (run_sweep_job(spec, state.jobs[job], dir, options.threads, options.stop)) finished(0, job);
+      if (run_sweep_job(spec, state.jobs[job], dir, options.threads, options.stop, &drives)) finished(0, job);
   } catch (...) {
     failure = std::current_exception();
     dispenser.close();

@@ -77,6 +77,20 @@ TEST_F(MpiSweep, TwoAndThreeRanksWriteTheThreadPoolsBytes) {
   }
 }
 
+TEST_F(MpiSweep, TheTwinsDrivesSharedOnARankGiveThePoolsBytes) {
+  // four jobs of one world and agent count on two ranks: each rank's jobs share its cache of
+  // the twin's drives; the validations are the thread pool's, byte for byte
+  const fs::path file = put("twin.json", R"({"name": "twin", "worlds": [")" + world("case-1a") + R"("], "agents": [1],
+    "algorithms": {"1": ["q", "sarsa", "phe-q", "phe-sarsa"]}, "parameters": {"runs": 2, "attempts": 300, "max_steps": 400, "seed": 3},
+    "physical_twin": {"rollouts": 2}})");
+  const fs::path pool = dir_ / "pool", out = dir_ / "ranks";
+  ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 2 --quiet --out " + quoted(pool.string())).status, 0);
+  const Outcome o = shell(mpirun(2, file, out));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_TRUE(fs::is_regular_file(out / "jobs" / "case-1a-1a-phe-sarsa" / "validation.json"));
+  EXPECT_TRUE(same_bytes(result_bytes(out), result_bytes(pool)));
+}
+
 TEST_F(MpiSweep, AKilledRankLosesOnlyItsJobAndTheSweepResumes) {
   const fs::path file = spec(300), pool = dir_ / "pool", out = dir_ / "killed";
   ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 2 --quiet --out " + quoted(pool.string())).status, 0);
