@@ -153,6 +153,22 @@ SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
   }
 }
 
+// pheromone levels at byte addresses, one per lane (each lane's field is an array of its own)
+SWARMNAV_LANES F32 gather_at(I64 address) {
+  alignas(64) std::int64_t at[kLanes];
+  __builtin_memcpy(at, &address, sizeof at);
+  F32 v;
+  for (int l = 0; l < kLanes; ++l) v[l] = *reinterpret_cast<const float*>(at[l]);
+  return v;
+}
+SWARMNAV_LANES void scatter_at(I64 mask, I64 address, F32 v) {
+  alignas(64) std::int64_t at[kLanes];
+  __builtin_memcpy(at, &address, sizeof at);
+  const unsigned lanes = bits(mask);
+  for (int l = 0; l < kLanes; ++l)
+    if (lanes >> l & 1u) *reinterpret_cast<float*>(at[l]) = v[l];
+}
+
 // PheromoneField::belief(cell, action): the float sum of the levels of N_a, times its scale
 SWARMNAV_LANES F64 belief(const LaneModel& m, const LaneData& d, I64 cell, I64 action) {
   const I64 k = cell * 4 + action;

@@ -89,22 +89,6 @@ SWARMNAV_LANES void load_rows(const double* q, I64 row, F64 (&r)[4]) {
   r[3] = reinterpret_cast<F64>(_mm512_shuffle_f64x2(hi01, hi45, 0xdd));
 }
 
-// floats at byte addresses, one per lane (each lane's pheromone field is an array of its own)
-SWARMNAV_LANES F32 gather_at(I64 address) {
-  alignas(64) std::int64_t at[kLanes];
-  __builtin_memcpy(at, &address, sizeof at);
-  F32 v;
-  for (int l = 0; l < kLanes; ++l) v[l] = *reinterpret_cast<const float*>(at[l]);
-  return v;
-}
-SWARMNAV_LANES void scatter_at(I64 mask, I64 address, F32 v) {
-  alignas(64) std::int64_t at[kLanes];
-  __builtin_memcpy(at, &address, sizeof at);
-  const unsigned lanes = bits(mask);
-  for (int l = 0; l < kLanes; ++l)
-    if (lanes >> l & 1u) *reinterpret_cast<float*>(at[l]) = v[l];
-}
-
 SWARMNAV_LANES I64 to_int(I64 mask) { return mask & 1; }  // -1 -> 1
 // the k-th action of a 4-bit mask (mask_member), from the 64 answers packed two bits each
 SWARMNAV_LANES I64 member(I64 mask, I64 k) {
