@@ -67,11 +67,13 @@ int calibrate_command(const CalibrateOptions& o) {
   if (fs::exists(out, ec) && !fs::is_regular_file(out, ec))
     throw InputError("--out", "", "'" + out + "' exists and is not a regular file");
   // a model may replace a model, never a file of another kind
-  if (fs::exists(out, ec)) try {
+  if (fs::exists(out, ec)) {
+    try {
       load_transition_model(out);
     } catch (const InputError&) {
       throw InputError("--out", "", "'" + out + "' is not a swarmnav transition model; remove it or choose another --out");
     }
+  }
   const fs::path parent = fs::path(out).parent_path();
   if (!parent.empty() && fs::exists(parent, ec) && !fs::is_directory(parent, ec))
     throw InputError("--out", "", "'" + parent.string() + "' is not a directory");

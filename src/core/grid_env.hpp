@@ -18,7 +18,7 @@ struct AgentStep {
   int cell = 0;          // its state: the cell it is in
   double reward = 0.0;
   bool arrived = false;  // it entered the goal on this step
-  bool collided = false; // it hit a wall or an obstacle (the collision reward), whatever the rewards' values
+  bool collided = false;  // it hit a wall or an obstacle (and paid the collision reward, whatever its value)
 };
 
 class GridEnv {
