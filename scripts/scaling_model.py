@@ -3,10 +3,12 @@
 
 Each job's cost is the compute its runs took (timing.json: the sum of its runs' seconds, on
 one core each). The model hands the jobs out as the MPI sweep does (the likely longest first,
-each to the first rank that is free) and lets a rank's T threads share a job's runs evenly
-(a job of c seconds takes max(c / T, c / runs) seconds: no job goes faster than its longest
-run). It ignores start-up and the file system: a lower bound a real cluster approaches when its
-jobs last minutes, as the thesis's do.
+each to the first rank that is free) and splits a job over its rank's T threads as the sweep
+does: in units of one run, or, for runs trained in SIMD lanes (timing.json's `lanes`), in
+units of whole waves of eight runs (the units of lane_unit_runs in experiment.cpp), each wave
+costing the same share of the job. A job takes as long as its busiest thread: no job goes
+faster than its longest unit. It ignores start-up and the file system: a lower bound a real
+cluster approaches when its jobs last minutes, as the thesis's do.
 
     scripts/scaling_model.py results/thesis [--threads 32] [--spec experiments/sensitivity.json] [--svg OUT]
 
@@ -16,7 +18,10 @@ agent count and algorithm (a study varies parameters, which changes the cost lit
 import argparse
 import heapq
 import json
+import math
 import pathlib
+
+LANES = 8  # runs per SIMD wave (kLaneWidth)
 
 
 def measured_jobs(sweep_dir):
@@ -25,7 +30,9 @@ def measured_jobs(sweep_dir):
         t = json.loads(timing.read_text())
         summary = json.loads((timing.parent / "summary.json").read_text())
         runs = summary["parameters"]["runs"]
-        jobs[timing.parent.name] = (sum(a["seconds"] for a in t["algorithms"].values()), runs)
+        # a timing.json from before `lanes` was recorded counts as runs trained one by one
+        lanes = all(a.get("lanes", False) for a in t["algorithms"].values())
+        jobs[timing.parent.name] = (sum(a["seconds"] for a in t["algorithms"].values()), runs, lanes)
     return jobs
 
 
@@ -42,12 +49,23 @@ def spec_jobs(spec_path, measured):
     return jobs
 
 
+def job_time(cost, runs, lanes, threads):
+    """One job on a rank of `threads` threads: its busiest thread's units."""
+    if not lanes:
+        return math.ceil(runs / threads) * cost / runs
+    waves = math.ceil(runs / LANES)
+    # lane_unit_runs: a thread's share of the runs, rounded up to whole waves
+    unit_waves = max(math.ceil(math.ceil(runs / threads) / LANES), 1)
+    units = math.ceil(waves / unit_waves)
+    return math.ceil(units / threads) * min(unit_waves, waves) * cost / waves
+
+
 def wall_time(jobs, ranks, threads):
     # longest first, each to the rank that frees first
     free = [0.0] * ranks
-    for cost, runs in sorted(jobs, reverse=True):
+    for cost, runs, lanes in sorted(jobs, reverse=True):
         start = heapq.heappop(free)
-        heapq.heappush(free, start + max(cost / threads, cost / runs))
+        heapq.heappush(free, start + job_time(cost, runs, lanes, threads))
     return max(free)
 
 
@@ -101,8 +119,8 @@ def main():
     args = parser.parse_args()
     measured = measured_jobs(args.sweep_dir)
     jobs = spec_jobs(args.spec, measured) if args.spec else list(measured.values())
-    total = sum(c for c, _ in jobs)
-    print(f"{len(jobs)} jobs, {total:,.0f} core-seconds; the longest {max(c for c, _ in jobs):,.0f} s")
+    total = sum(job[0] for job in jobs)
+    print(f"{len(jobs)} jobs, {total:,.0f} core-seconds; the longest {max(job[0] for job in jobs):,.0f} s")
     print(f"{'ranks':>5} {'cores':>6} {'wall':>10} {'efficiency':>10}")
     for ranks in RANKS:
         wall = wall_time(jobs, ranks, args.threads)

@@ -248,7 +248,8 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   for (std::size_t a = 0; a < algos_.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
     AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal), makespan_curve(mine), {},
-                           std::move(logs[a * runs].pheromone), std::move(logs[a * runs].greedy_paths)};
+                           std::move(logs[a * runs].pheromone), std::move(logs[a * runs].greedy_paths),
+                           in_lanes(model_, *algos_[a], params_, record_)};
     if (plan.agents > 1)
       for (int i = 0; i < plan.agents; ++i) result.agent_curves.push_back(agent_curve(mine, i));
     doc.algorithms.push_back(std::move(result));

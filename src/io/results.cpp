@@ -148,7 +148,8 @@ std::string timing_json(const ResultsDoc& doc) {
     const AlgorithmSummary& s = a.summary;
     algos[s.name] = {{"seconds", rounded(s.seconds)},
                      {"seconds_per_run", rounded(s.seconds / runs)},
-                     {"agent_steps_per_second", rounded(s.seconds > 0 ? static_cast<double>(s.agent_steps) / s.seconds : 0.0)}};
+                     {"agent_steps_per_second", rounded(s.seconds > 0 ? static_cast<double>(s.agent_steps) / s.seconds : 0.0)},
+                     {"lanes", a.in_lanes}};
   }
   j["algorithms"] = algos;
   return j.dump(2) + "\n";

@@ -19,6 +19,8 @@ struct AlgorithmResult {
   std::vector<std::vector<CurvePoint>> agent_curves; // multi-agent: one per agent
   std::vector<FieldSnapshot> pheromone;              // run 0's field, when recorded
   std::vector<std::vector<int>> greedy_paths;        // run 0's greedy walk per agent (cells)
+  bool in_lanes = false;  // its runs trained eight at a time in SIMD lanes (timing.json: what a
+                          // model of another machine's threads needs to know of their cost)
 };
 
 struct ResultsDoc {

@@ -355,6 +355,12 @@ TEST_F(Cli, RunWritesItsFourFiles) {
     const double secs = a.at("seconds").get<double>(), per_run = a.at("seconds_per_run").get<double>();
     EXPECT_GE(secs, 0.0);
     EXPECT_NEAR(per_run, secs / 4, 1e-9 + 1e-9 * secs);
+    // one agent on the grid with epsilon-greedy and a constant alpha: in lanes wherever the
+    // CPU has AVX-512
+    __builtin_cpu_init();
+    const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+    EXPECT_EQ(a.at("lanes"), avx512);
   }
 }
 
