@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# A swarmnav sweep on a Slurm cluster: one MPI rank per node, each using every core of its
-# node for the runs of its jobs. Submit from the repository root, on a shared file system:
+# A swarmnav sweep on a Slurm cluster: two MPI ranks per node of sixteen cores each (a 32-core
+# node), each rank using its cores for the runs of its jobs: a job's runs in lanes split into
+# waves of eight (13 for 100 runs), so one rank of all 32 cores would leave most of them idle
+# (README, Cluster). Submit from the repository root, on a shared file system:
 #
 #   sbatch --nodes=4 scripts/slurm/sweep.sbatch experiments/thesis.json results/thesis
 #
@@ -8,8 +10,8 @@
 # lost only the job it was running). The binary comes from an MPI build:
 #   cmake -S . -B build-mpi -DSWARMNAV_MPI=ON && cmake --build build-mpi -j --target swarmnav
 #SBATCH --job-name=swarmnav-sweep
-#SBATCH --ntasks-per-node=1
-#SBATCH --cpus-per-task=32
+#SBATCH --ntasks-per-node=2
+#SBATCH --cpus-per-task=16
 #SBATCH --time=02:00:00
 #SBATCH --output=swarmnav-sweep-%j.log
 set -euo pipefail
