@@ -131,6 +131,13 @@ class Cli : public ::testing::Test {
     return o;
   }
 
+  // a refusal: status 2 and exactly `message` as its one error line
+  void expect_refused(const std::string& args, const std::string& message) const {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.status, 2) << args;
+    EXPECT_EQ(o.err, "error: " + message + "\n") << args;
+  }
+
   // bad input: status 2, nothing on stdout, one "error: " line naming each of `names`, and
   // the --out directory never made
   void expect_bad_input(const std::string& args, const std::vector<std::string>& names) const {

@@ -438,14 +438,9 @@ TEST_F(Cli, TheSameRunMayBeRedoneButAnotherIsRefused) {
   const std::string curves = read_file(out / "curves.csv");
   ASSERT_EQ(run(cmd + " --seed 1" + into).status, 0);
   EXPECT_EQ(read_file(out / "curves.csv"), curves);
-  const auto refused = [&](const std::string& args, const std::string& message) {
-    const Outcome o = run(args);
-    EXPECT_EQ(o.status, 2) << args;
-    EXPECT_EQ(o.err, "error: " + message + "\n") << args;
-  };
-  refused(cmd + " --seed 2" + into,
+  expect_refused(cmd + " --seed 2" + into,
           "--out: '" + out.string() + "' holds another run (seed 1 there, 2 here); remove it or choose another --out");
-  refused("run --world " + quoted(world("case-1b")) + kSmallRun + " --seed 1" + into,
+  expect_refused("run --world " + quoted(world("case-1b")) + kSmallRun + " --seed 1" + into,
           "--out: '" + out.string() + "' holds another run (world \"case-1a\" there, \"case-1b\" here); remove it or choose another --out");
   EXPECT_EQ(nlohmann::json::parse(read_file(out / "summary.json")).at("parameters").at("seed"), 1);
   EXPECT_EQ(read_file(out / "curves.csv"), curves);
@@ -458,7 +453,7 @@ TEST_F(Cli, TheSameRunMayBeRedoneButAnotherIsRefused) {
   // a summary.json that is not ours is not overwritten either
   fs::create_directories(dir_ / "alien");
   put("alien/summary.json", "{\"hello\": 1}");
-  refused(cmd + " --out " + quoted((dir_ / "alien").string()),
+  expect_refused(cmd + " --out " + quoted((dir_ / "alien").string()),
           "--out: '" + (dir_ / "alien" / "summary.json").string() + "' is not a swarmnav summary; remove it or choose another --out");
   EXPECT_EQ(read_file(dir_ / "alien" / "summary.json"), "{\"hello\": 1}");
 }
@@ -512,11 +507,6 @@ TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
 TEST_F(Cli, AValidationGoesBesideItsOwnRunOnly) {
   // validate writes beside the results of its own run (the same world and parameters), and
   // neither command writes beside another run's record: refused before anything is written
-  const auto refused = [&](const std::string& args, const std::string& message) {
-    const Outcome o = run(args);
-    EXPECT_EQ(o.status, 2) << args;
-    EXPECT_EQ(o.err, "error: " + message + "\n") << args;
-  };
   const std::string flags = " --algo q --runs 2 --quiet --out ";
   const fs::path both = dir_ / "both", alone = dir_ / "alone", alien = dir_ / "alien";
   const std::string run_1c = "run --world " + quoted(world("case-1c")) + flags, run_1b = "run --world " + quoted(world("case-1b")) + flags;
@@ -527,19 +517,19 @@ TEST_F(Cli, AValidationGoesBesideItsOwnRunOnly) {
   EXPECT_TRUE(fs::exists(both / "validation.json"));
   const std::string validation = read_file(both / "validation.json");
   const std::string hint = "; remove it or choose another --out";
-  refused(validate_1b + quoted(both.string()),
+  expect_refused(validate_1b + quoted(both.string()),
           "--out: '" + both.string() + "' holds another run (world \"case-1c\" there, \"case-1b\" here)" + hint);
-  refused(validate_1c + quoted(both.string()) + " --seed 2", "--out: '" + both.string() + "' holds another run (seed 1 there, 2 here)" + hint);
+  expect_refused(validate_1c + quoted(both.string()) + " --seed 2", "--out: '" + both.string() + "' holds another run (seed 1 there, 2 here)" + hint);
   EXPECT_EQ(read_file(both / "validation.json"), validation);
   // a run beside another world's validation
   ASSERT_EQ(run(validate_1c + quoted(alone.string())).status, 0);
-  refused(run_1b + quoted(alone.string()),
+  expect_refused(run_1b + quoted(alone.string()),
           "--out: '" + alone.string() + "' holds another run (world \"case-1c\" there, \"case-1b\" here)" + hint);
   EXPECT_FALSE(fs::exists(alone / "summary.json"));
   // a validation.json that is not ours
   fs::create_directories(alien);
   put("alien/validation.json", "[1, 2]");
-  refused(validate_1c + quoted(alien.string()), "--out: '" + (alien / "validation.json").string() + "' is not a swarmnav validation" + hint);
+  expect_refused(validate_1c + quoted(alien.string()), "--out: '" + (alien / "validation.json").string() + "' is not a swarmnav validation" + hint);
   EXPECT_EQ(read_file(alien / "validation.json"), "[1, 2]");
 }
 
