@@ -13,6 +13,7 @@ swarmnav_test(core_tests
   core/grid_env_test.cpp
   core/q_iteration_test.cpp
   core/rng_test.cpp
+  core/search_optimum_test.cpp
   core/shortest_path_test.cpp
   core/transition_model_test.cpp
   core/world_def_test.cpp)

@@ -7,6 +7,7 @@
 #include "core/grid_model.hpp"
 #include "core/optimum.hpp"
 #include "io/input_error.hpp"
+#include "io/optimum_json.hpp"
 #include "io/world_json.hpp"
 
 namespace swarmnav::cli {
@@ -21,7 +22,7 @@ std::uint64_t total_paths(const std::vector<GoalOptimum>& optima) {
 }  // namespace
 
 void add_solve(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("solve", "print the optimal path length and the number of shortest paths (JSON)");
+  auto* cmd = app.add_subcommand("solve", "print the optimal path length, the number of shortest paths and, for a goal band, the search optimum (JSON)");
   auto world = std::make_shared<std::string>();
   auto agents = std::make_shared<int>(1);
   cmd->add_option("--world", *world, "world file")->required();
@@ -43,6 +44,9 @@ void add_solve(CLI::App& app, Action& action) {
         goals.push_back({{"goal", {c.x, c.y}}, {"length", o.length}, {"shortest_paths", o.paths}});
       }
       j["goals"] = goals;
+      // a moving goal that the agents do not observe: the best any searcher can do
+      if (auto search = search_optimum_json(model, search_optimum_of(model, *agents)); !search.is_null())
+        j["search_optimum"] = search;
       std::cout << j.dump(2) << '\n';
       return kOk;
     };

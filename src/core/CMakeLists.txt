@@ -4,6 +4,7 @@ add_library(swarmnav_core
   grid_model.cpp
   model_env.cpp
   optimum.cpp
+  search_optimum.cpp
   q_iteration.cpp
   robot_def.cpp
   shortest_path.cpp

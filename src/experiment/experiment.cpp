@@ -8,6 +8,7 @@
 #include "core/optimum.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
+#include "io/optimum_json.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/foe_q.hpp"
 #include "learn/lane_trainer.hpp"
@@ -240,6 +241,7 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   doc.world_source = world_source_;
   doc.params = &params_;
   doc.optima = optimal_makespans(model_, plan.agents);
+  doc.search = search_optimum_of(model_, plan.agents);
   // the optimum of the calibrated model itself: V*(start) by stochastic Q-iteration
   if (plan.env == EnvKind::model)
     doc.model_start_value = state_value(stochastic_q_iteration(transitions_, params_.learn.gamma), model_.start);

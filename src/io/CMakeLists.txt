@@ -12,6 +12,7 @@ add_library(swarmnav_io
   claims_json.cpp
   job_summary.cpp
   json_reader.cpp
+  optimum_json.cpp
   results.cpp
   robot_json.cpp
   spec_json.cpp

@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "io/optimum_json.hpp"
 #include "io/spec_json.hpp"
 
 namespace swarmnav {
@@ -104,6 +105,8 @@ std::string summary_json(const ResultsDoc& doc) {
     per_goal.push_back({{"goal", cell_json(grid, o.goal)}, {"length", o.length}, {"exact", o.exact},
                         {"shortest_paths", o.paths}});
   j["optimal_lengths"] = per_goal;
+  // a goal that moves: what a searcher that does not observe it can do (fixed goals keep their bytes)
+  if (w.goal_moves() && !w.own_goals()) j["search_optimum"] = search_optimum_json(GridModel::build(w), doc.search);
   // only runs on a transition model have it: other summaries keep their bytes
   if (doc.model_start_value)
     j["model"] = {{"file", doc.params->plan.model}, {"start_value", rounded(*doc.model_start_value)},

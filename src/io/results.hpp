@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/optimum.hpp"
+#include "core/search_optimum.hpp"
 #include "core/world_def.hpp"
 #include "learn/metrics.hpp"
 #include "learn/params.hpp"
@@ -27,6 +28,7 @@ struct ResultsDoc {
   const WorldDef* world = nullptr;
   std::string world_source;  // the file it came from
   std::vector<GoalOptimum> optima;
+  std::optional<SearchOptimum> search;  // a goal band moving per attempt: the search optimum
   std::optional<double> model_start_value;  // env = model: V*(start) of the transition model (gamma of the run)
   const ExperimentParams* params = nullptr;
   std::vector<AlgorithmResult> algorithms;

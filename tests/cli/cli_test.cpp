@@ -109,6 +109,26 @@ TEST_F(Cli, SolveSmallWorldWithAWall) {
   EXPECT_EQ(j.at("shortest_paths").get<std::uint64_t>(), 2u);
 }
 
+TEST_F(Cli, SolveCase3aPrintsTheSearchOptimumBesideTheGoalKnownOne) {
+  const Outcome o = run("solve --world " + quoted(world("case-3a")));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  // goal known: the mean of x + y over the band rows 8 and 9 (no obstacle of III(a) in the way)
+  EXPECT_DOUBLE_EQ(j.at("optimal_length").get<double>(), 13.0);
+  // goal not observed: the snake from (0, 8) enters the i-th band cell at step 8 + i
+  const nlohmann::json& s = j.at("search_optimum");
+  EXPECT_DOUBLE_EQ(s.at("expected").get<double>(), 17.5);
+  EXPECT_TRUE(s.at("exact").get<bool>());
+  EXPECT_TRUE(s.at("cell_policy").get<bool>());
+  EXPECT_EQ(s.at("walk").size(), 28u);
+  EXPECT_EQ(s.at("walk").at(8), nlohmann::json::array({0, 8}));
+  // a fixed goal has none; a goal moving every step has none that applies
+  EXPECT_FALSE(nlohmann::json::parse(run("solve --world " + quoted(world("case-1a"))).out).contains("search_optimum"));
+  const fs::path w = put("per-step.json", R"({"name": "p", "size": 5, "goal": {"band": [[4, 4], [3, 4]], "moves": "per_step"}})");
+  const nlohmann::json p = nlohmann::json::parse(run("solve --world " + quoted(w.string())).out);
+  EXPECT_FALSE(p.at("search_optimum").at("applies").get<bool>());
+}
+
 // ---- bad input ----
 
 TEST_F(Cli, BrokenWorldFiles) {
