@@ -26,7 +26,7 @@ void train_run(benchmark::State& state, const char* algo_name, const char* world
   std::uint64_t run = 0;
   for (auto _ : state) {
     GridEnv env(model, agents, 1, run);
-    Trainer<GridEnv> trainer(algo, params, agents, model.state_count(), 1, run++);
+    Trainer<GridEnv> trainer(algo, params, agents, model, 1, run++);
     RunLog log;
     trainer.train(env, attempts, 5000, log);
     steps += log.agent_steps;
@@ -55,7 +55,7 @@ void eight_runs(benchmark::State& state, const char* algo_name, bool lanes) {
     }
     for (int run : runs) {
       GridEnv env(model, agents, 1, static_cast<std::uint64_t>(run));
-      Trainer<GridEnv> trainer(algo, params, agents, model.state_count(), 1, static_cast<std::uint64_t>(run));
+      Trainer<GridEnv> trainer(algo, params, agents, model, 1, static_cast<std::uint64_t>(run));
       RunLog log;
       trainer.train(env, attempts, 5000, log);
       steps += log.agent_steps;

@@ -19,6 +19,7 @@ swarmnav_test(core_tests
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
   learn/cohesion_test.cpp
+  learn/evaluate_test.cpp
   learn/exploration_test.cpp
   learn/friend_q_test.cpp
   learn/lane_trainer_test.cpp
@@ -28,6 +29,8 @@ swarmnav_test(learn_tests
   learn/pheromone_test.cpp
   learn/swarm_test.cpp
   learn/metrics_test.cpp
+  learn/observation_test.cpp
+  learn/traces_test.cpp
   learn/params_test.cpp
   learn/trainer_test.cpp)
 swarmnav_test(physics_tests

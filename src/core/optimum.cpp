@@ -46,7 +46,7 @@ std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents) {
   const bool joint = model.agents_block && agents == 2 && model.state_count() <= kJointBfsCells;
   if (model.own_goals()) {
     // every agent to its own goal: the makespan is at least the longest of their own paths
-    GoalOptimum o{model.goal_cells.front(), 0, 0, !model.agents_block || agents == 1};
+    GoalOptimum o{model.goal_cells.front(), 0, !model.agents_block || agents == 1, 0};
     for (std::size_t i = 0; i < model.agent_starts.size(); ++i) {
       const ShortestPaths p = shortest_paths(model.grid, blocked, model.grid.cell(model.agent_starts[i]),
                                              model.grid.cell(model.agent_goals[i]));
@@ -63,7 +63,7 @@ std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents) {
   std::sort(starts.begin(), starts.end());
   starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   std::vector<GoalOptimum> optima;
-  for (int goal : model.goal_cells) optima.push_back({goal, 0, 0, !model.agents_block || agents == 1});
+  for (int goal : model.goal_cells) optima.push_back({goal, 0, !model.agents_block || agents == 1, 0});
   // one sweep per distinct start cell; the makespan is at least the longest of the agents'
   // own shortest paths
   for (int s : starts) {

@@ -18,6 +18,7 @@ class ShadowedEnv {
   bool searching(int agent) const { return shadow_.searching(agent); }
   int searching_count() const { return shadow_.searching_count(); }
   int goal() const { return shadow_.goal(); }
+  int goal_of(int agent) const { return shadow_.goal_of(agent); }
   int steps() const { return shadow_.steps(); }
   const std::vector<int>& obstacle_cells() const { return shadow_.obstacle_cells(); }
   const GridModel& model() const { return shadow_.model(); }

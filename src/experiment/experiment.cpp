@@ -36,6 +36,12 @@ std::size_t lane_unit_runs(int runs, int threads) {
   return std::max<std::size_t>(loads, 1) * kLaneWidth;
 }
 
+// one joint learner's table: every joint state's 16 joint actions (8 B each)
+std::uint64_t joint_table_bytes(const Observer& observer) {
+  const auto cells = static_cast<std::uint64_t>(observer.cells());
+  return static_cast<std::uint64_t>(observer.joint_contexts()) * cells * cells * kJointActions * 8;
+}
+
 bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, const RecordOptions& record) {
   return record.lanes && params.plan.env == EnvKind::grid && lane_trainer_supports(model, algo, params.learn, params.plan.agents);
 }
@@ -49,18 +55,18 @@ void train_and_evaluate(Env& env, const GridModel& model, const AlgorithmDef& al
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
   if (algo.joint == JointLearner::foe_q) {
-    FoeQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
+    FoeQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop);
     trainer.evaluate(env, plan.max_steps, log);
     release_solver_thread_state();  // the worker thread may end with this job
   } else if (algo.joint == JointLearner::friend_q) {
-    FriendQTrainer<Env> trainer(params.learn, model.state_count(), plan.seed, run_index);
+    FriendQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop);
     evaluate_policy(env, trainer.policy(), plan.max_steps, log);
   } else {
-    Trainer<Env> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run_index);
+    Trainer<Env> trainer(algo, params.learn, plan.agents, model, plan.seed, run_index);
     trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0, record.stop);
-    greedy_evaluation(env, trainer.tables(), plan.max_steps, log);
+    greedy_evaluation(env, trainer.tables(), plan.max_steps, log, trainer.observer());
   }
 }
 }  // namespace
@@ -127,21 +133,25 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
                               const RecordOptions& record) {
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
-  const std::uint64_t states = static_cast<std::uint64_t>(world.size) * static_cast<std::uint64_t>(world.size);
+  const GridModel model = GridModel::build(world);
+  const Observer observer(params.learn.observation, model);
+  const std::uint64_t cells = static_cast<std::uint64_t>(model.state_count());
+  const std::uint64_t states = static_cast<std::uint64_t>(observer.states());
   const std::uint64_t agents = static_cast<std::uint64_t>(params.plan.agents);
   const std::uint64_t runs = static_cast<std::uint64_t>(params.plan.runs);
-  // one job: per agent a Q table (8 B), visit counts (4 B), swarm P and V tables (16 B) for
-  // each of the 4 actions, and a path index (4 B) per state; the env's and field's arrays
-  std::uint64_t per_job = agents * states * (kActionCount * (8 + 4 + 16) + 4) + states * 20;
+  // one job: per agent a Q table (8 B), visit counts (4 B), swarm P and V tables (16 B) and
+  // with trace_decay > 0 traces (8 B, and 4 B of index) for each of the 4 actions of a state,
+  // and a path index (4 B) per cell; the env's and field's arrays
+  const std::uint64_t traces = params.learn.trace_decay > 0.0 ? 12 : 0;
+  std::uint64_t per_job = agents * (states * kActionCount * (8 + 4 + 16 + traces) + cells * 4) + cells * 20;
   for (const AlgorithmDef* a : algos)  // joint learners: a table over joint states and actions
-    if (a->joint != JointLearner::none) per_job = std::max(per_job, agents * states * states * kJointActions * 8);
+    if (a->joint != JointLearner::none) per_job = std::max(per_job, joint_table_bytes(observer) * 2);
   const std::uint64_t jobs = algos.size() * runs;
   const int workers = resolve_threads(threads);
   const std::uint64_t in_flight = std::min<std::uint64_t>(jobs, static_cast<std::uint64_t>(workers));
   // a thread on a unit in lanes holds eight runs' state and the tables of every run of the
   // unit until it ends (they are evaluated then)
   std::uint64_t held = per_job;
-  const GridModel model = GridModel::build(world);
   for (const AlgorithmDef* a : algos)
     if (in_lanes(model, *a, params, record))
       held = std::max(held, kLaneWidth * per_job + lane_unit_runs(params.plan.runs, workers) * agents * states * kActionCount * 8);
@@ -175,6 +185,14 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
       throw InputError("parameters", "exploration", std::string(a->name) + " supports epsilon_greedy only");
     if (params.learn.alpha_schedule != AlphaSchedule::constant)
       throw InputError("parameters", "alpha_schedule", std::string(a->name) + " supports a constant alpha only");
+    if (params.learn.trace_decay != 0.0)
+      throw InputError("parameters", "trace_decay", std::string(a->name) + " learns one step at a time: trace_decay must be 0");
+    const Observer observer(params.learn.observation, GridModel::build(world));
+    if (joint_table_bytes(observer) > kMaxExperimentBytes / 2)
+      throw InputError("parameters", "observation",
+                       std::string(a->name) + " with observation " + std::string(enum_name(params.learn.observation)) +
+                           " needs two tables of " + std::to_string(observer.joint_states()) +
+                           " joint states: more than the memory limit of " + std::to_string(kMaxExperimentBytes >> 20) + " MiB");
   }
   if (params.plan.env == EnvKind::physics) {
     // DESIGN §4: a robot too large for its slot is refused

@@ -22,7 +22,7 @@ struct DriveCache::Drive {
   physics::PhysicsStats stats;
   double sim_seconds = 0.0;
   std::vector<physics::TracePoint> trace;
-  // every decision of the drive: agent, the cell it read, the action it took, in order
+  // every decision of the drive: agent, the state it read, the action it took, in order
   std::vector<std::array<int, 3>> decisions;
 };
 
@@ -32,8 +32,8 @@ DriveCache::~DriveCache() = default;
 namespace {
 // whether `tables` make every decision of a drive
 bool repeats(std::span<const QTable> tables, const DriveCache::Drive& drive) {
-  for (const auto& [agent, cell, action] : drive.decisions)
-    if (static_cast<int>(greedy_action(tables[agent].row(cell))) != action) return false;
+  for (const auto& [agent, state, action] : drive.decisions)
+    if (static_cast<int>(greedy_action(tables[agent].row(state))) != action) return false;
   return true;
 }
 }  // namespace
@@ -66,8 +66,9 @@ struct RecordingPolicy {
   void operator()(const Env& env, std::span<Action> actions) const {
     policy(env, actions);
     for (int i = 0; i < env.agent_count(); ++i)
-      if (env.searching(i)) decisions->push_back({i, env.cell(i), static_cast<int>(actions[i])});
+      if (env.searching(i)) decisions->push_back({i, policy.memory.read[i], static_cast<int>(actions[i])});
   }
+  int walk_states(int cells) const { return policy.walk_states(cells); }
 };
 
 bool noise_free(const RobotNoise& n) { return n.wheel_noise == 0.0 && n.wheel_slip == 0.0 && n.wheel_radius_error == 0.0; }
@@ -106,17 +107,17 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   parallel_for(results.size(), threads, [&](std::size_t k) {
     const auto run = static_cast<std::uint64_t>(k);
     GridEnv grid(model, plan.agents, plan.seed, run);
-    Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model.state_count(), plan.seed, run);
+    Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model, plan.seed, run);
     RunLog log;
     trainer.train(grid, plan.attempts, plan.max_steps, log, 0, stop);
     Rollout& r = results[k];
-    r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps);
+    r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps, trainer.observer());
     if (reuse && (r.drive = cache.find(trainer.tables()))) return;
     physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
     env.record_trace(true);
     env.set_stop(stop);
     auto drive = std::make_shared<DriveCache::Drive>();
-    drive->robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables()}, &drive->decisions},
+    drive->robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables(), trainer.observer()}, &drive->decisions},
                                 model.goal_cells.front(), plan.max_steps);
     drive->stats = env.stats();
     drive->sim_seconds = env.sim_time();

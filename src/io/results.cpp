@@ -119,6 +119,8 @@ std::string summary_json(const ResultsDoc& doc) {
     for (double v : s.agent_converged_lengths) per_agent.push_back(rounded(v));
     algos[s.name] = {{"greedy_length_mean", rounded(s.greedy_length_mean)},
                      {"optimal_fraction", rounded(s.optimal_fraction)},
+                     {"greedy_success", rounded(s.greedy_success)},
+                     {"greedy_length", s.greedy_length ? rounded(*s.greedy_length) : ordered(nullptr)},
                      {"converged_length", rounded(s.converged_length)},
                      {"attempts_to_converge", s.attempts_to_converge ? ordered(*s.attempts_to_converge) : ordered(nullptr)},
                      {"first_attempt_mean", rounded(s.first_attempt_mean)},
@@ -135,6 +137,9 @@ std::string summary_json(const ResultsDoc& doc) {
                            {"greedy_length_mean", rounded(s.per_goal[g].length_mean)},
                            {"optimal_fraction", rounded(s.per_goal[g].optimal_fraction)}});
       algos[s.name]["greedy_by_goal"] = by_goal;
+      if (s.loops > 0)
+        algos[s.name]["greedy_loops"] = {{"walks", s.loops}, {"in_band", rounded(s.loops_in_band)},
+                                         {"mean_length", rounded(s.loop_length)}};
     }
   }
   j["algorithms"] = algos;

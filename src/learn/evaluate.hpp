@@ -2,10 +2,13 @@
 // the lowest action) from the start, moving obstacles frozen at their start cells
 #pragma once
 
+#include <algorithm>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/grid_env.hpp"
+#include "learn/observation.hpp"
 #include "learn/q_table.hpp"
 #include "learn/run_log.hpp"
 
@@ -16,15 +19,27 @@ struct GreedyWalk {
   bool arrived = false;  // every agent arrived (a cap equal to the optimum is not optimal)
 };
 
-// independent learners: each agent's greedy action in its own table
+// independent learners: each agent's greedy action in its own table, at the state it observes
+// (its memory starts afresh with each walk, at step 0)
 struct TablePolicy {
   static constexpr bool independent_tables = true;  // each agent plays its own table
   std::span<const QTable> tables;
+  Observer observer;
+  mutable AgentMemory memory;
+  explicit TablePolicy(std::span<const QTable> t, Observer o = {}) : tables(t), observer(std::move(o)) {}
   template <class Env>
   void operator()(const Env& env, std::span<Action> actions) const {
-    for (int i = 0; i < env.agent_count(); ++i)
-      if (env.searching(i)) actions[i] = greedy_action(tables[i].row(env.cell(i)));
+    if (env.steps() == 0 || static_cast<int>(memory.previous.size()) != env.agent_count()) memory.reset(env.agent_count());
+    for (int i = 0; i < env.agent_count(); ++i) {
+      if (!env.searching(i)) continue;
+      const int s = observer.state(env.cell(i), env.goal_of(i), memory.previous[i]);
+      actions[i] = greedy_action(tables[i].row(s));
+      memory.read[i] = s;
+      memory.previous[i] = remembered(actions[i]);
+    }
   }
+  // how many states a walk can be in: the goal stays put during a walk, the memory does not
+  int walk_states(int cells) const { return observer.kind() == Observation::cell_action ? kPreviousActions * cells : cells; }
 };
 
 // whether an env's step is a function of the cells and actions (an env may say otherwise
@@ -43,12 +58,19 @@ constexpr bool plays_own_tables() {
 }
 
 // how long a greedy walk may run: with shared cells, independent tables and deterministic
-// steps each agent's walk is on its own, so one longer than the number of cells repeats a
-// cell forever; otherwise up to the cap
+// steps each agent's walk is on its own, so one longer than the number of states it can be in
+// (`states`: its cells, times its memory's values) repeats a state forever; otherwise up to the cap
 template <class Env>
-int greedy_horizon(const Env& env, int max_steps, bool independent_tables) {
+int greedy_horizon(const Env& env, int max_steps, bool independent_tables, int states) {
   const bool independent = independent_tables && !env.model().agents_block && deterministic_steps<Env>();
-  return independent && env.state_count() < max_steps ? env.state_count() : max_steps;
+  return independent && states < max_steps ? states : max_steps;
+}
+
+// the states of a walk of `policy` (a static count of cells unless the policy says otherwise)
+template <class Policy, class Env>
+int walk_states(const Policy& policy, const Env& env) {
+  if constexpr (requires { policy.walk_states(0); }) return policy.walk_states(env.state_count());
+  else return env.state_count();
 }
 
 // the walk of `policy` (a callable filling the actions of the searching agents) to
@@ -58,7 +80,7 @@ GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_st
                        std::vector<std::vector<int>>* paths = nullptr) {
   const int n = env.agent_count();
   env.reset_frozen(goal_cell);
-  const int horizon = greedy_horizon(env, max_steps, plays_own_tables<Policy>());
+  const int horizon = greedy_horizon(env, max_steps, plays_own_tables<Policy>(), walk_states(policy, env));
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
   // recording: each agent's cells, from its start; only the agents that moved get a cell
@@ -82,27 +104,49 @@ GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_st
 }
 
 template <class Env>
-GreedyWalk greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int max_steps) {
-  return greedy_walk(env, TablePolicy{tables}, goal_cell, max_steps);
+GreedyWalk greedy_makespan(Env& env, std::span<const QTable> tables, int goal_cell, int max_steps,
+                           const Observer& observer = {}) {
+  return greedy_walk(env, TablePolicy{tables, observer}, goal_cell, max_steps);
 }
 
-// one greedy walk per goal cell of the model (one cell when the goal is fixed), into the log
+// the loop a deterministic walk on cells ends in (it is in it once it has made as many steps as
+// there are cells): one period, from the first visit of its last cell
+inline std::vector<int> final_loop(const std::vector<int>& path) {
+  const auto first = std::find(path.begin(), path.end(), path.back());
+  const auto again = std::find(first + 1, path.end(), path.back());
+  return {first, again};
+}
+
+// one greedy walk per goal cell of the model (one cell when the goal is fixed), into the log;
+// for one agent whose walk is on its cells alone, each failed walk's final loop too
 template <class Env, class Policy>
 void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log) {
   log.greedy.clear();
   log.greedy_arrived.clear();
+  log.greedy_loops.clear();
   const std::vector<int>& goals = env.model().goal_cells;
+  const bool loops = env.agent_count() == 1 && walk_states(policy, env) == env.state_count() &&
+                     greedy_horizon(env, max_steps, plays_own_tables<Policy>(), env.state_count()) < max_steps;
+  std::vector<std::vector<int>> paths;
   for (std::size_t g = 0; g < goals.size(); ++g) {
     // the paths to the first goal cell are kept for the snapshots
-    const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, g == 0 ? &log.greedy_paths : nullptr);
+    const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, g == 0 ? &log.greedy_paths : loops ? &paths : nullptr);
     log.greedy.push_back(w.length);
     log.greedy_arrived.push_back(w.arrived);
+    if (!loops) continue;
+    GreedyLoop loop;
+    if (!w.arrived) {
+      const std::vector<int> cells = final_loop((g == 0 ? log.greedy_paths : paths)[0]);
+      loop.length = static_cast<int>(cells.size());
+      loop.in_band = std::all_of(cells.begin(), cells.end(), [&](int c) { return std::find(goals.begin(), goals.end(), c) != goals.end(); });
+    }
+    log.greedy_loops.push_back(loop);
   }
 }
 
 template <class Env>
-void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log) {
-  evaluate_policy(env, TablePolicy{tables}, max_steps, log);
+void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log, const Observer& observer = {}) {
+  evaluate_policy(env, TablePolicy{tables, observer}, max_steps, log);
 }
 
 }  // namespace swarmnav

@@ -2,10 +2,10 @@
 
 namespace swarmnav {
 
-const StageGames::Game& StageGames::at(int s0, int s1, bool adversary_gone) {
-  Game& g = solved_[index(s0, s1)];
+const StageGames::Game& StageGames::at(int s, bool adversary_gone) {
+  Game& g = solved_[static_cast<std::size_t>(s)];
   if (g.fresh) return g;
-  const double* row = q_->row(s0, s1);
+  const double* row = q_->row(s);
   if (adversary_gone) {
     // the adversary has left the grid (it counts as playing up): agent 0 alone maximises
     int best = 0;
@@ -16,9 +16,9 @@ const StageGames::Game& StageGames::at(int s0, int s1, bool adversary_gone) {
     g.fresh = true;
     return g;
   }
-  const MatrixGameSolution s = solve_matrix_game(std::span<const double>(row, kJointActions), kActionCount, kActionCount);
-  g.value = s.value;
-  for (int a = 0; a < kActionCount; ++a) g.pi[a] = s.row[a], g.sigma[a] = s.column[a];
+  const MatrixGameSolution solved = solve_matrix_game(std::span<const double>(row, kJointActions), kActionCount, kActionCount);
+  g.value = solved.value;
+  for (int a = 0; a < kActionCount; ++a) g.pi[a] = solved.row[a], g.sigma[a] = solved.column[a];
   g.fresh = true;
   return g;
 }

@@ -36,12 +36,11 @@ class StageGames {
     double pi[kActionCount] = {};     // agent 0
     double sigma[kActionCount] = {};  // the adversary
   };
-  // the stage game of (s0, s1); with the adversary gone it is no game: V = max_a0 Q(s, a0, up)
-  const Game& at(int s0, int s1, bool adversary_gone = false);
-  void touch(int s0, int s1) { solved_[index(s0, s1)].fresh = false; }
+  // the stage game of joint state s; with the adversary gone it is no game: V = max_a0 Q(s, a0, up)
+  const Game& at(int s, bool adversary_gone = false);
+  void touch(int s) { solved_[static_cast<std::size_t>(s)].fresh = false; }
 
  private:
-  std::size_t index(int s0, int s1) const { return static_cast<std::size_t>(s0) * q_->states + s1; }
   const JointTable* q_;
   std::vector<Game> solved_;
 };
@@ -53,8 +52,9 @@ Action most_likely(const double* p);
 template <class Env>
 class FoeQTrainer {
  public:
-  FoeQTrainer(const LearnParams& params, int states, std::uint64_t seed, std::uint64_t run)
-      : params_(params), table_(states, params.q_init), games_(table_) {
+  FoeQTrainer(const LearnParams& params, const GridModel& model, std::uint64_t seed, std::uint64_t run)
+      : params_(params), observer_(params.observation, model), first_goal_(model.goal_cells.front()),
+        table_(observer_.joint_states(), params.q_init), games_(table_) {
     for (int i = 0; i < 2; ++i) rngs_.push_back(stream_rng(seed, run, stream::agent(i)));
   }
 
@@ -64,26 +64,28 @@ class FoeQTrainer {
     lengths[0] = lengths[1] = max_steps;
     Action actions[2] = {Action::up, Action::up};
     AgentStep out[2];
+    JointObservation seen{&observer_};
     while (env.searching(0) && env.steps() < max_steps) {
-      const int s0 = env.cell(0), s1 = env.cell(1);
+      const int s = seen.now(env);
       const bool adversary = env.searching(1);
-      const auto& game = games_.at(s0, s1, !adversary);
+      const auto& game = games_.at(s, !adversary);
       for (int i = 0; i < 2; ++i) {
         const double* p = i == 0 ? game.pi : game.sigma;
         actions[i] = rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount)) : sample(p, rngs_[i]);
       }
       if (!adversary) actions[1] = Action::up;  // an adversary on the goal has left the grid
       env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
+      seen.took(actions);
       agent_steps += adversary ? 2 : 1;
       if (adversary && out[1].arrived) lengths[1] = env.steps();
       double target = out[0].reward;
       if (out[0].arrived) lengths[0] = env.steps();
-      else target += params_.gamma * games_.at(env.cell(0), env.cell(1), !env.searching(1)).value;
-      double& q = table_.row(s0, s1)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])];
+      else target += params_.gamma * games_.at(seen.now(env), !env.searching(1)).value;
+      double& q = table_.row(s)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])];
       const double updated = q + params_.alpha * (target - q);
       require_finite(updated, [&] { return joint_failure("Foe-Q", 0, index, env.steps(), updated); });
       q = updated;
-      games_.touch(s0, s1);
+      games_.touch(s);
     }
     return env.searching(0) ? max_steps : env.steps();
   }
@@ -104,12 +106,14 @@ class FoeQTrainer {
       if (g == 0) log.greedy_paths = {{env.cell(0)}, {env.cell(1)}};
       Action actions[2];
       AgentStep out[2];
+      JointObservation seen{&observer_};
       while (env.searching(0) && env.steps() < max_steps) {
-        const auto& game = games_.at(env.cell(0), env.cell(1), !env.searching(1));
+        const auto& game = games_.at(seen.now(env), !env.searching(1));
         actions[0] = most_likely(game.pi);
         const bool second = env.searching(1);
         actions[1] = second ? most_likely(game.sigma) : Action::up;
         env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
+        seen.took(actions);
         if (g == 0) {
           log.greedy_paths[0].push_back(out[0].cell);
           if (second) log.greedy_paths[1].push_back(out[1].cell);
@@ -120,12 +124,18 @@ class FoeQTrainer {
     }
   }
 
-  // the minimax value of a joint state under the learned table
-  double value(int s0, int s1) { return games_.at(s0, s1).value; }
+  // the minimax value of the agents on cells s0 and s1 at an attempt's start (no memory yet),
+  // the goal on the model's first goal cell
+  double value(int s0, int s1) {
+    const int cells[2] = {s0, s1}, none[2] = {kNoPreviousAction, kNoPreviousAction};
+    return games_.at(observer_.joint_state(cells, first_goal_, none)).value;
+  }
   const JointTable& table() const { return table_; }
 
  private:
   LearnParams params_;
+  Observer observer_;
+  int first_goal_;
   JointTable table_;
   StageGames games_;
   std::vector<Rng> rngs_;

@@ -16,6 +16,7 @@
 #include "core/rng.hpp"
 #include "learn/attempt_loop.hpp"
 #include "learn/exploration.hpp"
+#include "learn/observation.hpp"
 #include "learn/params.hpp"
 #include "learn/run_log.hpp"
 
@@ -29,13 +30,32 @@ inline std::string joint_failure(const char* algo, int agent, int attempt, int s
          std::to_string(step) + ": a joint Q value became " + number_text(value);
 }
 
-// one agent's table over joint states and joint actions: [(s0 * S + s1) * 16 + a0 * 4 + a1]
+// one agent's table over joint states (Observer::joint_state) and joint actions:
+// [s * 16 + a0 * 4 + a1]
 struct JointTable {
-  int states = 0;  // S, cells per agent
+  int states = 0;  // joint states
   std::vector<double> q;
-  JointTable(int cells, double init) : states(cells), q(static_cast<std::size_t>(cells) * cells * kJointActions, init) {}
-  double* row(int s0, int s1) { return &q[(static_cast<std::size_t>(s0) * states + s1) * kJointActions]; }
-  const double* row(int s0, int s1) const { return &q[(static_cast<std::size_t>(s0) * states + s1) * kJointActions]; }
+  JointTable(std::int64_t joint_states, double init)
+      : states(static_cast<int>(joint_states)), q(static_cast<std::size_t>(joint_states) * kJointActions, init) {}
+  double* row(int s) { return &q[static_cast<std::size_t>(s) * kJointActions]; }
+  const double* row(int s) const { return &q[static_cast<std::size_t>(s) * kJointActions]; }
+};
+
+// the joint state two agents observe, with their memories of the walk so far
+struct JointObservation {
+  const Observer* observer;
+  int previous[2] = {kNoPreviousAction, kNoPreviousAction};
+  template <class Env>
+  int state(const Env& env, const int cell[2]) const { return observer->joint_state(cell, env.goal(), previous); }
+  template <class Env>
+  int now(const Env& env) const {
+    const int cell[2] = {env.cell(0), env.cell(1)};
+    return state(env, cell);
+  }
+  // what the agents took at a step (an arrived agent counts as playing up and remembers that)
+  void took(const Action actions[2]) {
+    for (int i = 0; i < 2; ++i) previous[i] = remembered(actions[i]);
+  }
 };
 
 // which joint actions a state offers: an agent that has arrived counts as playing up, so the
@@ -54,9 +74,10 @@ double max_joint(const double* row, JointMask mask = {});
 template <class Env>
 class FriendQTrainer {
  public:
-  FriendQTrainer(const LearnParams& params, int states, std::uint64_t seed, std::uint64_t run) : params_(params) {
+  FriendQTrainer(const LearnParams& params, const GridModel& model, std::uint64_t seed, std::uint64_t run)
+      : params_(params), observer_(params.observation, model) {
     for (int i = 0; i < 2; ++i) {
-      tables_.emplace_back(states, params.q_init);
+      tables_.emplace_back(observer_.joint_states(), params.q_init);
       rngs_.push_back(stream_rng(seed, run, stream::agent(i)));
     }
   }
@@ -65,7 +86,8 @@ class FriendQTrainer {
     const Explorer x = Explorer::at_attempt(params_, index);
     env.reset();
     lengths[0] = lengths[1] = max_steps;
-    int s[2] = {env.cell(0), env.cell(1)};
+    JointObservation seen{&observer_};
+    int s = seen.now(env);
     Action actions[2] = {Action::up, Action::up};
     AgentStep out[2];
     while (env.searching_count() > 0 && env.steps() < max_steps) {
@@ -74,29 +96,30 @@ class FriendQTrainer {
       // each agent: its part of its table's best joint action, or a random one with prob. epsilon
       for (int i = 0; i < 2; ++i) {
         if (!searching[i]) continue;
-        const int joint = best_joint(tables_[i].row(s[0], s[1]), &rngs_[i], now);
+        const int joint = best_joint(tables_[i].row(s), &rngs_[i], now);
         actions[i] = rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount))
                                                       : static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
       }
       env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
       // an agent that has arrived takes no part: its action is recorded as up
-      const int a = static_cast<int>(searching[0] ? actions[0] : Action::up) * kActionCount +
-                    static_cast<int>(searching[1] ? actions[1] : Action::up);
-      const int next[2] = {searching[0] ? out[0].cell : s[0], searching[1] ? out[1].cell : s[1]};
+      const Action played[2] = {searching[0] ? actions[0] : Action::up, searching[1] ? actions[1] : Action::up};
+      const int a = static_cast<int>(played[0]) * kActionCount + static_cast<int>(played[1]);
+      const int cells[2] = {env.cell(0), env.cell(1)};
+      seen.took(played);
+      const int next = seen.state(env, cells);
       const JointMask after{{!env.searching(0), !env.searching(1)}};
       for (int i = 0; i < 2; ++i) {
         if (!searching[i]) continue;
         ++agent_steps;
         double target = out[i].reward;
         if (out[i].arrived) lengths[i] = env.steps();
-        else target += params_.gamma * max_joint(tables_[i].row(next[0], next[1]), after);
-        double& q = tables_[i].row(s[0], s[1])[a];
+        else target += params_.gamma * max_joint(tables_[i].row(next), after);
+        double& q = tables_[i].row(s)[a];
         const double updated = q + params_.alpha * (target - q);
         require_finite(updated, [&] { return joint_failure("Friend-Q", i, index, env.steps(), updated); });
         q = updated;
       }
-      s[0] = next[0];
-      s[1] = next[1];
+      s = next;
     }
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
@@ -107,17 +130,23 @@ class FriendQTrainer {
       for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
   }
 
-  // the greedy joint policy for evaluation: ties to the lowest joint action
+  // the greedy joint policy for evaluation: ties to the lowest joint action (the memory starts
+  // afresh with each walk, at step 0)
   struct Policy {
     const FriendQTrainer* trainer;
+    mutable JointObservation seen{&trainer->observer_};
     template <class E>
     void operator()(const E& env, std::span<Action> actions) const {
+      if (env.steps() == 0) seen = JointObservation{&trainer->observer_};
+      const int s = seen.now(env);
+      const JointMask mask{{!env.searching(0), !env.searching(1)}};
+      Action played[2] = {Action::up, Action::up};
       for (int i = 0; i < 2; ++i) {
         if (!env.searching(i)) continue;
-        const JointMask mask{{!env.searching(0), !env.searching(1)}};
-        const int joint = best_joint(trainer->tables_[i].row(env.cell(0), env.cell(1)), nullptr, mask);
-        actions[i] = static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
+        const int joint = best_joint(trainer->tables_[i].row(s), nullptr, mask);
+        actions[i] = played[i] = static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
       }
+      seen.took(played);
     }
   };
   Policy policy() const { return {this}; }
@@ -125,6 +154,7 @@ class FriendQTrainer {
 
  private:
   LearnParams params_;
+  Observer observer_;
   std::vector<JointTable> tables_;
   std::vector<Rng> rngs_;
 };

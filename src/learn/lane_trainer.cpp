@@ -26,6 +26,8 @@ static_assert(kLaneWidth == kLanes);
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
                            bool cpu) {
   if (algo.joint != JointLearner::none) return false;
+  // the lanes learn the thesis's one-step methods on the cell: memory, the goal and traces are Trainer's
+  if (params.observation != Observation::cell || params.trace_decay != 0.0) return false;
   // Phe-Q's four beliefs per agent step are 24 loads by lane: with one or two agents the
   // lanes still win, with more the field's step is too small a share to pay for them (16 runs
   // x 1000 attempts, one core, min of 3: 1 agent III(b)/IV(b) 1.4x, 2 agents III(a)/IV(b)
@@ -309,7 +311,7 @@ class LaneDriver {
     if (params_.swarm.score == SwarmScore::greedy) {
       // a walk on an env of the lane's world: it resets the env and freezes its obstacles
       if (!scratch_) scratch_.emplace(grid_, n, seed_, 0);
-      greedy_scores(*scratch_, tables, static_cast<int>(d.goal[l]), model_.max_steps, params_.swarm.d, scores);
+      greedy_scores(*scratch_, tables, Observer{}, static_cast<int>(d.goal[l]), model_.max_steps, params_.swarm.d, scores);
     }
     std::vector<double> values(n);
     for (int i = 0; i < n; ++i) values[i] = scores[i].value;

@@ -77,7 +77,8 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
   s.first_attempt_mean = curve.empty() ? 0.0 : curve.front().mean;
   double greedy_sum = 0.0, cohesion_sum = 0.0;
   std::int64_t cohesion_steps = 0;
-  std::int64_t pairs = 0, optimal_pairs = 0;
+  std::int64_t pairs = 0, optimal_pairs = 0, arrived_pairs = 0;
+  double arrived_sum = 0.0;
   for (const RunLog& r : runs) {
     s.agent_steps += r.agent_steps;
     s.seconds += r.seconds;
@@ -91,6 +92,12 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
       const bool arrived = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
       const bool is_optimal = arrived && g < optimal.size() && r.greedy[g] == optimal[g];
       optimal_pairs += is_optimal;
+      if (arrived) ++arrived_pairs, arrived_sum += r.greedy[g];
+      if (g < r.greedy_loops.size() && r.greedy_loops[g].length > 0) {
+        ++s.loops;
+        s.loops_in_band += r.greedy_loops[g].in_band;
+        s.loop_length += r.greedy_loops[g].length;
+      }
       s.per_goal[g].length_mean += r.greedy[g];
       s.per_goal[g].optimal_fraction += is_optimal;
     }
@@ -104,9 +111,15 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     g.length_mean /= static_cast<double>(runs.size());
     g.optimal_fraction /= static_cast<double>(runs.size());
   }
+  if (s.loops > 0) {
+    s.loops_in_band /= static_cast<double>(s.loops);
+    s.loop_length /= static_cast<double>(s.loops);
+  }
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
     s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);
+    s.greedy_success = static_cast<double>(arrived_pairs) / static_cast<double>(pairs);
+    if (arrived_pairs > 0) s.greedy_length = arrived_sum / static_cast<double>(arrived_pairs);
   }
   return s;
 }

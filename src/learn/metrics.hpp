@@ -32,6 +32,13 @@ struct AlgorithmSummary {
   std::string name;
   double greedy_length_mean = 0.0;  // over runs and goal cells; a policy that never arrives counts as the cap
   double optimal_fraction = 0.0;    // (run, goal cell) pairs whose greedy makespan is optimal
+  double greedy_success = 0.0;      // (run, goal cell) pairs whose greedy walk arrives within max_steps
+  std::optional<double> greedy_length;  // the mean greedy makespan over the pairs that arrive (none if none does)
+  // one agent on its cell: the loops of the walks that never arrive (how many, the share lying
+  // wholly in the goal cells, their mean length)
+  std::int64_t loops = 0;
+  double loops_in_band = 0.0;
+  double loop_length = 0.0;
   std::vector<GoalGreedy> per_goal; // one per goal cell, in the order of RunLog::greedy
   double converged_length = 0.0;
   std::optional<int> attempts_to_converge;  // 1-based; none if the tail never settles

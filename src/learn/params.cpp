@@ -70,6 +70,7 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (l.alpha <= 0.0) return FieldError{"alpha", "must be > 0"};
   if (auto e = real_in("gamma", l.gamma, 0.0, 1.0, true)) return e;
   if (auto e = real_in("q_init", l.q_init, -1e6, 1e6)) return e;
+  if (auto e = real_in("trace_decay", l.trace_decay, 0.0, 1.0)) return e;
   if (auto e = check_schedule("epsilon", l.epsilon, 1.0)) return e;
   if (auto e = check_schedule("temperature", l.temperature, 1e9)) return e;
   if (l.exploration == Exploration::boltzmann && (l.temperature.start <= 0.0 || l.temperature.final_value <= 0.0))

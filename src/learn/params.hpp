@@ -12,6 +12,7 @@
 
 #include "core/field_error.hpp"
 #include "core/robot_def.hpp"
+#include "learn/observation.hpp"
 #include "learn/pheromone.hpp"
 #include "learn/swarm.hpp"
 
@@ -42,6 +43,8 @@ struct LearnParams {
   Schedule epsilon{ScheduleKind::linear, 0.3, 0.01, 0.999, 2000};  // README: why
   Schedule temperature{ScheduleKind::constant, 1.0, 0.05, 0.999, 2500};
   double q_init = 0.0;
+  Observation observation = Observation::cell;  // what a state is (docs/semantics.md §2)
+  double trace_decay = 0.0;  // lambda of SARSA(lambda) / Watkins's Q(lambda); 0: the thesis's one-step methods
   // Phe-Q / Phe-SARSA (README: why these defaults)
   PheromoneParams pheromone;
   XiSchedule xi;
@@ -118,6 +121,11 @@ struct EnumNames<SwarmDraw> {
       {{"per_exchange", SwarmDraw::per_exchange}, {"per_entry", SwarmDraw::per_entry}}};
 };
 template <>
+struct EnumNames<Observation> {
+  static constexpr std::array<std::pair<std::string_view, Observation>, 3> values{
+      {{"cell", Observation::cell}, {"cell_goal", Observation::cell_goal}, {"cell_action", Observation::cell_action}}};
+};
+template <>
 struct EnumNames<AlphaSchedule> {
   static constexpr std::array<std::pair<std::string_view, AlphaSchedule>, 2> values{
       {{"constant", AlphaSchedule::constant}, {"visits", AlphaSchedule::visits}}};
@@ -171,6 +179,8 @@ void visit_params(Params& p, Visit&& visit) {
   visit("alpha_schedule", p.learn.alpha_schedule, "constant | visits: 1/(1 + visits(s,a))");
   visit("gamma", p.learn.gamma, "discount factor");
   visit("q_init", p.learn.q_init, "initial value of every Q entry");
+  visit("observation", p.learn.observation, "the state: cell (the thesis's) | cell_goal (and the goal's cell) | cell_action (and the previous action)");
+  visit("trace_decay", p.learn.trace_decay, "lambda of the eligibility traces (replacing): SARSA(lambda), Watkins's Q(lambda); 0 = one-step");
   visit("exploration", p.learn.exploration, "epsilon_greedy | boltzmann");
   visit("epsilon", p.learn.epsilon.start, "exploration probability at attempt 0");
   visit("epsilon_schedule", p.learn.epsilon.kind, "constant | linear | exponential");

@@ -12,6 +12,12 @@ struct FieldSnapshot {
   std::vector<float> level;
 };
 
+// the loop a greedy walk that never arrives ends in
+struct GreedyLoop {
+  int length = 0;        // its cells (1: a move into a wall or an obstacle, again and again)
+  bool in_band = false;  // every one of them a goal cell
+};
+
 struct RunLog {
   int agents = 1;
   std::vector<int> makespan;       // per attempt: step of the last arrival, the cap if one never arrived
@@ -20,6 +26,9 @@ struct RunLog {
   std::vector<int> greedy;         // greedy makespan after training, one per goal cell
   std::vector<std::uint8_t> greedy_arrived;  // and whether every agent arrived there
   std::vector<std::vector<int>> greedy_paths;  // each agent's cells on the walk to the first goal cell
+  // one agent whose walk's state is its cell: per goal cell, the loop a walk that never arrives
+  // ends in (length 0 where it arrives)
+  std::vector<GreedyLoop> greedy_loops;
   double q_abs_max = 0.0;          // largest |Q| over the agents' tables after training
   double cohesion_sum = 0.0;       // sum over steps of the mean pairwise Manhattan distance
   std::int64_t cohesion_steps = 0; //   between agents still searching (steps with two or more)

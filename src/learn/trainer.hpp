@@ -2,7 +2,10 @@
 // composed from a TD target (Q-max or SARSA), an optional pheromone belief shared by the
 // agents, and an optional swarm exchange of Q tables. Any env with GridEnv's contract works:
 //   reset(); reset_frozen(goal); step(actions, out); agent_count(); state_count(); cell(i);
-//   searching(i); searching_count(); steps(); goal(); model()
+//   searching(i); searching_count(); steps(); goal(); goal_of(i); model()
+// A state is what the agents observe (learn/observation.hpp); the pheromone field and the
+// loop-free paths stay on cells. With trace_decay > 0 the one-step update becomes SARSA(lambda)
+// or Watkins's Q(lambda) with replacing traces (learn/traces.hpp).
 #pragma once
 
 #include <algorithm>
@@ -23,30 +26,32 @@
 #include "learn/evaluate.hpp"
 #include "learn/exploration.hpp"
 #include "learn/loop_free_path.hpp"
+#include "learn/observation.hpp"
 #include "learn/params.hpp"
 #include "learn/pheromone.hpp"
 #include "learn/q_table.hpp"
 #include "learn/run_log.hpp"
 #include "learn/swarm.hpp"
+#include "learn/traces.hpp"
 
 namespace swarmnav {
 
 // the swarm exchange's SwarmScore::greedy: every agent's score E of its greedy walk from the
 // start, obstacles frozen, towards `goal` (the goal of the attempt just made)
 template <class Env>
-void greedy_scores(Env& env, std::span<const QTable> tables, int goal, int max_steps, double d, std::span<Score> scores) {
+void greedy_scores(Env& env, std::span<const QTable> tables, const Observer& observer, int goal, int max_steps, double d,
+                   std::span<Score> scores) {
   const int n = static_cast<int>(tables.size());
-  const int horizon = greedy_horizon(env, max_steps, true);
+  const TablePolicy policy{tables, observer};
+  const int horizon = greedy_horizon(env, max_steps, true, walk_states(policy, env));
   std::vector<Action> actions(tables.size(), Action::up);
   std::vector<AgentStep> out(tables.size());
   std::vector<Flag> searching(tables.size());
   env.reset_frozen(goal);
   for (Score& s : scores) s = {};
   while (env.searching_count() > 0 && env.steps() < horizon) {
-    for (int i = 0; i < n; ++i) {
-      searching[i] = env.searching(i);
-      if (searching[i]) actions[i] = greedy_action(tables[i].row(env.cell(i)));
-    }
+    for (int i = 0; i < n; ++i) searching[i] = env.searching(i);
+    policy(env, std::span<Action>(actions));
     env.step(actions, out);
     for (int i = 0; i < n; ++i)
       if (searching[i]) scores[i].add(out[i].reward, d);
@@ -56,15 +61,19 @@ void greedy_scores(Env& env, std::span<const QTable> tables, int goal, int max_s
 template <class Env>
 class Trainer {
  public:
-  Trainer(const AlgorithmDef& algo, const LearnParams& params, int agents, int states, std::uint64_t seed,
+  Trainer(const AlgorithmDef& algo, const LearnParams& params, int agents, const GridModel& model, std::uint64_t seed,
           std::uint64_t run)
-      : algo_(algo), params_(params), alpha_schedule_(algo.pheromone ? params.phe_alpha_schedule : params.alpha_schedule) {
+      : algo_(algo), params_(params), alpha_schedule_(algo.pheromone ? params.phe_alpha_schedule : params.alpha_schedule),
+        observer_(params.observation, model) {
+    const int states = observer_.states();
     for (int i = 0; i < agents; ++i) {
       tables_.emplace_back(states, params.q_init, alpha_schedule_ == AlphaSchedule::visits);
       rngs_.push_back(stream_rng(seed, run, stream::agent(i)));
-      paths_.emplace_back(states);
+      paths_.emplace_back(model.state_count());
+      if (params.trace_decay > 0.0) traces_.emplace_back(states);
     }
     state_.resize(agents);
+    cell_.resize(agents);
     action_.resize(agents);
     out_.resize(agents);
     was_searching_.resize(agents);
@@ -103,6 +112,7 @@ class Trainer {
 
   std::span<const QTable> tables() const { return tables_; }
   std::span<QTable> tables() { return tables_; }
+  const Observer& observer() const { return observer_; }
   const PheromoneField* field() const { return field_ ? &*field_ : nullptr; }
   const Swarm* swarm() const { return swarm_ ? &*swarm_ : nullptr; }
 
@@ -115,19 +125,19 @@ class Trainer {
     return a;
   }
 
-  // the bootstrap value of s' for the target: max_a' (Q + xi B) or Q(s', a') + xi B(s', a')
+  // the bootstrap value of s' (on `cell`) for the target: max_a' (Q + xi B) or Q(s', a') + xi B(s', a')
   template <TdTarget target, bool phe>
-  double bootstrap(const QTable& t, int s, Action next, double xi) const {
+  double bootstrap(const QTable& t, int s, int cell, Action next, double xi) const {
     const double* row = t.row(s);
     if constexpr (!phe) {
       if constexpr (target == TdTarget::sarsa) return row[static_cast<int>(next)];
       else return max_value(row);
     } else if constexpr (target == TdTarget::sarsa) {
-      return row[static_cast<int>(next)] + xi * field_->belief(s, next);
+      return row[static_cast<int>(next)] + xi * field_->belief(cell, next);
     } else {
-      double best = row[0] + xi * field_->belief(s, Action::up);
+      double best = row[0] + xi * field_->belief(cell, Action::up);
       for (int a = 1; a < kActionCount; ++a) {
-        const double v = row[a] + xi * field_->belief(s, static_cast<Action>(a));
+        const double v = row[a] + xi * field_->belief(cell, static_cast<Action>(a));
         best = v > best ? v : best;
       }
       return best;
@@ -140,6 +150,7 @@ class Trainer {
     const Explorer x = Explorer::at_attempt(params_, index);
     const double gamma = params_.gamma, d = params_.swarm.d, alpha = params_.alpha;
     const bool constant_rate = alpha_schedule_ == AlphaSchedule::constant, score_attempts = score_attempts_;
+    const bool traced = !traces_.empty();
     [[maybe_unused]] const double xi =
         phe ? params_.xi.at(params_.xi_of == XiBasis::attempts ? index : static_cast<double>(arrivals_)) : 0.0;
     // the per-agent arrays through locals: a store of a Q value or a reward may alias any
@@ -147,6 +158,7 @@ class Trainer {
     QTable* tables = tables_.data();
     Rng* rngs = rngs_.data();
     int* state = state_.data();
+    int* cell = cell_.data();
     Action* action = action_.data();
     AgentStep* out = out_.data();
     Flag* was_searching = was_searching_.data();
@@ -154,10 +166,12 @@ class Trainer {
     std::int64_t steps_taken = 0, arrivals = 0;
     env.reset();
     for (int i = 0; i < n; ++i) {
-      state[i] = env.cell(i);
+      cell[i] = env.cell(i);
+      state[i] = observer_.state(cell[i], env.goal_of(i), kNoPreviousAction);
       lengths[i] = max_steps;
       score[i] = {};
-      if constexpr (phe) paths_[i].restart(state[i]);
+      if (traced) traces_[i].clear();
+      if constexpr (phe) paths_[i].restart(cell[i]);
       // SARSA chooses its first action before the first step (thesis Algorithm 3.5)
       if constexpr (target == TdTarget::sarsa) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
     }
@@ -165,7 +179,12 @@ class Trainer {
       for (int i = 0; i < n; ++i) {
         was_searching[i] = env.searching(i);
         if constexpr (target == TdTarget::q_max)
-          if (was_searching[i]) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
+          if (was_searching[i]) {
+            const double* row = tables[i].row(state[i]);
+            action[i] = select_action(row, x, rngs[i]);
+            // Watkins's Q(lambda): an exploratory action ends the credit of what came before
+            if (traced && row[static_cast<int>(action[i])] < max_value(row)) traces_[i].clear();
+          }
       }
       env.step(action_, out_);
       if (cohesion_) cohesion_->add(env);
@@ -175,6 +194,7 @@ class Trainer {
         QTable& t = tables[i];
         const AgentStep& o = out[i];
         if (score_attempts) score[i].add(o.reward, d);
+        const int next_state = observer_.state(o.cell, env.goal_of(i), remembered(action[i]));
         // the bootstrap term: none at the goal, else the max (Q) or the next action (SARSA)
         double boot = 0.0;
         [[maybe_unused]] Action next = Action::up;
@@ -182,18 +202,23 @@ class Trainer {
           lengths[i] = env.steps();
           ++arrivals;
         } else {
-          if constexpr (target == TdTarget::sarsa) next = select_action(t.row(o.cell), x, rngs[i]);
-          boot = bootstrap<target, phe>(t, o.cell, next, xi);
+          if constexpr (target == TdTarget::sarsa) next = select_action(t.row(next_state), x, rngs[i]);
+          boot = bootstrap<target, phe>(t, next_state, o.cell, next, xi);
         }
         const int k = state[i] * kActionCount + static_cast<int>(action[i]);
         const double rate = constant_rate ? alpha : visit_rate(t, k);
-        // checked before it is stored: a NaN or an infinity never enters the table
-        const double updated = t.q[k] + rate * (o.reward + gamma * boot - t.q[k]);
-        require_finite(updated, [&] { return q_failure(env, i, index, state[i], action[i], updated); });
-        t.q[k] = updated;
+        if (traced) {
+          credit_traces(env, i, index, k, o.reward + gamma * boot - t.q[k], rate);
+        } else {
+          // checked before it is stored: a NaN or an infinity never enters the table
+          const double updated = t.q[k] + rate * (o.reward + gamma * boot - t.q[k]);
+          require_finite(updated, [&] { return q_failure(env, i, index, k, updated); });
+          t.q[k] = updated;
+        }
         if constexpr (target == TdTarget::sarsa) action[i] = next;
-        if constexpr (phe) entered_[i] = o.cell != state[i];
-        state[i] = o.cell;
+        if constexpr (phe) entered_[i] = o.cell != cell[i];
+        cell[i] = o.cell;
+        state[i] = next_state;
       }
       // every agent learnt against the field as the step found it; now they all deposit, then
       // the field evaporates and diffuses (so no agent sees another's trail of the same step)
@@ -208,12 +233,31 @@ class Trainer {
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
 
+  // the TD error `delta` of entry k credited to every entry in agent i's traces, each at its
+  // rate (k's `rate`; a visit-counting schedule's current 1/(1 + n) for the others), then the
+  // traces decay by gamma lambda
+  void credit_traces(const Env& env, int i, int attempt, int k, double delta, double rate) {
+    QTable& t = tables_[i];
+    Traces& e = traces_[i];
+    e.replace(k);
+    const bool constant_rate = alpha_schedule_ == AlphaSchedule::constant;
+    for (int j : e.active()) {
+      const double r = j == k || constant_rate ? rate : 1.0 / (1.0 + static_cast<double>(t.visits[j]));
+      const double updated = t.q[j] + r * delta * e.at(j);
+      require_finite(updated, [&] { return q_failure(env, i, attempt, j, updated); });
+      t.q[j] = updated;
+    }
+    e.decay(params_.gamma * params_.trace_decay);
+  }
+
   // where a Q value went non-finite, for NumericalError
-  std::string q_failure(const Env& env, int agent, int attempt, int state, Action a, double value) const {
+  std::string q_failure(const Env& env, int agent, int attempt, int entry, double value) const {
+    const int state = entry / kActionCount, cells = env.model().state_count();
     std::string m(algo_.name);
     m += ", agent " + std::to_string(agent) + ", attempt " + std::to_string(attempt) + ", step ";
-    m += std::to_string(env.steps()) + ": Q(" + to_string(env.model().grid.cell(state)) + ", ";
-    m += std::string(action_name(a)) + ") became " + number_text(value);
+    m += std::to_string(env.steps()) + ": Q(" + to_string(env.model().grid.cell(state % cells));
+    if (state >= cells) m += " in context " + std::to_string(state / cells);
+    m += ", " + std::string(action_name(static_cast<Action>(entry % kActionCount))) + ") became " + number_text(value);
     return m;
   }
 
@@ -230,7 +274,8 @@ class Trainer {
 
   // scores every agent (its attempt, or a greedy rollout of its table) and exchanges
   void exchange(Env& env, int max_steps) {
-    if (params_.swarm.score == SwarmScore::greedy) greedy_scores(env, tables_, env.goal(), max_steps, params_.swarm.d, score_);
+    if (params_.swarm.score == SwarmScore::greedy)
+      greedy_scores(env, tables_, observer_, env.goal(), max_steps, params_.swarm.d, score_);
     std::vector<double> scores(score_.size());
     for (std::size_t i = 0; i < scores.size(); ++i) scores[i] = score_[i].value;
     swarm_->exchange(tables_, scores, rngs_);
@@ -242,7 +287,9 @@ class Trainer {
   std::vector<QTable> tables_;
   std::vector<Rng> rngs_;
   std::vector<LoopFreePath> paths_;
-  std::vector<int> state_;
+  Observer observer_;
+  std::vector<Traces> traces_;  // with trace_decay > 0, one per agent
+  std::vector<int> state_, cell_;
   std::vector<Action> action_;
   std::vector<AgentStep> out_;
   std::vector<Flag> was_searching_, entered_;

@@ -36,6 +36,8 @@ EnvInputs read_env_inputs(const CellEnvDef& def) {
 
 CellEnv::CellEnv(const CellEnvDef& def) : in_(read_env_inputs(def)) {
   model_ = GridModel::build(in_.world);
+  observer_ = Observer(in_.params.learn.observation, model_);
+  previous_.assign(static_cast<std::size_t>(def.agents), kNoPreviousAction);
   physical_ = in_.params.plan.env == EnvKind::physics;
   if (physical_) robot_ = robot_for(in_.params.plan.robot);
   outcome_.resize(def.agents);
@@ -69,6 +71,7 @@ void CellEnv::reset(std::optional<std::uint64_t> seed) {
   for (int i = 0; i < agents(); ++i) {
     outcome_[i] = {cell(i), 0.0, false};
     paths_[i].assign(1, cell(i));
+    previous_[i] = kNoPreviousAction;
   }
   started_ = true;
 }
@@ -88,9 +91,18 @@ void CellEnv::step(std::span<const int> actions) {
   if (physical_) physics_->step(actions_, outcome_);
   else grid_->step(actions_, outcome_);
   for (int i = 0; i < agents(); ++i) {
-    if (!was_searching_[i]) outcome_[i] = {outcome_[i].cell, 0.0, false};
-    else paths_[i].push_back(outcome_[i].cell);
+    if (!was_searching_[i]) {
+      outcome_[i] = {outcome_[i].cell, 0.0, false};
+    } else {
+      paths_[i].push_back(outcome_[i].cell);
+      previous_[i] = remembered(actions_[i]);
+    }
   }
+}
+
+int CellEnv::observation(int agent) const {
+  const int goal = with_env([&](const auto& e) { return e.goal_of(agent); });
+  return observer_.state(cell(agent), goal, previous_[agent]);
 }
 
 int CellEnv::cell(int agent) const {

@@ -1,7 +1,8 @@
 // CellEnv: one world and its agents behind the flat reset/step contract the Python module
 // exposes (Gymnasium and PettingZoo style), on the exact cell model or on robots in Bullet.
 // The learner sees what the thesis's learners see: each agent's cell, its reward, whether it
-// arrived; the env owns the seeding (a reset with a seed starts the streams of run 0 of that
+// arrived; its observation is the cell, or with the setting `observation` the state a built-in
+// learner would read (the cell with the goal's cell, or with the agent's previous action); the env owns the seeding (a reset with a seed starts the streams of run 0 of that
 // seed, as `swarmnav run --seed` does) and the step cap (truncation).
 #pragma once
 
@@ -16,6 +17,7 @@
 #include "core/grid_model.hpp"
 #include "core/robot_def.hpp"
 #include "core/world_def.hpp"
+#include "learn/observation.hpp"
 #include "learn/params.hpp"
 #include "render/image.hpp"
 
@@ -64,6 +66,9 @@ class CellEnv {
   int agents() const { return static_cast<int>(outcome_.size()); }
   int side() const { return model_.grid.n; }
   int cell(int agent) const;
+  // the state the built-in learners would read (learn/observation.hpp), in [0, states())
+  int observation(int agent) const;
+  int states() const { return observer_.states(); }
   bool searching(int agent) const;
   bool done() const;       // every agent arrived, or the cap was reached
   bool truncated() const;  // the cap reached with an agent still searching
@@ -95,6 +100,8 @@ class CellEnv {
   std::vector<Action> actions_;
   std::vector<std::uint8_t> was_searching_;
   std::vector<std::vector<int>> paths_;  // per agent, its cells since the reset
+  Observer observer_;
+  std::vector<int> previous_;  // per agent, its memory of its previous action
   std::unique_ptr<render::OsmesaContext> gl_;
   bool started_ = false;
 };

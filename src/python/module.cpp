@@ -127,6 +127,8 @@ PYBIND11_MODULE(_core, m) {
              e.step(actions);
            })
       .def("cell", &CellEnv::cell)
+      .def("observation", &CellEnv::observation)
+      .def_property_readonly("states", &CellEnv::states)
       .def("searching", &CellEnv::searching)
       .def("reward", [](const CellEnv& e, int i) { return e.outcome(i).reward; })
       .def("arrived", [](const CellEnv& e, int i) { return e.outcome(i).arrived; })

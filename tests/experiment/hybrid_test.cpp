@@ -39,7 +39,7 @@ struct Trained {
 Trained train(const char* algo, int agents, const LearnParams& params = {}, int attempts = 300) {
   const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
   GridEnv env(m, agents, 1, 0);
-  Trainer<GridEnv> t(*find_algorithm(algo), params, agents, m.state_count(), 1, 0);
+  Trainer<GridEnv> t(*find_algorithm(algo), params, agents, m, 1, 0);
   Trained out;
   t.train(env, attempts, 5000, out.log);
   out.tables.assign(t.tables().begin(), t.tables().end());

@@ -96,7 +96,7 @@ TEST(FoeQ, LearnedValuesMatchMinimaxValueIteration) {
   p.epsilon = {ScheduleKind::linear, 0.5, 0.2, 0.999, 16000};
   for (int run = 0; run < 3; ++run) {
     GridEnv env(m, 2, 1, static_cast<std::uint64_t>(run));
-    FoeQTrainer<GridEnv> t(p, m.state_count(), 1, static_cast<std::uint64_t>(run));
+    FoeQTrainer<GridEnv> t(p, m, 1, static_cast<std::uint64_t>(run));
     RunLog log;
     t.train(env, 20000, 5000, log);
     EXPECT_NEAR(t.value(starts[0], starts[1]), expected, 0.5) << "run " << run;

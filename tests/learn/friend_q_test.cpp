@@ -117,12 +117,12 @@ TEST(FriendQ, PassesInTheBayWhereIndependentLearnersDeadlock) {
   EXPECT_TRUE(optima[0].exact);
   const LearnParams p;
   const Outcome friends = count_runs(m, optimum, [&](GridEnv& env, int run, int attempts, int cap, RunLog& log) {
-    FriendQTrainer<GridEnv> t(p, m.state_count(), 1, static_cast<std::uint64_t>(run));
+    FriendQTrainer<GridEnv> t(p, m, 1, static_cast<std::uint64_t>(run));
     t.train(env, attempts, cap, log);
     evaluate_policy(env, t.policy(), cap, log);
   });
   const Outcome independent = count_runs(m, optimum, [&](GridEnv& env, int run, int attempts, int cap, RunLog& log) {
-    Trainer<GridEnv> t(*find_algorithm("q"), p, 2, m.state_count(), 1, static_cast<std::uint64_t>(run));
+    Trainer<GridEnv> t(*find_algorithm("q"), p, 2, m, 1, static_cast<std::uint64_t>(run));
     t.train(env, attempts, cap, log);
     greedy_evaluation(env, t.tables(), cap, log);
   });
@@ -146,7 +146,7 @@ TEST(FriendQ, ReachesTheJointOptimumInTheCorridor) {
   int optimal = 0;
   for (int run = 0; run < 100; ++run) {
     GridEnv env(m, 2, 1, static_cast<std::uint64_t>(run));
-    FriendQTrainer<GridEnv> t(p, m.state_count(), 1, static_cast<std::uint64_t>(run));
+    FriendQTrainer<GridEnv> t(p, m, 1, static_cast<std::uint64_t>(run));
     RunLog log;
     t.train(env, defaults.plan.attempts, defaults.plan.max_steps, log);
     evaluate_policy(env, t.policy(), defaults.plan.max_steps, log);

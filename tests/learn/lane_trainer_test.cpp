@@ -18,7 +18,7 @@ constexpr int kFieldEvery = 25;  // run 0's pheromone field, recorded every 25 a
 LaneRun scalar_run(const GridModel& m, const AlgorithmDef& algo, const LearnParams& p, int agents, int run,
                    int attempts, int max_steps) {
   GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run));
-  Trainer<GridEnv> t(algo, p, agents, m.state_count(), 7, static_cast<std::uint64_t>(run));
+  Trainer<GridEnv> t(algo, p, agents, m, 7, static_cast<std::uint64_t>(run));
   LaneRun out;
   t.train(env, attempts, max_steps, out.log, run == 0 ? kFieldEvery : 0);
   out.tables.assign(t.tables().begin(), t.tables().end());

@@ -23,7 +23,7 @@ struct Trained {
 Trained train(const GridModel& m, const char* algo, int run, int agents = 1, LearnParams params = {}) {
   const ExperimentParams defaults;
   GridEnv env(m, agents, 1, static_cast<std::uint64_t>(run));
-  Trainer<GridEnv> t(*find_algorithm(algo), params, agents, m.state_count(), 1, static_cast<std::uint64_t>(run));
+  Trainer<GridEnv> t(*find_algorithm(algo), params, agents, m, 1, static_cast<std::uint64_t>(run));
   Trained out;
   t.train(env, defaults.plan.attempts, defaults.plan.max_steps, out.log);
   greedy_evaluation(env, t.tables(), defaults.plan.max_steps, out.log);
@@ -127,7 +127,7 @@ TEST(Trainer, TheTripHomeMarksExactlyTheLoopFreePath) {
   p.pheromone.diffusion = 0.0;
   p.epsilon = {ScheduleKind::constant, 0.5, 0.0, 0.999, 1};  // wander back and forth
   GridEnv env(m, 1, 3, 0);
-  Trainer<GridEnv> t(*find_algorithm("phe-q"), p, 1, m.state_count(), 3, 0);
+  Trainer<GridEnv> t(*find_algorithm("phe-q"), p, 1, m, 3, 0);
   std::int64_t steps = 0;
   int length = 0;
   t.attempt(env, 0, 5000, std::span<int>(&length, 1), steps);
@@ -156,7 +156,7 @@ TEST(Trainer, ANonFiniteRewardStopsTheRunNamingAgentAttemptAndStep) {
     for (double poison : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
       PoisonedEnv env(m, 1, 1, 0);
       env.poison = poison;
-      Trainer<PoisonedEnv> t(*find_algorithm(algo), LearnParams{}, 1, m.state_count(), 1, 0);
+      Trainer<PoisonedEnv> t(*find_algorithm(algo), LearnParams{}, 1, m, 1, 0);
       RunLog log;
       try {
         t.train(env, 5, 500, log);

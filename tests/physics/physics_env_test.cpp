@@ -65,7 +65,7 @@ TEST(PhysicsEnv, AGridTrainedPolicyDrivesTheOptimalPathWithoutCollisions) {
     const WorldDef w = fixtures::thesis_world(name);
     const GridModel m = GridModel::build(w);
     GridEnv grid(m, 1, 1, 0);
-    Trainer<GridEnv> t(*find_algorithm("q"), LearnParams{}, 1, m.state_count(), 1, 0);
+    Trainer<GridEnv> t(*find_algorithm("q"), LearnParams{}, 1, m, 1, 0);
     RunLog log;
     t.train(grid, 2500, 5000, log);
     ASSERT_EQ(greedy_makespan(grid, t.tables(), m.goal_cells[0], 5000).length, 18);
@@ -85,7 +85,7 @@ TEST(PhysicsEnv, OnOdometryAWheelOffItsSizeLowersTheTransitionAgreement) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   const GridModel m = GridModel::build(w);
   GridEnv grid(m, 1, 1, 0);
-  Trainer<GridEnv> t(*find_algorithm("q"), LearnParams{}, 1, m.state_count(), 1, 0);
+  Trainer<GridEnv> t(*find_algorithm("q"), LearnParams{}, 1, m, 1, 0);
   RunLog log;
   t.train(grid, 2500, 5000, log);
   auto agreement = [&](double radius_error) {

@@ -164,3 +164,24 @@ def test_the_physical_env_drives_a_robot_to_the_next_cell(case_1a):
     assert (obs, reward, info["cell"]) == (index((0, 1), 10), -1.0, (0, 1))
     obs, reward, _, _, info = env.step(2)  # left: the wall, the robot drives back to its cell
     assert (obs, reward, info["collision"]) == (index((0, 1), 10), -100.0, True)
+
+
+def test_the_observation_setting_grows_the_space_and_encodes_goal_or_memory():
+    # case III(a): a 20-cell band; the goal's index in the band is the context of cell_goal
+    env = swarmnav.make(world_file("case-3a"), observation="cell_goal")
+    assert env.observation_space.n == 20 * 100
+    obs, info = env.reset(seed=5)
+    gx, gy = info["goal"]
+    band = [(x, y) for y in (8, 9) for x in range(10)]
+    assert obs == band.index((gx, gy)) * 100 + index((0, 0), 10)
+    # cell_action: the previous action is the context, none (0) at the start, 1 + the action after
+    env = swarmnav.make(world_file("case-1a"), observation="cell_action")
+    assert env.observation_space.n == 5 * 100
+    obs, _ = env.reset(seed=0)
+    assert obs == index((0, 0), 10)
+    obs, *_ = env.step(3)  # right, to (1, 0)
+    assert obs == (1 + 3) * 100 + index((1, 0), 10)
+    obs, *_ = env.step(2)  # left, back to (0, 0)
+    assert obs == (1 + 2) * 100 + index((0, 0), 10)
+    with pytest.raises(ValueError, match="observation"):
+        swarmnav.make(world_file("case-1a"), observation="goal")

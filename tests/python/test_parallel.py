@@ -51,3 +51,12 @@ def test_rgb_array_render_draws_every_agent(case_1a):
     frame = env.render()
     assert frame.shape == (128, 128, 3) and frame.dtype.name == "uint8"
     assert swarmnav.parallel_env(case_1a, agents=2).render() is None
+
+
+def test_each_agent_observes_its_own_previous_action(case_1a):
+    env = swarmnav.parallel_env(case_1a, agents=2, observation="cell_action")
+    assert env.observation_space("agent_0").n == 500
+    obs, _ = env.reset(seed=0)
+    assert obs == {"agent_0": 0, "agent_1": 0}
+    obs, *_ = env.step({"agent_0": 3, "agent_1": 0})  # right to (1, 0); up to (0, 1)
+    assert obs == {"agent_0": 4 * 100 + 1, "agent_1": 1 * 100 + 10}

@@ -2,7 +2,9 @@
 step(action) -> (obs, reward, terminated, truncated, info).
 
 The observation is the agent's cell, an index y * n + x (row 0 at the bottom, as in the
-thesis); actions are 0 up, 1 down, 2 left, 3 right. Rewards are the world's: +100 on the goal,
+thesis), or with observation="cell_goal" / "cell_action" the state swarmnav's own learners read:
+context * n * n + cell, the context the goal's index in the band or the previous action (0 none,
+1 + the action); observation_space grows to match. Actions are 0 up, 1 down, 2 left, 3 right. Rewards are the world's: +100 on the goal,
 -100 for a wall or an obstacle (the agent stays), -1 otherwise."""
 
 from . import _core
@@ -63,17 +65,17 @@ class CellWorldEnv(Rendering, _Base):
         self._core = _core.CellEnv(world_path(world), 1, env, int(max_steps), as_settings(settings))
         self._set_render(render_mode, render_size)
         self.action_space = Discrete(4)
-        self.observation_space = Discrete(self._core.side ** 2)
+        self.observation_space = Discrete(self._core.states)
         self.spec_world = world
 
     def reset(self, seed=None, options=None):
         self._core.reset(None if seed is None else int(seed))
-        return self._core.cell(0), cell_info(self._core, 0)
+        return self._core.observation(0), cell_info(self._core, 0)
 
     def step(self, action):
         self._core.step([checked_action(action)])
         c = self._core
-        return c.cell(0), c.reward(0), c.arrived(0), c.truncated, cell_info(c, 0)
+        return c.observation(0), c.reward(0), c.arrived(0), c.truncated, cell_info(c, 0)
 
     @property
     def unwrapped(self):

@@ -19,7 +19,7 @@ class ParallelCellWorldEnv(Rendering):
         self.agents = []
         self._index = {name: i for i, name in enumerate(self.possible_agents)}
         self._action_space = Discrete(4)
-        self._observation_space = Discrete(self._core.side ** 2)
+        self._observation_space = Discrete(self._core.states)  # grows with observation=...
 
     @property
     def num_agents(self):
@@ -38,7 +38,7 @@ class ParallelCellWorldEnv(Rendering):
     def reset(self, seed=None, options=None):
         self._core.reset(None if seed is None else int(seed))
         self.agents = list(self.possible_agents)
-        return ({a: self._core.cell(i) for a, i in self._index.items()},
+        return ({a: self._core.observation(i) for a, i in self._index.items()},
                 {a: cell_info(self._core, i) for a, i in self._index.items()})
 
     def step(self, actions):
@@ -52,7 +52,7 @@ class ParallelCellWorldEnv(Rendering):
         self._core.step([checked_action(actions.get(a, 0)) for a in self.possible_agents])
         c = self._core
         live = self.agents
-        obs = {a: c.cell(self._index[a]) for a in live}
+        obs = {a: c.observation(self._index[a]) for a in live}
         rewards = {a: c.reward(self._index[a]) for a in live}
         terminations = {a: c.arrived(self._index[a]) for a in live}
         truncations = {a: c.truncated and not terminations[a] for a in live}
