@@ -1,5 +1,6 @@
-// agent-steps per second per core of the tabular learners on thesis case I(a), and of eight
-// runs on case IV(b) one at a time (Trainer) against eight side by side in lanes (LaneTrainer)
+// agent-steps per second per core of the tabular learners on thesis case I(a), of eight runs
+// on case IV(b) one at a time (Trainer) against eight side by side in lanes (LaneTrainer), and
+// of a run on case III(a)'s moving goal as the thesis learns it and as it learns the search
 //   build/bench/learn_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -63,6 +64,32 @@ void eight_runs(benchmark::State& state, const char* algo_name, bool lanes) {
   }
   state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
+
+// one whole run of Q-learning on case III(a) (a goal moving per attempt), with the state and the
+// update of args 0 and 1: the thesis's (the cell, one step; observation 0, lambda 0) or the
+// setting that learns the band's search best (docs/reproduction.md: the previous action
+// remembered and traces, observation 2, lambda 0.9). A run that has learnt the search ends its
+// attempts in tens of steps; one that has not runs them long
+void BM_MovingGoalRun(benchmark::State& state) {
+  const WorldDef world = load_world(std::string(SWARMNAV_WORLDS_DIR) + "/case-3a.json");
+  const GridModel model = GridModel::build(world);
+  LearnParams params;
+  params.observation = static_cast<Observation>(state.range(0));
+  params.trace_decay = static_cast<double>(state.range(1)) / 10.0;
+  std::int64_t steps = 0;
+  std::uint64_t run = 0;
+  for (auto _ : state) {
+    GridEnv env(model, 1, 1, run);
+    Trainer<GridEnv> trainer(*find_algorithm("q"), params, 1, model, 1, run++);
+    RunLog log;
+    trainer.train(env, 2500, 5000, log);
+    steps += log.agent_steps;
+    benchmark::DoNotOptimize(log.makespan.data());
+  }
+  state.counters["agent_steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps_per_run"] = benchmark::Counter(static_cast<double>(steps) / static_cast<double>(state.iterations()));
+}
+BENCHMARK(BM_MovingGoalRun)->Args({0, 0})->Args({2, 9})->Unit(benchmark::kMillisecond);
 
 // one evaporation-and-diffusion step of a pheromone field on the 10x10 grid of case IV(b)
 // (its five fixed obstacles), after enough deposits that no cell is empty

@@ -226,6 +226,11 @@ SearchOptimum search_optimum(const Grid& grid, const BlockMask& blocked, int sta
   return s;
 }
 
+std::optional<SearchOptimum> search_optimum_of(const GridModel& model, int agents) {
+  if (model.goal_motion != GoalMotion::per_attempt || model.own_goals()) return std::nullopt;
+  return search_makespan(model, agents);
+}
+
 SearchOptimum search_makespan(const GridModel& model, int agents) {
   std::vector<int> starts = model.start_cells(agents);
   std::sort(starts.begin(), starts.end());

@@ -1,9 +1,10 @@
 // the search optimum of a goal that moves per attempt and is not observed (docs/semantics.md
-// §"The search optimum"): the goal is uniform over the band's cells, so the best any policy
-// can do, whatever it remembers, is a walk that enters band cells in the order minimising the
-// mean of their first-entry times (a minimum-latency tour over the band)
+// §1): the goal is uniform over the band's cells, so the best any policy can do, whatever it
+// remembers, is a walk that enters band cells in the order minimising the mean of their
+// first-entry times (a minimum-latency tour over the band)
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/grid_model.hpp"
@@ -39,6 +40,10 @@ SearchOptimum search_optimum(const Grid& grid, const BlockMask& blocked, int sta
 // with agents_block or distinct starts, the largest of the starts' figures: a lower bound
 // (E[max] >= max E), marked not exact
 SearchOptimum search_makespan(const GridModel& model, int agents);
+
+// the search optimum of a model's goal, if it has one to compute: a goal band that moves per
+// attempt; none for a fixed goal (its optimum is the goal-known one) or one that moves per step
+std::optional<SearchOptimum> search_optimum_of(const GridModel& model, int agents);
 
 // the lower bound of `bound`: the k-th band cell entered (k from 0) is entered no earlier than
 // the k-th smallest distance from the start, nor than one step after the (k-1)-th

@@ -8,7 +8,7 @@
 #include "core/optimum.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
-#include "io/optimum_json.hpp"
+#include "core/search_optimum.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/foe_q.hpp"
 #include "learn/lane_trainer.hpp"

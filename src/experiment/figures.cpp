@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "core/search_optimum.hpp"
 #include "io/curves_csv.hpp"
 #include "io/input_error.hpp"
 #include "io/robot_json.hpp"
@@ -20,30 +21,6 @@ namespace swarmnav {
 
 namespace {
 namespace fs = std::filesystem;
-
-// the learning curves: mean over runs, the band mean ± std kept inside [min, max]; a log
-// axis when the curves span more than a factor of 20 (the first attempts of the thesis's
-// runs take thousands of steps, the last ones tens)
-render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>& curves, int width) {
-  render::PlotDef plot;
-  plot.width = width;
-  plot.height = width * 3 / 4;
-  plot.title = world.name + ": steps to reach the goal per attempt (mean and spread over runs)";
-  double low = 1e300, high = 0;
-  for (const CurveData& c : curves) {
-    render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
-    for (std::size_t k = 0; k < c.attempt.size(); ++k) {
-      s.x.push_back(c.attempt[k]);
-      s.low.push_back(std::max<double>(c.min[k], c.mean[k] - c.std[k]));
-      s.high.push_back(std::min<double>(c.max[k], c.mean[k] + c.std[k]));
-      low = std::min(low, c.mean[k]);
-      high = std::max(high, c.mean[k]);
-    }
-    plot.series.push_back(std::move(s));
-  }
-  plot.log_y = low > 0 && high > 20 * low;
-  return plot;
-}
 
 render::SnapshotDef snapshot_of(const std::string& title, const std::vector<const PathData*>& walks, int size) {
   render::SnapshotDef def;
@@ -84,6 +61,38 @@ std::vector<Figure> draw_snapshots(const WorldDef& world, const std::vector<Path
 }
 
 }  // namespace
+
+// the learning curves: mean over runs, the band mean ± std kept inside [min, max]; a log
+// axis when the curves span more than a factor of 20 (the first attempts of the thesis's
+// runs take thousands of steps, the last ones tens)
+render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>& curves, int width) {
+  render::PlotDef plot;
+  plot.width = width;
+  plot.height = width * 3 / 4;
+  plot.title = world.name + ": steps to reach the goal per attempt (mean and spread over runs)";
+  double low = 1e300, high = 0;
+  for (const CurveData& c : curves) {
+    render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
+    for (std::size_t k = 0; k < c.attempt.size(); ++k) {
+      s.x.push_back(c.attempt[k]);
+      s.low.push_back(std::max<double>(c.min[k], c.mean[k] - c.std[k]));
+      s.high.push_back(std::min<double>(c.max[k], c.mean[k] + c.std[k]));
+      low = std::min(low, c.mean[k]);
+      high = std::max(high, c.mean[k]);
+    }
+    plot.series.push_back(std::move(s));
+  }
+  // a goal band moving per attempt: the search optimum (docs/semantics.md §1), the floor no
+  // policy that does not observe the goal goes below
+  if (const auto search = search_optimum_of(GridModel::build(world), 1); search && !curves.empty()) {
+    const double last = curves.front().attempt.empty() ? 1.0 : curves.front().attempt.back();
+    const std::string name = std::string("search optimum") + (search->exact ? "" : " (bound)");
+    plot.series.push_back({name, {1.0, last}, {search->expected, search->expected}, {}, {}, render::Rgb{110, 110, 110}});
+    low = std::min(low, search->expected);
+  }
+  plot.log_y = low > 0 && high > 20 * low;
+  return plot;
+}
 
 std::vector<Figure> path_snapshots(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
   return draw_snapshots(world, read_paths_csv(dir + "/paths.csv"), options);

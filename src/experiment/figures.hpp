@@ -11,7 +11,9 @@
 #include "core/pose_trace.hpp"
 #include "core/robot_def.hpp"
 #include "core/world_def.hpp"
+#include "io/curves_csv.hpp"
 #include "render/mesh.hpp"
+#include "render/plot.hpp"
 
 namespace swarmnav {
 
@@ -23,6 +25,10 @@ struct Figure {
 struct FigureOptions {
   int size = 1024;  // pixels: square snapshots and 3-D views; plots are size x 3/4 size
 };
+
+// the learning curves of a run (curves.csv read back), `width` pixels wide; for a goal band
+// moving per attempt, the search optimum beside them as a flat line
+render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>& curves, int width);
 
 // from a run directory (paths.csv, curves.csv, pheromone.csv when present): snapshot-<algo>.png
 // for every algorithm, curves.png, pheromone-<algo>-<attempt>.png for every recorded field;

@@ -2,11 +2,6 @@
 
 namespace swarmnav {
 
-std::optional<SearchOptimum> search_optimum_of(const GridModel& model, int agents) {
-  if (model.goal_motion != GoalMotion::per_attempt || model.own_goals()) return std::nullopt;
-  return search_makespan(model, agents);
-}
-
 nlohmann::ordered_json search_optimum_json(const GridModel& model, const std::optional<SearchOptimum>& search) {
   using ordered = nlohmann::ordered_json;
   if (model.goal_motion == GoalMotion::per_step)

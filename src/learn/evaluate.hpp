@@ -1,5 +1,6 @@
-// greedy evaluation (DESIGN §3 "Measures"): every agent follows its greedy policy (ties to
-// the lowest action) from the start, moving obstacles frozen at their start cells
+// greedy evaluation (docs/semantics.md §4; DESIGN §3 "Measures"): every agent follows its
+// greedy policy (ties to the lowest action) from the start, moving obstacles frozen at their
+// start cells
 #pragma once
 
 #include <algorithm>

@@ -384,6 +384,49 @@ TEST_F(Cli, RunWritesItsFourFiles) {
   }
 }
 
+TEST_F(Cli, ObservationAndTraceDecayRunEveryLearnerTheyApplyTo) {
+  struct Case {
+    std::string setting;
+    int agents;
+    std::string algos;
+  };
+  const std::vector<Case> cases{
+      {"observation=cell_goal", 1, "all"}, {"observation=cell_goal", 2, "all"}, {"observation=cell_goal", 2, "ffq,foe-q"},
+      {"observation=cell_action", 1, "all"}, {"observation=cell_action", 2, "all"}, {"observation=cell_action", 2, "ffq,foe-q"},
+      {"trace_decay=0.9", 1, "all"}, {"trace_decay=0.9", 2, "all"}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.setting + ", " + std::to_string(c.agents) + " agents, " + c.algos);
+    const fs::path out = dir_ / "res";
+    fs::remove_all(out);
+    const Outcome o = run("run --world " + quoted(world("case-3a")) + " --agents " + std::to_string(c.agents) + " --algo " +
+                          c.algos + " --runs 2 --attempts 20 --max-steps 300 --set " + c.setting + " --quiet --out " +
+                          quoted(out.string()));
+    ASSERT_EQ(o.status, 0) << o.err;
+    const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+    const std::string name = c.setting.substr(0, c.setting.find('='));
+    const std::string value = c.setting.substr(c.setting.find('=') + 1);
+    if (name == "observation") EXPECT_EQ(s.at("parameters").at(name), value);
+    else EXPECT_DOUBLE_EQ(s.at("parameters").at(name).get<double>(), 0.9);
+    EXPECT_EQ(s.at("algorithms").size(), c.algos == "all" ? (c.agents == 1 ? 4u : 8u) : 2u);
+  }
+}
+
+TEST_F(Cli, BadObservationsAndTraceDecaysAreRefusedWritingNothing) {
+  const std::string base = "run --world " + quoted(world("case-3a")) + " --runs 2 --attempts 5";
+  const auto before = std::distance(fs::directory_iterator(dir_), fs::directory_iterator{});
+  expect_bad_input(base + " --set observation=goal", {"observation", "cell | cell_goal | cell_action"});
+  expect_bad_input(base + " --set trace_decay=1.5", {"trace_decay", "[0, 1]"});
+  expect_bad_input(base + " --set trace_decay=-0.1", {"trace_decay", "[0, 1]"});
+  // the joint learners learn one step at a time
+  expect_bad_input(base + " --agents 2 --algo ffq --set trace_decay=0.9", {"trace_decay", "ffq"});
+  expect_bad_input(base + " --agents 2 --algo foe-q --set trace_decay=0.5", {"trace_decay", "foe-q"});
+  // a joint table over a 200 × 200 grid's joint states would not fit the memory limit
+  const fs::path big = put("big.json", R"({"name": "big", "size": 200})");
+  expect_bad_input("run --world " + quoted(big.string()) + " --agents 2 --algo ffq --runs 1 --attempts 1 --set observation=cell_action",
+                   {"observation", "memory limit"});
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), before + 1);  // big.json alone
+}
+
 TEST_F(Cli, RunWithoutQuietPrintsATable) {
   const fs::path out = dir_ / "res";
   const Outcome o = run("run --world " + quoted(world("case-1a")) + " --runs 2 --attempts 20 --out " + quoted(out.string()));

@@ -69,3 +69,14 @@ TEST(Figures, AValidationTraceGivesTrajectoriesAndTheThreeDView) {
   EXPECT_EQ(names_of(f), (std::vector<std::string>{"trajectories.png", "view3d.png"}));
   EXPECT_EQ(f[1].png, validation_figures(w, trace, robot, "t", FigureOptions{200})[1].png);
 }
+
+TEST(Figures, AGoalBandsCurvesShowTheSearchOptimum) {
+  const CurveData q{"q", 0, {1, 2, 3}, {400.0, 90.0, 30.0}, {0.0, 0.0, 0.0}, {400, 90, 30}, {400, 90, 30}};
+  const render::PlotDef band = curves_plot(fixtures::thesis_world("case-3a"), {q}, 400);
+  ASSERT_EQ(band.series.size(), 2u);
+  EXPECT_EQ(band.series[1].name, "search optimum");
+  EXPECT_EQ(band.series[1].x, (std::vector<double>{1.0, 3.0}));
+  EXPECT_EQ(band.series[1].mean, (std::vector<double>{17.5, 17.5}));
+  // a fixed goal: the curves alone
+  EXPECT_EQ(curves_plot(fixtures::thesis_world("case-1a"), {q}, 400).series.size(), 1u);
+}
