@@ -105,9 +105,13 @@ std::string goal_band_section(const std::vector<JobSummary>& jobs) {
     if (!first) continue;
     int low = first->goals.front().optimal, high = low;
     for (const GoalResult& g : first->goals) low = std::min(low, g.optimal), high = std::max(high, g.optimal);
-    md += "\n### " + world + ", " + agents_text(agents) + "\n\nOptimal makespan over the band: " + std::to_string(low) +
-          " to " + std::to_string(high) + " steps. Greedy makespan per goal cell, mean over runs (runs at the optimum in brackets); "
-          "the cap where a policy never arrives.\n\n";
+    md += "\n### " + world + ", " + agents_text(agents) + "\n\nOptimal makespan over the band, the goal known: " +
+          std::to_string(low) + " to " + std::to_string(high) + " steps";
+    if (first->search_optimum)
+      md += "; not observed, the least expected makespan of any search is " + fixed(*first->search_optimum, 1) +
+            " (the search optimum, `swarmnav solve`)";
+    md += ". Greedy makespan per goal cell, mean over runs (runs at the optimum in brackets); the cap where a policy never "
+          "arrives.\n\n";
     std::vector<std::string> columns{"goal", "optimal"};
     for (const JobSummary* j : group) columns.push_back(j->algorithm);
     md += header(columns);

@@ -30,11 +30,15 @@ JobSummary read_job_summary(const std::string& dir) {
   j.world = string(Object(top.required("world")).required("name"));
   j.agents = static_cast<int>(integer(Object(top.required("parameters")).required("agents"), 1, 1 << 20));
   j.optimal_length = number(top.required("optimal_length"));
+  if (top.has("search_optimum") && top.field("search_optimum").value.contains("expected"))
+    j.search_optimum = number(Object(top.field("search_optimum")).required("expected"));
   const Field algos = top.required("algorithms");
   Object a(Field{only_algorithm(algos, j.algorithm), "algorithms." + j.algorithm, summary_path});
   j.greedy_length_mean = number(a.required("greedy_length_mean"));
   j.optimal_fraction = number(a.required("optimal_fraction"));
   j.converged_length = number(a.required("converged_length"));
+  if (a.has("greedy_success")) j.greedy_success = number(a.field("greedy_success"));
+  if (a.has("greedy_length") && !a.field("greedy_length").value.is_null()) j.greedy_length = number(a.field("greedy_length"));
   const Field settles = a.required("attempts_to_converge");
   if (!settles.value.is_null()) j.attempts_to_converge = static_cast<int>(integer(settles, 0, 1 << 30));
   const Field cohesion = a.required("cohesion");
@@ -92,7 +96,7 @@ std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir) {
 bool is_metric(const std::string& m) {
   return m == "greedy_length_mean" || m == "optimal_fraction" || m == "converged_length" || m == "attempts_to_converge" ||
          m == "cohesion" || m == "seconds_per_run" || m == "twin_success_rate" || m == "twin_collisions" ||
-         m == "twin_agreement";
+         m == "twin_agreement" || m == "greedy_success" || m == "greedy_length";
 }
 
 std::optional<double> metric_of(const JobSummary& j, const std::string& m) {
@@ -103,6 +107,8 @@ std::optional<double> metric_of(const JobSummary& j, const std::string& m) {
     return j.attempts_to_converge ? std::optional<double>(*j.attempts_to_converge) : std::numeric_limits<double>::infinity();
   if (m == "cohesion") return j.cohesion;
   if (m == "seconds_per_run") return j.seconds_per_run;
+  if (m == "greedy_success") return j.greedy_success;
+  if (m == "greedy_length") return j.greedy_length;
   if (!j.twin) return std::nullopt;
   if (m == "twin_success_rate") return j.twin->success_rate;
   if (m == "twin_collisions") return j.twin->collisions_per_rollout;

@@ -31,6 +31,8 @@ struct JobSummary {
   std::string algorithm;  // the job's one algorithm
   int agents = 1;
   double optimal_length = 0.0;      // mean over goal cells
+  std::optional<double> search_optimum;  // a goal band moving per attempt (docs/semantics.md §1)
+  std::optional<double> greedy_success, greedy_length;  // summaries that have them (§4)
   double greedy_length_mean = 0.0;  // after training
   double optimal_fraction = 0.0;    // runs whose greedy path is optimal
   double converged_length = 0.0;    // mean of the last 100 attempts of the mean curve
@@ -48,7 +50,8 @@ std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir);
 
 // a metric of a job by name: greedy_length_mean, optimal_fraction, converged_length,
 // attempts_to_converge (a curve that never settles counts as +infinity), cohesion, seconds_per_run,
-// twin_success_rate, twin_collisions (per rollout), twin_agreement; empty for an unknown name
+// greedy_success, greedy_length, twin_success_rate, twin_collisions (per rollout),
+// twin_agreement; empty for an unknown name
 // or a missing value
 std::optional<double> metric_of(const JobSummary& job, const std::string& metric);
 bool is_metric(const std::string& metric);

@@ -238,5 +238,5 @@ TEST_F(Sweep, StaticCasesAreDrivenByRobotsAndGoalBandsReportedPerCell) {
   EXPECT_THAT(md, HasSubstr("## Goal bands: per goal cell"));
   // the optimum to (0, 8) from (0, 0) in III(a) is 8 steps straight up (BFS by hand)
   EXPECT_THAT(md, HasSubstr("| (0, 8) | 8 |"));
-  EXPECT_THAT(md, HasSubstr("Optimal makespan over the band: 8 to 18 steps"));
+  EXPECT_THAT(md, HasSubstr("Optimal makespan over the band, the goal known: 8 to 18 steps; not observed, the least expected makespan of any search is 17.5"));
 }

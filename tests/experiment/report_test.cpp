@@ -73,9 +73,10 @@ TEST(Report, HasEverySectionAndOneRowPerClaim) {
 TEST(Report, GoalBandAndPhysicalTwinSectionsAndTheirMetrics) {
   std::vector<JobSummary> jobs = {job("case-3a", 1, "q", 30.0, 900), job("case-1a", 1, "q", 18.0, 700)};
   jobs[0].goals = {{0, 8, 8, 8.0, 1.0}, {9, 9, 18, 5000.0, 0.0}};
+  jobs[0].search_optimum = 17.5;
   jobs[1].twin = TwinResult{10, 0.9, 18.5, 18.0, 0.2, 0.995};
   const std::string md = report_markdown("t", jobs, {});
-  EXPECT_NE(md.find("Optimal makespan over the band: 8 to 18 steps"), std::string::npos) << md;
+  EXPECT_NE(md.find("Optimal makespan over the band, the goal known: 8 to 18 steps; not observed, the least expected makespan of any search is 17.5"), std::string::npos) << md;
   EXPECT_NE(md.find("| (0, 8) | 8 | 8.0 (100 %) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| (9, 9) | 18 | 5000.0 (0 %) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| case-1a | 1 | q | 10 | 90 % | 18.0 | 18.5 | 0.20 | 99.5 % |"), std::string::npos) << md;
