@@ -3,9 +3,10 @@
 
 usage: scripts/moving_goal_table.py DIR   (DIR: the --out of `swarmnav sweep`, e.g. of
 experiments/moving-goal.json); prints one Markdown row per job: world, agents, learner,
-setting, converged length, greedy success, greedy length (over the walks that arrive), and the
-yardstick the setting is held to (the search optimum; for cell_goal the goal-known optimum),
-with the converged length's ratio to it.
+setting, converged length, greedy success, greedy length (over the walks that arrive), the
+share of the failed walks' loops that lie inside the band (one agent on its cell: '-' where not
+measured), and the yardstick the setting is held to (the search optimum; for cell_goal the
+goal-known optimum), with the converged length's ratio to it.
 """
 import json
 import pathlib
@@ -30,20 +31,22 @@ def rows(results):
         goal_known = params.get("observation") == "cell_goal"
         yardstick = s["optimal_length"] if goal_known else search.get("expected")
         name = "goal-known" if goal_known else "search"
-        length = a["greedy_length"]
+        loops = a.get("greedy_loops")
         yield (s["world"]["name"], params["agents"], algo, setting_of(job.name, algo), a["converged_length"],
-               a["greedy_success"], length, name, yardstick)
+               a["greedy_success"], a["greedy_length"], loops["in_band"] if loops else None, name, yardstick)
 
 
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
-    print("| world | agents | learner | setting | converged | greedy success | greedy length | yardstick | converged / yardstick |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for world, agents, algo, setting, converged, success, length, name, yardstick in rows(pathlib.Path(sys.argv[1])):
+    print("| world | agents | learner | setting | converged | greedy success | greedy length | loops in band "
+          "| yardstick | converged / yardstick |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for world, agents, algo, setting, converged, success, length, in_band, name, yardstick in rows(pathlib.Path(sys.argv[1])):
         ratio = f"{converged / yardstick:.2f}" if yardstick else "-"
         glen = f"{length:.1f}" if length is not None else "-"
-        print(f"| {world} | {agents} | {algo} | {setting} | {converged:.1f} | {100 * success:.0f} % | {glen} | "
+        band = f"{100 * in_band:.0f} %" if in_band is not None else "-"
+        print(f"| {world} | {agents} | {algo} | {setting} | {converged:.1f} | {100 * success:.1f} % | {glen} | {band} | "
               f"{name} {yardstick:.1f} | {ratio} |")
 
 

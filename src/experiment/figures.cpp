@@ -87,7 +87,7 @@ render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>&
   if (const auto search = search_optimum_of(GridModel::build(world), 1); search && !curves.empty()) {
     const double last = curves.front().attempt.empty() ? 1.0 : curves.front().attempt.back();
     const std::string name = std::string("search optimum") + (search->exact ? "" : " (bound)");
-    plot.series.push_back({name, {1.0, last}, {search->expected, search->expected}, {}, {}, render::Rgb{110, 110, 110}});
+    plot.series.push_back({name, {1.0, last}, {search->expected, search->expected}, {}, {}, render::Rgb{200, 30, 30}});
     low = std::min(low, search->expected);
   }
   plot.log_y = low > 0 && high > 20 * low;

@@ -24,15 +24,19 @@ class Traces {
     trace_[k] = 1.0;
   }
   void decay(double factor) {
+    credit_and_decay(factor, [](int, double) {});
+  }
+  // credit(k, e) for every traced entry, then its trace times `factor` (dropped below the
+  // floor): one pass, the update's inner loop
+  template <class Credit>
+  void credit_and_decay(double factor, Credit&& credit) {
     std::size_t kept = 0;
     for (int k : active_) {
+      credit(k, trace_[k]);
       const double e = trace_[k] * factor;
-      if (e < kTraceFloor) {
-        trace_[k] = 0.0;
-        continue;
-      }
-      trace_[k] = e;
-      active_[kept++] = k;
+      trace_[k] = e < kTraceFloor ? 0.0 : e;
+      active_[kept] = k;
+      kept += e >= kTraceFloor;
     }
     active_.resize(kept);
   }

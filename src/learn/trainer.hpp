@@ -240,14 +240,21 @@ class Trainer {
     QTable& t = tables_[i];
     Traces& e = traces_[i];
     e.replace(k);
-    const bool constant_rate = alpha_schedule_ == AlphaSchedule::constant;
-    for (int j : e.active()) {
-      const double r = j == k || constant_rate ? rate : 1.0 / (1.0 + static_cast<double>(t.visits[j]));
-      const double updated = t.q[j] + r * delta * e.at(j);
+    const double factor = params_.gamma * params_.trace_decay;
+    double* q = t.q.data();
+    auto store = [&](int j, double updated) {
       require_finite(updated, [&] { return q_failure(env, i, attempt, j, updated); });
-      t.q[j] = updated;
+      q[j] = updated;
+    };
+    if (alpha_schedule_ == AlphaSchedule::constant) {
+      const double step = rate * delta;
+      e.credit_and_decay(factor, [&](int j, double trace) { store(j, q[j] + step * trace); });
+    } else {
+      e.credit_and_decay(factor, [&](int j, double trace) {
+        const double r = j == k ? rate : 1.0 / (1.0 + static_cast<double>(t.visits[j]));
+        store(j, q[j] + r * delta * trace);
+      });
     }
-    e.decay(params_.gamma * params_.trace_decay);
   }
 
   // where a Q value went non-finite, for NumericalError
