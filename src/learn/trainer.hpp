@@ -87,11 +87,10 @@ class Trainer {
   int attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
     if (algo_.pheromone && !field_) field_.emplace(env.model().grid, env.model().fixed_blocked, params_.pheromone);
     if (tables_.size() > 1 && !cohesion_) cohesion_.emplace(env.model().grid);
-    const bool sarsa = algo_.target == TdTarget::sarsa;
-    const int steps = algo_.pheromone ? (sarsa ? run_attempt<TdTarget::sarsa, true>(env, index, max_steps, lengths, agent_steps)
-                                               : run_attempt<TdTarget::q_max, true>(env, index, max_steps, lengths, agent_steps))
-                                      : (sarsa ? run_attempt<TdTarget::sarsa, false>(env, index, max_steps, lengths, agent_steps)
-                                               : run_attempt<TdTarget::q_max, false>(env, index, max_steps, lengths, agent_steps));
+    // the thesis's learners (the cell, one step) apart: their step loop keeps none of the rest
+    const bool plain = observer_.kind() == Observation::cell && traces_.empty();
+    const int steps = plain ? attempt_of<true>(env, index, max_steps, lengths, agent_steps)
+                            : attempt_of<false>(env, index, max_steps, lengths, agent_steps);
     if (swarm_ && (index + 1) % params_.swarm.every == 0) exchange(env, max_steps);
     return steps;
   }
@@ -144,13 +143,24 @@ class Trainer {
     }
   }
 
-  template <TdTarget target, bool phe>
+  template <bool plain>
+  int attempt_of(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
+    const bool sarsa = algo_.target == TdTarget::sarsa;
+    if (algo_.pheromone)
+      return sarsa ? run_attempt<TdTarget::sarsa, true, plain>(env, index, max_steps, lengths, agent_steps)
+                   : run_attempt<TdTarget::q_max, true, plain>(env, index, max_steps, lengths, agent_steps);
+    return sarsa ? run_attempt<TdTarget::sarsa, false, plain>(env, index, max_steps, lengths, agent_steps)
+                 : run_attempt<TdTarget::q_max, false, plain>(env, index, max_steps, lengths, agent_steps);
+  }
+
+  // `plain`: the state is the cell and the update one step (observation cell, trace_decay 0)
+  template <TdTarget target, bool phe, bool plain>
   int run_attempt(Env& env, int index, int max_steps, std::span<int> lengths, std::int64_t& agent_steps) {
     const int n = static_cast<int>(tables_.size());
     const Explorer x = Explorer::at_attempt(params_, index);
     const double gamma = params_.gamma, d = params_.swarm.d, alpha = params_.alpha;
     const bool constant_rate = alpha_schedule_ == AlphaSchedule::constant, score_attempts = score_attempts_;
-    const bool traced = !traces_.empty();
+    const bool traced = !plain && !traces_.empty();
     [[maybe_unused]] const double xi =
         phe ? params_.xi.at(params_.xi_of == XiBasis::attempts ? index : static_cast<double>(arrivals_)) : 0.0;
     // the per-agent arrays through locals: a store of a Q value or a reward may alias any
@@ -167,7 +177,7 @@ class Trainer {
     env.reset();
     for (int i = 0; i < n; ++i) {
       cell[i] = env.cell(i);
-      state[i] = observer_.state(cell[i], env.goal_of(i), kNoPreviousAction);
+      state[i] = plain ? cell[i] : observer_.state(cell[i], env.goal_of(i), kNoPreviousAction);
       lengths[i] = max_steps;
       score[i] = {};
       if (traced) traces_[i].clear();
@@ -194,7 +204,7 @@ class Trainer {
         QTable& t = tables[i];
         const AgentStep& o = out[i];
         if (score_attempts) score[i].add(o.reward, d);
-        const int next_state = observer_.state(o.cell, env.goal_of(i), remembered(action[i]));
+        const int next_state = plain ? o.cell : observer_.state(o.cell, env.goal_of(i), remembered(action[i]));
         // the bootstrap term: none at the goal, else the max (Q) or the next action (SARSA)
         double boot = 0.0;
         [[maybe_unused]] Action next = Action::up;
