@@ -1,16 +1,28 @@
 #!/usr/bin/env python3
 """The moving-goal table of docs/reproduction.md from a sweep's results.
 
-usage: scripts/moving_goal_table.py DIR   (DIR: the --out of `swarmnav sweep`, e.g. of
-experiments/moving-goal.json); prints one Markdown row per job: world, agents, learner,
+usage: scripts/moving_goal_table.py [--long] DIR   (DIR: the --out of `swarmnav sweep`, e.g. of
+experiments/moving-goal.json). Prints one Markdown row per world, agent count and learner, a
+column per setting: "converged length ± its standard error's upper bound (greedy success)"; with --long one row per job: world, agents, learner,
 setting, converged length, greedy success, greedy length (over the walks that arrive), the
 share of the failed walks' loops that lie inside the band (one agent on its cell: '-' where not
 measured), and the yardstick the setting is held to (the search optimum; for cell_goal the
 goal-known optimum), with the converged length's ratio to it.
 """
+import csv
 import json
+import math
 import pathlib
 import sys
+
+
+def converged_error(job, runs, window=100):
+    """an upper bound of the converged length's standard error over runs: the mean over the
+    last `window` attempts of the curve's standard deviation, over sqrt(runs) (exact if a run's
+    deviation were the same at every attempt of the window; smaller where it is not)"""
+    with open(job / "curves.csv", newline="") as f:
+        std = [float(r["std"]) for r in csv.DictReader(f)][-window:]
+    return sum(std) / len(std) / math.sqrt(runs)
 
 
 def setting_of(job_id, algo):
@@ -32,21 +44,44 @@ def rows(results):
         yardstick = s["optimal_length"] if goal_known else search.get("expected")
         name = "goal-known" if goal_known else "search"
         loops = a.get("greedy_loops")
+        converged = f'{a["converged_length"]:.1f} ± {converged_error(job, params["runs"]):.1f}'
         yield (s["world"]["name"], params["agents"], algo, setting_of(job.name, algo), a["converged_length"],
-               a["greedy_success"], a["greedy_length"], loops["in_band"] if loops else None, name, yardstick)
+               a["greedy_success"], a["greedy_length"], loops["in_band"] if loops else None, name, yardstick, converged)
+
+
+def pivot(jobs):
+    """one row per (world, agents, learner), one column per setting"""
+    settings = sorted({j[3] for j in jobs}, key=lambda v: (v.startswith("observation"), v))
+    cells, yardsticks = {}, {}
+    for world, agents, algo, setting, _, success, _, _, name, yardstick, converged in jobs:
+        cells[(world, agents, algo, setting)] = f"{converged} ({100 * success:.0f} %)"
+        if name == "search":
+            yardsticks[world] = yardstick
+    print("| world (search optimum) | agents | learner | " + " | ".join(settings) + " |")
+    print("|---|---|---|" + "---|" * len(settings))
+    for world, agents, algo in sorted({j[:3] for j in jobs}):
+        row = [cells.get((world, agents, algo, v), "") for v in settings]
+        print(f"| {world} ({yardsticks.get(world, 0):.1f}) | {agents} | {algo} | " + " | ".join(row) + " |")
 
 
 def main():
-    if len(sys.argv) != 2:
+    args = sys.argv[1:]
+    long = args[:1] == ["--long"]
+    if long:
+        args = args[1:]
+    if len(args) != 1:
         sys.exit(__doc__)
+    jobs = list(rows(pathlib.Path(args[0])))
+    if not long:
+        return pivot(jobs)
     print("| world | agents | learner | setting | converged | greedy success | greedy length | loops in band "
           "| yardstick | converged / yardstick |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for world, agents, algo, setting, converged, success, length, in_band, name, yardstick in rows(pathlib.Path(sys.argv[1])):
+    for world, agents, algo, setting, converged, success, length, in_band, name, yardstick, text in jobs:
         ratio = f"{converged / yardstick:.2f}" if yardstick else "-"
         glen = f"{length:.1f}" if length is not None else "-"
         band = f"{100 * in_band:.0f} %" if in_band is not None else "-"
-        print(f"| {world} | {agents} | {algo} | {setting} | {converged:.1f} | {100 * success:.1f} % | {glen} | {band} | "
+        print(f"| {world} | {agents} | {algo} | {setting} | {text} | {100 * success:.1f} % | {glen} | {band} | "
               f"{name} {yardstick:.1f} | {ratio} |")
 
 

@@ -22,7 +22,8 @@ std::uint64_t total_paths(const std::vector<GoalOptimum>& optima) {
 }  // namespace
 
 void add_solve(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("solve", "print the optimal path length, the number of shortest paths and, for a goal band, the search optimum (JSON)");
+  auto* cmd = app.add_subcommand(
+      "solve", "print the optimal path length, the number of shortest paths and, for a goal band, the search optimum (JSON)");
   auto world = std::make_shared<std::string>();
   auto agents = std::make_shared<int>(1);
   cmd->add_option("--world", *world, "world file")->required();

@@ -239,7 +239,8 @@ SearchOptimum search_makespan(const GridModel& model, int agents) {
   best.exact = false;
   for (std::size_t k = 0; k < starts.size(); ++k) {
     SearchOptimum s = search_optimum(model.grid, model.fixed_blocked, starts[k], model.goal_cells);
-    if (k == 0 || s.expected > best.expected || (s.expected == best.expected && starts[k] == model.start)) best = std::move(s);
+    const bool worse = k == 0 || s.expected > best.expected;
+    if (worse || (s.expected == best.expected && starts[k] == model.start)) best = std::move(s);
   }
   if (agents > 1 && (model.agents_block || starts.size() > 1)) best.exact = false;
   return best;

@@ -30,7 +30,8 @@ struct TablePolicy {
   explicit TablePolicy(std::span<const QTable> t, Observer o = {}) : tables(t), observer(std::move(o)) {}
   template <class Env>
   void operator()(const Env& env, std::span<Action> actions) const {
-    if (env.steps() == 0 || static_cast<int>(memory.previous.size()) != env.agent_count()) memory.reset(env.agent_count());
+    const int n = env.agent_count();
+    if (env.steps() == 0 || static_cast<int>(memory.previous.size()) != n) memory.reset(n);
     for (int i = 0; i < env.agent_count(); ++i) {
       if (!env.searching(i)) continue;
       const int s = observer.state(env.cell(i), env.goal_of(i), memory.previous[i]);
@@ -40,7 +41,9 @@ struct TablePolicy {
     }
   }
   // how many states a walk can be in: the goal stays put during a walk, the memory does not
-  int walk_states(int cells) const { return observer.kind() == Observation::cell_action ? kPreviousActions * cells : cells; }
+  int walk_states(int cells) const {
+    return observer.kind() == Observation::cell_action ? kPreviousActions * cells : cells;
+  }
 };
 
 // whether an env's step is a function of the cells and actions (an env may say otherwise
@@ -131,7 +134,8 @@ void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log)
   std::vector<std::vector<int>> paths;
   for (std::size_t g = 0; g < goals.size(); ++g) {
     // the paths to the first goal cell are kept for the snapshots
-    const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, g == 0 ? &log.greedy_paths : loops ? &paths : nullptr);
+    std::vector<std::vector<int>>* record = g == 0 ? &log.greedy_paths : loops ? &paths : nullptr;
+    const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, record);
     log.greedy.push_back(w.length);
     log.greedy_arrived.push_back(w.arrived);
     if (!loops) continue;
@@ -139,14 +143,16 @@ void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log)
     if (!w.arrived) {
       const std::vector<int> cells = final_loop((g == 0 ? log.greedy_paths : paths)[0]);
       loop.length = static_cast<int>(cells.size());
-      loop.in_band = std::all_of(cells.begin(), cells.end(), [&](int c) { return std::find(goals.begin(), goals.end(), c) != goals.end(); });
+      const auto in_band = [&](int c) { return std::find(goals.begin(), goals.end(), c) != goals.end(); };
+      loop.in_band = std::all_of(cells.begin(), cells.end(), in_band);
     }
     log.greedy_loops.push_back(loop);
   }
 }
 
 template <class Env>
-void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log, const Observer& observer = {}) {
+void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log,
+                       const Observer& observer = {}) {
   evaluate_policy(env, TablePolicy{tables, observer}, max_steps, log);
 }
 

@@ -47,7 +47,9 @@ class Observer {
 
   // the joint learners' state (s0, s1 and what both observe): context × cells² + c0 × cells + c1,
   // the context the shared goal's index or both agents' previous actions
-  int joint_contexts() const { return kind_ == Observation::cell_action ? kPreviousActions * kPreviousActions : contexts(); }
+  int joint_contexts() const {
+    return kind_ == Observation::cell_action ? kPreviousActions * kPreviousActions : contexts();
+  }
   std::int64_t joint_states() const { return static_cast<std::int64_t>(joint_contexts()) * cells_ * cells_; }
   int joint_state(const int cell[2], int goal, const int previous[2]) const {
     int context = 0;

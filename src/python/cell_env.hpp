@@ -2,7 +2,8 @@
 // exposes (Gymnasium and PettingZoo style), on the exact cell model or on robots in Bullet.
 // The learner sees what the thesis's learners see: each agent's cell, its reward, whether it
 // arrived; its observation is the cell, or with the setting `observation` the state a built-in
-// learner would read (the cell with the goal's cell, or with the agent's previous action); the env owns the seeding (a reset with a seed starts the streams of run 0 of that
+// learner would read (the cell with the goal's cell, or with the agent's previous action);
+// the env owns the seeding (a reset with a seed starts the streams of run 0 of that
 // seed, as `swarmnav run --seed` does) and the step cap (truncation).
 #pragma once
 
