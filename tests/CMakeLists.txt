@@ -18,6 +18,7 @@ swarmnav_test(core_tests
   core/transition_model_test.cpp
   core/world_def_test.cpp)
 swarmnav_test(learn_tests
+  learn/bootstrap_test.cpp
   learn/cohesion_test.cpp
   learn/evaluate_test.cpp
   learn/exploration_test.cpp

@@ -267,7 +267,7 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
   for (std::size_t a = 0; a < algos_.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
-    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal), makespan_curve(mine), {},
+    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal, plan.seed), makespan_curve(mine), {},
                            std::move(logs[a * runs].pheromone), std::move(logs[a * runs].greedy_paths),
                            in_lanes(model_, *algos_[a], params_, record_)};
     if (plan.agents > 1)

@@ -31,6 +31,13 @@ ordered rounded(double v) {
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return std::strtod(buf, nullptr);
 }
+// 95 % bootstrap intervals over runs, [lo, hi] per figure (null where there is none)
+ordered intervals_json(const SummaryIntervals& i) {
+  const auto pair = [](const std::optional<Interval>& v) { return v ? ordered::array({rounded(v->lo), rounded(v->hi)}) : ordered(nullptr); };
+  return {{"converged_length", pair(i.converged_length)}, {"greedy_success", pair(i.greedy_success)},
+          {"greedy_length", pair(i.greedy_length)}, {"optimal_fraction", pair(i.optimal_fraction)},
+          {"greedy_length_mean", pair(i.greedy_length_mean)}};
+}
 }  // namespace
 
 std::string format_number(double value) {
@@ -127,7 +134,8 @@ std::string summary_json(const ResultsDoc& doc) {
                      {"agent_steps", s.agent_steps},
                      {"q_abs_max", rounded(s.q_abs_max)},
                      {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)},
-                     {"agent_converged_lengths", per_agent}};
+                     {"agent_converged_lengths", per_agent},
+                     {"intervals", intervals_json(s.intervals)}};
     // a goal band: the evaluation per goal cell, in the order of optimal_lengths (a fixed
     // goal's summary keeps its bytes)
     if (s.per_goal.size() > 1) {

@@ -6,6 +6,7 @@ add_library(swarmnav_learn
   lane_step.cpp
   lane_trainer.cpp
   matrix_game.cpp
+  bootstrap.cpp
   metrics.cpp
   pheromone.cpp
   swarm.cpp

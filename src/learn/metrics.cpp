@@ -68,7 +68,38 @@ std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, doubl
   return settled;
 }
 
-AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal) {
+namespace {
+// each run's part of the summary's figures, for the bootstrap: converged length, greedy success,
+// greedy length, optimal share, greedy length with failures at the cap
+SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int> optimal, std::uint64_t seed) {
+  std::vector<RunFigure> f(5);
+  for (const RunLog& r : runs) {
+    const std::size_t window = std::min<std::size_t>(kConvergedWindow, r.makespan.size());
+    double tail = 0.0;
+    for (std::size_t k = r.makespan.size() - window; k < r.makespan.size(); ++k) tail += r.makespan[k];
+    f[0].num.push_back(window > 0 ? tail / static_cast<double>(window) : 0.0);
+    f[0].den.push_back(1.0);
+    double arrived = 0.0, arrived_length = 0.0, optimal_pairs = 0.0, length = 0.0;
+    for (std::size_t g = 0; g < r.greedy.size(); ++g) {
+      const bool in = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
+      arrived += in;
+      arrived_length += in ? r.greedy[g] : 0.0;
+      optimal_pairs += in && g < optimal.size() && r.greedy[g] == optimal[g];
+      length += r.greedy[g];
+    }
+    const auto goals = static_cast<double>(r.greedy.size());
+    f[1].num.push_back(arrived), f[1].den.push_back(goals);
+    f[2].num.push_back(arrived_length), f[2].den.push_back(arrived);
+    f[3].num.push_back(optimal_pairs), f[3].den.push_back(goals);
+    f[4].num.push_back(length), f[4].den.push_back(goals);
+  }
+  const std::vector<std::optional<Interval>> i = bootstrap_intervals(f, seed);
+  return {i[0], i[1], i[2], i[3], i[4]};
+}
+}  // namespace
+
+AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal,
+                           std::uint64_t bootstrap_seed) {
   AlgorithmSummary s;
   s.name = std::move(name);
   const std::vector<CurvePoint> curve = makespan_curve(runs);
@@ -115,6 +146,7 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     s.loops_in_band /= static_cast<double>(s.loops);
     s.loop_length /= static_cast<double>(s.loops);
   }
+  s.intervals = intervals_of(runs, optimal, bootstrap_seed);
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
     s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);

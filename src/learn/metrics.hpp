@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "learn/bootstrap.hpp"
 #include "learn/run_log.hpp"
 
 namespace swarmnav {
@@ -26,6 +27,11 @@ inline constexpr int kSettleWindow = 50;      // attempts_to_converge: 50-attemp
 struct GoalGreedy {
   double length_mean = 0.0;       // a policy that never arrives counts as the cap
   double optimal_fraction = 0.0;  // runs whose greedy makespan there is optimal
+};
+
+// 95 % bootstrap intervals over runs of a summary's figures (none with fewer than two runs)
+struct SummaryIntervals {
+  std::optional<Interval> converged_length, greedy_success, greedy_length, optimal_fraction, greedy_length_mean;
 };
 
 struct AlgorithmSummary {
@@ -48,6 +54,7 @@ struct AlgorithmSummary {
   double q_abs_max = 0.0;          // largest |Q| of any table at the end of any run (divergence shows here)
   std::optional<double> cohesion;  // multi-agent: mean pairwise distance of searching agents per step
   double seconds = 0.0;  // sum of the runs' compute times (timing.json)
+  SummaryIntervals intervals;
 };
 
 // the makespan curve: one point per attempt
@@ -62,6 +69,9 @@ double converged_length(std::span<const CurvePoint> curve);
 std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, double converged);
 
 // optimal[g]: the optimal makespan for goal cell g, in the order of RunLog::greedy
-AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal);
+// the intervals are drawn from the stream of `bootstrap_seed` (the experiment's seed): the same
+// bytes for the same runs, whatever the thread count
+AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal,
+                           std::uint64_t bootstrap_seed = 1);
 
 }  // namespace swarmnav
