@@ -52,7 +52,8 @@ swarmnav_test(io_tests
   io/spec_json_test.cpp
   io/transition_json_test.cpp
   io/curves_csv_test.cpp
-  io/atomic_file_test.cpp)
+  io/atomic_file_test.cpp
+  io/claims_json_test.cpp)
 swarmnav_test(experiment_tests
   experiment/calibration_test.cpp
   experiment/determinism_test.cpp

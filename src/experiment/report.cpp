@@ -29,19 +29,40 @@ using report::groups_of;
 std::string verdict_name(Verdict v) {
   switch (v) {
     case Verdict::reproduced: return "reproduced";
+    case Verdict::tie: return "tie";
     case Verdict::not_reproduced: return "not reproduced";
     case Verdict::not_comparable: return "not comparable";
   }
   return "?";
 }
 
+namespace {
+struct Measured {
+  double value = 0.0, lo = 0.0, hi = 0.0;
+  bool interval = false;
+};
+
+// a fewest test in one case: below every other (reproduced), above one (not), or a tie
+Verdict fewest_in(const std::map<std::string, Measured>& m, const std::string& best) {
+  const Measured& b = m.at(best);
+  bool below_all = true;
+  for (const auto& [algo, o] : m) {
+    if (algo == best) continue;
+    if (o.hi < b.lo) return Verdict::not_reproduced;
+    below_all = below_all && b.hi < o.lo;
+  }
+  return below_all ? Verdict::reproduced : Verdict::tie;
+}
+}  // namespace
+
 ClaimResult evaluate_claim(const Claim& c, const std::vector<JobSummary>& jobs) {
   ClaimResult r;
-  bool holds = true;
+  Verdict verdict = Verdict::reproduced;
+  const auto worse = [&](Verdict v) { verdict = std::max(verdict, v); };  // reproduced < tie < not reproduced
   for (const std::string& world : c.worlds)
     for (int agents : c.agents) {
-      // the values of this case and agent count
-      std::map<std::string, double> values;
+      // the values of this case and agent count, with their intervals
+      std::map<std::string, Measured> m;
       for (const std::string& algo : c.algorithms) {
         const JobSummary* j = find_job(jobs, world, agents, algo);
         const std::optional<double> v = j ? metric_of(*j, c.metric) : std::nullopt;
@@ -50,18 +71,27 @@ ClaimResult evaluate_claim(const Claim& c, const std::vector<JobSummary>& jobs) 
           r.verdict = Verdict::not_comparable;
           return r;
         }
-        values[algo] = *v;
+        const auto interval = interval_of(*j, c.metric);
+        m[algo] = interval ? Measured{*v, interval->first, interval->second, true} : Measured{*v, *v, *v, false};
       }
       std::string line = world + " " + std::to_string(agents) + "a:";
-      for (const std::string& algo : c.algorithms) line += " " + algo + " " + fixed(values[algo]);
+      for (const std::string& algo : c.algorithms) {
+        const Measured& x = m[algo];
+        line += " " + algo + " " + fixed(x.value) + (x.interval ? " [" + fixed(x.lo) + ", " + fixed(x.hi) + "]" : "");
+      }
       r.measured += (r.measured.empty() ? "" : "; ") + line;
-      for (const auto& [algo, v] : values) {
-        if (c.test == ClaimTest::at_most) holds = holds && v <= c.threshold;
-        if (c.test == ClaimTest::at_least) holds = holds && v >= c.threshold;
-        if (c.test == ClaimTest::fewest) holds = holds && values[c.best] <= v;
+      if (c.test == ClaimTest::fewest) {
+        worse(fewest_in(m, c.best));
+        continue;
+      }
+      for (const auto& [algo, x] : m) {
+        if (c.test == ClaimTest::at_most && x.lo > c.threshold + c.tolerance) worse(Verdict::not_reproduced);
+        if (c.test == ClaimTest::at_least && x.hi < c.threshold - c.tolerance) worse(Verdict::not_reproduced);
+        const bool meets = x.lo <= c.threshold + c.tolerance && x.hi >= c.threshold - c.tolerance;
+        if (c.test == ClaimTest::about && !meets) worse(Verdict::not_reproduced);
       }
     }
-  r.verdict = holds ? Verdict::reproduced : Verdict::not_reproduced;
+  r.verdict = verdict;
   return r;
 }
 

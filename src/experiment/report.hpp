@@ -12,14 +12,19 @@
 
 namespace swarmnav {
 
-enum class Verdict { reproduced, not_reproduced, not_comparable };
+// tie: a "fewest" claim whose named algorithm's interval overlaps another's (neither lies below)
+enum class Verdict { reproduced, tie, not_reproduced, not_comparable };
 
 struct ClaimResult {
   Verdict verdict = Verdict::not_comparable;
   std::string measured;  // the jobs' values, e.g. "case-1a q 18.00, sarsa 18.00"
 };
 
-// not comparable when a job the claim speaks of is missing or lacks the metric
+// not comparable when a job the claim speaks of is missing or lacks the metric. Decided on the
+// jobs' 95 % intervals where their summaries have them (a point where not): at_most holds when
+// an interval reaches down to threshold + tolerance, at_least when it reaches up to threshold -
+// tolerance, about when it meets threshold ± tolerance; fewest holds when the named algorithm's interval lies below every other's, is a tie
+// when it overlaps one, and fails when another's lies below it (docs/semantics.md §5)
 ClaimResult evaluate_claim(const Claim& claim, const std::vector<JobSummary>& jobs);
 std::string verdict_name(Verdict v);
 

@@ -42,16 +42,21 @@ std::vector<Claim> parse_claims(std::string_view text, const std::string& source
     if (!is_metric(c.metric)) metric.fail("unknown metric " + c.metric);
     const Field test = o.required("test");
     const std::string t = string(test);
-    if (t == "at_most" || t == "at_least") {
-      c.test = t == "at_most" ? ClaimTest::at_most : ClaimTest::at_least;
+    if (t == "at_most" || t == "at_least" || t == "about") {
+      c.test = t == "at_most" ? ClaimTest::at_most : t == "at_least" ? ClaimTest::at_least : ClaimTest::about;
       c.threshold = number(o.required("threshold"));
+      if (o.has("tolerance")) {
+        const Field tolerance = o.field("tolerance");
+        c.tolerance = number(tolerance);
+        if (!(c.tolerance >= 0.0)) tolerance.fail("must be >= 0");
+      }
     } else if (t == "fewest") {
       c.test = ClaimTest::fewest;
       const Field best = o.required("best");
       c.best = string(best);
       if (std::find(c.algorithms.begin(), c.algorithms.end(), c.best) == c.algorithms.end()) best.fail("must be one of the claim's algorithms");
     } else {
-      test.fail("expected at_most, at_least or fewest");
+      test.fail("expected at_most, at_least, about or fewest");
     }
     if (o.has("if_not")) c.if_not = string(o.field("if_not"));
     o.finish();

@@ -10,6 +10,7 @@ namespace swarmnav {
 enum class ClaimTest {
   at_most,   // every job's metric <= threshold
   at_least,  // every job's metric >= threshold
+  about,     // every job's metric is the threshold (± tolerance)
   fewest,    // in every (world, agents), `best` has the smallest metric of the algorithms
 };
 
@@ -20,7 +21,8 @@ struct Claim {
   std::vector<std::string> algorithms;
   std::string metric;             // a name io/job_summary.hpp's metric_of knows
   ClaimTest test = ClaimTest::at_most;
-  double threshold = 0.0;         // at_most, at_least
+  double threshold = 0.0;         // at_most, at_least, about
+  double tolerance = 0.0;         // the thesis's value is threshold ± this
   std::string best;               // fewest
   std::string if_not;             // the likeliest reason when it does not reproduce
 };

@@ -38,6 +38,16 @@ JobSummary read_job_summary(const std::string& dir) {
   j.optimal_fraction = number(a.required("optimal_fraction"));
   j.converged_length = number(a.required("converged_length"));
   if (a.has("greedy_success")) j.greedy_success = number(a.field("greedy_success"));
+  if (a.has("intervals")) {
+    const Field intervals = a.field("intervals");
+    if (!intervals.value.is_object()) intervals.fail("expected an object");
+    for (const auto& item : intervals.value.items()) {
+      if (item.value().is_null()) continue;
+      const Field pair{item.value(), intervals.path + "." + item.key(), summary_path};
+      if (array(pair).size() != 2) pair.fail("expected [lo, hi]");
+      j.intervals[item.key()] = {number(pair.at(0)), number(pair.at(1))};
+    }
+  }
   if (a.has("greedy_length") && !a.field("greedy_length").value.is_null()) j.greedy_length = number(a.field("greedy_length"));
   const Field settles = a.required("attempts_to_converge");
   if (!settles.value.is_null()) j.attempts_to_converge = static_cast<int>(integer(settles, 0, 1 << 30));
@@ -91,6 +101,12 @@ std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir) {
   std::vector<JobSummary> out;
   for (const std::string& d : dirs) out.push_back(read_job_summary(d));
   return out;
+}
+
+std::optional<std::pair<double, double>> interval_of(const JobSummary& j, const std::string& metric) {
+  const auto it = j.intervals.find(metric);
+  if (it == j.intervals.end()) return std::nullopt;
+  return it->second;
 }
 
 bool is_metric(const std::string& m) {

@@ -2,6 +2,7 @@
 // a report compares, per job
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@ struct JobSummary {
   double optimal_length = 0.0;      // mean over goal cells
   std::optional<double> search_optimum;  // a goal band moving per attempt (docs/semantics.md §1)
   std::optional<double> greedy_success, greedy_length;  // summaries that have them (§4)
+  std::map<std::string, std::pair<double, double>> intervals;  // metric -> its 95 % interval (§5)
   double greedy_length_mean = 0.0;  // after training
   double optimal_fraction = 0.0;    // runs whose greedy path is optimal
   double converged_length = 0.0;    // mean of the last 100 attempts of the mean curve
@@ -54,6 +56,8 @@ std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir);
 // twin_agreement; empty for an unknown name
 // or a missing value
 std::optional<double> metric_of(const JobSummary& job, const std::string& metric);
+// its 95 % interval, where the summary has one
+std::optional<std::pair<double, double>> interval_of(const JobSummary& job, const std::string& metric);
 bool is_metric(const std::string& metric);
 
 }  // namespace swarmnav

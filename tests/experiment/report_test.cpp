@@ -70,6 +70,43 @@ TEST(Report, HasEverySectionAndOneRowPerClaim) {
   EXPECT_NE(md.find("| sarsa in the fewest attempts | ch. 6 | case-1a 1a: q 900.00 sarsa 700.00 | **reproduced** |  |"), std::string::npos) << md;
 }
 
+TEST(Report, VerdictsAreDecidedOnIntervals) {
+  // converged lengths with their 95 % intervals: fewest is a tie while the intervals overlap
+  std::vector<JobSummary> jobs = {job("case-1a", 1, "q", 18.0, 900), job("case-1a", 1, "sarsa", 18.0, 700)};
+  Claim fewest = fewest_claim();
+  fewest.metric = "converged_length";
+  auto set = [&](int k, double value, double lo, double hi) {
+    jobs[k].converged_length = value;
+    jobs[k].intervals["converged_length"] = {lo, hi};
+  };
+  set(0, 20.0, 19.0, 21.0), set(1, 19.5, 18.6, 20.4);  // overlapping
+  EXPECT_EQ(evaluate_claim(fewest, jobs).verdict, Verdict::tie);
+  EXPECT_EQ(evaluate_claim(fewest, jobs).measured, "case-1a 1a: q 20.00 [19.00, 21.00] sarsa 19.50 [18.60, 20.40]");
+  set(1, 18.0, 17.5, 18.5);  // below q's: reproduced
+  EXPECT_EQ(evaluate_claim(fewest, jobs).verdict, Verdict::reproduced);
+  set(1, 22.0, 21.5, 22.5);  // above q's: not reproduced
+  EXPECT_EQ(evaluate_claim(fewest, jobs).verdict, Verdict::not_reproduced);
+  // both at the cap: the same interval, a tie, and an at_most claim fails on either
+  set(0, 5000.0, 5000.0, 5000.0), set(1, 5000.0, 5000.0, 5000.0);
+  EXPECT_EQ(evaluate_claim(fewest, jobs).verdict, Verdict::tie);
+  Claim at_most = optimal_claim();
+  at_most.metric = "converged_length", at_most.threshold = 18.0, at_most.tolerance = 0.5;
+  EXPECT_EQ(evaluate_claim(at_most, jobs).verdict, Verdict::not_reproduced);
+  // at_most 18 ± 0.5: an interval reaching down to 18.5 holds, one starting above it does not
+  set(0, 18.6, 18.45, 18.8), set(1, 18.2, 18.1, 18.3);
+  EXPECT_EQ(evaluate_claim(at_most, jobs).verdict, Verdict::reproduced);
+  set(0, 18.7, 18.55, 18.9);
+  EXPECT_EQ(evaluate_claim(at_most, jobs).verdict, Verdict::not_reproduced);
+  // at_least 0.9 ± 0.05 on a share: an interval reaching up to 0.85 holds
+  Claim at_least = optimal_claim();
+  at_least.metric = "optimal_fraction", at_least.test = ClaimTest::at_least, at_least.threshold = 0.9, at_least.tolerance = 0.05;
+  jobs[0].optimal_fraction = 0.8, jobs[0].intervals["optimal_fraction"] = {0.7, 0.86};
+  jobs[1].optimal_fraction = 0.95, jobs[1].intervals["optimal_fraction"] = {0.9, 1.0};
+  EXPECT_EQ(evaluate_claim(at_least, jobs).verdict, Verdict::reproduced);
+  jobs[0].intervals["optimal_fraction"] = {0.7, 0.84};
+  EXPECT_EQ(evaluate_claim(at_least, jobs).verdict, Verdict::not_reproduced);
+}
+
 TEST(Report, GoalBandAndPhysicalTwinSectionsAndTheirMetrics) {
   std::vector<JobSummary> jobs = {job("case-3a", 1, "q", 30.0, 900), job("case-1a", 1, "q", 18.0, 700)};
   jobs[0].goals = {{0, 8, 8, 8.0, 1.0}, {9, 9, 18, 5000.0, 0.0}};
