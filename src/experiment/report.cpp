@@ -26,6 +26,22 @@ using report::fixed;
 using report::groups_of;
 }  // namespace
 
+namespace {
+// a metric of a job with its 95 % interval when the summary has one; "-" without the metric
+std::string value_with_interval(const JobSummary& j, const std::string& metric) {
+  const std::optional<double> v = metric_of(j, metric);
+  if (!v) return "-";
+  const auto i = interval_of(j, metric);
+  return fixed(*v) + (i ? " [" + fixed(i->first) + ", " + fixed(i->second) + "]" : "");
+}
+std::string share_with_interval(const JobSummary& j, const std::string& metric) {
+  const std::optional<double> v = metric_of(j, metric);
+  if (!v) return "-";
+  const auto i = interval_of(j, metric);
+  return fixed(100 * *v, 1) + " %" + (i ? " [" + fixed(100 * i->first, 1) + ", " + fixed(100 * i->second, 1) + "]" : "");
+}
+}  // namespace
+
 std::string verdict_name(Verdict v) {
   switch (v) {
     case Verdict::reproduced: return "reproduced";
@@ -112,12 +128,14 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
   for (const auto& [world, agents] : groups_of(jobs)) {
     md += "\n### " + world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") + "\n\n";
     md += "![curves](curves-" + world + "-" + std::to_string(agents) + "a.png)\n\n";
-    md += "| algorithm | optimal | greedy | optimal runs | converged | attempts to converge | cohesion | s per run |\n";
-    md += "|---|---|---|---|---|---|---|---|\n";
+    md += "| algorithm | optimal | greedy success | greedy length | optimal runs | converged | attempts to converge | cohesion "
+          "| s per run |\n";
+    md += "|---|---|---|---|---|---|---|---|---|\n";
     for (const JobSummary& j : jobs) {
       if (j.world != world || j.agents != agents) continue;
-      md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + fixed(j.greedy_length_mean) + " | " +
-            fixed(100 * j.optimal_fraction, 0) + " % | " + fixed(j.converged_length) + " | " +
+      md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + share_with_interval(j, "greedy_success") + " | " +
+            value_with_interval(j, "greedy_length") + " | " + fixed(100 * j.optimal_fraction, 0) + " % | " +
+            value_with_interval(j, "converged_length") + " | " +
             (j.attempts_to_converge ? std::to_string(*j.attempts_to_converge) : "never") + " | " +
             (j.cohesion ? fixed(*j.cohesion) : "-") + " | " + fixed(j.seconds_per_run, 3) + " |\n";
     }

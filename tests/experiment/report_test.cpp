@@ -107,6 +107,16 @@ TEST(Report, VerdictsAreDecidedOnIntervals) {
   EXPECT_EQ(evaluate_claim(at_least, jobs).verdict, Verdict::not_reproduced);
 }
 
+TEST(Report, TheCaseTablesShowSuccessAndLengthApartWithTheirIntervals) {
+  std::vector<JobSummary> jobs = {job("case-1a", 1, "q", 18.0, 900)};
+  jobs[0].greedy_success = 0.99, jobs[0].greedy_length = 18.0;
+  jobs[0].intervals["greedy_success"] = {0.97, 1.0};
+  jobs[0].intervals["converged_length"] = {18.1, 18.3};
+  const std::string md = report_markdown("t", jobs, {});
+  EXPECT_NE(md.find("| algorithm | optimal | greedy success | greedy length | optimal runs | converged |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| q | 18.00 | 99.0 % [97.0, 100.0] | 18.00 | 100 % | 18.20 [18.10, 18.30] |"), std::string::npos) << md;
+}
+
 TEST(Report, GoalBandAndPhysicalTwinSectionsAndTheirMetrics) {
   std::vector<JobSummary> jobs = {job("case-3a", 1, "q", 30.0, 900), job("case-1a", 1, "q", 18.0, 700)};
   jobs[0].goals = {{0, 8, 8, 8.0, 1.0}, {9, 9, 18, 5000.0, 0.0}};
