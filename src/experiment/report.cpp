@@ -27,18 +27,14 @@ using report::groups_of;
 }  // namespace
 
 namespace {
-// a metric of a job with its 95 % interval when the summary has one; "-" without the metric
-std::string value_with_interval(const JobSummary& j, const std::string& metric) {
+// a metric of a job with its 95 % interval when the summary has one; "-" without the metric;
+// a share in per cent
+std::string with_interval(const JobSummary& j, const std::string& metric, bool share = false) {
   const std::optional<double> v = metric_of(j, metric);
   if (!v) return "-";
   const auto i = interval_of(j, metric);
-  return fixed(*v) + (i ? " [" + fixed(i->first) + ", " + fixed(i->second) + "]" : "");
-}
-std::string share_with_interval(const JobSummary& j, const std::string& metric) {
-  const std::optional<double> v = metric_of(j, metric);
-  if (!v) return "-";
-  const auto i = interval_of(j, metric);
-  return fixed(100 * *v, 1) + " %" + (i ? " [" + fixed(100 * i->first, 1) + ", " + fixed(100 * i->second, 1) + "]" : "");
+  const auto text = [&](double x) { return share ? fixed(100 * x, 1) : fixed(x); };
+  return text(*v) + (share ? " %" : "") + (i ? " [" + text(i->first) + ", " + text(i->second) + "]" : "");
 }
 }  // namespace
 
@@ -133,9 +129,9 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
     md += "|---|---|---|---|---|---|---|---|---|\n";
     for (const JobSummary& j : jobs) {
       if (j.world != world || j.agents != agents) continue;
-      md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + share_with_interval(j, "greedy_success") + " | " +
-            value_with_interval(j, "greedy_length") + " | " + fixed(100 * j.optimal_fraction, 0) + " % | " +
-            value_with_interval(j, "converged_length") + " | " +
+      md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + with_interval(j, "greedy_success", true) + " | " +
+            with_interval(j, "greedy_length") + " | " + fixed(100 * j.optimal_fraction, 0) + " % | " +
+            with_interval(j, "converged_length") + " | " +
             (j.attempts_to_converge ? std::to_string(*j.attempts_to_converge) : "never") + " | " +
             (j.cohesion ? fixed(*j.cohesion) : "-") + " | " + fixed(j.seconds_per_run, 3) + " |\n";
     }
