@@ -3,26 +3,15 @@
 
 usage: scripts/moving_goal_table.py [--long] DIR   (DIR: the --out of `swarmnav sweep`, e.g. of
 experiments/moving-goal.json). Prints one Markdown row per world, agent count and learner, a
-column per setting: "converged length ± its standard error's upper bound (greedy success)"; with --long one row per job: world, agents, learner,
+column per setting: "converged length [its 95 % bootstrap interval over runs] (greedy success)"; with --long one row per job: world, agents, learner,
 setting, converged length, greedy success, greedy length (over the walks that arrive), the
 share of the failed walks' loops that lie inside the band (one agent on its cell: '-' where not
 measured), and the yardstick the setting is held to (the search optimum; for cell_goal the
 goal-known optimum), with the converged length's ratio to it.
 """
-import csv
 import json
-import math
 import pathlib
 import sys
-
-
-def converged_error(job, runs, window=100):
-    """an upper bound of the converged length's standard error over runs: the mean over the
-    last `window` attempts of the curve's standard deviation, over sqrt(runs) (exact if a run's
-    deviation were the same at every attempt of the window; smaller where it is not)"""
-    with open(job / "curves.csv", newline="") as f:
-        std = [float(r["std"]) for r in csv.DictReader(f)][-window:]
-    return sum(std) / len(std) / math.sqrt(runs)
 
 
 def setting_of(job_id, algo):
@@ -44,7 +33,8 @@ def rows(results):
         yardstick = s["optimal_length"] if goal_known else search.get("expected")
         name = "goal-known" if goal_known else "search"
         loops = a.get("greedy_loops")
-        converged = f'{a["converged_length"]:.1f} ± {converged_error(job, params["runs"]):.1f}'
+        lo, hi = a["intervals"]["converged_length"] or (a["converged_length"], a["converged_length"])
+        converged = f'{a["converged_length"]:.1f} [{lo:.1f}, {hi:.1f}]'
         yield (s["world"]["name"], params["agents"], algo, setting_of(job.name, algo), a["converged_length"],
                a["greedy_success"], a["greedy_length"], loops["in_band"] if loops else None, name, yardstick, converged)
 
