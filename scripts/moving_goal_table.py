@@ -3,7 +3,8 @@
 
 usage: scripts/moving_goal_table.py [--long] DIR   (DIR: the --out of `swarmnav sweep`, e.g. of
 experiments/moving-goal.json). Prints one Markdown row per world, agent count and learner, a
-column per setting: "converged length [its 95 % bootstrap interval over runs] (greedy success)"; with --long one row per job: world, agents, learner,
+column per setting: "converged length [its 95 % bootstrap interval over runs] (greedy success,
+greedy length)"; with --long one row per job: world, agents, learner,
 setting, converged length, greedy success, greedy length (over the walks that arrive), the
 share of the failed walks' loops that lie inside the band (one agent on its cell: '-' where not
 measured), and the yardstick the setting is held to (the search optimum; for cell_goal the
@@ -43,8 +44,9 @@ def pivot(jobs):
     """one row per (world, agents, learner), one column per setting"""
     settings = sorted({j[3] for j in jobs}, key=lambda v: (v.startswith("observation"), v))
     cells, yardsticks = {}, {}
-    for world, agents, algo, setting, _, success, _, _, name, yardstick, converged in jobs:
-        cells[(world, agents, algo, setting)] = f"{converged} ({100 * success:.0f} %)"
+    for world, agents, algo, setting, _, success, length, _, name, yardstick, converged in jobs:
+        glen = f"{length:.1f}" if length is not None else "-"
+        cells[(world, agents, algo, setting)] = f"{converged} ({100 * success:.0f} %, {glen})"
         if name == "search":
             yardsticks[world] = yardstick
     print("| world (search optimum) | agents | learner | " + " | ".join(settings) + " |")
