@@ -32,7 +32,7 @@ struct TablePolicy {
   void operator()(const Env& env, std::span<Action> actions) const {
     const int n = env.agent_count();
     if (env.steps() == 0 || static_cast<int>(memory.previous.size()) != n) memory.reset(n);
-    for (int i = 0; i < env.agent_count(); ++i) {
+    for (int i = 0; i < n; ++i) {
       if (!env.searching(i)) continue;
       const int s = observer.state(env.cell(i), env.goal_of(i), memory.previous[i]);
       actions[i] = greedy_action(tables[i].row(s));
@@ -40,10 +40,8 @@ struct TablePolicy {
       memory.previous[i] = remembered(actions[i]);
     }
   }
-  // how many states a walk can be in: the goal stays put during a walk, the memory does not
-  int walk_states(int cells) const {
-    return observer.kind() == Observation::cell_action ? kPreviousActions * cells : cells;
-  }
+  // how many states a walk can be in (the default observer knows no model: its cells)
+  int walk_states(int cells) const { return observer.cells() > 0 ? observer.walk_states() : cells; }
 };
 
 // whether an env's step is a function of the cells and actions (an env may say otherwise

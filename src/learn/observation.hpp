@@ -34,6 +34,8 @@ class Observer {
   // how many values the non-cell part takes: 1, the goal cells, or no action + four
   int contexts() const { return kind_ == Observation::cell_action ? kPreviousActions : contexts_; }
   int states() const { return contexts() * cells_; }
+  // the states one walk can pass through: the goal stays put during a walk, the memory does not
+  int walk_states() const { return kind_ == Observation::cell_action ? kPreviousActions * cells_ : cells_; }
 
   // the state of an agent on `cell` whose goal is on `goal`, `previous` its memory
   int state(int cell, int goal, int previous) const {
