@@ -56,7 +56,7 @@ GridModel GridModel::build(const WorldDef& world) {
 std::vector<int> GridModel::start_cells(int agents) const {
   if (agents <= 0) return {};
   if (own_goals()) return static_cast<int>(agent_starts.size()) == agents ? agent_starts : std::vector<int>{};
-  if (!agents_block) return std::vector<int>(agents, start);
+  if (!agents_block && !spread_starts) return std::vector<int>(agents, start);
   // BFS from the start over cells free of obstacles; goal cells are never start cells
   BlockMask blocked = fixed_blocked;
   for (int c : mover_starts) blocked[c] = 1;

@@ -17,6 +17,7 @@ struct GridModel {
   Rewards rewards;
   GoalMotion goal_motion = GoalMotion::fixed;
   bool agents_block = false;
+  bool spread_starts = false;    // a run's setting, not the world's: agents start on distinct cells
   int start = 0;                 // cell index
   std::vector<int> goal_cells;   // the fixed goal, or the band
   std::vector<int> next;         // [cell * 4 + action]: target cell, kNoCell for a wall or fixed obstacle
@@ -40,9 +41,10 @@ struct GridModel {
   const int* mover_moves(int mover, int cell) const {
     return &mover_next[(static_cast<std::size_t>(mover) * state_count() + cell) * kActionCount];
   }
-  // the cells `agents` agents start on: all on the start cell, or with agents_block the first
-  // cells in BFS order from the start (DESIGN §4), or the world's own agents' starts; empty if
-  // the world cannot hold them (or defines another number of agents)
+  // the cells `agents` agents start on: all on the start cell, or with agents_block or
+  // spread_starts the first free cells in BFS order from the start (docs/semantics.md §6), or
+  // the world's own agents' starts; empty if the world cannot hold them (or defines another
+  // number of agents)
   std::vector<int> start_cells(int agents) const;
 };
 

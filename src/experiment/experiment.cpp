@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "core/grid_env.hpp"
 #include "core/model_env.hpp"
@@ -48,35 +49,60 @@ bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experiment
 }  // namespace
 
 namespace {
-// training and greedy evaluation of one run on any env with the step contract
+// training and greedy evaluation of one run on any env with the step contract; with a probe
+// (another env of the run's kind, so that its walks never touch the training's), the greedy
+// evaluation also after every evaluate_every-th attempt, the evaluation curve (docs/semantics.md §7)
 template <class Env>
-void train_and_evaluate(Env& env, const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params,
-                        int run, const RecordOptions& record, RunLog& log) {
+void train_and_evaluate(Env& env, Env* probe, const GridModel& model, const AlgorithmDef& algo,
+                        const ExperimentParams& params, int run, const RecordOptions& record, RunLog& log) {
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
+  const int every = probe ? plan.evaluate_every : 0;
+  RunLog walked;  // one evaluation of the curve, reduced to its point
+  const auto curve = [&](auto evaluate) {
+    return [&, evaluate](int k) {
+      if (!evaluates_after(k, every)) return;
+      evaluate(*probe, walked);
+      log.evaluation.push_back(evaluation_point(walked));
+    };
+  };
   if (algo.joint == JointLearner::foe_q) {
     FoeQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop);
-    trainer.evaluate(env, plan.max_steps, log);
+    const auto evaluate = [&](Env& e, RunLog& into) { trainer.evaluate(e, plan.max_steps, into); };
+    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
+    evaluate(env, log);
     release_solver_thread_state();  // the worker thread may end with this job
   } else if (algo.joint == JointLearner::friend_q) {
     FriendQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop);
-    evaluate_policy(env, trainer.policy(), plan.max_steps, log);
+    const auto evaluate = [&](Env& e, RunLog& into) { evaluate_policy(e, trainer.policy(), plan.max_steps, into); };
+    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
+    evaluate(env, log);
   } else {
     Trainer<Env> trainer(algo, params.learn, plan.agents, model, plan.seed, run_index);
-    trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0, record.stop);
-    greedy_evaluation(env, trainer.tables(), plan.max_steps, log, trainer.observer());
+    const auto evaluate = [&](Env& e, RunLog& into) {
+      greedy_evaluation(e, trainer.tables(), plan.max_steps, into, trainer.observer());
+    };
+    trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0, record.stop,
+                  curve(evaluate));
+    evaluate(env, log);
   }
 }
 }  // namespace
 
+GridModel run_model(const WorldDef& world, const RunPlan& plan) {
+  GridModel model = GridModel::build(world);
+  model.spread_starts = plan.start_spread;
+  return model;
+}
+
 RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
                    const RecordOptions& record) {
   const auto t0 = Clock::now();
-  GridEnv env(model, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
+  const RunPlan& plan = params.plan;
+  GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(run));
+  GridEnv probe(model, plan.agents, plan.seed, static_cast<std::uint64_t>(run));
   RunLog log;
-  train_and_evaluate(env, model, algo, params, run, record, log);
+  train_and_evaluate(env, &probe, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -92,7 +118,7 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
   for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
   std::vector<LaneRun> trained =
       train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps,
-                     record.stop, record.pheromone_every);
+                     record.stop, record.pheromone_every, plan.evaluate_every);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     // a fresh env: the greedy walks reset it and freeze its obstacles and goal, so that the
     // state training left in it would not matter
@@ -110,11 +136,17 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
 RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
                       const ExperimentParams& params, int run, const RecordOptions& record) {
   const auto t0 = Clock::now();
-  physics::PhysicsEnv env(world, model, robot, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run), {},
-                          params.plan.noise);
+  const RunPlan& plan = params.plan;
+  const auto index = static_cast<std::uint64_t>(run);
+  physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, index, {}, plan.noise);
   env.set_stop(record.stop);  // a physical attempt can take minutes: polled every primitive
+  std::optional<physics::PhysicsEnv> probe;  // a second Bullet world, only for an evaluation curve
+  if (plan.evaluate_every > 0) {
+    probe.emplace(world, model, robot, plan.agents, plan.seed, index, physics::PrimitiveParams{}, plan.noise);
+    probe->set_stop(record.stop);
+  }
   RunLog log;
-  train_and_evaluate(env, model, algo, params, run, record, log);
+  train_and_evaluate(env, probe ? &*probe : nullptr, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -123,8 +155,9 @@ RunLog run_on_model(const GridModel& model, const TransitionModel& transitions, 
                     const ExperimentParams& params, int run, const RecordOptions& record) {
   const auto t0 = Clock::now();
   ModelEnv env(model, transitions, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
+  ModelEnv probe(model, transitions, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
   RunLog log;
-  train_and_evaluate(env, model, algo, params, run, record, log);
+  train_and_evaluate(env, &probe, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -133,7 +166,7 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
                               const RecordOptions& record) {
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
-  const GridModel model = GridModel::build(world);
+  const GridModel model = run_model(world, params.plan);
   const Observer observer(params.learn.observation, model);
   const std::uint64_t cells = static_cast<std::uint64_t>(model.state_count());
   const std::uint64_t states = static_cast<std::uint64_t>(observer.states());
@@ -175,7 +208,7 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
     throw InputError(world_source, "agents",
                      "the world defines " + std::to_string(world.agents.size()) + " agents; run it with --agents " +
                          std::to_string(world.agents.size()) + " (got " + std::to_string(params.plan.agents) + ")");
-  if (GridModel::build(world).start_cells(params.plan.agents).empty())
+  if (run_model(world, params.plan).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
   // the joint learners implement epsilon-greedy with a constant alpha only: refuse the rest
@@ -224,7 +257,7 @@ ExperimentPlan::ExperimentPlan(const WorldDef& world, const std::string& world_s
   check_experiment(world, world_source, params, threads, record);
   const RunPlan& plan = params.plan;
   resolve_algorithms(plan.algo, plan.agents, algos_);
-  model_ = GridModel::build(world);
+  model_ = run_model(world, plan);
   if (plan.env == EnvKind::physics) robot_ = robot_for(plan.robot);
   if (plan.env == EnvKind::model) transitions_ = load_transition_model(plan.model, world, world_source).model;
   // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread

@@ -29,6 +29,9 @@ struct RecordOptions {
                                    // lanes (the same bytes as one at a time: false, for tests)
 };
 
+// the cell model a run plays on: the world's, with the run's start setting (start_spread)
+GridModel run_model(const WorldDef& world, const RunPlan& plan);
+
 // one run of one algorithm on the cell model: training, then the greedy evaluation
 RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
                    const RecordOptions& record = {});

@@ -92,7 +92,7 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   check_validation(world, world_source, params, rollouts, threads);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
-  const GridModel model = GridModel::build(world);
+  const GridModel model = run_model(world, params.plan);
   const RobotDef robot = robot_for(params.plan.robot);
   const AlgorithmDef& algo = *algos[0];
   const RunPlan& plan = params.plan;

@@ -27,6 +27,10 @@ bool from_text(std::string_view text, T& out, std::string& why) {
     if (enum_from(text, out)) return true;
     why = "expected " + enum_choices<T>() + ", got '" + printable(text) + "'";
     return false;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (text == "true" || text == "false") return out = text == "true", true;
+    why = "expected true or false, got '" + printable(text) + "'";
+    return false;
   } else if constexpr (std::is_integral_v<T>) {
     T v{};
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -51,7 +55,8 @@ void from_json(const json_read::Field& f, T& out) {
   if constexpr (std::is_same_v<T, std::string>) out = string(f);
   else if constexpr (kIsEnum<T>) {
     if (!enum_from(string(f), out)) f.fail("expected " + enum_choices<T>() + ", got " + f.value.dump());
-  } else if constexpr (std::is_same_v<T, std::uint64_t>) out = unsigned_integer(f);
+  } else if constexpr (std::is_same_v<T, bool>) out = boolean(f);
+  else if constexpr (std::is_same_v<T, std::uint64_t>) out = unsigned_integer(f);
   else if constexpr (std::is_integral_v<T>) out = static_cast<T>(integer(f, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
   else out = number(f);
 }

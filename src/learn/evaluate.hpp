@@ -148,6 +148,17 @@ void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log)
   }
 }
 
+// a point of the evaluation curve from an evaluation in `log`: the mean of its greedy
+// makespans over the goal cells (the cap where a walk does not arrive)
+inline double evaluation_point(const RunLog& log) {
+  double sum = 0.0;
+  for (int length : log.greedy) sum += length;
+  return log.greedy.empty() ? 0.0 : sum / static_cast<double>(log.greedy.size());
+}
+
+// whether attempt k (0-based) ends with a point of the evaluation curve
+inline bool evaluates_after(int k, int every) { return every > 0 && (k + 1) % every == 0; }
+
 template <class Env>
 void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log,
                        const Observer& observer = {}) {

@@ -90,8 +90,10 @@ class FoeQTrainer {
     return env.searching(0) ? max_steps : env.steps();
   }
 
-  void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr) {
-    run_attempts(*this, env, 2, attempts, max_steps, log, stop);
+  // after(k) after attempt k (an evaluation curve's walks)
+  template <class After = NoHook>
+  void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr, After after = {}) {
+    run_attempts(*this, env, 2, attempts, max_steps, log, stop, after);
     for (double v : table_.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
   }
 

@@ -124,8 +124,10 @@ class FriendQTrainer {
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
 
-  void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr) {
-    run_attempts(*this, env, 2, attempts, max_steps, log, stop);
+  // after(k) after attempt k (an evaluation curve's walks)
+  template <class After = NoHook>
+  void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr, After after = {}) {
+    run_attempts(*this, env, 2, attempts, max_steps, log, stop, after);
     for (const JointTable& t : tables_)
       for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
   }

@@ -92,8 +92,9 @@ namespace {
 class LaneDriver {
  public:
   LaneDriver(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
-             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every)
+             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every)
       : grid_(model), algo_(algo), params_(params), seed_(seed), attempts_(attempts), stop_(stop), field_every_(field_every),
+        evaluate_every_(evaluate_every),
         starts_(model.start_cells(agents)), data_(std::make_unique<LaneData>()) {
     LaneModel& m = model_;
     m.agents = agents;
@@ -291,6 +292,7 @@ class LaneDriver {
     if (algo_.swarm && (k + 1) % params_.swarm.every == 0) exchange(l);
     if (model_.pheromone && field_every_ > 0 && runs_[slot_[l]] == 0 && (k + 1) % field_every_ == 0)
       log.pheromone.push_back({k + 1, fields_[l]->levels()});
+    if (evaluates_after(k, evaluate_every_)) log.evaluation.push_back(evaluate(l));
     if (++attempt_[l] < attempts_) return start_attempt(l);
     end_run(l);
     take_run(l);
@@ -300,19 +302,15 @@ class LaneDriver {
   void exchange(int l) {
     LaneData& d = *data_;
     const int n = model_.agents;
-    std::vector<QTable> tables(n, QTable(model_.cells, 0.0, false));
+    std::vector<QTable> tables = lane_tables(l);
     std::vector<Rng> rngs;
     std::vector<Score> scores(n);
     for (int i = 0; i < n; ++i) {
-      std::copy_n(q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)), table_size_, tables[i].q.begin());
       rngs.push_back(Rng::resumed(d.agent_rng[i].lane(l)));
       scores[i].value = d.score[i][l];
     }
-    if (params_.swarm.score == SwarmScore::greedy) {
-      // a walk on an env of the lane's world: it resets the env and freezes its obstacles
-      if (!scratch_) scratch_.emplace(grid_, n, seed_, 0);
-      greedy_scores(*scratch_, tables, Observer{}, static_cast<int>(d.goal[l]), model_.max_steps, params_.swarm.d, scores);
-    }
+    if (params_.swarm.score == SwarmScore::greedy)
+      greedy_scores(scratch(), tables, Observer{}, static_cast<int>(d.goal[l]), model_.max_steps, params_.swarm.d, scores);
     std::vector<double> values(n);
     for (int i = 0; i < n; ++i) values[i] = scores[i].value;
     swarms_[l]->exchange(tables, values, rngs);
@@ -322,16 +320,34 @@ class LaneDriver {
     }
   }
 
+  // lane l's agents' tables, out of the lanes
+  std::vector<QTable> lane_tables(int l) const {
+    std::vector<QTable> tables(model_.agents, QTable(model_.cells, 0.0, false));
+    for (int i = 0; i < model_.agents; ++i)
+      std::copy_n(q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)), table_size_, tables[i].q.begin());
+    return tables;
+  }
+
+  // an env of the lanes' world for greedy walks (they reset it and freeze its obstacles)
+  GridEnv& scratch() {
+    if (!scratch_) scratch_.emplace(grid_, model_.agents, seed_, 0);
+    return *scratch_;
+  }
+
+  // a point of lane l's evaluation curve: Trainer's greedy evaluation of its tables as they are
+  double evaluate(int l) {
+    RunLog walked;
+    greedy_evaluation(scratch(), lane_tables(l), model_.max_steps, walked);
+    return evaluation_point(walked);
+  }
+
   void end_run(int l) {
     const LaneData& d = *data_;
     LaneRun& out = out_[slot_[l]];
     out.log.agent_steps = d.agent_steps[l];
-    for (int i = 0; i < model_.agents; ++i) {
-      QTable t(model_.cells, params_.q_init, false);
-      std::copy_n(q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)), table_size_, t.q.begin());
+    out.tables = lane_tables(l);
+    for (const QTable& t : out.tables)
       for (double v : t.q) out.log.q_abs_max = std::max(out.log.q_abs_max, std::abs(v));
-      out.tables.push_back(std::move(t));
-    }
     if (model_.agents > 1) {
       out.log.cohesion_sum = d.cohesion_sum[l];
       out.log.cohesion_steps = d.cohesion_steps[l];
@@ -356,6 +372,7 @@ class LaneDriver {
   int attempts_;
   const StopFlag* stop_;
   int field_every_;
+  int evaluate_every_;
   std::vector<int> starts_;
   LaneModel model_;
   std::size_t table_size_ = 0;
@@ -369,7 +386,7 @@ class LaneDriver {
   std::optional<PheromoneField> fields_[kLanes];         // Phe-*: each lane's run's field
   std::vector<std::int64_t> path_exit_;  // Phe-*: LoopFreePath's exits, per lane and agent
   std::optional<Swarm> swarms_[kLanes];                   // *-Swarm: each lane's run's swarm
-  std::optional<GridEnv> scratch_;                        // *-Swarm: the greedy walks' env
+  std::optional<GridEnv> scratch_;                        // the greedy walks' env (swarm scores, evaluations)
   std::vector<LaneRun> out_;
 };
 
@@ -378,8 +395,8 @@ class LaneDriver {
 
 std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
                                     int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
-                                    int max_steps, const StopFlag* stop, int field_every) {
-  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every);
+                                    int max_steps, const StopFlag* stop, int field_every, int evaluate_every) {
+  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every, evaluate_every);
   return driver.train(runs);
 }
 

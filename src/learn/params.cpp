@@ -53,6 +53,9 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (auto e = count_in("runs", p.plan.runs, kMaxRuns)) return e;
   if (auto e = count_in("attempts", p.plan.attempts, kMaxAttempts)) return e;
   if (auto e = count_in("max_steps", p.plan.max_steps, kMaxSteps)) return e;
+  if (p.plan.evaluate_every < 0 || p.plan.evaluate_every > kMaxAttempts)
+    return FieldError{"evaluate_every", "must be an integer in [0, " + std::to_string(kMaxAttempts) + "] (got " +
+                                            std::to_string(p.plan.evaluate_every) + ")"};
   const std::int64_t logged = static_cast<std::int64_t>(p.plan.runs) * p.plan.attempts * (p.plan.agents + 1);
   if (logged > kMaxLoggedAttempts)
     return FieldError{"runs", "runs × attempts × (agents + 1) = " + std::to_string(logged) + " exceeds the limit " +

@@ -60,6 +60,8 @@ struct RunPlan {
   int runs = 100;
   int attempts = 2500;
   int max_steps = 5000;
+  int evaluate_every = 10;    // attempts between walks of the greedy policy: the evaluation curve (0: none)
+  bool start_spread = false;  // agent i on the i-th free cell in BFS order from the start (docs/semantics.md §6)
   std::uint64_t seed = 1;
   EnvKind env = EnvKind::grid;
   std::string robot;  // physics: a robot model file ("" = the built-in TurtleBot3 Burger)
@@ -170,6 +172,8 @@ void visit_params(Params& p, Visit&& visit) {
   visit("runs", p.plan.runs, "independent runs averaged into every curve");
   visit("attempts", p.plan.attempts, "attempts (episodes) per run, learning carried over");
   visit("max_steps", p.plan.max_steps, "step cap of one attempt");
+  visit("evaluate_every", p.plan.evaluate_every, "attempts between evaluations of every run's greedy policy, the evaluation curve (0: none)");
+  visit("start_spread", p.plan.start_spread, "agent i starts on the i-th free cell in BFS order from the start (as agents_block places them); false: all on the start cell");
   visit("seed", p.plan.seed, "base seed; run r, stream k uses splitmix64(seed, r, k)");
   visit("env", p.plan.env, "grid (the exact cell model) | physics (robots in Bullet) | model (a calibrated P(s'|s,a))");
   visit("robot", p.plan.robot, "physics: robot model file, empty for the built-in TurtleBot3 Burger");

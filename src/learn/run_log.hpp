@@ -23,6 +23,9 @@ struct RunLog {
   std::vector<int> makespan;       // per attempt: step of the last arrival, the cap if one never arrived
   std::vector<int> agent_length;   // [attempt * agents + i]: steps of agent i, the cap if it never arrived
   std::int64_t agent_steps = 0;    // moves made by all agents over all attempts
+  // after every evaluate_every-th attempt: the greedy evaluation then, its mean makespan over
+  // the goal cells (the cap where a walk does not arrive)
+  std::vector<double> evaluation;
   std::vector<int> greedy;         // greedy makespan after training, one per goal cell
   std::vector<std::uint8_t> greedy_arrived;  // and whether every agent arrived there
   std::vector<std::vector<int>> greedy_paths;  // each agent's cells on the walk to the first goal cell

@@ -96,10 +96,14 @@ class Trainer {
   }
 
   // a whole run: `attempts` attempts with learning carried over; with `field_every` > 0 and
-  // a pheromone field, the field is recorded after every field_every-th attempt
-  void train(Env& env, int attempts, int max_steps, RunLog& log, int field_every = 0, const StopFlag* stop = nullptr) {
+  // a pheromone field, the field is recorded after every field_every-th attempt; after(k) after
+  // attempt k (an evaluation curve's walks)
+  template <class After = NoHook>
+  void train(Env& env, int attempts, int max_steps, RunLog& log, int field_every = 0, const StopFlag* stop = nullptr,
+             After after = {}) {
     run_attempts(*this, env, static_cast<int>(tables_.size()), attempts, max_steps, log, stop, [&](int k) {
       if (field_ && field_every > 0 && (k + 1) % field_every == 0) log.pheromone.push_back({k + 1, field_->levels()});
+      after(k);
     });
     for (const QTable& t : tables_)
       for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));

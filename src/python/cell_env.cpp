@@ -35,7 +35,7 @@ EnvInputs read_env_inputs(const CellEnvDef& def) {
 }
 
 CellEnv::CellEnv(const CellEnvDef& def) : in_(read_env_inputs(def)) {
-  model_ = GridModel::build(in_.world);
+  model_ = run_model(in_.world, in_.params.plan);
   observer_ = Observer(in_.params.learn.observation, model_);
   previous_.assign(static_cast<std::size_t>(def.agents), kNoPreviousAction);
   physical_ = in_.params.plan.env == EnvKind::physics;

@@ -218,3 +218,25 @@ TEST(GridEnv, MovingObstaclesNeverEnterAnyAgentsOwnGoal) {
     ASSERT_NE(env.obstacle_cells()[0], m.grid.index({3, 3}));
   }
 }
+
+// start_spread: the first free cells in BFS order from the start (up, down, left, right), the
+// cells still shared afterwards. By hand, with an obstacle above the start (0,0): (0,0), then
+// (1,0) (up is blocked), then from (1,0) up (1,1) and right (2,0)
+TEST(GridEnv, SpreadStartsTakeTheFirstFreeCellsInBfsOrderAndStillShare) {
+  WorldDef w = default_world(5);
+  w.obstacles = {{0, 1}};
+  GridModel m = GridModel::build(w);
+  EXPECT_EQ(m.start_cells(4), std::vector<int>(4, m.grid.index({0, 0})));  // the thesis's set-up: one cell
+  m.spread_starts = true;
+  const std::vector<int> expected = {m.grid.index({0, 0}), m.grid.index({1, 0}), m.grid.index({1, 1}), m.grid.index({2, 0})};
+  EXPECT_EQ(m.start_cells(4), expected);
+  GridEnv env(m, 4, 1, 0);
+  env.reset();
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(env.cell(i), expected[i]);
+  // agent 2 at (1,1) moves down onto (1,0) while agent 0 moves right into it: shared cells are
+  // not blocked
+  std::vector<AgentStep> out(4);
+  env.step(std::vector<Action>{Action::right, Action::left, Action::down, Action::up}, out);
+  EXPECT_EQ(env.cell(2), m.grid.index({1, 0}));
+  EXPECT_FALSE(out[2].collided);
+}

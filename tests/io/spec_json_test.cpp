@@ -338,3 +338,16 @@ TEST(ParamsHelp, ListsEveryParameter) {
   const std::string help = params_help();
   for (const std::string& name : param_names()) EXPECT_THAT(help, HasSubstr("  " + name + " ")) << name;
 }
+
+// a switch (start_spread): true or false, in a spec and in --set, nothing else
+TEST(ApplySetting, SwitchesTakeTrueOrFalseOnly) {
+  ParamSet set;
+  set.apply_setting("start_spread=true", "--set");
+  EXPECT_TRUE(set.params.plan.start_spread);
+  set.apply_spec(R"({"start_spread": false})", "s.json");
+  EXPECT_FALSE(set.params.plan.start_spread);
+  EXPECT_THAT(setting_error("start_spread=1"), StartsWith("--set: start_spread: expected true or false, got '1'"));
+  EXPECT_THAT(setting_error("start_spread=yes"), StartsWith("--set: start_spread: expected true or false"));
+  EXPECT_THAT(spec_error(R"({"start_spread": 1})"), StartsWith("s.json: start_spread: expected true or false"));
+  EXPECT_THAT(spec_error(R"({"start_spread": "true"})"), StartsWith("s.json: start_spread: expected true or false"));
+}

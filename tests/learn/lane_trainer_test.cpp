@@ -12,15 +12,21 @@ using namespace swarmnav;
 
 namespace {
 
-constexpr int kFieldEvery = 25;  // run 0's pheromone field, recorded every 25 attempts
+constexpr int kFieldEvery = 25;     // run 0's pheromone field, recorded every 25 attempts
+constexpr int kEvaluateEvery = 10;  // every run's evaluation curve, a point every 10 attempts
 
 // Trainer<GridEnv>'s log and tables of one run: what a lane must reproduce byte for byte
 LaneRun scalar_run(const GridModel& m, const AlgorithmDef& algo, const LearnParams& p, int agents, int run,
                    int attempts, int max_steps) {
-  GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run));
+  GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run)), probe = env;
   Trainer<GridEnv> t(algo, p, agents, m, 7, static_cast<std::uint64_t>(run));
   LaneRun out;
-  t.train(env, attempts, max_steps, out.log, run == 0 ? kFieldEvery : 0);
+  RunLog walked;
+  t.train(env, attempts, max_steps, out.log, run == 0 ? kFieldEvery : 0, nullptr, [&](int k) {
+    if (!evaluates_after(k, kEvaluateEvery)) return;
+    greedy_evaluation(probe, t.tables(), max_steps, walked);
+    out.log.evaluation.push_back(evaluation_point(walked));
+  });
   out.tables.assign(t.tables().begin(), t.tables().end());
   return out;
 }
@@ -31,6 +37,8 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
   EXPECT_EQ(lane.log.makespan, scalar.log.makespan) << what;
   EXPECT_EQ(lane.log.agent_length, scalar.log.agent_length) << what;
   EXPECT_EQ(lane.log.agent_steps, scalar.log.agent_steps) << what;
+  EXPECT_EQ(lane.log.evaluation, scalar.log.evaluation) << what;
+  EXPECT_EQ(lane.log.evaluation.size(), static_cast<std::size_t>(lane.log.makespan.size() / kEvaluateEvery)) << what;
   EXPECT_TRUE(same_bits(lane.log.q_abs_max, scalar.log.q_abs_max)) << what;
   EXPECT_TRUE(same_bits(lane.log.cohesion_sum, scalar.log.cohesion_sum)) << what;
   EXPECT_EQ(lane.log.cohesion_steps, scalar.log.cohesion_steps) << what;
@@ -51,7 +59,7 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
 void expect_lanes_match(const GridModel& m, const char* algo, const LearnParams& p, int agents,
                         const std::vector<int>& runs, int attempts, int max_steps, const std::string& what) {
   const AlgorithmDef& def = *find_algorithm(algo);
-  const std::vector<LaneRun> lanes = train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery);
+  const std::vector<LaneRun> lanes = train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery);
   ASSERT_EQ(lanes.size(), runs.size()) << what;
   for (std::size_t r = 0; r < runs.size(); ++r)
     expect_same(lanes[r], scalar_run(m, def, p, agents, runs[r], attempts, max_steps),
@@ -138,4 +146,13 @@ TEST(LaneTrainer, GridsTooLargeForTheBitBoardsUseTheTables) {
   const GridModel m = GridModel::build(w);
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   for (const char* name : {"q", "phe-sarsa"}) expect_lanes_match(m, name, {}, 2, runs, 60, 400, "case-4b 12 x 12");
+}
+
+TEST(LaneTrainer, SpreadStartsAreTrainersToo) {
+  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+  // start_spread: each agent of a lane on its own start cell
+  GridModel m = GridModel::build(fixtures::thesis_world("case-3a"));
+  m.spread_starts = true;
+  const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  for (const char* name : {"sarsa", "phe-sarsa", "q-swarm"}) expect_lanes_match(m, name, {}, 4, runs, 60, 300, "case-3a spread");
 }
