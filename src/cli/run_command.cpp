@@ -34,16 +34,23 @@ void print_table(const ResultsDoc& doc, const std::string& dir) {
   std::printf("%s: %d agent%s, %d runs × %d attempts (cap %d), optimal length %.2f\n", doc.world->name.c_str(),
               plan.agents, plan.agents == 1 ? "" : "s", plan.runs, plan.attempts, plan.max_steps,
               mean_length(doc.optima));
-  std::printf("%-16s %10s %9s %10s %9s %11s %9s\n", "algorithm", "greedy", "optimal", "converged", "settles",
-              "first try", "seconds");
+  // greedy: the mean length of the greedy walks that arrive (success: the share that do);
+  // converges: the mean attempt from which the evaluation curve stays near the reference optimum
+  std::printf("%-16s %8s %8s %9s %10s %10s %11s %9s\n", "algorithm", "success", "greedy", "optimal", "converged",
+              "converges", "first try", "seconds");
   for (const AlgorithmResult& a : doc.algorithms) {
     const AlgorithmSummary& s = a.summary;
-    const std::string settles = s.attempts_to_converge ? std::to_string(*s.attempts_to_converge) : "never";
-    std::printf("%-16s %10.2f %8.1f%% %10.2f %9s %11.1f %9.2f\n", s.name.c_str(), s.greedy_length_mean,
-                100.0 * s.optimal_fraction, s.converged_length, settles.c_str(), s.first_attempt_mean, s.seconds);
+    char settles[32] = "-";  // without a yardstick (a goal moving every step, or no evaluation curve)
+    if (s.attempts_to_converge) std::snprintf(settles, sizeof settles, "%.0f", *s.attempts_to_converge);
+    char greedy[32] = "-";   // no walk arrived
+    if (s.greedy_length) std::snprintf(greedy, sizeof greedy, "%.2f", *s.greedy_length);
+    std::printf("%-16s %7.1f%% %8s %8.1f%% %10.2f %10s %11.1f %9.2f\n", s.name.c_str(), 100.0 * s.greedy_success, greedy,
+                100.0 * s.optimal_fraction, s.converged_length, settles, s.first_attempt_mean, s.seconds);
   }
-  std::printf("results: %s/curves.csv%s, %s/summary.json, %s/timing.json\n", dir.c_str(),
-              plan.agents > 1 ? (", " + dir + "/agent_curves.csv").c_str() : "", dir.c_str(), dir.c_str());
+  std::string files = dir + "/curves.csv";
+  if (plan.agents > 1) files += ", " + dir + "/agent_curves.csv";
+  if (plan.evaluate_every > 0) files += ", " + dir + "/evaluation.csv";
+  std::printf("results: %s, %s/summary.json, %s/timing.json\n", files.c_str(), dir.c_str(), dir.c_str());
 }
 
 int run(const RunOptions& o) {

@@ -284,6 +284,16 @@ void ExperimentPlan::run_unit(std::size_t k, std::span<RunLog> logs) const {
   }
 }
 
+// the yardstick of attempts_to_converge (docs/semantics.md §7): the optimum of a policy that
+// knows the goal (BFS; over a band, its mean) where the goal is fixed or observed, the search
+// optimum where a band moving per attempt is not; none for a goal that moves every step
+std::optional<double> ExperimentPlan::reference_length(const ResultsDoc& doc) const {
+  if (model_.goal_motion == GoalMotion::per_step) return std::nullopt;
+  if (model_.goal_motion == GoalMotion::fixed || model_.own_goals() || params_.learn.observation == Observation::cell_goal)
+    return mean_length(doc.optima);
+  return doc.search ? std::optional<double>(doc.search->expected) : std::nullopt;
+}
+
 ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, double wall_seconds) const {
   const RunPlan& plan = params_.plan;
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
@@ -298,10 +308,15 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
     doc.model_start_value = state_value(stochastic_q_iteration(transitions_, params_.learn.gamma), model_.start);
   std::vector<int> optimal;
   for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
+  const Yardstick yardstick{reference_length(doc), plan.evaluate_every, plan.attempts};
   for (std::size_t a = 0; a < algos_.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);
-    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal, plan.seed), makespan_curve(mine), {},
-                           std::move(logs[a * runs].pheromone), std::move(logs[a * runs].greedy_paths),
+    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal, plan.seed, yardstick),
+                           makespan_curve(mine),
+                           {},
+                           evaluation_curve(mine, plan.evaluate_every),
+                           std::move(logs[a * runs].pheromone),
+                           std::move(logs[a * runs].greedy_paths),
                            in_lanes(model_, *algos_[a], params_, record_)};
     if (plan.agents > 1)
       for (int i = 0; i < plan.agents; ++i) result.agent_curves.push_back(agent_curve(mine, i));

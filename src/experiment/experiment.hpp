@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -77,6 +78,7 @@ class ExperimentPlan {
   ResultsDoc assemble(std::vector<RunLog> logs, int threads, double wall_seconds) const;
 
  private:
+  std::optional<double> reference_length(const ResultsDoc& doc) const;
   const WorldDef& world_;
   std::string world_source_;
   const ExperimentParams& params_;

@@ -62,25 +62,34 @@ std::vector<Figure> draw_snapshots(const WorldDef& world, const std::vector<Path
 
 }  // namespace
 
-// the learning curves: mean over runs, the band mean ± std kept inside [min, max]; a log
-// axis when the curves span more than a factor of 20 (the first attempts of the thesis's
-// runs take thousands of steps, the last ones tens)
+render::PlotSeries curve_series(const CurveData& c) {
+  render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
+  for (std::size_t k = 0; k < c.attempt.size(); ++k) {
+    s.x.push_back(c.attempt[k]);
+    // the 95 % interval of the mean, or (a file from before the se column) the spread
+    const double half = c.se.empty() ? c.std[k] : 1.96 * c.se[k];
+    double low = c.mean[k] - half, high = c.mean[k] + half;
+    if (!c.min.empty()) low = std::max<double>(low, c.min[k]), high = std::min<double>(high, c.max[k]);
+    s.low.push_back(low);
+    s.high.push_back(high);
+  }
+  return s;
+}
+
+// the learning curves: mean over runs and its 95 % band; a log axis when the curves span more
+// than a factor of 20 (the first attempts of the thesis's runs take thousands of steps, the
+// last ones tens)
 render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>& curves, int width) {
   render::PlotDef plot;
   plot.width = width;
   plot.height = width * 3 / 4;
-  plot.title = world.name + ": steps to reach the goal per attempt (mean and spread over runs)";
+  const bool interval = !curves.empty() && !curves.front().se.empty();
+  plot.title = world.name + ": steps to reach the goal per attempt (mean over runs, " +
+               (interval ? "95 % interval)" : "band ± 1 std)");
   double low = 1e300, high = 0;
   for (const CurveData& c : curves) {
-    render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
-    for (std::size_t k = 0; k < c.attempt.size(); ++k) {
-      s.x.push_back(c.attempt[k]);
-      s.low.push_back(std::max<double>(c.min[k], c.mean[k] - c.std[k]));
-      s.high.push_back(std::min<double>(c.max[k], c.mean[k] + c.std[k]));
-      low = std::min(low, c.mean[k]);
-      high = std::max(high, c.mean[k]);
-    }
-    plot.series.push_back(std::move(s));
+    plot.series.push_back(curve_series(c));
+    for (double m : c.mean) low = std::min(low, m), high = std::max(high, m);
   }
   // a goal band moving per attempt: the search optimum (docs/semantics.md §1), the floor no
   // policy that does not observe the goal goes below
@@ -104,8 +113,16 @@ std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, c
   const std::vector<CurveData> curves = read_curves_csv(dir + "/curves.csv");
   const bool fields = fs::exists(dir + "/pheromone.csv");
   const std::vector<FieldData> pheromone = fields ? read_pheromone_csv(dir + "/pheromone.csv") : std::vector<FieldData>{};
+  const bool evaluated = fs::exists(dir + "/evaluation.csv");
+  const std::vector<CurveData> evaluation = evaluated ? read_evaluation_csv(dir + "/evaluation.csv") : std::vector<CurveData>{};
   std::vector<Figure> out = draw_snapshots(world, paths, options);
   out.push_back({"curves.png", render::encode_png(render::plot_curves(curves_plot(world, curves, options.size)))});
+  if (!evaluation.empty()) {
+    render::PlotDef plot = curves_plot(world, evaluation, options.size);
+    plot.title = world.name + ": greedy makespan every few attempts (mean over runs, 95 % interval)";
+    plot.y_label = "greedy makespan (steps)";
+    out.push_back({"evaluation.png", render::encode_png(render::plot_curves(plot))});
+  }
   // pheromone fields over the grid, obstacles black
   const Grid grid = world.grid();
   std::vector<int> blocked;
@@ -175,7 +192,7 @@ std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& t
 
 bool is_figure_name(const std::string& name) {
   const bool png = name.size() > 4 && name.ends_with(".png");
-  return png && (name.starts_with("snapshot-") || name.starts_with("pheromone-") || name == "curves.png" ||
+  return png && (name.starts_with("snapshot-") || name.starts_with("pheromone-") || name == "curves.png" || name == "evaluation.png" ||
                  name == "trajectories.png" || name == "view3d.png");
 }
 

@@ -26,12 +26,16 @@ struct FigureOptions {
   int size = 1024;  // pixels: square snapshots and 3-D views; plots are size x 3/4 size
 };
 
+// one curve as a plot line, its band the 95 % interval of the mean (mean ± 1.96 se, inside
+// [min, max] where the curve has them)
+render::PlotSeries curve_series(const CurveData& curve);
 // the learning curves of a run (curves.csv read back), `width` pixels wide; for a goal band
 // moving per attempt, the search optimum beside them as a flat line
 render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>& curves, int width);
 
-// from a run directory (paths.csv, curves.csv, pheromone.csv when present): snapshot-<algo>.png
-// for every algorithm, curves.png, pheromone-<algo>-<attempt>.png for every recorded field;
+// from a run directory (paths.csv, curves.csv, evaluation.csv and pheromone.csv when present):
+// snapshot-<algo>.png for every algorithm, curves.png, evaluation.png, pheromone-<algo>-<attempt>.png
+// for every recorded field;
 // throws InputError naming a malformed file
 std::vector<Figure> run_figures(const WorldDef& world, const std::string& results_dir, const FigureOptions& options = {});
 // the snapshots alone (what a sweep's report shows of each job)

@@ -36,6 +36,14 @@ std::string with_interval(const JobSummary& j, const std::string& metric, bool s
   const auto text = [&](double x) { return share ? fixed(100 * x, 1) : fixed(x); };
   return text(*v) + (share ? " %" : "") + (i ? " [" + text(i->first) + ", " + text(i->second) + "]" : "");
 }
+
+// attempts to converge against the reference, its interval, and the share of runs that never
+// did (counted at attempts + 1)
+std::string converge_text(const JobSummary& j) {
+  if (!j.attempts_to_converge) return "-";
+  const std::string text = with_interval(j, "attempts_to_converge");
+  return j.converge_censored > 0 ? text + ", " + fixed(100 * j.converge_censored, 0) + " % never" : text;
+}
 }  // namespace
 
 std::string verdict_name(Verdict v) {
@@ -108,7 +116,7 @@ ClaimResult evaluate_claim(const Claim& c, const std::vector<JobSummary>& jobs) 
 }
 
 std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims,
-                            const std::set<std::string>& snapshots) {
+                            const std::set<std::string>& snapshots, const std::set<std::string>& evaluation_plots) {
   std::string md = "# " + name + ": reproduction report\n\n";
   md += std::to_string(jobs.size()) + " jobs found. Every number is from the jobs' own summary.json and timing.json. ";
   md += "Tables 6.2 and 6.3 of the thesis number their rows I-X: read here as the ten cases in order, I(a) ... IV(b).\n\n";
@@ -123,7 +131,10 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
   md += "\n## Results per case and agent count\n";
   for (const auto& [world, agents] : groups_of(jobs)) {
     md += "\n### " + world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") + "\n\n";
-    md += "![curves](curves-" + world + "-" + std::to_string(agents) + "a.png)\n\n";
+    const std::string group = world + "-" + std::to_string(agents) + "a";
+    md += "![curves](curves-" + group + ".png)";
+    if (evaluation_plots.count(group)) md += " ![evaluation](evaluation-" + group + ".png)";
+    md += "\n\n";
     md += "| algorithm | optimal | greedy success | greedy length | optimal runs | converged | attempts to converge | cohesion "
           "| s per run |\n";
     md += "|---|---|---|---|---|---|---|---|---|\n";
@@ -132,7 +143,7 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
       md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + with_interval(j, "greedy_success", true) + " | " +
             with_interval(j, "greedy_length") + " | " + fixed(100 * j.optimal_fraction, 0) + " % | " +
             with_interval(j, "converged_length") + " | " +
-            (j.attempts_to_converge ? std::to_string(*j.attempts_to_converge) : "never") + " | " +
+            converge_text(j) + " | " +
             (j.cohesion ? fixed(*j.cohesion) : "-") + " | " + fixed(j.seconds_per_run, 3) + " |\n";
     }
     // run 0's greedy paths, one snapshot per algorithm
@@ -154,25 +165,39 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
   const std::vector<Claim> claims = claims_path.empty() ? parse_claims(embedded_thesis_claims(), "experiments/claims.json (built in)")
                                                        : load_claims(claims_path);
   std::vector<FileContent> files;
+  std::set<std::string> evaluation_plots;
   for (const auto& [world, agents] : groups_of(jobs)) {
-    render::PlotDef plot;
-    plot.title = world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") + ": steps to reach the goal";
-    double low = 1e300, high = 0;
-    for (const JobSummary& j : jobs) {
-      if (j.world != world || j.agents != agents) continue;
-      for (const CurveData& c : read_curves_csv(dir + "/jobs/" + j.id + "/curves.csv")) {
-        render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
-        for (std::size_t k = 0; k < c.attempt.size(); ++k) {
-          s.x.push_back(c.attempt[k]);
-          low = std::min(low, c.mean[k]);
-          high = std::max(high, c.mean[k]);
+    const std::string group = world + "-" + std::to_string(agents) + "a";
+    const std::string title = world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s");
+    for (bool evaluation : {false, true}) {
+      render::PlotDef plot;
+      plot.title = title + (evaluation ? ": greedy makespan every few attempts (mean, 95 % interval)"
+                                       : ": steps to reach the goal (mean, 95 % interval)");
+      double low = 1e300, high = 0;
+      std::optional<double> reference;
+      for (const JobSummary& j : jobs) {
+        if (j.world != world || j.agents != agents) continue;
+        const std::string file = dir + "/jobs/" + j.id + (evaluation ? "/evaluation.csv" : "/curves.csv");
+        if (evaluation && !fs::exists(file)) continue;
+        for (const CurveData& c : evaluation ? read_evaluation_csv(file) : read_curves_csv(file)) {
+          plot.series.push_back(curve_series(c));
+          for (double m : c.mean) low = std::min(low, m), high = std::max(high, m);
         }
-        plot.series.push_back(std::move(s));
+        if (j.reference_length) reference = j.reference_length;
       }
+      if (plot.series.empty()) continue;
+      if (evaluation && reference) {  // the yardstick of attempts_to_converge (docs/semantics.md §7)
+        const double last = plot.series.front().x.back();
+        plot.series.push_back({"reference optimum", {plot.series.front().x.front(), last}, {*reference, *reference}, {}, {},
+                               render::Rgb{200, 30, 30}});
+        low = std::min(low, *reference);
+      }
+      plot.log_y = low > 0 && high > 20 * low;
+      const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
+      const std::string name = (evaluation ? "evaluation-" : "curves-") + group + ".png";
+      files.push_back({dir + "/" + name, std::string(png.begin(), png.end())});
+      if (evaluation) evaluation_plots.insert(group);
     }
-    plot.log_y = low > 0 && high > 20 * low;
-    const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
-    files.push_back({dir + "/curves-" + world + "-" + std::to_string(agents) + "a.png", std::string(png.begin(), png.end())});
   }
   // parameter studies: the converged length against each varied parameter, per case and
   // agent count, one line per algorithm (numeric values only)
@@ -223,7 +248,7 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     }
   }
   const std::string name = fs::path(dir).filename().string();
-  std::string md = report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots);
+  std::string md = report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots, evaluation_plots);
   if (!study_plots.empty()) {
     md += "\n## Parameter studies\n\nThe converged length against each varied parameter (the others at their base values).\n\n";
     for (const std::string& f : study_plots) md += "![" + f + "](" + f + ")\n";

@@ -28,10 +28,11 @@ struct ClaimResult {
 ClaimResult evaluate_claim(const Claim& claim, const std::vector<JobSummary>& jobs);
 std::string verdict_name(Verdict v);
 
-// the report's text; it links the plots write_report draws, curves-<world>-<agents>a.png
+// the report's text; it links the plots write_report draws, curves-<world>-<agents>a.png, and
+// evaluation-<world>-<agents>a.png for the groups (world-<agents>a) in `evaluation_plots`;
 // `snapshots`: the jobs (by id) whose path snapshot snapshot-<id>.png was drawn
 std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims,
-                            const std::set<std::string>& snapshots = {});
+                            const std::set<std::string>& snapshots = {}, const std::set<std::string>& evaluation_plots = {});
 
 // reads DIR/jobs/*, draws DIR/curves-<world>-<agents>a.png for every case and agent count
 // and DIR/snapshot-<job>.png for every job whose world is in DIR/worlds/, and writes

@@ -99,32 +99,50 @@ class Table {
 
 constexpr long long kIntMax = std::numeric_limits<int>::max();
 
-// curves.csv and agent_curves.csv differ only by the agent column (at index 2)
+// the curve of (algorithm, agent) in `out`, a new one at its first row, and the row's attempt
+// onto it (attempts rise within a curve) with its figures, checked
+struct Point {
+  double mean, std, se;
+};
+CurveData& add_point(const Table& t, const Row& r, std::map<std::pair<std::string, int>, std::size_t>& index,
+                     std::vector<CurveData>& out, std::string algorithm, int agent, int attempt, const Point& p) {
+  if (p.std < 0) t.fail(r.line, "std", "negative");
+  if (p.se < 0 || p.se > p.std) t.fail(r.line, "se", p.se < 0 ? "negative" : "above std");
+  auto [it, fresh] = index.try_emplace({algorithm, agent}, out.size());
+  if (fresh) out.push_back({std::move(algorithm), agent, {}, {}, {}, {}, {}, {}});
+  CurveData& c = out[it->second];
+  if (!c.attempt.empty() && attempt <= c.attempt.back())
+    t.fail(r.line, "attempt", std::to_string(attempt) + " after attempt " + std::to_string(c.attempt.back()) + " of " +
+                                  printable(c.algorithm) + ": attempts must rise");
+  c.attempt.push_back(attempt);
+  c.mean.push_back(p.mean);
+  c.std.push_back(p.std);
+  return c;
+}
+
+// curves.csv and agent_curves.csv differ only by the agent column (at index 2); files written
+// before the se column are read too (without it)
 std::vector<CurveData> parse_curves(std::string_view text, const std::string& source, bool agents) {
-  const Table t(text, agents ? "attempt,algorithm,agent,mean,std,min,max" : "attempt,algorithm,mean,std,min,max", source);
-  const std::size_t o = agents ? 1 : 0;
+  const std::string lead = agents ? "attempt,algorithm,agent," : "attempt,algorithm,";
+  const bool with_se = !text.starts_with(lead + "mean,std,min,max");
+  const Table t(text, lead + (with_se ? "mean,std,se,min,max" : "mean,std,min,max"), source);
+  const std::size_t o = (agents ? 1 : 0) + (with_se ? 1 : 0);
   std::vector<CurveData> out;
   std::map<std::pair<std::string, int>, std::size_t> index;
   for (const Row& r : t.rows()) {
     const int attempt = static_cast<int>(t.integer(r, 0, "attempt", 1, kIntMax));
     std::string algorithm = t.name(r, 1, "algorithm");
     const int agent = agents ? static_cast<int>(t.integer(r, 2, "agent", 1, kIntMax)) : 0;
-    const double mean = t.number(r, 2 + o, "mean"), sd = t.number(r, 3 + o, "std");
+    const std::size_t m = agents ? 3 : 2;  // the mean's column
+    const double mean = t.number(r, m, "mean"), sd = t.number(r, m + 1, "std");
+    const double se = with_se ? t.number(r, m + 2, "se") : 0.0;
     const int lo = static_cast<int>(t.integer(r, 4 + o, "min", 0, kIntMax));
     const int hi = static_cast<int>(t.integer(r, 5 + o, "max", 0, kIntMax));
-    if (sd < 0) t.fail(r.line, "std", "negative");
     if (lo > hi) t.fail(r.line, "min", "above max (" + std::to_string(lo) + " > " + std::to_string(hi) + ")");
     const double slack = 1e-9 * std::max(1.0, static_cast<double>(hi));
     if (mean < lo - slack || mean > hi + slack) t.fail(r.line, "mean", "outside [min, max]");
-    auto [it, fresh] = index.try_emplace({algorithm, agent}, out.size());
-    if (fresh) out.push_back({std::move(algorithm), agent, {}, {}, {}, {}, {}});
-    CurveData& c = out[it->second];
-    if (!c.attempt.empty() && attempt <= c.attempt.back())
-      t.fail(r.line, "attempt", std::to_string(attempt) + " after attempt " + std::to_string(c.attempt.back()) + " of " +
-                                    printable(c.algorithm) + ": attempts must rise");
-    c.attempt.push_back(attempt);
-    c.mean.push_back(mean);
-    c.std.push_back(sd);
+    CurveData& c = add_point(t, r, index, out, std::move(algorithm), agent, attempt, {mean, sd, se});
+    if (with_se) c.se.push_back(se);
     c.min.push_back(lo);
     c.max.push_back(hi);
   }
@@ -150,6 +168,20 @@ std::vector<CurveData> parse_curves_csv(std::string_view text, const std::string
 
 std::vector<CurveData> parse_agent_curves_csv(std::string_view text, const std::string& source) {
   return parse_curves(text, source, true);
+}
+
+std::vector<CurveData> parse_evaluation_csv(std::string_view text, const std::string& source) {
+  const Table t(text, "attempt,algorithm,mean,std,se", source);
+  std::vector<CurveData> out;
+  std::map<std::pair<std::string, int>, std::size_t> index;
+  for (const Row& r : t.rows()) {
+    const int attempt = static_cast<int>(t.integer(r, 0, "attempt", 1, kIntMax));
+    std::string algorithm = t.name(r, 1, "algorithm");
+    const double mean = t.number(r, 2, "mean"), sd = t.number(r, 3, "std"), se = t.number(r, 4, "se");
+    if (mean < 0) t.fail(r.line, "mean", "negative");
+    add_point(t, r, index, out, std::move(algorithm), 0, attempt, {mean, sd, se}).se.push_back(se);
+  }
+  return out;
 }
 
 std::vector<FieldData> parse_pheromone_csv(std::string_view text, const std::string& source) {
@@ -235,5 +267,6 @@ std::vector<PathData> read_paths_csv(const std::string& path) { return parse_pat
 std::vector<CurveData> read_curves_csv(const std::string& path) { return parse_curves_csv(read_file(path), path); }
 std::vector<CurveData> read_agent_curves_csv(const std::string& path) { return parse_agent_curves_csv(read_file(path), path); }
 std::vector<FieldData> read_pheromone_csv(const std::string& path) { return parse_pheromone_csv(read_file(path), path); }
+std::vector<CurveData> read_evaluation_csv(const std::string& path) { return parse_evaluation_csv(read_file(path), path); }
 
 }  // namespace swarmnav

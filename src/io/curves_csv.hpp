@@ -1,5 +1,5 @@
-// reading back the CSV result files io/results.cpp writes: curves.csv, agent_curves.csv and
-// pheromone.csv, strictly (the header as written, every field checked, a bad one named by
+// reading back the CSV result files io/results.cpp writes: curves.csv, agent_curves.csv,
+// evaluation.csv and pheromone.csv, strictly (the header as written, every field checked, a bad one named by
 // its line and column), into plain structs a plot or heat map is made from
 #pragma once
 
@@ -9,13 +9,15 @@
 
 namespace swarmnav {
 
-// one learning curve: per attempt the mean, std, min and max over runs
+// one learning curve: per attempt the mean, std, min and max over runs, and the standard
+// error of the mean (empty in files written before it; evaluation curves have no min or max)
 struct CurveData {
   std::string algorithm;
   int agent = 0;  // agent_curves.csv: 1-based; curves.csv (the makespan): 0
   std::vector<int> attempt;
   std::vector<double> mean, std;
   std::vector<int> min, max;
+  std::vector<double> se;
 };
 
 // one recorded pheromone field (run 0's, after the attempt)
@@ -37,12 +39,15 @@ struct PathData {
 // `source` names the text in errors (InputError(source, "line L, column", message))
 std::vector<CurveData> parse_curves_csv(std::string_view text, const std::string& source);
 std::vector<CurveData> parse_agent_curves_csv(std::string_view text, const std::string& source);
+// evaluation.csv (attempt,algorithm,mean,std,se): attempts rise within a curve
+std::vector<CurveData> parse_evaluation_csv(std::string_view text, const std::string& source);
 // snapshots in file order; each is one full grid (every cell once)
 std::vector<FieldData> parse_pheromone_csv(std::string_view text, const std::string& source);
 
 // the same from files (InputError(path, "", ...) if one cannot be read)
 std::vector<CurveData> read_curves_csv(const std::string& path);
 std::vector<CurveData> read_agent_curves_csv(const std::string& path);
+std::vector<CurveData> read_evaluation_csv(const std::string& path);
 std::vector<FieldData> read_pheromone_csv(const std::string& path);
 // paths.csv: walks in file order, each from step 0 with steps rising by one
 std::vector<PathData> parse_paths_csv(std::string_view text, const std::string& source);

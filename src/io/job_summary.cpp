@@ -49,8 +49,15 @@ JobSummary read_job_summary(const std::string& dir) {
     }
   }
   if (a.has("greedy_length") && !a.field("greedy_length").value.is_null()) j.greedy_length = number(a.field("greedy_length"));
+  // against the reference optimum; a summary from before it (no attempts_to_plateau) measured
+  // a curve's own plateau under this name, which is not the same figure: left out
   const Field settles = a.required("attempts_to_converge");
-  if (!settles.value.is_null()) j.attempts_to_converge = static_cast<int>(integer(settles, 0, 1 << 30));
+  if (a.has("attempts_to_plateau") && !settles.value.is_null()) {
+    j.attempts_to_converge = number(settles);
+    j.converge_censored = number(a.required("converge_censored"));
+    const Field reference = a.required("reference_length");
+    if (!reference.value.is_null()) j.reference_length = number(reference);
+  }
   const Field cohesion = a.required("cohesion");
   if (!cohesion.value.is_null()) j.cohesion = number(cohesion);
   // a goal band: the per-goal evaluation beside the optima, in the same order
@@ -111,6 +118,7 @@ std::optional<std::pair<double, double>> interval_of(const JobSummary& j, const 
 
 bool is_metric(const std::string& m) {
   return m == "greedy_length_mean" || m == "optimal_fraction" || m == "converged_length" || m == "attempts_to_converge" ||
+         m == "converge_censored" ||
          m == "cohesion" || m == "seconds_per_run" || m == "twin_success_rate" || m == "twin_collisions" ||
          m == "twin_agreement" || m == "greedy_success" || m == "greedy_length";
 }
@@ -119,8 +127,8 @@ std::optional<double> metric_of(const JobSummary& j, const std::string& m) {
   if (m == "greedy_length_mean") return j.greedy_length_mean;
   if (m == "optimal_fraction") return j.optimal_fraction;
   if (m == "converged_length") return j.converged_length;
-  if (m == "attempts_to_converge")
-    return j.attempts_to_converge ? std::optional<double>(*j.attempts_to_converge) : std::numeric_limits<double>::infinity();
+  if (m == "attempts_to_converge") return j.attempts_to_converge;
+  if (m == "converge_censored") return j.attempts_to_converge ? std::optional<double>(j.converge_censored) : std::nullopt;
   if (m == "cohesion") return j.cohesion;
   if (m == "seconds_per_run") return j.seconds_per_run;
   if (m == "greedy_success") return j.greedy_success;

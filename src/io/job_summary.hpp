@@ -38,7 +38,12 @@ struct JobSummary {
   double greedy_length_mean = 0.0;  // after training
   double optimal_fraction = 0.0;    // runs whose greedy path is optimal
   double converged_length = 0.0;    // mean of the last 100 attempts of the mean curve
-  std::optional<int> attempts_to_converge;  // empty: the curve never settles
+  // the mean over runs of the attempt each converged at against the reference (a run that never
+  // did counts as attempts + 1), the share of those, the reference; empty: no yardstick (or a
+  // summary from before it)
+  std::optional<double> attempts_to_converge;
+  double converge_censored = 0.0;
+  std::optional<double> reference_length;
   std::optional<double> cohesion;           // two agents or more
   double seconds_per_run = 0.0;             // timing.json
   std::vector<GoalResult> goals;            // a goal band only: one per goal cell
@@ -51,7 +56,7 @@ JobSummary read_job_summary(const std::string& dir);
 std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir);
 
 // a metric of a job by name: greedy_length_mean, optimal_fraction, converged_length,
-// attempts_to_converge (a curve that never settles counts as +infinity), cohesion, seconds_per_run,
+// attempts_to_converge, converge_censored, cohesion, seconds_per_run,
 // greedy_success, greedy_length, twin_success_rate, twin_collisions (per rollout),
 // twin_agreement; empty for an unknown name
 // or a missing value

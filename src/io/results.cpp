@@ -36,7 +36,7 @@ ordered intervals_json(const SummaryIntervals& i) {
   const auto pair = [](const std::optional<Interval>& v) { return v ? ordered::array({rounded(v->lo), rounded(v->hi)}) : ordered(nullptr); };
   return {{"converged_length", pair(i.converged_length)}, {"greedy_success", pair(i.greedy_success)},
           {"greedy_length", pair(i.greedy_length)}, {"optimal_fraction", pair(i.optimal_fraction)},
-          {"greedy_length_mean", pair(i.greedy_length_mean)}};
+          {"greedy_length_mean", pair(i.greedy_length_mean)}, {"attempts_to_converge", pair(i.attempts_to_converge)}};
 }
 }  // namespace
 
@@ -46,27 +46,37 @@ std::string format_number(double value) {
   return ec == std::errc() ? std::string(buf, end) : std::string("nan");
 }
 
+namespace {
+// a curve point's figures after its leading columns: mean, std, se, min, max
+std::string point_row(const CurvePoint& p) {
+  return format_number(p.mean) + ',' + format_number(p.std) + ',' + format_number(p.se) + ',' + std::to_string(p.min) + ',' +
+         std::to_string(p.max) + '\n';
+}
+}  // namespace
+
 std::string curves_csv(const ResultsDoc& doc) {
-  std::string out = "attempt,algorithm,mean,std,min,max\n";
-  for (const AlgorithmResult& a : doc.algorithms) {
-    for (std::size_t k = 0; k < a.curve.size(); ++k) {
-      const CurvePoint& p = a.curve[k];
-      out += std::to_string(k + 1) + ',' + a.summary.name + ',' + format_number(p.mean) + ',' + format_number(p.std) + ',' +
-             std::to_string(p.min) + ',' + std::to_string(p.max) + '\n';
-    }
-  }
+  std::string out = "attempt,algorithm,mean,std,se,min,max\n";
+  for (const AlgorithmResult& a : doc.algorithms)
+    for (std::size_t k = 0; k < a.curve.size(); ++k)
+      out += std::to_string(k + 1) + ',' + a.summary.name + ',' + point_row(a.curve[k]);
   return out;
 }
 
 std::string agent_curves_csv(const ResultsDoc& doc) {
-  std::string out = "attempt,algorithm,agent,mean,std,min,max\n";
+  std::string out = "attempt,algorithm,agent,mean,std,se,min,max\n";
   for (const AlgorithmResult& a : doc.algorithms)
     for (std::size_t i = 0; i < a.agent_curves.size(); ++i)
-      for (std::size_t k = 0; k < a.agent_curves[i].size(); ++k) {
-        const CurvePoint& p = a.agent_curves[i][k];
-        out += std::to_string(k + 1) + ',' + a.summary.name + ',' + std::to_string(i + 1) + ',' + format_number(p.mean) + ',' +
-               format_number(p.std) + ',' + std::to_string(p.min) + ',' + std::to_string(p.max) + '\n';
-      }
+      for (std::size_t k = 0; k < a.agent_curves[i].size(); ++k)
+        out += std::to_string(k + 1) + ',' + a.summary.name + ',' + std::to_string(i + 1) + ',' + point_row(a.agent_curves[i][k]);
+  return out;
+}
+
+std::string evaluation_csv(const ResultsDoc& doc) {
+  std::string out = "attempt,algorithm,mean,std,se\n";
+  for (const AlgorithmResult& a : doc.algorithms)
+    for (const EvaluationPoint& p : a.evaluation)
+      out += std::to_string(p.attempt) + ',' + a.summary.name + ',' + format_number(p.mean) + ',' + format_number(p.std) + ',' +
+             format_number(p.se) + '\n';
   return out;
 }
 
@@ -129,7 +139,10 @@ std::string summary_json(const ResultsDoc& doc) {
                      {"greedy_success", rounded(s.greedy_success)},
                      {"greedy_length", s.greedy_length ? rounded(*s.greedy_length) : ordered(nullptr)},
                      {"converged_length", rounded(s.converged_length)},
-                     {"attempts_to_converge", s.attempts_to_converge ? ordered(*s.attempts_to_converge) : ordered(nullptr)},
+                     {"attempts_to_converge", s.attempts_to_converge ? rounded(*s.attempts_to_converge) : ordered(nullptr)},
+                     {"converge_censored", rounded(s.converge_censored)},
+                     {"reference_length", s.reference_length ? rounded(*s.reference_length) : ordered(nullptr)},
+                     {"attempts_to_plateau", s.attempts_to_plateau ? ordered(*s.attempts_to_plateau) : ordered(nullptr)},
                      {"first_attempt_mean", rounded(s.first_attempt_mean)},
                      {"agent_steps", s.agent_steps},
                      {"q_abs_max", rounded(s.q_abs_max)},
@@ -174,6 +187,8 @@ std::string timing_json(const ResultsDoc& doc) {
 void write_results(const std::string& dir, const ResultsDoc& doc) {
   std::vector<FileContent> files{{dir + "/curves.csv", curves_csv(doc)}};
   if (doc.params->plan.agents > 1) files.push_back({dir + "/agent_curves.csv", agent_curves_csv(doc)});
+  const bool evaluated = doc.params->plan.evaluate_every > 0;
+  if (evaluated) files.push_back({dir + "/evaluation.csv", evaluation_csv(doc)});
   bool fields = false;
   for (const AlgorithmResult& a : doc.algorithms) fields = fields || !a.pheromone.empty();
   if (fields) files.push_back({dir + "/pheromone.csv", pheromone_csv(doc)});
@@ -185,6 +200,7 @@ void write_results(const std::string& dir, const ResultsDoc& doc) {
   // one must not leave that run's agent curves beside its own
   if (doc.params->plan.agents == 1) std::remove((dir + "/agent_curves.csv").c_str());
   if (!fields) std::remove((dir + "/pheromone.csv").c_str());
+  if (!evaluated) std::remove((dir + "/evaluation.csv").c_str());
 }
 
 namespace {

@@ -18,6 +18,7 @@ struct AlgorithmResult {
   AlgorithmSummary summary;
   std::vector<CurvePoint> curve;                     // makespan
   std::vector<std::vector<CurvePoint>> agent_curves; // multi-agent: one per agent
+  std::vector<EvaluationPoint> evaluation;           // the evaluation curve (evaluate_every > 0)
   std::vector<FieldSnapshot> pheromone;              // run 0's field, when recorded
   std::vector<std::vector<int>> greedy_paths;        // run 0's greedy walk per agent (cells)
   bool in_lanes = false;  // its runs trained eight at a time in SIMD lanes (timing.json: what a
@@ -37,8 +38,10 @@ struct ResultsDoc {
 };
 
 std::string curves_csv(const ResultsDoc& doc);
-// multi-agent runs: attempt,algorithm,agent,mean,std,min,max (agents numbered from 1)
+// multi-agent runs: attempt,algorithm,agent,mean,std,se,min,max (agents numbered from 1)
 std::string agent_curves_csv(const ResultsDoc& doc);
+// the evaluation curves: attempt,algorithm,mean,std,se, a row per evaluation
+std::string evaluation_csv(const ResultsDoc& doc);
 // recorded pheromone fields: algorithm,attempt,x,y,level
 std::string pheromone_csv(const ResultsDoc& doc);
 // run 0's greedy walks to the first goal cell: algorithm,agent,step,x,y (step 0 the start)

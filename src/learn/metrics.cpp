@@ -26,6 +26,7 @@ std::vector<CurvePoint> curve_of(std::span<const RunLog> runs, std::size_t attem
     double squares = 0.0;
     for (const RunLog& r : runs) squares += (value(r, k) - p.mean) * (value(r, k) - p.mean);
     p.std = runs.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+    p.se = p.std / std::sqrt(n);
   }
   return curve;
 }
@@ -43,6 +44,23 @@ std::vector<CurvePoint> agent_curve(std::span<const RunLog> runs, int agent) {
                   [&](const RunLog& r, std::size_t k) { return r.agent_length[k * n + static_cast<std::size_t>(agent)]; });
 }
 
+std::vector<EvaluationPoint> evaluation_curve(std::span<const RunLog> runs, int every) {
+  if (runs.empty() || every <= 0) return {};
+  std::vector<EvaluationPoint> curve(runs.front().evaluation.size());
+  const double n = static_cast<double>(runs.size());
+  for (std::size_t k = 0; k < curve.size(); ++k) {
+    EvaluationPoint& p = curve[k];
+    p.attempt = static_cast<int>(k + 1) * every;
+    double sum = 0.0, squares = 0.0;
+    for (const RunLog& r : runs) sum += r.evaluation[k];
+    p.mean = sum / n;
+    for (const RunLog& r : runs) squares += (r.evaluation[k] - p.mean) * (r.evaluation[k] - p.mean);
+    p.std = runs.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+    p.se = p.std / std::sqrt(n);
+  }
+  return curve;
+}
+
 double converged_length(std::span<const CurvePoint> curve) {
   if (curve.empty()) return 0.0;
   const std::size_t window = std::min<std::size_t>(kConvergedWindow, curve.size());
@@ -51,7 +69,7 @@ double converged_length(std::span<const CurvePoint> curve) {
   return sum / static_cast<double>(window);
 }
 
-std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, double converged) {
+std::optional<int> attempts_to_plateau(std::span<const CurvePoint> curve, double converged) {
   if (curve.empty()) return std::nullopt;
   const std::size_t window = std::min<std::size_t>(kSettleWindow, curve.size());
   const double tolerance = std::max(0.1 * converged, 2.0);
@@ -68,11 +86,31 @@ std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, doubl
   return settled;
 }
 
+bool near_reference(double value, double reference) {
+  return value <= reference + std::max(0.1 * reference, 2.0);
+}
+
+std::optional<int> run_converged_at(const RunLog& run, double reference, int every) {
+  std::optional<int> from;
+  for (std::size_t k = run.evaluation.size(); k-- > 0 && near_reference(run.evaluation[k], reference);)
+    from = static_cast<int>(k + 1) * every;
+  return from;
+}
+
 namespace {
+// the attempt each run converged at against the yardstick, attempts + 1 where it never did
+std::vector<double> converged_at(std::span<const RunLog> runs, const Yardstick& y) {
+  std::vector<double> at;
+  for (const RunLog& r : runs) at.push_back(run_converged_at(r, *y.length, y.every).value_or(y.attempts + 1));
+  return at;
+}
+
 // each run's part of the summary's figures, for the bootstrap: converged length, greedy success,
-// greedy length, optimal share, greedy length with failures at the cap
-SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int> optimal, std::uint64_t seed) {
-  std::vector<RunFigure> f(5);
+// greedy length, optimal share, greedy length with failures at the cap, attempts to converge
+SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int> optimal, std::uint64_t seed,
+                              std::span<const double> converged) {
+  std::vector<RunFigure> f(converged.empty() ? 5 : 6);
+  for (double at : converged) f[5].num.push_back(at), f[5].den.push_back(1.0);
   for (const RunLog& r : runs) {
     const std::size_t window = std::min<std::size_t>(kConvergedWindow, r.makespan.size());
     double tail = 0.0;
@@ -94,17 +132,26 @@ SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int>
     f[4].num.push_back(length), f[4].den.push_back(goals);
   }
   const std::vector<std::optional<Interval>> i = bootstrap_intervals(f, seed);
-  return {i[0], i[1], i[2], i[3], i[4]};
+  return {i[0], i[1], i[2], i[3], i[4], converged.empty() ? std::nullopt : i[5]};
 }
 }  // namespace
 
 AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal,
-                           std::uint64_t bootstrap_seed) {
+                           std::uint64_t bootstrap_seed, const Yardstick& yardstick) {
   AlgorithmSummary s;
   s.name = std::move(name);
   const std::vector<CurvePoint> curve = makespan_curve(runs);
   s.converged_length = converged_length(curve);
-  s.attempts_to_converge = attempts_to_converge(curve, s.converged_length);
+  s.attempts_to_plateau = attempts_to_plateau(curve, s.converged_length);
+  std::vector<double> converged;
+  if (yardstick.length && yardstick.every > 0 && !runs.empty()) {
+    converged = converged_at(runs, yardstick);
+    double sum = 0.0, censored = 0.0;
+    for (double at : converged) sum += at, censored += at > yardstick.attempts;
+    s.attempts_to_converge = sum / static_cast<double>(runs.size());
+    s.converge_censored = censored / static_cast<double>(runs.size());
+    s.reference_length = yardstick.length;
+  }
   s.first_attempt_mean = curve.empty() ? 0.0 : curve.front().mean;
   double greedy_sum = 0.0, cohesion_sum = 0.0;
   std::int64_t cohesion_steps = 0;
@@ -146,7 +193,7 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     s.loops_in_band /= static_cast<double>(s.loops);
     s.loop_length /= static_cast<double>(s.loops);
   }
-  s.intervals = intervals_of(runs, optimal, bootstrap_seed);
+  s.intervals = intervals_of(runs, optimal, bootstrap_seed, converged);
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
     s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);

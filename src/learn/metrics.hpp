@@ -12,16 +12,31 @@
 
 namespace swarmnav {
 
-// steps to reach the goal at one attempt, over runs (std is the sample deviation, n - 1)
+// steps to reach the goal at one attempt, over runs (std is the sample deviation, n - 1; se
+// the standard error of the mean, std / sqrt(n))
 struct CurvePoint {
   double mean = 0.0;
   double std = 0.0;
   int min = 0;
   int max = 0;
+  double se = 0.0;
+};
+
+// one point of the evaluation curve over runs: the greedy evaluation after `attempt` attempts
+struct EvaluationPoint {
+  int attempt = 0;  // 1-based: a multiple of evaluate_every
+  double mean = 0.0, std = 0.0, se = 0.0;
+};
+
+// what attempts_to_converge measures against (docs/semantics.md §7)
+struct Yardstick {
+  std::optional<double> length;  // the reference optimum; none: nothing to converge to
+  int every = 0;                 // attempts between the evaluation curve's points (0: no curve)
+  int attempts = 0;              // a run that never converges counts as attempts + 1
 };
 
 inline constexpr int kConvergedWindow = 100;  // converged length: mean of the last 100 attempts
-inline constexpr int kSettleWindow = 50;      // attempts_to_converge: 50-attempt moving average
+inline constexpr int kSettleWindow = 50;      // attempts_to_plateau: 50-attempt moving average
 
 // the greedy evaluation towards one goal cell, over runs
 struct GoalGreedy {
@@ -31,7 +46,8 @@ struct GoalGreedy {
 
 // 95 % bootstrap intervals over runs of a summary's figures (none with fewer than two runs)
 struct SummaryIntervals {
-  std::optional<Interval> converged_length, greedy_success, greedy_length, optimal_fraction, greedy_length_mean;
+  std::optional<Interval> converged_length, greedy_success, greedy_length, optimal_fraction, greedy_length_mean,
+      attempts_to_converge;
 };
 
 struct AlgorithmSummary {
@@ -47,7 +63,12 @@ struct AlgorithmSummary {
   double loop_length = 0.0;
   std::vector<GoalGreedy> per_goal; // one per goal cell, in the order of RunLog::greedy
   double converged_length = 0.0;
-  std::optional<int> attempts_to_converge;  // 1-based; none if the tail never settles
+  // against the yardstick: the mean over runs of the attempt each converged at (attempts + 1 for
+  // a run that never did), and the share of those; none without a yardstick
+  std::optional<double> attempts_to_converge;
+  double converge_censored = 0.0;
+  std::optional<double> reference_length;   // the yardstick's length
+  std::optional<int> attempts_to_plateau;   // 1-based, against the curve's own tail; none if it never settles
   double first_attempt_mean = 0.0;
   std::int64_t agent_steps = 0;
   std::vector<double> agent_converged_lengths;  // multi-agent: each agent's converged length
@@ -62,16 +83,26 @@ std::vector<CurvePoint> makespan_curve(std::span<const RunLog> runs);
 // steps of one agent at each attempt (the cap where it did not arrive)
 std::vector<CurvePoint> agent_curve(std::span<const RunLog> runs, int agent);
 
+// the evaluation curve: one point per evaluation, `every` attempts apart
+std::vector<EvaluationPoint> evaluation_curve(std::span<const RunLog> runs, int every);
+
 double converged_length(std::span<const CurvePoint> curve);
 
 // the first attempt from which every 50-attempt forward moving average of the mean curve
 // stays within max(10 %, 2 steps) of the converged length
-std::optional<int> attempts_to_converge(std::span<const CurvePoint> curve, double converged);
+std::optional<int> attempts_to_plateau(std::span<const CurvePoint> curve, double converged);
+
+// within max(10 %, 2 steps) of a reference length, or below it
+bool near_reference(double value, double reference);
+
+// the first attempt of a run from which every point of its evaluation curve is near the
+// reference; none if its last point is not (or it has no curve)
+std::optional<int> run_converged_at(const RunLog& run, double reference, int every);
 
 // optimal[g]: the optimal makespan for goal cell g, in the order of RunLog::greedy
 // the intervals are drawn from the stream of `bootstrap_seed` (the experiment's seed): the same
 // bytes for the same runs, whatever the thread count
 AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal,
-                           std::uint64_t bootstrap_seed = 1);
+                           std::uint64_t bootstrap_seed = 1, const Yardstick& yardstick = {});
 
 }  // namespace swarmnav

@@ -284,11 +284,11 @@ TEST_F(Cli, RunWritesItsFourFiles) {
   EXPECT_EQ(o.out, "");  // --quiet
   EXPECT_EQ(o.err, "");
 
-  // no temporaries left behind, just the four files
+  // no temporaries left behind, just the four files and the evaluation curves
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "paths.csv", "summary.json", "timing.json"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "evaluation.csv", "paths.csv", "summary.json", "timing.json"}));
   for (const std::string& n : names) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;
 
   // paths.csv: run 0's greedy walk of each algorithm, from the start, one 4-neighbour move a row
@@ -317,18 +317,19 @@ TEST_F(Cli, RunWritesItsFourFiles) {
   const std::vector<std::string> rows = lines_of(read_file(out / "curves.csv"));
   // --algo all with one agent: the four learners that need no partner
   ASSERT_EQ(rows.size(), 1u + 4u * 200u);
-  EXPECT_EQ(rows[0], "attempt,algorithm,mean,std,min,max");
+  EXPECT_EQ(rows[0], "attempt,algorithm,mean,std,se,min,max");
   std::map<std::string, int> count;
   std::map<std::string, double> step_sum;
   std::map<std::string, double> first_mean;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const std::vector<std::string> f = split(rows[i], ',');
-    ASSERT_EQ(f.size(), 6u) << rows[i];
+    ASSERT_EQ(f.size(), 7u) << rows[i];
     const std::string& algo = f[1];
     count[algo] += 1;
     EXPECT_EQ(std::stoi(f[0]), count[algo]) << rows[i];
-    const double mean = std::stod(f[2]), sd = std::stod(f[3]);
-    const int lo = std::stoi(f[4]), hi = std::stoi(f[5]);
+    const double mean = std::stod(f[2]), sd = std::stod(f[3]), se = std::stod(f[4]);
+    const int lo = std::stoi(f[5]), hi = std::stoi(f[6]);
+    EXPECT_DOUBLE_EQ(se, sd / 2) << rows[i];  // four runs: std / sqrt(4)
     // no attempt can beat the 18-step optimum, nor exceed the 5000-step cap
     EXPECT_GE(lo, 18) << rows[i];
     EXPECT_LE(hi, 5000) << rows[i];
@@ -365,6 +366,24 @@ TEST_F(Cli, RunWritesItsFourFiles) {
     // one agent: every training step is one row step, summed over 4 runs
     EXPECT_EQ(a.at("agent_steps").get<long long>(), std::llround(step_sum[name]));
     EXPECT_DOUBLE_EQ(a.at("first_attempt_mean").get<double>(), first_mean[name]);
+    // against the BFS optimum: a mean attempt among the points 10 .. 200, or 201 for a run that never converged
+    EXPECT_DOUBLE_EQ(a.at("reference_length").get<double>(), 18.0);
+    const double converges = a.at("attempts_to_converge").get<double>();
+    EXPECT_GE(converges, 10.0);
+    EXPECT_LE(converges, 201.0);
+    EXPECT_EQ(converges == 201.0, a.at("converge_censored").get<double>() == 1.0);
+  }
+
+  // evaluation.csv: a point every 10 attempts per algorithm, none below the optimum nor above the cap
+  const std::vector<std::string> evaluation = lines_of(read_file(out / "evaluation.csv"));
+  ASSERT_EQ(evaluation.size(), 1u + 4u * 20u);
+  EXPECT_EQ(evaluation[0], "attempt,algorithm,mean,std,se");
+  for (std::size_t i = 1; i < evaluation.size(); ++i) {
+    const std::vector<std::string> f = split(evaluation[i], ',');
+    ASSERT_EQ(f.size(), 5u) << evaluation[i];
+    EXPECT_EQ(std::stoi(f[0]) % 10, 0) << evaluation[i];
+    EXPECT_GE(std::stod(f[2]), 18.0) << evaluation[i];
+    EXPECT_LE(std::stod(f[2]), 5000.0) << evaluation[i];
   }
 
   // timing.json: wall-clock figures per algorithm
@@ -512,7 +531,7 @@ TEST_F(Cli, TheSameRunMayBeRedoneButAnotherIsRefused) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
     ++files;
   }
-  EXPECT_EQ(files, 4u);
+  EXPECT_EQ(files, 5u);
   // a summary.json that is not ours is not overwritten either
   fs::create_directories(dir_ / "alien");
   put("alien/summary.json", "{\"hello\": 1}");
@@ -736,9 +755,9 @@ TEST_F(Cli, RenderDrawsARunAndRunRenderMakesTheSameFiles) {
   const Outcome o = run("render --world " + quoted(world("case-1b")) + " --results " + quoted(res.string()) + " --out " +
                         quoted(pics.string()));
   ASSERT_EQ(o.status, 0) << o.err;
-  EXPECT_THAT(o.out, HasSubstr("3 PNG: snapshot-q.png snapshot-sarsa.png curves.png"));
+  EXPECT_THAT(o.out, HasSubstr("4 PNG: snapshot-q.png snapshot-sarsa.png curves.png evaluation.png"));
   // run --render drew the same pictures from the same files, byte for byte
-  for (const char* name : {"snapshot-q.png", "snapshot-sarsa.png", "curves.png"}) {
+  for (const char* name : {"snapshot-q.png", "snapshot-sarsa.png", "curves.png", "evaluation.png"}) {
     const std::string png = read_file(pics / name);
     EXPECT_EQ(png.substr(1, 3), "PNG") << name;
     EXPECT_EQ(png, read_file(res / "renders" / name)) << name;

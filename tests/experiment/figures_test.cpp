@@ -33,7 +33,7 @@ TEST(Figures, ARunDirectoryGivesSnapshotsCurvesAndPheromoneMaps) {
   write_results(dir.string(), run_experiment(w, "case-1b", p, 1, RecordOptions{50}));
   const FigureOptions small{256};
   const std::vector<Figure> a = run_figures(w, dir.string(), small);
-  EXPECT_EQ(names_of(a), (std::vector<std::string>{"snapshot-q.png", "snapshot-phe-q.png", "curves.png",
+  EXPECT_EQ(names_of(a), (std::vector<std::string>{"snapshot-q.png", "snapshot-phe-q.png", "curves.png", "evaluation.png",
                                                    "pheromone-phe-q-50.png", "pheromone-phe-q-100.png"}));
   for (const Figure& f : a) {
     EXPECT_TRUE(is_figure_name(f.name)) << f.name;
@@ -71,7 +71,7 @@ TEST(Figures, AValidationTraceGivesTrajectoriesAndTheThreeDView) {
 }
 
 TEST(Figures, AGoalBandsCurvesShowTheSearchOptimum) {
-  const CurveData q{"q", 0, {1, 2, 3}, {400.0, 90.0, 30.0}, {0.0, 0.0, 0.0}, {400, 90, 30}, {400, 90, 30}};
+  const CurveData q{"q", 0, {1, 2, 3}, {400.0, 90.0, 30.0}, {0.0, 0.0, 0.0}, {400, 90, 30}, {400, 90, 30}, {}};
   const render::PlotDef band = curves_plot(fixtures::thesis_world("case-3a"), {q}, 400);
   ASSERT_EQ(band.series.size(), 2u);
   EXPECT_EQ(band.series[1].name, "search optimum");

@@ -38,13 +38,16 @@ TEST(Report, SyntheticResultsFlipEachVerdict) {
   EXPECT_EQ(evaluate_claim(optimal_claim(), jobs).verdict, Verdict::reproduced);
   EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::reproduced);
   EXPECT_EQ(evaluate_claim(optimal_claim(), jobs).measured, "case-1a 1a: q 18.00 sarsa 18.00");
-  // one detour: not reproduced; q settling first: not reproduced; a curve never settling counts as infinitely late
+  // one detour: not reproduced; q converging first: not reproduced; q's runs never converging
+  // (each counted at attempts + 1): reproduced; no figure at all (no yardstick): not comparable
   jobs[1].greedy_length_mean = 18.5;
   EXPECT_EQ(evaluate_claim(optimal_claim(), jobs).verdict, Verdict::not_reproduced);
   jobs[0].attempts_to_converge = 600;
   EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::not_reproduced);
-  jobs[0].attempts_to_converge.reset();
+  jobs[0].attempts_to_converge = 2501, jobs[0].converge_censored = 1.0;
   EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::reproduced);
+  jobs[0].attempts_to_converge.reset();
+  EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::not_comparable);
   // a job missing: not comparable
   jobs.pop_back();
   EXPECT_EQ(evaluate_claim(optimal_claim(), jobs).verdict, Verdict::not_comparable);
@@ -97,6 +100,14 @@ TEST(Report, VerdictsAreDecidedOnIntervals) {
   EXPECT_EQ(evaluate_claim(at_most, jobs).verdict, Verdict::reproduced);
   set(0, 18.7, 18.55, 18.9);
   EXPECT_EQ(evaluate_claim(at_most, jobs).verdict, Verdict::not_reproduced);
+  // fewest attempts to converge: every run of both censored at attempts + 1 is a tie, not a win
+  jobs[0].attempts_to_converge = 2501, jobs[0].intervals["attempts_to_converge"] = {2501, 2501};
+  jobs[1].attempts_to_converge = 2501, jobs[1].intervals["attempts_to_converge"] = {2501, 2501};
+  EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::tie);
+  jobs[1].attempts_to_converge = 1200, jobs[1].intervals["attempts_to_converge"] = {1000, 1400};
+  EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::reproduced);
+  jobs[0].attempts_to_converge = 1300, jobs[0].intervals["attempts_to_converge"] = {1100, 1500};
+  EXPECT_EQ(evaluate_claim(fewest_claim(), jobs).verdict, Verdict::tie);
   // at_least 0.9 ± 0.05 on a share: an interval reaching up to 0.85 holds
   Claim at_least = optimal_claim();
   at_least.metric = "optimal_fraction", at_least.test = ClaimTest::at_least, at_least.threshold = 0.9, at_least.tolerance = 0.05;

@@ -63,6 +63,7 @@ TEST(CurvesCsv, ReadsBackWhatResultsWrites) {
     for (std::size_t k = 0; k < 3; ++k) {
       EXPECT_EQ(c[a].mean[k], want.curve[k].mean);  // exact: the writer prints round-trip numbers
       EXPECT_EQ(c[a].std[k], want.curve[k].std);
+      EXPECT_EQ(c[a].se[k], want.curve[k].se);
       EXPECT_EQ(c[a].min[k], want.curve[k].min);
       EXPECT_EQ(c[a].max[k], want.curve[k].max);
     }
@@ -128,7 +129,7 @@ TEST(CurvesCsv, AMalformedRowIsNamedByLineAndColumn) {
   EXPECT_EQ(error_of(curves, head + "1,q,inf,1,10,15\n"), "curves.csv: line 2, mean: not a finite number: 'inf'");
   EXPECT_EQ(error_of(curves, head + "1,q,12.5,1,10,15\n\n"), "curves.csv: line 3: empty line");
   EXPECT_EQ(error_of(curves, "attempt,algo,mean\n"),
-            "curves.csv: line 1: expected the header 'attempt,algorithm,mean,std,min,max', got 'attempt,algo,mean'");
+            "curves.csv: line 1: expected the header 'attempt,algorithm,mean,std,se,min,max', got 'attempt,algo,mean'");
   EXPECT_THAT(error_of(curves, ""), HasSubstr("line 1: empty file"));
   // a header alone is an empty result; CRLF line ends read the same
   EXPECT_TRUE(parse_curves_csv(head, "c").empty());
@@ -169,4 +170,38 @@ TEST(CurvesCsv, ReadsBackThePathsResultsWrites) {
   EXPECT_THAT(error_of(paths, "algorithm,agent,step,x,y\nq,1,0,0,0\nq,1,2,1,0\n"), HasSubstr("line 3, step"));
   EXPECT_THAT(error_of(paths, "algorithm,agent,step,x,y\nq,1,1,0,0\n"), HasSubstr("line 2, step"));
   EXPECT_THAT(error_of(paths, "algorithm,agent,step,x\n"), HasSubstr("header"));
+}
+
+TEST(CurvesCsv, TheStandardErrorColumnIsCheckedAndOlderFilesReadWithoutIt) {
+  const std::string head = "attempt,algorithm,mean,std,se,min,max\n";
+  EXPECT_EQ(parse_curves_csv(head + "1,q,12.5,2,1,10,15\n", "c")[0].se, std::vector<double>{1.0});
+  EXPECT_EQ(error_of(curves, head + "1,q,12.5,2,-1,10,15\n"), "curves.csv: line 2, se: negative");
+  EXPECT_EQ(error_of(curves, head + "1,q,12.5,2,3,10,15\n"), "curves.csv: line 2, se: above std");
+  // written before the se column: the same curve, no se
+  const std::vector<CurveData> old = parse_curves_csv("attempt,algorithm,mean,std,min,max\n1,q,12.5,2,10,15\n", "c");
+  EXPECT_EQ(old[0].max[0], 15);
+  EXPECT_TRUE(old[0].se.empty());
+  const std::vector<CurveData> agents =
+      parse_agent_curves_csv("attempt,algorithm,agent,mean,std,se,min,max\n1,q,2,12.5,2,1,10,15\n", "c");
+  EXPECT_EQ(agents[0].agent, 2);
+  EXPECT_EQ(agents[0].se[0], 1.0);
+  EXPECT_EQ(agents[0].min[0], 10);
+}
+
+TEST(CurvesCsv, ReadsBackTheEvaluationCurves) {
+  Sample s;
+  s.doc.algorithms[0].evaluation = {{10, 40.5, 3.0, 1.5}, {20, 18.25, 0.5, 0.25}};
+  s.doc.algorithms[1].evaluation = {{10, 5000, 0, 0}, {20, 30, 2, 1}};
+  const std::vector<CurveData> c = parse_evaluation_csv(evaluation_csv(s.doc), "evaluation.csv");
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].attempt, (std::vector<int>{10, 20}));
+  EXPECT_EQ(c[0].mean, (std::vector<double>{40.5, 18.25}));
+  EXPECT_EQ(c[0].se, (std::vector<double>{1.5, 0.25}));
+  EXPECT_EQ(c[1].mean, (std::vector<double>{5000, 30}));
+  const auto evaluation = [](const std::string& t, const std::string& source) { return parse_evaluation_csv(t, source); };
+  const std::string head = "attempt,algorithm,mean,std,se\n";
+  EXPECT_EQ(error_of(evaluation, head + "10,q,-1,0,0\n"), "curves.csv: line 2, mean: negative");
+  EXPECT_EQ(error_of(evaluation, head + "10,q,1,1,2\n"), "curves.csv: line 2, se: above std");
+  EXPECT_EQ(error_of(evaluation, head + "20,q,1,0,0\n10,q,1,0,0\n"),
+            "curves.csv: line 3, attempt: 10 after attempt 20 of q: attempts must rise");
 }

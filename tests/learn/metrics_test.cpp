@@ -35,17 +35,17 @@ TEST(Metrics, ConvergedLengthAndSettlingAttempt) {
   const std::vector<RunLog> runs = {log_of(m)};
   const auto curve = makespan_curve(runs);
   EXPECT_DOUBLE_EQ(converged_length(curve), 20.0);
-  EXPECT_EQ(attempts_to_converge(curve, 20.0), 101);
+  EXPECT_EQ(attempts_to_plateau(curve, 20.0), 101);
   // one late outlier pushes the settling point past it: window average 20 + 100/50 = 22 is
   // still within tolerance, 20 + 150/50 = 23 is not
   m[200] = 120;
-  EXPECT_EQ(attempts_to_converge(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0), 101);
+  EXPECT_EQ(attempts_to_plateau(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0), 101);
   // windows starting at 0-based 151..200 hold it: the settling point is 0-based 201
   m[200] = 170;
-  EXPECT_EQ(attempts_to_converge(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0), 202);
+  EXPECT_EQ(attempts_to_plateau(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0), 202);
   // an outlier in the very last window: the tail never settles
   m[299] = 170;
-  EXPECT_FALSE(attempts_to_converge(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0).has_value());
+  EXPECT_FALSE(attempts_to_plateau(makespan_curve(std::vector<RunLog>{log_of(m)}), 20.0).has_value());
 }
 
 TEST(Metrics, SummaryCountsOptimalPairs) {
@@ -78,4 +78,59 @@ TEST(Metrics, AGreedyWalkCutAtACapEqualToTheOptimumIsNotOptimal) {
   EXPECT_DOUBLE_EQ(summarize("q", std::vector<RunLog>{r}, std::vector<int>{18}).optimal_fraction, 0.0);
   r.greedy_arrived = {1};
   EXPECT_DOUBLE_EQ(summarize("q", std::vector<RunLog>{r}, std::vector<int>{18}).optimal_fraction, 1.0);
+}
+
+TEST(Metrics, StandardErrorIsTheDeviationOverTheRootOfTheRuns) {
+  // 10, 20, 30: std 10, se 10 / sqrt(3)
+  const auto curve = makespan_curve(std::vector<RunLog>{log_of({10}), log_of({20}), log_of({30})});
+  EXPECT_DOUBLE_EQ(curve[0].se, 10.0 / std::sqrt(3.0));
+}
+
+namespace {
+RunLog evaluated(std::vector<double> points) {
+  RunLog r = log_of(std::vector<int>(points.size() * 10, 20), {20});
+  r.evaluation = std::move(points);
+  return r;
+}
+}  // namespace
+
+TEST(Metrics, EvaluationCurveByHand) {
+  const std::vector<RunLog> runs = {evaluated({100, 20}), evaluated({50, 18})};
+  const auto curve = evaluation_curve(runs, 10);
+  ASSERT_EQ(curve.size(), 2u);
+  EXPECT_EQ(curve[0].attempt, 10);
+  EXPECT_EQ(curve[1].attempt, 20);
+  EXPECT_DOUBLE_EQ(curve[0].mean, 75.0);
+  EXPECT_DOUBLE_EQ(curve[0].std, std::sqrt(2.0 * 25.0 * 25.0));  // (25² + 25²) / (2 - 1)
+  EXPECT_DOUBLE_EQ(curve[0].se, curve[0].std / std::sqrt(2.0));
+  EXPECT_TRUE(evaluation_curve(runs, 0).empty());
+}
+
+TEST(Metrics, ARunConvergesWhereItsEvaluationStaysNearTheReference) {
+  // reference 18: near means at most 18 + max(1.8, 2) = 20 (below it counts too)
+  EXPECT_TRUE(near_reference(20.0, 18.0));
+  EXPECT_FALSE(near_reference(20.5, 18.0));
+  EXPECT_TRUE(near_reference(10.0, 18.0));
+  EXPECT_TRUE(near_reference(110.0, 100.0));  // 10 % of 100
+  EXPECT_FALSE(near_reference(110.5, 100.0));
+  // points after 10, 20, 30, 40 attempts: near from the third on, not the first excursion
+  EXPECT_EQ(run_converged_at(evaluated({19, 40, 18, 18}), 18.0, 10), 30);
+  EXPECT_EQ(run_converged_at(evaluated({18, 18, 18, 18}), 18.0, 10), 10);
+  EXPECT_FALSE(run_converged_at(evaluated({18, 18, 18, 5000}), 18.0, 10).has_value());
+  EXPECT_FALSE(run_converged_at(evaluated({}), 18.0, 10).has_value());
+}
+
+TEST(Metrics, AttemptsToConvergeCountsARunThatNeverDidAsAttemptsPlusOne) {
+  // 40 attempts, points every 10: runs converge at 10 and 30; the third never does (41)
+  const std::vector<RunLog> runs = {evaluated({18, 18, 18, 18}), evaluated({50, 40, 18, 19}), evaluated({50, 40, 30, 25})};
+  const AlgorithmSummary s = summarize("q", runs, std::vector<int>{18}, 1, Yardstick{18.0, 10, 40});
+  ASSERT_TRUE(s.attempts_to_converge.has_value());
+  EXPECT_DOUBLE_EQ(*s.attempts_to_converge, (10.0 + 30.0 + 41.0) / 3.0);
+  EXPECT_DOUBLE_EQ(s.converge_censored, 1.0 / 3.0);
+  EXPECT_EQ(s.reference_length, 18.0);
+  ASSERT_TRUE(s.intervals.attempts_to_converge.has_value());
+  EXPECT_GE(s.intervals.attempts_to_converge->lo, 10.0);
+  EXPECT_LE(s.intervals.attempts_to_converge->hi, 41.0);
+  // without a reference (a goal moving every step) there is no figure
+  EXPECT_FALSE(summarize("q", runs, std::vector<int>{18}, 1, Yardstick{std::nullopt, 10, 40}).attempts_to_converge);
 }
