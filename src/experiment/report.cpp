@@ -115,23 +115,39 @@ ClaimResult evaluate_claim(const Claim& c, const std::vector<JobSummary>& jobs) 
   return r;
 }
 
-std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims,
-                            const std::set<std::string>& snapshots, const std::set<std::string>& evaluation_plots) {
-  std::string md = "# " + name + ": reproduction report\n\n";
-  md += std::to_string(jobs.size()) + " jobs found. Every number is from the jobs' own summary.json and timing.json. ";
-  md += "Tables 6.2 and 6.3 of the thesis number their rows I-X: read here as the ten cases in order, I(a) ... IV(b).\n\n";
-  // claims first: the verdicts are what a reader came for
-  md += "## Claims\n\n| claim | thesis | measured | verdict | likeliest reason if not |\n|---|---|---|---|---|\n";
-  for (const Claim& c : claims) {
-    const ClaimResult r = evaluate_claim(c, jobs);
-    md += "| " + c.text + " | " + c.source + " | " + r.measured + " | **" + verdict_name(r.verdict) + "** | " +
-          (r.verdict == Verdict::not_reproduced ? c.if_not : "") + " |\n";
-  }
-  // per case and agent count: the summary table and its learning curves
-  md += "\n## Results per case and agent count\n";
+namespace {
+// the variants of a sweep's jobs: the base parameters ("") first, then the others by name
+std::vector<std::string> variants_of(const std::vector<JobSummary>& jobs) {
+  std::set<std::string> names;
+  for (const JobSummary& j : jobs) names.insert(j.variant);
+  return {names.begin(), names.end()};
+}
+
+std::vector<JobSummary> jobs_of_variant(const std::vector<JobSummary>& jobs, const std::string& variant) {
+  std::vector<JobSummary> out;
+  for (const JobSummary& j : jobs)
+    if (j.variant == variant) out.push_back(j);
+  return out;
+}
+
+std::string setup_name(const std::string& variant) { return variant.empty() ? "base" : variant; }
+
+// a group's plots and headings: <world>-<agents>a, and +<variant> beyond the base parameters
+std::string group_name(const std::string& world, int agents, const std::string& variant) {
+  return world + "-" + std::to_string(agents) + "a" + (variant.empty() ? "" : "+" + variant);
+}
+
+// one variant's cases: per case and agent count, the summary table and its learning curves
+std::string case_sections(const std::vector<JobSummary>& jobs, const std::string& variant,
+                          const std::set<std::string>& snapshots, const std::set<std::string>& evaluation_plots) {
+  std::string md;
   for (const auto& [world, agents] : groups_of(jobs)) {
-    md += "\n### " + world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") + "\n\n";
-    const std::string group = world + "-" + std::to_string(agents) + "a";
+    const std::string group = group_name(world, agents, variant);
+    bool spread = false;
+    for (const JobSummary& j : jobs) spread = spread || (j.world == world && j.agents == agents && j.start_spread);
+    md += "\n### " + world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") +
+          (variant.empty() ? "" : " · " + variant) + "\n\n";
+    if (agents > 1) md += spread ? "The agents start on distinct cells (start_spread).\n\n" : "The agents start on one cell.\n\n";
     md += "![curves](curves-" + group + ".png)";
     if (evaluation_plots.count(group)) md += " ![evaluation](evaluation-" + group + ".png)";
     md += "\n\n";
@@ -142,9 +158,8 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
       if (j.world != world || j.agents != agents) continue;
       md += "| " + j.algorithm + " | " + fixed(j.optimal_length) + " | " + with_interval(j, "greedy_success", true) + " | " +
             with_interval(j, "greedy_length") + " | " + fixed(100 * j.optimal_fraction, 0) + " % | " +
-            with_interval(j, "converged_length") + " | " +
-            converge_text(j) + " | " +
-            (j.cohesion ? fixed(*j.cohesion) : "-") + " | " + fixed(j.seconds_per_run, 3) + " |\n";
+            with_interval(j, "converged_length") + " | " + converge_text(j) + " | " + (j.cohesion ? fixed(*j.cohesion) : "-") +
+            " | " + fixed(j.seconds_per_run, 3) + " |\n";
     }
     // run 0's greedy paths, one snapshot per algorithm
     std::string row;
@@ -152,53 +167,95 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
       if (j.world == world && j.agents == agents && snapshots.count(j.id)) row += "![" + j.algorithm + "](snapshot-" + j.id + ".png) ";
     if (!row.empty()) md += "\nGreedy paths of run 0:\n\n" + row + "\n";
   }
-  md += report::goal_band_section(jobs);
-  md += report::twin_section(jobs);
-  md += report::cohesion_section(jobs);
-  md += report::compute_time_section(jobs);
+  return md;
+}
+}  // namespace
+
+std::string report_markdown(const std::string& name, const std::vector<JobSummary>& jobs, const std::vector<Claim>& claims,
+                            const std::set<std::string>& snapshots, const std::set<std::string>& evaluation_plots) {
+  std::string md = "# " + name + ": reproduction report\n\n";
+  md += std::to_string(jobs.size()) + " jobs found. Every number is from the jobs' own summary.json and timing.json. ";
+  md += "Tables 6.2 and 6.3 of the thesis number their rows I-X: read here as the ten cases in order, I(a) ... IV(b).\n\n";
+  const std::vector<std::string> variants = variants_of(jobs);
+  // claims first: the verdicts are what a reader came for; one row per set-up that ran the
+  // claim's cases (the base parameters first)
+  md += "## Claims\n\n| claim | set-up | thesis | measured | verdict | likeliest reason if not |\n|---|---|---|---|---|---|\n";
+  for (const Claim& c : claims)
+    for (const std::string& v : variants) {
+      const ClaimResult r = evaluate_claim(c, jobs_of_variant(jobs, v));
+      if (!v.empty() && r.verdict == Verdict::not_comparable) continue;
+      md += "| " + c.text + " | " + setup_name(v) + " | " + c.source + " | " + r.measured + " | **" + verdict_name(r.verdict) +
+            "** | " + (r.verdict == Verdict::not_reproduced ? c.if_not : "") + " |\n";
+    }
+  md += "\n## Results per case and agent count\n";
+  for (const std::string& v : variants) {
+    if (variants.size() > 1) md += "\n## Set-up " + setup_name(v) + "\n";
+    md += case_sections(jobs_of_variant(jobs, v), v, snapshots, evaluation_plots);
+  }
+  // the rest at the base parameters
+  const std::vector<JobSummary> base = jobs_of_variant(jobs, variants.empty() ? "" : variants.front());
+  md += report::goal_band_section(base);
+  md += report::twin_section(base);
+  md += report::cohesion_section(base);
+  md += report::compute_time_section(base);
   return md;
 }
 
+namespace {
+// per set-up, case and agent count: the exploring curves (curves-<group>.png) and, where the
+// jobs have them, the evaluation curves with their reference (evaluation-<group>.png), into
+// `files`; the groups with an evaluation plot
+std::set<std::string> curve_plots(const std::string& dir, const std::vector<JobSummary>& all_jobs,
+                                  std::vector<FileContent>& files) {
+  std::set<std::string> evaluation_plots;
+  for (const std::string& variant : variants_of(all_jobs)) {
+    const std::vector<JobSummary> jobs = jobs_of_variant(all_jobs, variant);
+    for (const auto& [world, agents] : groups_of(jobs)) {
+      const std::string group = group_name(world, agents, variant);
+      const std::string title = world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s") +
+                                (variant.empty() ? "" : " · " + variant);
+      for (bool evaluation : {false, true}) {
+        render::PlotDef plot;
+        plot.title = title + (evaluation ? ": greedy makespan every few attempts (mean, 95 % interval)"
+                                         : ": steps to reach the goal (mean, 95 % interval)");
+        double low = 1e300, high = 0;
+        std::optional<double> reference;
+        for (const JobSummary& j : jobs) {
+          if (j.world != world || j.agents != agents) continue;
+          const std::string file = dir + "/jobs/" + j.id + (evaluation ? "/evaluation.csv" : "/curves.csv");
+          if (evaluation && !fs::exists(file)) continue;
+          for (const CurveData& c : evaluation ? read_evaluation_csv(file) : read_curves_csv(file)) {
+            plot.series.push_back(curve_series(c));
+            for (double m : c.mean) low = std::min(low, m), high = std::max(high, m);
+          }
+          if (j.reference_length) reference = j.reference_length;
+        }
+        if (plot.series.empty()) continue;
+        if (evaluation && reference) {  // the yardstick of attempts_to_converge (docs/semantics.md §7)
+          const double last = plot.series.front().x.back();
+          plot.series.push_back({"reference optimum", {plot.series.front().x.front(), last}, {*reference, *reference}, {}, {},
+                                 render::Rgb{200, 30, 30}});
+          low = std::min(low, *reference);
+        }
+        plot.log_y = low > 0 && high > 20 * low;
+        const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
+        const std::string name = (evaluation ? "evaluation-" : "curves-") + group + ".png";
+        files.push_back({dir + "/" + name, std::string(png.begin(), png.end())});
+        if (evaluation) evaluation_plots.insert(group);
+      }
+    }
+  }
+  return evaluation_plots;
+}
+}  // namespace
+
 std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path) {
   // every input read first: the jobs, the claims
-  const std::vector<JobSummary> jobs = read_job_summaries(dir + "/jobs");
+  const std::vector<JobSummary> all_jobs = read_job_summaries(dir + "/jobs");
   const std::vector<Claim> claims = claims_path.empty() ? parse_claims(embedded_thesis_claims(), "experiments/claims.json (built in)")
                                                        : load_claims(claims_path);
   std::vector<FileContent> files;
-  std::set<std::string> evaluation_plots;
-  for (const auto& [world, agents] : groups_of(jobs)) {
-    const std::string group = world + "-" + std::to_string(agents) + "a";
-    const std::string title = world + ", " + std::to_string(agents) + " agent" + (agents == 1 ? "" : "s");
-    for (bool evaluation : {false, true}) {
-      render::PlotDef plot;
-      plot.title = title + (evaluation ? ": greedy makespan every few attempts (mean, 95 % interval)"
-                                       : ": steps to reach the goal (mean, 95 % interval)");
-      double low = 1e300, high = 0;
-      std::optional<double> reference;
-      for (const JobSummary& j : jobs) {
-        if (j.world != world || j.agents != agents) continue;
-        const std::string file = dir + "/jobs/" + j.id + (evaluation ? "/evaluation.csv" : "/curves.csv");
-        if (evaluation && !fs::exists(file)) continue;
-        for (const CurveData& c : evaluation ? read_evaluation_csv(file) : read_curves_csv(file)) {
-          plot.series.push_back(curve_series(c));
-          for (double m : c.mean) low = std::min(low, m), high = std::max(high, m);
-        }
-        if (j.reference_length) reference = j.reference_length;
-      }
-      if (plot.series.empty()) continue;
-      if (evaluation && reference) {  // the yardstick of attempts_to_converge (docs/semantics.md §7)
-        const double last = plot.series.front().x.back();
-        plot.series.push_back({"reference optimum", {plot.series.front().x.front(), last}, {*reference, *reference}, {}, {},
-                               render::Rgb{200, 30, 30}});
-        low = std::min(low, *reference);
-      }
-      plot.log_y = low > 0 && high > 20 * low;
-      const std::vector<std::uint8_t> png = render::encode_png(render::plot_curves(plot));
-      const std::string name = (evaluation ? "evaluation-" : "curves-") + group + ".png";
-      files.push_back({dir + "/" + name, std::string(png.begin(), png.end())});
-      if (evaluation) evaluation_plots.insert(group);
-    }
-  }
+  const std::set<std::string> evaluation_plots = curve_plots(dir, all_jobs, files);
   // parameter studies: the converged length against each varied parameter, per case and
   // agent count, one line per algorithm (numeric values only)
   std::vector<std::string> study_plots;
@@ -211,13 +268,13 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
       xs.push_back(x);
     }
     if (xs.size() != study.values.size()) continue;
-    for (const auto& [world, agents] : groups_of(jobs)) {
+    for (const auto& [world, agents] : groups_of(all_jobs)) {
       render::PlotDef plot;
       plot.title = world + ", " + std::to_string(agents) + "a: converged length against " + study.parameter;
       plot.x_label = study.parameter;
       plot.y_label = "converged length (steps)";
       std::map<std::string, render::PlotSeries> series;
-      for (const JobSummary& j : jobs) {
+      for (const JobSummary& j : all_jobs) {
         if (j.world != world || j.agents != agents) continue;
         for (std::size_t v = 0; v < study.values.size(); ++v)
           if (j.id.ends_with("-" + study.parameter + "=" + study.values[v])) {
@@ -238,7 +295,7 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
   // each job's greedy paths, on its world as the sweep recorded it
   std::set<std::string> snapshots;
   std::map<std::string, WorldDef> worlds;
-  for (const JobSummary& j : jobs) {
+  for (const JobSummary& j : all_jobs) {
     const std::string world_file = dir + "/worlds/" + j.world + ".json";
     if (!fs::exists(world_file)) continue;
     if (!worlds.count(j.world)) worlds.emplace(j.world, load_world(world_file));
@@ -248,7 +305,7 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     }
   }
   const std::string name = fs::path(dir).filename().string();
-  std::string md = report_markdown(name.empty() ? "sweep" : name, jobs, claims, snapshots, evaluation_plots);
+  std::string md = report_markdown(name.empty() ? "sweep" : name, all_jobs, claims, snapshots, evaluation_plots);
   if (!study_plots.empty()) {
     md += "\n## Parameter studies\n\nThe converged length against each varied parameter (the others at their base values).\n\n";
     for (const std::string& f : study_plots) md += "![" + f + "](" + f + ")\n";

@@ -31,17 +31,22 @@ std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
         for (int s = 0; s < static_cast<int>(spec.vary.size()); ++s)
           for (int v = 0; v < static_cast<int>(spec.vary[s].values.size()); ++v)
             jobs.push_back({id + "-" + spec.vary[s].parameter + "=" + spec.vary[s].values[v], w, n, algo, s, v});
+        for (int v = 0; v < static_cast<int>(spec.variants.size()); ++v) {
+          const std::vector<std::string>& on = spec.variants[v].worlds;
+          if (on.empty() || std::find(on.begin(), on.end(), spec.worlds[w].name) != on.end())
+            jobs.push_back({id + "+" + spec.variants[v].name, w, n, algo, -1, -1, v});
+        }
       }
   return jobs;
 }
 
 bool has_twin(const SweepSpec& spec, const SweepJob& job) {
   const WorldDef& w = spec.worlds[job.world];
-  return spec.twin_rollouts > 0 && job.study < 0 && w.moving_obstacles.empty() && !w.goal_moves();
+  return spec.twin_rollouts > 0 && job.study < 0 && job.variant < 0 && w.moving_obstacles.empty() && !w.goal_moves();
 }
 
 ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
-  ParamSet set = spec.parameters;
+  ParamSet set = job.variant >= 0 ? spec.variants[job.variant].parameters : spec.parameters;
   set.params.plan.agents = job.agents;
   set.params.plan.algo = job.algo;
   if (job.study >= 0) set.apply_setting(spec.vary[job.study].parameter + "=" + spec.vary[job.study].values[job.value], "vary");

@@ -18,12 +18,13 @@
 namespace swarmnav {
 
 struct SweepJob {
-  std::string id;  // <world>-<agents>a-<algo>[-<parameter>=<value>]: its folder under DIR/jobs
+  std::string id;  // <world>-<agents>a-<algo>[-<parameter>=<value> | +<variant>]: its folder under DIR/jobs
   int world = 0;   // index into the spec's worlds
   int agents = 1;
   std::string algo;
   int study = -1;  // index into the spec's studies (vary), -1 at the base parameters
   int value = -1;  // index into that study's values
+  int variant = -1;  // index into the spec's variants, -1 at the base parameters
 };
 
 std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);

@@ -28,7 +28,10 @@ JobSummary read_job_summary(const std::string& dir) {
   const json summary = parse(read_text(summary_path), summary_path);
   Object top(Field{summary, "", summary_path});
   j.world = string(Object(top.required("world")).required("name"));
-  j.agents = static_cast<int>(integer(Object(top.required("parameters")).required("agents"), 1, 1 << 20));
+  if (const std::size_t plus = j.id.rfind('+'); plus != std::string::npos) j.variant = j.id.substr(plus + 1);
+  Object parameters(top.required("parameters"));
+  j.agents = static_cast<int>(integer(parameters.required("agents"), 1, 1 << 20));
+  if (parameters.has("start_spread")) j.start_spread = boolean(parameters.field("start_spread"));
   j.optimal_length = number(top.required("optimal_length"));
   if (top.has("search_optimum") && top.field("search_optimum").value.contains("expected"))
     j.search_optimum = number(Object(top.field("search_optimum")).required("expected"));

@@ -30,7 +30,9 @@ struct JobSummary {
   std::string id;         // the job folder's name
   std::string world;      // the world's name
   std::string algorithm;  // the job's one algorithm
+  std::string variant;    // a sweep variant's name (the id's part after '+'); empty: the base parameters
   int agents = 1;
+  bool start_spread = false;  // the agents started on distinct cells (docs/semantics.md §6)
   double optimal_length = 0.0;      // mean over goal cells
   std::optional<double> search_optimum;  // a goal band moving per attempt (docs/semantics.md §1)
   std::optional<double> greedy_success, greedy_length;  // summaries that have them (§4)

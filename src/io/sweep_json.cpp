@@ -1,5 +1,7 @@
 #include "io/sweep_json.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "io/json_reader.hpp"
@@ -18,6 +20,39 @@ std::string as_setting(const Field& f) {
   if (f.value.is_string()) return f.value.get<std::string>();
   if (f.value.is_number() || f.value.is_boolean()) return f.value.dump();
   f.fail("expected a number or a string");
+}
+
+// a variant's name becomes the end of job folder names (<job>+<name>): a plain word
+bool is_variant_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  return std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_' || c == '.'; });
+}
+
+void parse_variants(const Field& v, SweepSpec& spec, const std::string& source) {
+  Object variants(v);
+  if (v.value.empty()) v.fail("must name at least one variant");
+  for (const auto& item : v.value.items()) {
+    const Field body = variants.required(item.key());
+    if (!is_variant_name(item.key())) body.fail("a variant's name is 1 to 64 letters, digits, '-', '_' or '.'");
+    Object o(body);
+    SweepSpec::Variant variant{item.key(), spec.parameters, {}};
+    const Field p = o.required("parameters");
+    variant.parameters.apply_spec_object(p.value, p.path, source);
+    if (o.has("worlds")) {
+      const Field worlds = o.field("worlds");
+      if (array(worlds).empty()) worlds.fail("must name at least one world (or be left out: every world)");
+      for (std::size_t i = 0; i < worlds.value.size(); ++i) {
+        variant.worlds.push_back(string(worlds.at(i)));
+        const auto named = [&](const WorldDef& w) { return w.name == variant.worlds.back(); };
+        if (std::none_of(spec.worlds.begin(), spec.worlds.end(), named))
+          worlds.at(i).fail("no world of the sweep is named " + variant.worlds.back());
+      }
+    }
+    o.finish();
+    variant.parameters.check();
+    spec.variants.push_back(std::move(variant));
+  }
+  variants.finish();
 }
 }  // namespace
 
@@ -81,6 +116,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
     }
     vary.finish();
   }
+  if (o.has("variants")) parse_variants(o.field("variants"), spec, source);
   if (o.has("physical_twin")) {
     Object twin(o.field("physical_twin"));
     spec.twin_rollouts = static_cast<int>(integer(twin.required("rollouts"), 1, kMaxTwinRollouts));
@@ -96,6 +132,10 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   for (const auto& [n, names] : spec.algorithms) canonical["algorithms"][std::to_string(n)] = names;
   canonical["parameters"] = params_to_json(spec.parameters.params);
   for (const SweepSpec::Study& study : spec.vary) canonical["vary"][study.parameter] = study.values;
+  for (const SweepSpec::Variant& v : spec.variants) {
+    canonical["variants"][v.name]["parameters"] = params_to_json(v.parameters.params);
+    canonical["variants"][v.name]["worlds"] = v.worlds;
+  }
   if (spec.twin_rollouts > 0) canonical["physical_twin"]["rollouts"] = spec.twin_rollouts;
   // and each world's text, so that an edited world file is a different sweep too
   for (std::size_t i = 0; i < spec.worlds.size(); ++i) {

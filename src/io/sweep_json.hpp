@@ -6,6 +6,9 @@
 //   "parameters": parameters shared by every job (the names of a run's --spec)
 //   "vary":       optional, {"name": [values...], ...}: a parameter study, one parameter at a
 //                 time: every job once per value of each (the others at their base values)
+//   "variants":   optional, {"name": {"parameters": {...}, "worlds": [names]}, ...}: every job
+//                 again under each named set of parameters over the base ones (on the worlds
+//                 named, or all), its id <job>+<name>; the report gives each its own verdicts
 // Errors name the file and the field; worlds are read and checked when the spec is.
 #pragma once
 
@@ -31,6 +34,12 @@ struct SweepSpec {
     std::vector<std::string> values;  // as text for ParamSet::apply_setting
   };
   std::vector<Study> vary;          // empty: no parameter study
+  struct Variant {
+    std::string name;                 // letters, digits, '-', '_', '.'; the job ids' suffix after '+'
+    ParamSet parameters;              // the base parameters with the variant's over them
+    std::vector<std::string> worlds;  // the world names it runs on; empty: every world
+  };
+  std::vector<Variant> variants;
   // the physical twin: every job on a static world (fixed obstacles and goal) at the base
   // parameters also drives the final policies of its first `twin_rollouts` runs with robots
   int twin_rollouts = 0;

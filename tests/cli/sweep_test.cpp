@@ -163,7 +163,7 @@ TEST_F(Sweep, ReportWritesTheClaimsTablesAndPlots) {
   ASSERT_EQ(o.status, 0) << o.err;
   const std::string md = read_file(out / "REPORT.md");
   EXPECT_NE(md.find("| case I(a) one agent: q and phe-q find 18 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| case I(a) four agents |  | case-1a 4a q missing | **not comparable** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| case I(a) four agents | base |  | case-1a 4a q missing | **not comparable** |"), std::string::npos) << md;
   // a plot per case and agent count (3 worlds x 2 counts), a snapshot per job (12), from the
   // worlds the sweep keeps beside its jobs
   int plots = 0, snapshots = 0;

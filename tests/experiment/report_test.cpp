@@ -69,8 +69,28 @@ TEST(Report, HasEverySectionAndOneRowPerClaim) {
                               "curves-case-1a-1a.png"})
     EXPECT_NE(md.find(section), std::string::npos) << section;
   // one row per claim, each with its verdict; the reason only where it did not reproduce
-  EXPECT_NE(md.find("| every method reaches 18 steps | ch. 6 | case-1a 1a: q 18.00 sarsa 18.50 | **not reproduced** | loops |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| sarsa in the fewest attempts | ch. 6 | case-1a 1a: q 900.00 sarsa 700.00 | **reproduced** |  |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| every method reaches 18 steps | base | ch. 6 | case-1a 1a: q 18.00 sarsa 18.50 | **not reproduced** | loops |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sarsa in the fewest attempts | base | ch. 6 | case-1a 1a: q 900.00 sarsa 700.00 | **reproduced** |  |"), std::string::npos) << md;
+  EXPECT_NE(md.find("The agents start on one cell."), std::string::npos) << md;  // case-2a's two agents
+}
+
+TEST(Report, EachVariantGetsItsOwnVerdictsAndSections) {
+  // a sweep variant (jobs <id>+const): the claim decided on its jobs alone, side by side with the base
+  std::vector<JobSummary> jobs = {job("case-1a", 1, "q", 18.0, 900), job("case-1a", 1, "sarsa", 18.0, 700),
+                                  job("case-1a", 1, "q", 18.0, 300), job("case-1a", 1, "sarsa", 18.0, 700)};
+  for (int k : {2, 3}) jobs[k].variant = "const", jobs[k].id += "+const";
+  jobs[2].start_spread = jobs[3].start_spread = true;
+  const std::string md = report_markdown("t", jobs, {fewest_claim()});
+  EXPECT_NE(md.find("| sarsa in the fewest attempts | base | ch. 6 | case-1a 1a: q 900.00 sarsa 700.00 | **reproduced** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sarsa in the fewest attempts | const | ch. 6 | case-1a 1a: q 300.00 sarsa 700.00 | **not reproduced** |"), std::string::npos) << md;
+  for (const char* section : {"## Set-up base", "## Set-up const", "### case-1a, 1 agent · const", "curves-case-1a-1a+const.png"})
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  // a variant not run on a claim's cases has no row
+  Claim other = fewest_claim();
+  other.worlds = {"case-2a"};
+  jobs.push_back(job("case-2a", 1, "q", 18, 1)), jobs.push_back(job("case-2a", 1, "sarsa", 18, 2));
+  const std::string md2 = report_markdown("t", jobs, {other});
+  EXPECT_EQ(md2.find("| const |"), std::string::npos) << md2;
 }
 
 TEST(Report, VerdictsAreDecidedOnIntervals) {
