@@ -7,7 +7,7 @@
 
 namespace swarmnav {
 
-GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run)
+GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run, Streams streams)
     : model_(&model),
       start_cells_(model.start_cells(agents)),
       goal_rng_(stream_rng(seed, run, stream::goal)) {
@@ -18,7 +18,8 @@ GridEnv::GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::ui
   occupancy_.assign(model.state_count() + 1, 0);
   occupancy_.back() = kObstacle;
   for (std::size_t j = 0; j < model.mover_starts.size(); ++j)
-    mover_rng_.push_back(stream_rng(seed, run, stream::obstacle(static_cast<int>(j))));
+    mover_rng_.push_back(stream_rng(seed, run, streams == Streams::training ? stream::obstacle(static_cast<int>(j))
+                                                                            : stream::evaluation_obstacle(static_cast<int>(j))));
   goal_of_ = model.own_goals() ? model.agent_goals : std::vector<int>(agents, 0);
   if (model.own_goals())
     for (int g : goal_of_) occupancy_[g] |= kGoal;
@@ -51,7 +52,7 @@ void GridEnv::start_attempt() {
 }
 
 void GridEnv::reset() {
-  frozen_ = false;
+  frozen_ = goal_pinned_ = false;
   start_attempt();
   // a moving goal is drawn uniformly from its band at every attempt (validation keeps
   // obstacle start cells out of the band, so every band cell is free here)
@@ -60,7 +61,14 @@ void GridEnv::reset() {
 }
 
 void GridEnv::reset_frozen(int goal_cell) {
-  frozen_ = true;
+  frozen_ = goal_pinned_ = true;
+  start_attempt();
+  if (!model_->own_goals()) set_goal(goal_cell);
+}
+
+void GridEnv::reset_moving(int goal_cell) {
+  frozen_ = false;
+  goal_pinned_ = true;
   start_attempt();
   if (!model_->own_goals()) set_goal(goal_cell);
 }

@@ -23,14 +23,20 @@ struct AgentStep {
 
 class GridEnv {
  public:
+  // which streams move the obstacles: the training's, or a greedy evaluation's own
+  enum class Streams { training, evaluation };
+
   // the env of run `run` of an experiment seeded with `seed`; the model must outlive it
-  GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run);
+  GridEnv(const GridModel& model, int agents, std::uint64_t seed, std::uint64_t run, Streams streams = Streams::training);
 
   // a new attempt: agents and obstacles on their start cells, a moving goal drawn anew
   void reset();
   // a greedy evaluation: obstacles frozen at their start cells, the goal pinned to `goal_cell`
   // (with the agents' own goals, each seeks its own and `goal_cell` is ignored)
   void reset_frozen(int goal_cell);
+  // a greedy evaluation with the obstacles moving from their start cells under this env's
+  // streams, the goal pinned to `goal_cell` (a goal moving every step stays put too)
+  void reset_moving(int goal_cell);
 
   // actions[i] of every agent still searching; out[i] is written for those agents only
   void step(std::span<const Action> actions, std::span<AgentStep> out);
@@ -89,6 +95,7 @@ class GridEnv {
   int steps_ = 0;
   int searching_count_ = 0;
   bool frozen_ = false;
+  bool goal_pinned_ = false;
 };
 
 inline void GridEnv::arrive(int agent, AgentStep& out) {
@@ -102,7 +109,7 @@ inline void GridEnv::arrive(int agent, AgentStep& out) {
 inline void GridEnv::advance_world() {
   if (frozen_) return;
   if (!movers_.empty()) move_obstacles();
-  if (model_->goal_motion == GoalMotion::per_step) move_goal();
+  if (model_->goal_motion == GoalMotion::per_step && !goal_pinned_) move_goal();
 }
 
 inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {

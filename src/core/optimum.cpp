@@ -40,10 +40,12 @@ int joint_makespan(const GridModel& model, const int starts[2], const int goals[
   return kUnreachable;
 }
 
-std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents) {
+std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents, bool movers_free) {
   BlockMask blocked = model.fixed_blocked;
-  for (int c : model.mover_starts) blocked[c] = 1;
-  const bool joint = model.agents_block && agents == 2 && model.state_count() <= kJointBfsCells;
+  if (!movers_free)
+    for (int c : model.mover_starts) blocked[c] = 1;
+  // the joint BFS blocks the obstacles' start cells: not for the free figure
+  const bool joint = !movers_free && model.agents_block && agents == 2 && model.state_count() <= kJointBfsCells;
   if (model.own_goals()) {
     // every agent to its own goal: the makespan is at least the longest of their own paths
     GoalOptimum o{model.goal_cells.front(), 0, !model.agents_block || agents == 1, 0};
@@ -82,6 +84,8 @@ std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents) {
       o.exact = true;
     }
   }
+  if (movers_free && model.has_movers())
+    for (GoalOptimum& o : optima) o.exact = false;  // a bound of walks among moving obstacles
   return optima;
 }
 

@@ -1,5 +1,5 @@
 // the optimal makespan a greedy policy is compared with (DESIGN §3 "Measures"): BFS with the
-// moving obstacles frozen at their start cells, one entry per goal cell
+// moving obstacles frozen at their start cells (or their cells free), one entry per goal cell
 #pragma once
 
 #include <cstdint>
@@ -17,8 +17,10 @@ struct GoalOptimum {
 };
 
 // exact for shared cells, and for two blocking agents on grids of up to kJointBfsCells cells
-// (a BFS over joint states with DESIGN §4's rules); otherwise a lower bound
-std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents);
+// (a BFS over joint states with DESIGN §4's rules); otherwise a lower bound. With
+// `movers_free`, the moving obstacles' cells count as free: a lower bound of any walk among
+// obstacles that move (docs/semantics.md §4)
+std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents, bool movers_free = false);
 inline constexpr int kJointBfsCells = 2500;
 
 // the optimal makespan of two blocking agents from `starts` to `goals` (kUnreachable if none)

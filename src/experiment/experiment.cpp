@@ -49,45 +49,54 @@ bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experiment
 }  // namespace
 
 namespace {
-// training and greedy evaluation of one run on any env with the step contract; with a probe
-// (another env of the run's kind, so that its walks never touch the training's), the greedy
-// evaluation also after every evaluate_every-th attempt, the evaluation curve (docs/semantics.md §7)
+// training and greedy evaluation of one run on any env with the step contract, the final
+// evaluation on `final_env`; with a probe (another env of the run's kind, so that its walks
+// never touch the training's), the greedy evaluation also after every evaluate_every-th
+// attempt, one walk per goal cell: the evaluation curve (docs/semantics.md §7)
 template <class Env>
-void train_and_evaluate(Env& env, Env* probe, const GridModel& model, const AlgorithmDef& algo,
+void train_and_evaluate(Env& env, Env* probe, Env& final_env, const GridModel& model, const AlgorithmDef& algo,
                         const ExperimentParams& params, int run, const RecordOptions& record, RunLog& log) {
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
   const int every = probe ? plan.evaluate_every : 0;
+  const EvaluationPlan walks = evaluation_plan(plan), curve_walks{walks.moving, 1};
   RunLog walked;  // one evaluation of the curve, reduced to its point
   const auto curve = [&](auto evaluate) {
     return [&, evaluate](int k) {
       if (!evaluates_after(k, every)) return;
-      evaluate(*probe, walked);
+      evaluate(*probe, walked, curve_walks);
       log.evaluation.push_back(evaluation_point(walked));
     };
   };
   if (algo.joint == JointLearner::foe_q) {
     FoeQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
-    const auto evaluate = [&](Env& e, RunLog& into) { trainer.evaluate(e, plan.max_steps, into); };
+    // Foe-Q's walks end with agent 0's arrival, the obstacles frozen (FoeQTrainer::evaluate)
+    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan&) { trainer.evaluate(e, plan.max_steps, into); };
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
-    evaluate(env, log);
+    evaluate(final_env, log, walks);
     release_solver_thread_state();  // the worker thread may end with this job
   } else if (algo.joint == JointLearner::friend_q) {
     FriendQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
-    const auto evaluate = [&](Env& e, RunLog& into) { evaluate_policy(e, trainer.policy(), plan.max_steps, into); };
+    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
+      evaluate_policy(e, trainer.policy(), plan.max_steps, into, p);
+    };
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
-    evaluate(env, log);
+    evaluate(final_env, log, walks);
   } else {
     Trainer<Env> trainer(algo, params.learn, plan.agents, model, plan.seed, run_index);
-    const auto evaluate = [&](Env& e, RunLog& into) {
-      greedy_evaluation(e, trainer.tables(), plan.max_steps, into, trainer.observer());
+    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
+      greedy_evaluation(e, trainer.tables(), plan.max_steps, into, trainer.observer(), p);
     };
     trainer.train(env, plan.attempts, plan.max_steps, log, run == 0 ? record.pheromone_every : 0, record.stop,
                   curve(evaluate));
-    evaluate(env, log);
+    evaluate(final_env, log, walks);
   }
 }
 }  // namespace
+
+EvaluationPlan evaluation_plan(const RunPlan& plan) {
+  return {plan.evaluation == EvaluationMode::moving, plan.evaluation_rollouts};
+}
 
 GridModel run_model(const WorldDef& world, const RunPlan& plan) {
   GridModel model = GridModel::build(world);
@@ -99,10 +108,12 @@ RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const Exper
                    const RecordOptions& record) {
   const auto t0 = Clock::now();
   const RunPlan& plan = params.plan;
-  GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(run));
-  GridEnv probe(model, plan.agents, plan.seed, static_cast<std::uint64_t>(run));
+  const auto index = static_cast<std::uint64_t>(run);
+  GridEnv env(model, plan.agents, plan.seed, index);
+  // the walks' obstacles move under streams of their own, the final ones from a fresh env
+  GridEnv probe(model, plan.agents, plan.seed, index, GridEnv::Streams::evaluation), final_env = probe;
   RunLog log;
-  train_and_evaluate(env, &probe, model, algo, params, run, record, log);
+  train_and_evaluate(env, &probe, final_env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -118,12 +129,11 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
   for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
   std::vector<LaneRun> trained =
       train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps,
-                     record.stop, record.pheromone_every, plan.evaluate_every);
+                     record.stop, record.pheromone_every, plan.evaluate_every, evaluation_plan(plan).moving);
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    // a fresh env: the greedy walks reset it and freeze its obstacles and goal, so that the
-    // state training left in it would not matter
-    GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(runs[r]));
-    greedy_evaluation(env, trained[r].tables, plan.max_steps, trained[r].log);
+    // a fresh env of the walks' own streams, as run_on_grid's final evaluation has
+    GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(runs[r]), GridEnv::Streams::evaluation);
+    greedy_evaluation(env, trained[r].tables, plan.max_steps, trained[r].log, {}, evaluation_plan(plan));
   }
   const double seconds = seconds_since(t0) / static_cast<double>(runs.size());
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -146,7 +156,7 @@ RunLog run_on_physics(const WorldDef& world, const GridModel& model, const Robot
     probe->set_stop(record.stop);
   }
   RunLog log;
-  train_and_evaluate(env, probe ? &*probe : nullptr, model, algo, params, run, record, log);
+  train_and_evaluate(env, probe ? &*probe : nullptr, env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -157,7 +167,7 @@ RunLog run_on_model(const GridModel& model, const TransitionModel& transitions, 
   ModelEnv env(model, transitions, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
   ModelEnv probe(model, transitions, params.plan.agents, params.plan.seed, static_cast<std::uint64_t>(run));
   RunLog log;
-  train_and_evaluate(env, &probe, model, algo, params, run, record, log);
+  train_and_evaluate(env, &probe, env, model, algo, params, run, record, log);
   log.seconds = seconds_since(t0);
   return log;
 }
@@ -284,13 +294,20 @@ void ExperimentPlan::run_unit(std::size_t k, std::span<RunLog> logs) const {
   }
 }
 
+// whether the greedy walks have the obstacles moving (docs/semantics.md §4): on the cell model
+// (the twin and a transition model evaluate frozen), with moving obstacles, unless asked frozen
+bool ExperimentPlan::walks_move() const {
+  return model_.has_movers() && params_.plan.evaluation == EvaluationMode::moving && params_.plan.env == EnvKind::grid;
+}
+
 // the yardstick of attempts_to_converge (docs/semantics.md §7): the optimum of a policy that
-// knows the goal (BFS; over a band, its mean) where the goal is fixed or observed, the search
-// optimum where a band moving per attempt is not; none for a goal that moves every step
+// knows the goal (BFS; over a band, its mean; with obstacles moving, their cells free) where the
+// goal is fixed or observed, the search optimum where a band moving per attempt is not; none
+// for a goal that moves every step
 std::optional<double> ExperimentPlan::reference_length(const ResultsDoc& doc) const {
   if (model_.goal_motion == GoalMotion::per_step) return std::nullopt;
   if (model_.goal_motion == GoalMotion::fixed || model_.own_goals() || params_.learn.observation == Observation::cell_goal)
-    return mean_length(doc.optima);
+    return mean_length(walks_move() ? doc.free_optima : doc.optima);
   return doc.search ? std::optional<double>(doc.search->expected) : std::nullopt;
 }
 
@@ -302,12 +319,14 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   doc.world_source = world_source_;
   doc.params = &params_;
   doc.optima = optimal_makespans(model_, plan.agents);
+  if (model_.has_movers()) doc.free_optima = optimal_makespans(model_, plan.agents, true);
   doc.search = search_optimum_of(model_, plan.agents);
   // the optimum of the calibrated model itself: V*(start) by stochastic Q-iteration
   if (plan.env == EnvKind::model)
     doc.model_start_value = state_value(stochastic_q_iteration(transitions_, params_.learn.gamma), model_.start);
+  // walks among moving obstacles are optimal when they meet the bound with the obstacles' cells free
   std::vector<int> optimal;
-  for (const GoalOptimum& o : doc.optima) optimal.push_back(o.length);
+  for (const GoalOptimum& o : walks_move() ? doc.free_optima : doc.optima) optimal.push_back(o.length);
   const Yardstick yardstick{reference_length(doc), plan.evaluate_every, plan.attempts};
   for (std::size_t a = 0; a < algos_.size(); ++a) {
     const std::span<const RunLog> mine(&logs[a * runs], runs);

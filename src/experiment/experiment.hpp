@@ -16,6 +16,7 @@
 #include "experiment/parallel.hpp"
 #include "io/results.hpp"
 #include "learn/algorithm.hpp"
+#include "learn/evaluate.hpp"
 #include "learn/params.hpp"
 #include "learn/run_log.hpp"
 
@@ -32,6 +33,8 @@ struct RecordOptions {
 
 // the cell model a run plays on: the world's, with the run's start setting (start_spread)
 GridModel run_model(const WorldDef& world, const RunPlan& plan);
+// how a run's greedy walks go (the evaluation parameters)
+EvaluationPlan evaluation_plan(const RunPlan& plan);
 
 // one run of one algorithm on the cell model: training, then the greedy evaluation
 RunLog run_on_grid(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params, int run,
@@ -79,6 +82,7 @@ class ExperimentPlan {
 
  private:
   std::optional<double> reference_length(const ResultsDoc& doc) const;
+  bool walks_move() const;
   const WorldDef& world_;
   std::string world_source_;
   const ExperimentParams& params_;

@@ -122,6 +122,8 @@ std::string summary_json(const ResultsDoc& doc) {
     per_goal.push_back({{"goal", cell_json(grid, o.goal)}, {"length", o.length}, {"exact", o.exact},
                         {"shortest_paths", o.paths}});
   j["optimal_lengths"] = per_goal;
+  // moving obstacles: the lower bound of walks among them (their cells free; docs/semantics.md §4)
+  if (!doc.free_optima.empty()) j["optimal_length_movers_free"] = rounded(mean_length(doc.free_optima));
   // a goal that moves: what a searcher that does not observe it can do (fixed goals keep their bytes)
   if (w.goal_moves() && !w.own_goals()) j["search_optimum"] = search_optimum_json(GridModel::build(w), doc.search);
   // only runs on a transition model have it: other summaries keep their bytes

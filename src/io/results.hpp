@@ -29,6 +29,7 @@ struct ResultsDoc {
   const WorldDef* world = nullptr;
   std::string world_source;  // the file it came from
   std::vector<GoalOptimum> optima;
+  std::vector<GoalOptimum> free_optima;  // moving obstacles: the optima with their cells free (a bound)
   std::optional<SearchOptimum> search;  // a goal band moving per attempt: the search optimum
   std::optional<double> model_start_value;  // env = model: V*(start) of the transition model (gamma of the run)
   const ExperimentParams* params = nullptr;

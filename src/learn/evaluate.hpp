@@ -1,6 +1,6 @@
-// greedy evaluation (docs/semantics.md §4; DESIGN §3 "Measures"): every agent follows its
-// greedy policy (ties to the lowest action) from the start, moving obstacles frozen at their
-// start cells
+// greedy evaluation (docs/semantics.md §4): every agent follows its greedy policy (ties to the
+// lowest action) from the start, moving obstacles frozen at their start cells or, on an env
+// that can (reset_moving), moving under the env's streams over several rollouts
 #pragma once
 
 #include <algorithm>
@@ -14,6 +14,20 @@
 #include "learn/run_log.hpp"
 
 namespace swarmnav {
+
+// how the walks of an evaluation go: with `moving` and moving obstacles, `rollouts` walks per
+// goal cell with the obstacles moving (on an env with reset_moving); otherwise one, frozen
+struct EvaluationPlan {
+  bool moving = false;
+  int rollouts = 1;
+};
+
+// whether an env's walks under `plan` have the obstacles moving
+template <class Env>
+bool walks_moving(const Env& env, const EvaluationPlan& plan) {
+  if constexpr (requires(Env& e) { e.reset_moving(0); }) return plan.moving && env.model().has_movers();
+  else return false;
+}
 
 struct GreedyWalk {
   int length = 0;        // the makespan; `max_steps` if an agent never arrives
@@ -76,13 +90,20 @@ int walk_states(const Policy& policy, const Env& env) {
 }
 
 // the walk of `policy` (a callable filling the actions of the searching agents) to
-// `goal_cell`; with `paths`, each agent's cells from its start to where it stopped
+// `goal_cell`, the obstacles frozen or (`obstacles_move`, on an env with reset_moving) moving; with
+// `paths`, each agent's cells from its start to where it stopped
 template <class Env, class Policy>
 GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_steps,
-                       std::vector<std::vector<int>>* paths = nullptr) {
+                       std::vector<std::vector<int>>* paths = nullptr, bool obstacles_move = false) {
   const int n = env.agent_count();
-  env.reset_frozen(goal_cell);
-  const int horizon = greedy_horizon(env, max_steps, plays_own_tables<Policy>(), walk_states(policy, env));
+  if constexpr (requires(Env& e) { e.reset_moving(0); }) {
+    if (obstacles_move) env.reset_moving(goal_cell);
+    else env.reset_frozen(goal_cell);
+  } else {
+    env.reset_frozen(goal_cell);
+  }
+  // obstacles that move make a walk's steps depend on more than its states: up to the cap
+  const int horizon = obstacles_move ? max_steps : greedy_horizon(env, max_steps, plays_own_tables<Policy>(), walk_states(policy, env));
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
   // recording: each agent's cells, from its start; only the agents that moved get a cell
@@ -119,33 +140,37 @@ inline std::vector<int> final_loop(const std::vector<int>& path) {
   return {first, again};
 }
 
-// one greedy walk per goal cell of the model (one cell when the goal is fixed), into the log;
-// for one agent whose walk is on its cells alone, each failed walk's final loop too
+// the greedy walks to every goal cell of the model (one cell when the goal is fixed), each
+// `rollouts` times with the obstacles moving (RunLog::rollouts), into the log; for one agent
+// whose walk is on its cells alone, each failed walk's final loop too
 template <class Env, class Policy>
-void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log) {
+void evaluate_policy(Env& env, const Policy& policy, int max_steps, RunLog& log, const EvaluationPlan& plan = {}) {
   log.greedy.clear();
   log.greedy_arrived.clear();
   log.greedy_loops.clear();
+  const bool moving = walks_moving(env, plan);
+  log.rollouts = moving ? plan.rollouts : 1;
   const std::vector<int>& goals = env.model().goal_cells;
-  const bool loops = env.agent_count() == 1 && walk_states(policy, env) == env.state_count() &&
+  const bool loops = !moving && env.agent_count() == 1 && walk_states(policy, env) == env.state_count() &&
                      greedy_horizon(env, max_steps, plays_own_tables<Policy>(), env.state_count()) < max_steps;
   std::vector<std::vector<int>> paths;
-  for (std::size_t g = 0; g < goals.size(); ++g) {
-    // the paths to the first goal cell are kept for the snapshots
-    std::vector<std::vector<int>>* record = g == 0 ? &log.greedy_paths : loops ? &paths : nullptr;
-    const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, record);
-    log.greedy.push_back(w.length);
-    log.greedy_arrived.push_back(w.arrived);
-    if (!loops) continue;
-    GreedyLoop loop;
-    if (!w.arrived) {
-      const std::vector<int> cells = final_loop((g == 0 ? log.greedy_paths : paths)[0]);
-      loop.length = static_cast<int>(cells.size());
-      const auto in_band = [&](int c) { return std::find(goals.begin(), goals.end(), c) != goals.end(); };
-      loop.in_band = std::all_of(cells.begin(), cells.end(), in_band);
+  for (std::size_t g = 0; g < goals.size(); ++g)
+    for (int r = 0; r < log.rollouts; ++r) {
+      // the paths of the first walk to the first goal cell are kept for the snapshots
+      std::vector<std::vector<int>>* record = g == 0 && r == 0 ? &log.greedy_paths : loops ? &paths : nullptr;
+      const GreedyWalk w = greedy_walk(env, policy, goals[g], max_steps, record, moving);
+      log.greedy.push_back(w.length);
+      log.greedy_arrived.push_back(w.arrived);
+      if (!loops) continue;
+      GreedyLoop loop;
+      if (!w.arrived) {
+        const std::vector<int> cells = final_loop((g == 0 ? log.greedy_paths : paths)[0]);
+        loop.length = static_cast<int>(cells.size());
+        const auto in_band = [&](int c) { return std::find(goals.begin(), goals.end(), c) != goals.end(); };
+        loop.in_band = std::all_of(cells.begin(), cells.end(), in_band);
+      }
+      log.greedy_loops.push_back(loop);
     }
-    log.greedy_loops.push_back(loop);
-  }
 }
 
 // a point of the evaluation curve from an evaluation in `log`: the mean of its greedy
@@ -161,8 +186,8 @@ inline bool evaluates_after(int k, int every) { return every > 0 && (k + 1) % ev
 
 template <class Env>
 void greedy_evaluation(Env& env, std::span<const QTable> tables, int max_steps, RunLog& log,
-                       const Observer& observer = {}) {
-  evaluate_policy(env, TablePolicy{tables, observer}, max_steps, log);
+                       const Observer& observer = {}, const EvaluationPlan& plan = {}) {
+  evaluate_policy(env, TablePolicy{tables, observer}, max_steps, log, plan);
 }
 
 }  // namespace swarmnav

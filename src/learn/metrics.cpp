@@ -120,9 +120,10 @@ SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int>
     double arrived = 0.0, arrived_length = 0.0, optimal_pairs = 0.0, length = 0.0;
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
       const bool in = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
+      const std::size_t cell = g / static_cast<std::size_t>(r.rollouts);
       arrived += in;
       arrived_length += in ? r.greedy[g] : 0.0;
-      optimal_pairs += in && g < optimal.size() && r.greedy[g] == optimal[g];
+      optimal_pairs += in && cell < optimal.size() && r.greedy[g] == optimal[cell];
       length += r.greedy[g];
     }
     const auto goals = static_cast<double>(r.greedy.size());
@@ -163,12 +164,15 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     s.q_abs_max = std::max(s.q_abs_max, r.q_abs_max);
     cohesion_sum += r.cohesion_sum;
     cohesion_steps += r.cohesion_steps;
-    if (s.per_goal.size() < r.greedy.size()) s.per_goal.resize(r.greedy.size());
+    // a pair is one walk: a (run, goal cell) pair, or one of its rollouts
+    const auto rollouts = static_cast<std::size_t>(r.rollouts);
+    if (s.per_goal.size() < r.greedy.size() / rollouts) s.per_goal.resize(r.greedy.size() / rollouts);
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
       greedy_sum += r.greedy[g];
       ++pairs;
+      const std::size_t cell = g / rollouts;
       const bool arrived = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
-      const bool is_optimal = arrived && g < optimal.size() && r.greedy[g] == optimal[g];
+      const bool is_optimal = arrived && cell < optimal.size() && r.greedy[g] == optimal[cell];
       optimal_pairs += is_optimal;
       if (arrived) ++arrived_pairs, arrived_sum += r.greedy[g];
       if (g < r.greedy_loops.size() && r.greedy_loops[g].length > 0) {
@@ -176,8 +180,8 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
         s.loops_in_band += r.greedy_loops[g].in_band;
         s.loop_length += r.greedy_loops[g].length;
       }
-      s.per_goal[g].length_mean += r.greedy[g];
-      s.per_goal[g].optimal_fraction += is_optimal;
+      s.per_goal[cell].length_mean += r.greedy[g] / static_cast<double>(rollouts);
+      s.per_goal[cell].optimal_fraction += is_optimal / static_cast<double>(rollouts);
     }
   }
   if (!runs.empty())

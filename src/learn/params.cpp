@@ -53,6 +53,7 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (auto e = count_in("runs", p.plan.runs, kMaxRuns)) return e;
   if (auto e = count_in("attempts", p.plan.attempts, kMaxAttempts)) return e;
   if (auto e = count_in("max_steps", p.plan.max_steps, kMaxSteps)) return e;
+  if (auto e = count_in("evaluation_rollouts", p.plan.evaluation_rollouts, 10'000)) return e;
   if (p.plan.evaluate_every < 0 || p.plan.evaluate_every > kMaxAttempts)
     return FieldError{"evaluate_every", "must be an integer in [0, " + std::to_string(kMaxAttempts) + "] (got " +
                                             std::to_string(p.plan.evaluate_every) + ")"};

@@ -23,6 +23,7 @@ enum class Exploration { epsilon_greedy, boltzmann };
 enum class EnvKind { grid, physics, model };  // the exact cell model, robots in Bullet, or a calibrated P(s'|s,a)
 enum class AlphaSchedule { constant, visits };
 enum class XiBasis { attempts, arrivals };  // what the sigmoid of xi counts
+enum class EvaluationMode { moving, frozen };  // moving obstacles in the greedy evaluation (docs/semantics.md §4)
 
 // a value that may decay with the attempt index (0-based)
 struct Schedule {
@@ -61,6 +62,8 @@ struct RunPlan {
   int attempts = 2500;
   int max_steps = 5000;
   int evaluate_every = 10;    // attempts between walks of the greedy policy: the evaluation curve (0: none)
+  EvaluationMode evaluation = EvaluationMode::moving;
+  int evaluation_rollouts = 10;  // moving obstacles moving: walks per run and goal cell after training
   bool start_spread = false;  // agent i on the i-th free cell in BFS order from the start (docs/semantics.md §6)
   std::uint64_t seed = 1;
   EnvKind env = EnvKind::grid;
@@ -128,6 +131,11 @@ struct EnumNames<Observation> {
       {{"cell", Observation::cell}, {"cell_goal", Observation::cell_goal}, {"cell_action", Observation::cell_action}}};
 };
 template <>
+struct EnumNames<EvaluationMode> {
+  static constexpr std::array<std::pair<std::string_view, EvaluationMode>, 2> values{
+      {{"moving", EvaluationMode::moving}, {"frozen", EvaluationMode::frozen}}};
+};
+template <>
 struct EnumNames<AlphaSchedule> {
   static constexpr std::array<std::pair<std::string_view, AlphaSchedule>, 2> values{
       {{"constant", AlphaSchedule::constant}, {"visits", AlphaSchedule::visits}}};
@@ -172,6 +180,8 @@ void visit_params(Params& p, Visit&& visit) {
   visit("runs", p.plan.runs, "independent runs averaged into every curve");
   visit("attempts", p.plan.attempts, "attempts (episodes) per run, learning carried over");
   visit("max_steps", p.plan.max_steps, "step cap of one attempt");
+  visit("evaluation", p.plan.evaluation, "moving obstacles in the greedy evaluation: moving (under their own streams) | frozen (at their start cells)");
+  visit("evaluation_rollouts", p.plan.evaluation_rollouts, "moving obstacles moving: greedy walks per run and goal cell after training (the evaluation curve takes one)");
   visit("evaluate_every", p.plan.evaluate_every, "attempts between evaluations of every run's greedy policy, the evaluation curve (0: none)");
   visit("start_spread", p.plan.start_spread, "agent i starts on the i-th free cell in BFS order from the start (as agents_block places them); false: all on the start cell");
   visit("seed", p.plan.seed, "base seed; run r, stream k uses splitmix64(seed, r, k)");

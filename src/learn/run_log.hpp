@@ -26,7 +26,8 @@ struct RunLog {
   // after every evaluate_every-th attempt: the greedy evaluation then, its mean makespan over
   // the goal cells (the cap where a walk does not arrive)
   std::vector<double> evaluation;
-  std::vector<int> greedy;         // greedy makespan after training, one per goal cell
+  int rollouts = 1;                // greedy walks per goal cell (several with obstacles moving)
+  std::vector<int> greedy;         // greedy makespan after training, [goal cell * rollouts + rollout]
   std::vector<std::uint8_t> greedy_arrived;  // and whether every agent arrived there
   std::vector<std::vector<int>> greedy_paths;  // each agent's cells on the walk to the first goal cell
   // one agent whose walk's state is its cell: per goal cell, the loop a walk that never arrives

@@ -201,6 +201,37 @@ TEST(GridEnv, FrozenResetPinsTheGoalAndStopsObstacles) {
   EXPECT_EQ(env.obstacle_cells(), m.mover_starts);
 }
 
+TEST(GridEnv, AMovingEvaluationPinsTheGoalButNotTheObstacles) {
+  // case IV(a): a goal band moving per attempt and moving obstacles
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-4a"));
+  GridEnv env(m, 1, 5, 0);
+  const int goal = m.goal_cells[3];
+  env.reset_moving(goal);
+  EXPECT_EQ(env.obstacle_cells(), m.mover_starts);  // from their start cells
+  std::set<std::vector<int>> seen;
+  for (int t = 0; t < 50; ++t) step1(env, Action::down), seen.insert(env.obstacle_cells());
+  EXPECT_EQ(env.goal(), goal);
+  EXPECT_GT(seen.size(), 5u);
+  // the next reset_frozen stops them again
+  env.reset_frozen(goal);
+  for (int t = 0; t < 50; ++t) step1(env, Action::down);
+  EXPECT_EQ(env.obstacle_cells(), m.mover_starts);
+}
+
+TEST(GridEnv, EvaluationStreamsAreNotTheTrainings) {
+  // the same seed and run: the obstacles of an evaluation env take other paths than training's
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-2a"));
+  GridEnv training(m, 1, 5, 3), evaluation(m, 1, 5, 3, GridEnv::Streams::evaluation), again = evaluation;
+  training.reset(), evaluation.reset_moving(m.goal_cells[0]), again.reset_moving(m.goal_cells[0]);
+  bool apart = false;
+  for (int t = 0; t < 50; ++t) {
+    step1(training, Action::left), step1(evaluation, Action::left), step1(again, Action::left);
+    apart = apart || training.obstacle_cells() != evaluation.obstacle_cells();
+    ASSERT_EQ(evaluation.obstacle_cells(), again.obstacle_cells());  // and they are reproducible
+  }
+  EXPECT_TRUE(apart);
+}
+
 TEST(GridEnv, MovingObstaclesNeverEnterAnyAgentsOwnGoal) {
   WorldDef w = default_world(4);
   w.agents = {{{0, 0}, {3, 3}}, {{3, 0}, {1, 2}}};

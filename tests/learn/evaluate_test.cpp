@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "../core/test_worlds.hpp"
+#include "core/optimum.hpp"
+#include "core/shortest_path.hpp"
 
 using namespace swarmnav;
 
@@ -39,4 +41,52 @@ TEST(Evaluate, AGreedyWalkCyclingBetweenTwoBandCellsIsALoopInTheBand) {
     }
   }
   EXPECT_EQ(arrived, 2);
+}
+
+namespace {
+// a greedy table that walks a shortest path to `goal` with the moving obstacles' cells free
+std::vector<QTable> homing_table(const GridModel& m, int goal) {
+  const ShortestPathTree tree = shortest_path_tree(m.grid, m.fixed_blocked, m.grid.cell(goal));
+  std::vector<QTable> tables{QTable(m.state_count(), 0.0, false)};
+  for (int c = 0; c < m.state_count(); ++c) {
+    Action best = Action::up;
+    int closest = -1;  // none yet
+    for (Action a : kActions) {
+      const int to = m.next[c * kActionCount + static_cast<int>(a)];
+      if (to == kNoCell || tree.dist[to] == kUnreachable) continue;
+      if (closest < 0 || tree.dist[to] < closest) closest = tree.dist[to], best = a;
+    }
+    tables[0].at(c, best) = 1.0;
+  }
+  return tables;
+}
+}  // namespace
+
+TEST(Evaluate, WithObstaclesMovingEachGoalCellGetsItsRolloutsNoneShorterThanTheFreeOptimum) {
+  // case II(a): a fixed goal, moving obstacles; the walk is the shortest with their cells free
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-2a"));
+  const std::vector<QTable> tables = homing_table(m, m.goal_cells[0]);
+  const int free_optimum = optimal_makespans(m, 1, true)[0].length;
+  GridEnv env(m, 1, 1, 0, GridEnv::Streams::evaluation);
+  RunLog log;
+  greedy_evaluation(env, tables, 5000, log, {}, EvaluationPlan{true, 10});
+  EXPECT_EQ(log.rollouts, 10);
+  ASSERT_EQ(log.greedy.size(), 10u);
+  EXPECT_TRUE(log.greedy_loops.empty());  // a walk among moving obstacles is no loop on its cells
+  int arrived = 0;
+  for (std::size_t r = 0; r < 10; ++r)
+    if (log.greedy_arrived[r]) {
+      EXPECT_GE(log.greedy[r], free_optimum) << r;
+      ++arrived;
+    }
+  EXPECT_GT(arrived, 0);
+  // frozen: one walk, the obstacles at their start cells
+  greedy_evaluation(env, tables, 5000, log, {}, EvaluationPlan{false, 10});
+  EXPECT_EQ(log.rollouts, 1);
+  EXPECT_EQ(log.greedy.size(), 1u);
+  // a world without moving obstacles walks once whatever the plan
+  const GridModel still = GridModel::build(fixtures::thesis_world("case-1a"));
+  GridEnv still_env(still, 1, 1, 0);
+  greedy_evaluation(still_env, homing_table(still, still.goal_cells[0]), 5000, log, {}, EvaluationPlan{true, 10});
+  EXPECT_EQ(log.greedy, std::vector<int>{18});
 }

@@ -134,3 +134,21 @@ TEST(Metrics, AttemptsToConvergeCountsARunThatNeverDidAsAttemptsPlusOne) {
   // without a reference (a goal moving every step) there is no figure
   EXPECT_FALSE(summarize("q", runs, std::vector<int>{18}, 1, Yardstick{std::nullopt, 10, 40}).attempts_to_converge);
 }
+
+TEST(Metrics, RolloutsAreWalksOfTheirGoalCell) {
+  // one run, two rollouts to one goal cell: 18 (optimal) and 20; then one that never arrives
+  RunLog r = log_of({30}, {18, 20});
+  r.rollouts = 2;
+  r.greedy_arrived = {1, 1};
+  AlgorithmSummary s = summarize("q", std::vector<RunLog>{r}, std::vector<int>{18});
+  ASSERT_EQ(s.per_goal.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.per_goal[0].length_mean, 19.0);
+  EXPECT_DOUBLE_EQ(s.per_goal[0].optimal_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(s.optimal_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(*s.greedy_length, 19.0);
+  r.greedy = {18, 5000}, r.greedy_arrived = {1, 0};
+  s = summarize("q", std::vector<RunLog>{r}, std::vector<int>{18});
+  EXPECT_DOUBLE_EQ(s.greedy_success, 0.5);
+  EXPECT_DOUBLE_EQ(*s.greedy_length, 18.0);
+  EXPECT_DOUBLE_EQ(s.greedy_length_mean, 2509.0);
+}
