@@ -95,7 +95,7 @@ class LaneDriver {
              std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every,
              bool moving_walks)
       : grid_(model), algo_(algo), params_(params), seed_(seed), attempts_(attempts), stop_(stop), field_every_(field_every),
-        evaluate_every_(evaluate_every), curve_walks_{moving_walks, 1},
+        evaluate_every_(evaluate_every), curve_walks_{moving_walks, 1}, score_walks_(score_walks(model, agents, max_steps)),
         starts_(model.start_cells(agents)), data_(std::make_unique<LaneData>()) {
     LaneModel& m = model_;
     m.agents = agents;
@@ -312,7 +312,7 @@ class LaneDriver {
       scores[i].value = d.score[i][l];
     }
     if (params_.swarm.score == SwarmScore::greedy)
-      greedy_scores(scratch(), tables, Observer{}, static_cast<int>(d.goal[l]), model_.max_steps, params_.swarm.d, scores);
+      greedy_scores(scratch(), tables, Observer{}, score_walks_, static_cast<int>(d.goal[l]), params_.swarm.d, scores);
     std::vector<double> values(n);
     for (int i = 0; i < n; ++i) values[i] = scores[i].value;
     swarms_[l]->exchange(tables, values, rngs);
@@ -377,6 +377,7 @@ class LaneDriver {
   int field_every_;
   int evaluate_every_;
   EvaluationPlan curve_walks_;
+  ScoreWalks score_walks_;  // SwarmScore::greedy
   std::vector<int> starts_;
   LaneModel model_;
   std::size_t table_size_ = 0;

@@ -18,6 +18,7 @@
 
 #include "core/grid_env.hpp"
 #include "core/numerical_error.hpp"
+#include "core/optimum.hpp"
 #include "core/rng.hpp"
 #include "core/world_def.hpp"
 #include "learn/algorithm.hpp"
@@ -36,26 +37,49 @@
 
 namespace swarmnav {
 
-// the swarm exchange's SwarmScore::greedy: every agent's score E of its greedy walk from the
-// start, obstacles frozen, towards `goal` (the goal of the attempt just made)
+// what the swarm exchange's greedy scores walk to (docs/semantics.md §8): the attempt's goal,
+// up to the step cap; over a goal band every band cell, each walk capped at twice the band's
+// largest optimum, so that every table is scored on the same goals
+struct ScoreWalks {
+  std::vector<int> band;  // empty: the attempt's goal alone
+  int cap = 0;
+};
+
+inline ScoreWalks score_walks(const GridModel& model, int agents, int max_steps) {
+  if (model.goal_cells.size() < 2 || model.own_goals()) return {{}, max_steps};
+  int longest = 0;
+  for (const GoalOptimum& o : optimal_makespans(model, agents)) longest = std::max(longest, o.length);
+  return {model.goal_cells, std::min(max_steps, 2 * longest)};
+}
+
+// the swarm exchange's SwarmScore::greedy: every agent's score E of its greedy walks from the
+// start, obstacles frozen, towards `goal` (the goal of the attempt just made) or, over a band,
+// the mean of its scores over every band cell
 template <class Env>
-void greedy_scores(Env& env, std::span<const QTable> tables, const Observer& observer, int goal, int max_steps, double d,
-                   std::span<Score> scores) {
+void greedy_scores(Env& env, std::span<const QTable> tables, const Observer& observer, const ScoreWalks& walks, int goal,
+                   double d, std::span<Score> scores) {
   const int n = static_cast<int>(tables.size());
   const TablePolicy policy{tables, observer};
-  const int horizon = greedy_horizon(env, max_steps, true, walk_states(policy, env));
+  const int horizon = std::min(walks.cap, greedy_horizon(env, walks.cap, true, walk_states(policy, env)));
   std::vector<Action> actions(tables.size(), Action::up);
   std::vector<AgentStep> out(tables.size());
   std::vector<Flag> searching(tables.size());
-  env.reset_frozen(goal);
-  for (Score& s : scores) s = {};
-  while (env.searching_count() > 0 && env.steps() < horizon) {
-    for (int i = 0; i < n; ++i) searching[i] = env.searching(i);
-    policy(env, std::span<Action>(actions));
-    env.step(actions, out);
-    for (int i = 0; i < n; ++i)
-      if (searching[i]) scores[i].add(out[i].reward, d);
+  std::vector<Score> walk(tables.size());
+  std::vector<double> total(tables.size(), 0.0);
+  const std::span<const int> goals = walks.band.empty() ? std::span<const int>(&goal, 1) : std::span<const int>(walks.band);
+  for (int g : goals) {
+    env.reset_frozen(g);
+    for (Score& s : walk) s = {};
+    while (env.searching_count() > 0 && env.steps() < horizon) {
+      for (int i = 0; i < n; ++i) searching[i] = env.searching(i);
+      policy(env, std::span<Action>(actions));
+      env.step(actions, out);
+      for (int i = 0; i < n; ++i)
+        if (searching[i]) walk[i].add(out[i].reward, d);
+    }
+    for (int i = 0; i < n; ++i) total[i] += walk[i].value;
   }
+  for (int i = 0; i < n; ++i) scores[i].value = total[i] / static_cast<double>(goals.size());
 }
 
 template <class Env>
@@ -295,8 +319,10 @@ class Trainer {
 
   // scores every agent (its attempt, or a greedy rollout of its table) and exchanges
   void exchange(Env& env, int max_steps) {
-    if (params_.swarm.score == SwarmScore::greedy)
-      greedy_scores(env, tables_, observer_, env.goal(), max_steps, params_.swarm.d, score_);
+    if (params_.swarm.score == SwarmScore::greedy) {
+      if (!score_walks_) score_walks_ = score_walks(env.model(), static_cast<int>(tables_.size()), max_steps);
+      greedy_scores(env, tables_, observer_, *score_walks_, env.goal(), params_.swarm.d, score_);
+    }
     std::vector<double> scores(score_.size());
     for (std::size_t i = 0; i < scores.size(); ++i) scores[i] = score_[i].value;
     swarm_->exchange(tables_, scores, rngs_);
@@ -317,6 +343,7 @@ class Trainer {
   std::vector<Score> score_;
   std::optional<PheromoneField> field_;
   std::optional<Swarm> swarm_;
+  std::optional<ScoreWalks> score_walks_;  // SwarmScore::greedy: set at the first exchange
   bool score_attempts_ = false;
   std::int64_t arrivals_ = 0;
   std::optional<CohesionMeter> cohesion_;  // with two agents or more

@@ -172,3 +172,33 @@ TEST(Trainer, ANonFiniteRewardStopsTheRunNamingAgentAttemptAndStep) {
     }
   }
 }
+
+// the swarm's greedy score over a goal band (docs/semantics.md §8), by hand: case III(a), a
+// table of zeros goes up (ties to the lowest action) from (0, 0): it enters (0, 8) after 8
+// steps, (0, 9) after 9, and for the other 18 band cells bumps the top wall until the cap, twice
+// the band's longest optimum (to (9, 9): 18), 36 steps
+TEST(Trainer, SwarmScoresOverABandAreTheMeanOverItsCellsCappedAtTwiceTheLongestOptimum) {
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-3a"));
+  const ScoreWalks walks = score_walks(m, 1, 5000);
+  EXPECT_EQ(walks.band.size(), 20u);
+  EXPECT_EQ(walks.cap, 36);
+  const double d = 0.999;
+  const auto score = [&](std::vector<double> rewards) {
+    double e = 0.0;
+    for (double r : rewards) e = e * d + r;
+    return e;
+  };
+  std::vector<double> to_08(7, -1.0), to_09(8, -1.0), elsewhere(9, -1.0);
+  to_08.push_back(100.0), to_09.push_back(100.0), elsewhere.resize(36, -100.0);
+  const double expected = (score(to_08) + score(to_09) + 18 * score(elsewhere)) / 20;
+  GridEnv env(m, 1, 1, 0);
+  const std::vector<QTable> tables{QTable(m.state_count(), 0.0, false)};
+  std::vector<Score> scores(1);
+  greedy_scores(env, tables, Observer{}, walks, m.goal_cells[5], d, scores);
+  EXPECT_NEAR(scores[0].value, expected, 1e-9 * std::abs(expected));
+  // a fixed goal: the attempt's goal alone, up to the step cap
+  const GridModel fixed = GridModel::build(fixtures::thesis_world("case-1a"));
+  const ScoreWalks one = score_walks(fixed, 1, 5000);
+  EXPECT_TRUE(one.band.empty());
+  EXPECT_EQ(one.cap, 5000);
+}
