@@ -23,6 +23,10 @@ struct AgentStep {
 
 class GridEnv {
  public:
+  // a step is a function of the cells and the actions (and the obstacles' streams): a greedy
+  // walk with the obstacles frozen that comes back to a state repeats itself
+  static constexpr bool deterministic_steps = true;
+
   // which streams move the obstacles: the training's, or a greedy evaluation's own
   enum class Streams { training, evaluation };
 

@@ -292,12 +292,13 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
       study_plots.push_back(file);
     }
   }
-  // each job's greedy paths, on its world as the sweep recorded it
+  // each job's greedy paths at the base parameters, on its world as the sweep recorded it
+  // (a variant's walks are in its jobs' paths.csv)
   std::set<std::string> snapshots;
   std::map<std::string, WorldDef> worlds;
   for (const JobSummary& j : all_jobs) {
     const std::string world_file = dir + "/worlds/" + j.world + ".json";
-    if (!fs::exists(world_file)) continue;
+    if (!j.variant.empty() || !fs::exists(world_file)) continue;
     if (!worlds.count(j.world)) worlds.emplace(j.world, load_world(world_file));
     for (Figure& f : path_snapshots(worlds.at(j.world), dir + "/jobs/" + j.id, FigureOptions{512})) {
       files.push_back({dir + "/snapshot-" + j.id + ".png", std::string(f.png.begin(), f.png.end())});

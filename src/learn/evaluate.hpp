@@ -56,6 +56,9 @@ struct TablePolicy {
   }
   // how many states a walk can be in (the default observer knows no model: its cells)
   int walk_states(int cells) const { return observer.cells() > 0 ? observer.walk_states() : cells; }
+  // the state agent i read at the last call (it was searching then), one of state_ids()
+  int state_read(int agent) const { return memory.read[agent]; }
+  int state_ids() const { return tables.empty() ? 0 : tables[0].states; }
 };
 
 // whether an env's step is a function of the cells and actions (an env may say otherwise
@@ -73,13 +76,19 @@ constexpr bool plays_own_tables() {
   else return false;
 }
 
-// how long a greedy walk may run: with shared cells, independent tables and deterministic
-// steps each agent's walk is on its own, so one longer than the number of states it can be in
-// (`states`: its cells, times its memory's values) repeats a state forever; otherwise up to the cap
+// whether each agent's greedy walk is on its own and deterministic: shared cells, independent
+// tables and deterministic steps (obstacles frozen)
+template <class Env>
+bool walks_on_own_states(const Env& env, bool independent_tables) {
+  return independent_tables && !env.model().agents_block && deterministic_steps<Env>();
+}
+
+// how long a greedy walk may run: where each agent's walk is on its own, one longer than the
+// number of states it can be in (`states`: its cells, times its memory's values) repeats a
+// state forever; otherwise up to the cap
 template <class Env>
 int greedy_horizon(const Env& env, int max_steps, bool independent_tables, int states) {
-  const bool independent = independent_tables && !env.model().agents_block && deterministic_steps<Env>();
-  return independent && states < max_steps ? states : max_steps;
+  return walks_on_own_states(env, independent_tables) && states < max_steps ? states : max_steps;
 }
 
 // the states of a walk of `policy` (a static count of cells unless the policy says otherwise)
@@ -87,6 +96,27 @@ template <class Policy, class Env>
 int walk_states(const Policy& policy, const Env& env) {
   if constexpr (requires { policy.walk_states(0); }) return policy.walk_states(env.state_count());
   else return env.state_count();
+}
+
+// whether an env says its steps are a function of the cells and actions alone (the exact cell
+// model does; a twin whose robots drift says nothing, and its cells may come back by chance)
+template <class Env>
+constexpr bool exact_steps() {
+  if constexpr (requires { Env::deterministic_steps; }) return Env::deterministic_steps;
+  else return false;
+}
+
+// marks the states the searching agents just read; whether one of them had read its before
+template <class Env, class Policy>
+bool revisits(const Env& env, const Policy& policy, int states, std::vector<std::uint8_t>& seen) {
+  bool again = false;
+  for (int i = 0; i < env.agent_count(); ++i) {
+    if (!env.searching(i)) continue;
+    std::uint8_t& mark = seen[static_cast<std::size_t>(i) * states + policy.state_read(i)];
+    again = again || mark;
+    mark = 1;
+  }
+  return again;
 }
 
 // the walk of `policy` (a callable filling the actions of the searching agents) to
@@ -113,8 +143,19 @@ GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_st
     moving.resize(n);
     for (int i = 0; i < n; ++i) (*paths)[i].push_back(env.cell(i));
   }
+  // on its own states and exact steps an agent that reads a state a second time repeats the
+  // steps since, for ever: the walk has failed, whatever the horizon (a policy that says which
+  // state it read)
+  std::vector<std::uint8_t> seen;
+  int states = 0;
+  if constexpr (exact_steps<Env>() && requires { policy.state_read(0); }) {
+    states = policy.state_ids();
+    if (!obstacles_move && walks_on_own_states(env, plays_own_tables<Policy>())) seen.assign(static_cast<std::size_t>(n) * states, 0);
+  }
   while (env.searching_count() > 0 && env.steps() < horizon) {
     policy(env, std::span<Action>(actions));
+    if constexpr (exact_steps<Env>() && requires { policy.state_read(0); })
+      if (!seen.empty() && revisits(env, policy, states, seen)) break;
     if (paths)
       for (int i = 0; i < n; ++i) moving[i] = env.searching(i);
     env.step(actions, out);
@@ -132,8 +173,9 @@ GreedyWalk greedy_makespan(Env& env, std::span<const QTable> tables, int goal_ce
   return greedy_walk(env, TablePolicy{tables, observer}, goal_cell, max_steps);
 }
 
-// the loop a deterministic walk on cells ends in (it is in it once it has made as many steps as
-// there are cells): one period, from the first visit of its last cell
+// the loop a deterministic walk on cells ends in (a walk stopped where it first came back to
+// a cell, or one that made as many steps as there are cells): one period, from the first visit
+// of its last cell
 inline std::vector<int> final_loop(const std::vector<int>& path) {
   const auto first = std::find(path.begin(), path.end(), path.back());
   const auto again = std::find(first + 1, path.end(), path.back());

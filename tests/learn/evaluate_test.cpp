@@ -90,3 +90,18 @@ TEST(Evaluate, WithObstaclesMovingEachGoalCellGetsItsRolloutsNoneShorterThanTheF
   greedy_evaluation(still_env, homing_table(still, still.goal_cells[0]), 5000, log, {}, EvaluationPlan{true, 10});
   EXPECT_EQ(log.greedy, std::vector<int>{18});
 }
+
+TEST(Evaluate, AWalkOnItsOwnStatesStopsWhereItFirstComesBack) {
+  // case I(a): up from (0, 0), down from (0, 1): back at the start after two steps, for ever
+  const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
+  std::vector<QTable> tables{QTable(m.state_count(), 0.0, false)};
+  tables[0].at(m.grid.index({0, 1}), Action::down) = 1.0;
+  GridEnv env(m, 1, 1, 0);
+  std::vector<std::vector<int>> paths;
+  const GreedyWalk w = greedy_walk(env, TablePolicy{tables}, m.goal_cells[0], 5000, &paths);
+  EXPECT_FALSE(w.arrived);
+  EXPECT_EQ(w.length, 5000);  // counted at the cap, as a walk to the horizon is
+  EXPECT_EQ(env.steps(), 2);
+  EXPECT_EQ(paths[0], (std::vector<int>{m.grid.index({0, 0}), m.grid.index({0, 1}), m.grid.index({0, 0})}));
+  EXPECT_EQ(final_loop(paths[0]), (std::vector<int>{m.grid.index({0, 0}), m.grid.index({0, 1})}));
+}
