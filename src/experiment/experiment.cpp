@@ -59,7 +59,8 @@ void train_and_evaluate(Env& env, Env* probe, Env& final_env, const GridModel& m
   const RunPlan& plan = params.plan;
   const auto run_index = static_cast<std::uint64_t>(run);
   const int every = probe ? plan.evaluate_every : 0;
-  const EvaluationPlan walks = evaluation_plan(plan), curve_walks{walks.moving, 1};
+  // the curve's walks are frozen (docs/semantics.md §7): deterministic, so cheap
+  const EvaluationPlan walks = evaluation_plan(plan), curve_walks{false, 1};
   RunLog walked;  // one evaluation of the curve, reduced to its point
   const auto curve = [&](auto evaluate) {
     return [&, evaluate](int k) {
@@ -129,7 +130,7 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
   for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
   std::vector<LaneRun> trained =
       train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps,
-                     record.stop, record.pheromone_every, plan.evaluate_every, evaluation_plan(plan).moving);
+                     record.stop, record.pheromone_every, plan.evaluate_every);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     // a fresh env of the walks' own streams, as run_on_grid's final evaluation has
     GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(runs[r]), GridEnv::Streams::evaluation);
@@ -301,13 +302,13 @@ bool ExperimentPlan::walks_move() const {
 }
 
 // the yardstick of attempts_to_converge (docs/semantics.md §7): the optimum of a policy that
-// knows the goal (BFS; over a band, its mean; with obstacles moving, their cells free) where the
-// goal is fixed or observed, the search optimum where a band moving per attempt is not; none
-// for a goal that moves every step
+// knows the goal (BFS; over a band, its mean; moving obstacles at their start cells, as the
+// curve's walks have them) where the goal is fixed or observed, the search optimum where a band
+// moving per attempt is not; none for a goal that moves every step
 std::optional<double> ExperimentPlan::reference_length(const ResultsDoc& doc) const {
   if (model_.goal_motion == GoalMotion::per_step) return std::nullopt;
   if (model_.goal_motion == GoalMotion::fixed || model_.own_goals() || params_.learn.observation == Observation::cell_goal)
-    return mean_length(walks_move() ? doc.free_optima : doc.optima);
+    return mean_length(doc.optima);  // the curve's walks are frozen
   return doc.search ? std::optional<double>(doc.search->expected) : std::nullopt;
 }
 

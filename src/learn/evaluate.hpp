@@ -91,6 +91,15 @@ int greedy_horizon(const Env& env, int max_steps, bool independent_tables, int s
   return walks_on_own_states(env, independent_tables) && states < max_steps ? states : max_steps;
 }
 
+// how long a greedy walk among moving obstacles may run (docs/semantics.md §4): where each
+// agent's walk would be on its own states with the obstacles frozen, twice that many steps (the
+// obstacles only refuse moves, so a walk past it has been round its states twice); otherwise
+// up to the cap
+template <class Env>
+int moving_horizon(const Env& env, int max_steps, bool independent_tables, int states) {
+  return walks_on_own_states(env, independent_tables) && 2 * states < max_steps ? 2 * states : max_steps;
+}
+
 // the states of a walk of `policy` (a static count of cells unless the policy says otherwise)
 template <class Policy, class Env>
 int walk_states(const Policy& policy, const Env& env) {
@@ -132,8 +141,8 @@ GreedyWalk greedy_walk(Env& env, const Policy& policy, int goal_cell, int max_st
   } else {
     env.reset_frozen(goal_cell);
   }
-  // obstacles that move make a walk's steps depend on more than its states: up to the cap
-  const int horizon = obstacles_move ? max_steps : greedy_horizon(env, max_steps, plays_own_tables<Policy>(), walk_states(policy, env));
+  const int horizon = obstacles_move ? moving_horizon(env, max_steps, plays_own_tables<Policy>(), walk_states(policy, env))
+                                     : greedy_horizon(env, max_steps, plays_own_tables<Policy>(), walk_states(policy, env));
   std::vector<Action> actions(n, Action::up);
   std::vector<AgentStep> out(n);
   // recording: each agent's cells, from its start; only the agents that moved get a cell
