@@ -92,9 +92,9 @@ int greedy_horizon(const Env& env, int max_steps, bool independent_tables, int s
 }
 
 // how long a greedy walk among moving obstacles may run (docs/semantics.md §4): where each
-// agent's walk would be on its own states with the obstacles frozen, twice that many steps (the
-// obstacles only refuse moves, so a walk past it has been round its states twice); otherwise
-// up to the cap
+// agent's walk would be on its own states with the obstacles frozen, twice that many steps (a
+// walk past it has read some state three times, the obstacles only refusing its moves now and
+// then); otherwise up to the cap
 template <class Env>
 int moving_horizon(const Env& env, int max_steps, bool independent_tables, int states) {
   return walks_on_own_states(env, independent_tables) && 2 * states < max_steps ? 2 * states : max_steps;

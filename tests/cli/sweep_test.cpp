@@ -166,13 +166,20 @@ TEST_F(Sweep, ReportWritesTheClaimsTablesAndPlots) {
   EXPECT_NE(md.find("| case I(a) four agents | base |  | case-1a 4a q missing | **not comparable** |"), std::string::npos) << md;
   // a plot per case and agent count (3 worlds x 2 counts), a snapshot per job (12), from the
   // worlds the sweep keeps beside its jobs
-  int plots = 0, snapshots = 0;
+  int plots = 0, evaluations = 0, snapshots = 0;
   for (const auto& e : fs::directory_iterator(out)) {
     plots += e.path().filename().string().starts_with("curves-");
+    evaluations += e.path().filename().string().starts_with("evaluation-");
     snapshots += e.path().filename().string().starts_with("snapshot-");
   }
   EXPECT_EQ(plots, 6);
+  EXPECT_EQ(evaluations, 6);  // and the evaluation curves beside them
   EXPECT_EQ(snapshots, 12);
+  // the report again on the same sweep: the same bytes
+  const std::string plot = read_file(out / "evaluation-case-1a-1a.png");
+  ASSERT_EQ(run("report " + quoted(out.string()) + " --claims " + quoted(claims.string())).status, 0);
+  EXPECT_EQ(read_file(out / "REPORT.md"), md);
+  EXPECT_EQ(read_file(out / "evaluation-case-1a-1a.png"), plot);
   EXPECT_TRUE(fs::is_regular_file(out / "worlds" / "case-3a.json"));
   EXPECT_NE(md.find("![q](snapshot-case-1a-1a-q.png)"), std::string::npos);
   EXPECT_NE(md.find("## Cohesion (multi-agent jobs)"), std::string::npos);
