@@ -92,10 +92,9 @@ namespace {
 class LaneDriver {
  public:
   LaneDriver(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
-             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every,
-             bool moving_walks)
+             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every)
       : grid_(model), algo_(algo), params_(params), seed_(seed), attempts_(attempts), stop_(stop), field_every_(field_every),
-        evaluate_every_(evaluate_every), curve_walks_{moving_walks, 1}, score_walks_(score_walks(model, agents, max_steps)),
+        evaluate_every_(evaluate_every), score_walks_(score_walks(model, agents, max_steps)),
         starts_(model.start_cells(agents)), data_(std::make_unique<LaneData>()) {
     LaneModel& m = model_;
     m.agents = agents;
@@ -242,7 +241,6 @@ class LaneDriver {
     goal_rng_[l] = stream_rng(seed_, run, stream::goal);
     if (model_.pheromone) new_field(l);
     if (algo_.swarm) swarms_[l].emplace(model_.agents, model_.cells, params_.swarm);
-    if (evaluate_every_ > 0) probes_[l].emplace(grid_, model_.agents, seed_, run, GridEnv::Streams::evaluation);
     d.agent_steps[l] = d.cohesion_steps[l] = d.arrivals[l] = 0;
     d.cohesion_sum[l] = 0.0;
     RunLog& log = out_[slot_[l]].log;
@@ -330,17 +328,17 @@ class LaneDriver {
     return tables;
   }
 
-  // an env of the lanes' world for the swarm's greedy scores (they reset it and freeze its obstacles)
+  // an env of the lanes' world for greedy walks (they reset it and freeze its obstacles)
   GridEnv& scratch() {
     if (!scratch_) scratch_.emplace(grid_, model_.agents, seed_, 0);
     return *scratch_;
   }
 
   // a point of lane l's evaluation curve: Trainer's greedy evaluation of its tables as they
-  // are, on its run's own probe env (whose obstacles may move under the walks' streams)
+  // are, the obstacles frozen (so any env of the lanes' world walks them alike)
   double evaluate(int l) {
     RunLog walked;
-    greedy_evaluation(*probes_[l], lane_tables(l), model_.max_steps, walked, Observer{}, curve_walks_);
+    greedy_evaluation(scratch(), lane_tables(l), model_.max_steps, walked);
     return evaluation_point(walked);
   }
 
@@ -376,7 +374,6 @@ class LaneDriver {
   const StopFlag* stop_;
   int field_every_;
   int evaluate_every_;
-  EvaluationPlan curve_walks_;
   ScoreWalks score_walks_;  // SwarmScore::greedy
   std::vector<int> starts_;
   LaneModel model_;
@@ -391,8 +388,7 @@ class LaneDriver {
   std::optional<PheromoneField> fields_[kLanes];         // Phe-*: each lane's run's field
   std::vector<std::int64_t> path_exit_;  // Phe-*: LoopFreePath's exits, per lane and agent
   std::optional<Swarm> swarms_[kLanes];                   // *-Swarm: each lane's run's swarm
-  std::optional<GridEnv> scratch_;                        // *-Swarm: the greedy scores' env
-  std::optional<GridEnv> probes_[kLanes];                 // each lane's run's evaluation-curve env
+  std::optional<GridEnv> scratch_;                        // the greedy walks' env (swarm scores, evaluations)
   std::vector<LaneRun> out_;
 };
 
@@ -401,10 +397,8 @@ class LaneDriver {
 
 std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
                                     int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
-                                    int max_steps, const StopFlag* stop, int field_every, int evaluate_every,
-                                    bool moving_walks) {
-  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every, evaluate_every,
-                           moving_walks);
+                                    int max_steps, const StopFlag* stop, int field_every, int evaluate_every) {
+  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every, evaluate_every);
   return driver.train(runs);
 }
 

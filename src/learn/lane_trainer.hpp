@@ -39,12 +39,11 @@ bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, con
 // with more agents, which it implements but leaves to Trainer as slower); the result is in the order of `runs`;
 // with `field_every` > 0, run 0's pheromone field is recorded as Trainer::train records it; with
 // `evaluate_every` > 0, each run's evaluation curve: the evaluation_point of greedy_evaluation
-// after every evaluate_every-th attempt, one walk per goal cell (with `moving_walks`, the
-// obstacles moving under the run's evaluation streams, GridEnv::Streams::evaluation).
+// after every evaluate_every-th attempt (one walk per goal cell, the obstacles frozen).
 // Throws NumericalError as Trainer does, and Interrupted between attempts once `stop` is set.
 std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
                                     int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
                                     int max_steps, const StopFlag* stop = nullptr, int field_every = 0,
-                                    int evaluate_every = 0, bool moving_walks = false);
+                                    int evaluate_every = 0);
 
 }  // namespace swarmnav

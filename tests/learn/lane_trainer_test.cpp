@@ -18,14 +18,13 @@ constexpr int kEvaluateEvery = 10;  // every run's evaluation curve, a point eve
 // Trainer<GridEnv>'s log and tables of one run: what a lane must reproduce byte for byte
 LaneRun scalar_run(const GridModel& m, const AlgorithmDef& algo, const LearnParams& p, int agents, int run,
                    int attempts, int max_steps) {
-  GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run));
-  GridEnv probe(m, agents, 7, static_cast<std::uint64_t>(run), GridEnv::Streams::evaluation);
+  GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run)), probe = env;
   Trainer<GridEnv> t(algo, p, agents, m, 7, static_cast<std::uint64_t>(run));
   LaneRun out;
   RunLog walked;
   t.train(env, attempts, max_steps, out.log, run == 0 ? kFieldEvery : 0, nullptr, [&](int k) {
     if (!evaluates_after(k, kEvaluateEvery)) return;
-    greedy_evaluation(probe, t.tables(), max_steps, walked, {}, EvaluationPlan{true, 1});  // obstacles moving
+    greedy_evaluation(probe, t.tables(), max_steps, walked);
     out.log.evaluation.push_back(evaluation_point(walked));
   });
   out.tables.assign(t.tables().begin(), t.tables().end());
@@ -60,7 +59,7 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
 void expect_lanes_match(const GridModel& m, const char* algo, const LearnParams& p, int agents,
                         const std::vector<int>& runs, int attempts, int max_steps, const std::string& what) {
   const AlgorithmDef& def = *find_algorithm(algo);
-  const std::vector<LaneRun> lanes = train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery, true);
+  const std::vector<LaneRun> lanes = train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery);
   ASSERT_EQ(lanes.size(), runs.size()) << what;
   for (std::size_t r = 0; r < runs.size(); ++r)
     expect_same(lanes[r], scalar_run(m, def, p, agents, runs[r], attempts, max_steps),
