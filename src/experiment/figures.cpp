@@ -64,8 +64,12 @@ std::vector<Figure> draw_snapshots(const WorldDef& world, const std::vector<Path
 
 render::PlotSeries curve_series(const CurveData& c) {
   render::PlotSeries s{c.algorithm, {}, c.mean, {}, {}, render::algorithm_colour(c.algorithm)};
+  // an evaluation curve (no min or max) has no band: a walk that fails counts as the cap, so
+  // its points are heavy-tailed and mean ± 1.96 se would reach below zero
+  const bool band = !c.min.empty();
   for (std::size_t k = 0; k < c.attempt.size(); ++k) {
     s.x.push_back(c.attempt[k]);
+    if (!band) continue;
     // the 95 % interval of the mean, or (a file from before the se column) the spread
     const double half = c.se.empty() ? c.std[k] : 1.96 * c.se[k];
     double low = c.mean[k] - half, high = c.mean[k] + half;
@@ -119,7 +123,7 @@ std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, c
   out.push_back({"curves.png", render::encode_png(render::plot_curves(curves_plot(world, curves, options.size)))});
   if (!evaluation.empty()) {
     render::PlotDef plot = curves_plot(world, evaluation, options.size);
-    plot.title = world.name + ": greedy makespan every few attempts (mean over runs, 95 % interval)";
+    plot.title = world.name + ": greedy makespan every few attempts (mean over runs)";
     plot.y_label = "greedy makespan (steps)";
     out.push_back({"evaluation.png", render::encode_png(render::plot_curves(plot))});
   }

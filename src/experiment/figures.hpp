@@ -26,8 +26,8 @@ struct FigureOptions {
   int size = 1024;  // pixels: square snapshots and 3-D views; plots are size x 3/4 size
 };
 
-// one curve as a plot line, its band the 95 % interval of the mean (mean ± 1.96 se, inside
-// [min, max] where the curve has them)
+// one curve as a plot line, its band the 95 % interval of the mean (mean ± 1.96 se inside
+// [min, max]; an evaluation curve, without min and max, has none)
 render::PlotSeries curve_series(const CurveData& curve);
 // the learning curves of a run (curves.csv read back), `width` pixels wide; for a goal band
 // moving per attempt, the search optimum beside them as a flat line

@@ -216,7 +216,8 @@ std::set<std::string> curve_plots(const std::string& dir, const std::vector<JobS
                                 (variant.empty() ? "" : " · " + variant);
       for (bool evaluation : {false, true}) {
         render::PlotDef plot;
-        plot.title = title + (evaluation ? ": greedy makespan every few attempts (mean, 95 % interval)"
+        if (evaluation) plot.y_label = "greedy makespan (steps)";
+        plot.title = title + (evaluation ? ": greedy makespan every few attempts (mean over runs)"
                                          : ": steps to reach the goal (mean, 95 % interval)");
         double low = 1e300, high = 0;
         std::optional<double> reference;
