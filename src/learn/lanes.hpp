@@ -37,10 +37,8 @@ SWARMNAV_LANES I64 select(I64 mask, I64 a, I64 b) { return mask ? a : b; }
 SWARMNAV_LANES F64 select(I64 mask, F64 a, F64 b) { return mask ? a : b; }
 SWARMNAV_LANES U64 select(I64 mask, U64 a, U64 b) { return mask ? a : b; }
 
-// gathers and scatters as eight scalar loads or stores: on the AMD EPYC this was measured on,
-// AVX-512's own gather instruction takes 4.5 ns for eight words and its scatter 7.0 ns, eight
-// scalar loads through the stack 2.4 ns and eight stores 3.0 ns (a microbenchmark of random
-// indices into a 100 KB table, 2026-12-15)
+// gathers and scatters as eight scalar loads or stores: faster than AVX-512's own gather and
+// scatter instructions on the CPU the lanes were tuned on (bench/RESULTS.md, "Lane gathers")
 template <class T, class V>
 SWARMNAV_LANES V load_lanes(const T* base, I64 index) {
   alignas(64) std::int64_t at[kLanes];

@@ -1,5 +1,5 @@
 // DiffDriveRobot: a chassis with a ball caster and two wheels on hinge joints driven by
-// velocity motors (DESIGN §4). What a controller sees is tiny: a pose and two wheel speeds.
+// velocity motors (README, "Physics"). What a controller sees is tiny: a pose and two wheel speeds.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // PhysicsEnv: the cell world executed by differential-drive robots, with GridEnv's step
-// contract (DESIGN §1). All robots run their primitives at once; the state each learner gets
+// contract (README, "Physics"). All robots run their primitives at once; the state each learner gets
 // is the discretizer's reading of its robot's real pose; a contact with a wall or an obstacle
 // during a primitive is the collision (-100) and the robot drives back to its slot in the cell
 // it left. Obstacles and a moving goal follow the cell model (a GridEnv kept in sync).
@@ -43,7 +43,7 @@ struct Slot {
   double dx, dy;  // offset from the cell centre, metres
 };
 Slot slot_of(int robot, int robots, double cell_size);
-// the side of a slot square, for the size check of DESIGN §4
+// the side of a slot square, for the size check of README's "Physics"
 double slot_side(int robots, double cell_size);
 
 class PhysicsEnv : public ShadowedEnv {
