@@ -10,6 +10,7 @@ function(swarmnav_test name)
 endfunction()
 
 swarmnav_test(core_tests
+  core/field_error_test.cpp
   core/grid_env_test.cpp
   core/q_iteration_test.cpp
   core/rng_test.cpp
@@ -53,6 +54,7 @@ swarmnav_test(io_tests
   io/transition_json_test.cpp
   io/curves_csv_test.cpp
   io/atomic_file_test.cpp
+  io/output_dir_test.cpp
   io/claims_json_test.cpp)
 swarmnav_test(experiment_tests
   experiment/calibration_test.cpp

@@ -11,6 +11,7 @@
 #include "experiment/calibration.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 #include "io/robot_json.hpp"
 #include "io/spec_json.hpp"
 #include "io/transition_json.hpp"
@@ -39,7 +40,7 @@ std::set<std::string, std::less<>> physics_keys() {
   return keys;
 }
 
-int calibrate_command(const CalibrateOptions& o) {
+int calibrate_command(const CalibrateOptions& o, const SignalStop& stop) {
   // every input read and checked before anything is written
   const WorldDef world = load_world(o.world);
   ParamSet set;
@@ -62,28 +63,22 @@ int calibrate_command(const CalibrateOptions& o) {
   if (robot.footprint_radius() > half)
     throw InputError(robot_source, "chassis", "the robot does not fit a " + std::to_string(world.cell_size) + " m cell");
   const std::string out = o.out.empty() ? "results/" + world.name + "-model.json" : o.out;
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_regular_file(out, ec))
-    throw InputError("--out", "", "'" + out + "' exists and is not a regular file");
   // a model may replace a model, never a file of another kind
-  if (fs::exists(out, ec)) {
+  const OutputFile file_out(out, "--out", "swarmnav transition model", [](const std::string& path) {
     try {
-      load_transition_model(out);
+      load_transition_model(path);
+      return true;
     } catch (const InputError&) {
-      throw InputError("--out", "", "'" + out + "' is not a swarmnav transition model; remove it or choose another --out");
+      return false;
     }
-  }
-  const fs::path parent = fs::path(out).parent_path();
-  if (!parent.empty() && fs::exists(parent, ec) && !fs::is_directory(parent, ec))
-    throw InputError("--out", "", "'" + parent.string() + "' is not a directory");
+  });
 
   const auto t0 = std::chrono::steady_clock::now();
   TransitionFile file{world.name, robot.name, plan.seed, plan.noise,
-                      calibrate(world, o.world, robot, plan.noise, o.samples, plan.seed, o.threads)};
+                      calibrate(world, o.world, robot, plan.noise, o.samples, plan.seed, o.threads, stop.flag())};
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!parent.empty()) fs::create_directories(parent);
-  write_transition_model(out, file);
+  stop.check();
+  file_out.write(transition_json(file));
   if (o.quiet) return kOk;
 
   const Agreement a = agreement(file.model, GridModel::build(world));
@@ -99,7 +94,7 @@ int calibrate_command(const CalibrateOptions& o) {
 }
 }  // namespace
 
-void add_calibrate(CLI::App& app, Action& action) {
+void add_calibrate(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("calibrate", "execute every (cell, action) M times with the robot; write P(s'|s,a) as JSON");
   auto o = std::make_shared<CalibrateOptions>();
   cmd->add_option("--world", o->world, "world file (static: no moving obstacles or goal)")->required();
@@ -112,7 +107,7 @@ void add_calibrate(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "model file (default results/<world name>-model.json)");
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  cmd->callback([&action, o] { action = [o] { return calibrate_command(*o); }; });
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return calibrate_command(*o, stop); }; });
 }
 
 }  // namespace swarmnav::cli

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/interrupt.hpp"
+
 namespace swarmnav::cli {
 
 inline constexpr int kOk = 0;
@@ -12,16 +14,18 @@ inline constexpr int kInternalError = 1;
 inline constexpr int kBadInput = 2;
 inline constexpr int kNumericalFailure = 3;  // a guard caught a NaN or an infinity
 
-// registers the subcommand on `app`; `action` is set to the code to run when it is chosen
-using Action = std::function<int()>;
-void add_run(CLI::App& app, Action& action);
-void add_solve(CLI::App& app, Action& action);
-void add_check_world(CLI::App& app, Action& action);
-void add_validate(CLI::App& app, Action& action);
-void add_calibrate(CLI::App& app, Action& action);
-void add_export(CLI::App& app, Action& action);
-void add_render(CLI::App& app, Action& action);
-void add_sweep(CLI::App& app, Action& action);
-void add_report(CLI::App& app, Action& action);
+// a chosen subcommand: its code, given the process's one signal stop (installed before the
+// command line is read) to poll; returns the exit status
+using Command = std::function<int(const SignalStop&)>;
+// registers the subcommand on `app`; `command` is set to its code when it is chosen
+void add_run(CLI::App& app, Command& command);
+void add_solve(CLI::App& app, Command& command);
+void add_check_world(CLI::App& app, Command& command);
+void add_validate(CLI::App& app, Command& command);
+void add_calibrate(CLI::App& app, Command& command);
+void add_export(CLI::App& app, Command& command);
+void add_render(CLI::App& app, Command& command);
+void add_sweep(CLI::App& app, Command& command);
+void add_report(CLI::App& app, Command& command);
 
 }  // namespace swarmnav::cli

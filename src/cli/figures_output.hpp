@@ -6,11 +6,16 @@
 #include <vector>
 
 #include "experiment/figures.hpp"
+#include "io/output_dir.hpp"
 
 namespace swarmnav::cli {
 
-// refuses a `dir` that is a file or unwritable (InputError naming `flag`); then writes all
-void write_figures(const std::string& dir, const std::string& flag, const std::vector<Figure>& figures);
+// writes every figure into the claimed folder at once, then keeps it
+void write_figures(OutputDir& dir, const std::vector<Figure>& figures);
+// a pose trace drawn on a world: its validation.json beside it (when there is one) names the
+// world, and its poses lie in the world's arena (InputError naming the trace)
+void refuse_trace_of_another_world(const WorldDef& world, const PoseTrace& trace, const std::string& file);
+
 void print_figures(const std::string& dir, const std::vector<Figure>& figures);
 
 }  // namespace swarmnav::cli

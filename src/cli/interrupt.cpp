@@ -3,6 +3,8 @@
 #include <csignal>
 #include <cstdio>
 
+#include "core/field_error.hpp"
+
 namespace swarmnav::cli {
 
 namespace {
@@ -35,7 +37,7 @@ const StopFlag* SignalStop::flag() const { return &stop_requested; }
 
 int SignalStop::report(const std::string& what) const {
   const int signo = arrived != 0 ? static_cast<int>(arrived) : SIGINT;
-  std::fprintf(stderr, "\ninterrupted by %s: %s\n", signo == SIGTERM ? "SIGTERM" : "SIGINT", what.c_str());
+  std::fprintf(stderr, "\ninterrupted by %s: %s\n", signo == SIGTERM ? "SIGTERM" : "SIGINT", printable(what).c_str());
   return 128 + signo;
 }
 

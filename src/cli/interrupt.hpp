@@ -8,8 +8,8 @@
 
 namespace swarmnav::cli {
 
-// installs the handlers for its lifetime (one at a time: a signal handler can reach only
-// static storage, so the flag behind it is the process's one)
+// installs the handlers for its lifetime; main() makes the one of the process, first (a signal
+// handler can reach only static storage, so the flag behind it is the process's one)
 class SignalStop {
  public:
   SignalStop();
@@ -18,6 +18,8 @@ class SignalStop {
   SignalStop& operator=(const SignalStop&) = delete;
 
   const StopFlag* flag() const;
+  // throws Interrupted once a signal has arrived (between the phases of a short command)
+  void check() const { throw_if_stopped(flag()); }
   // prints "interrupted by SIG...: <what>" on stderr; returns 128 + the signal number
   int report(const std::string& what) const;
 };

@@ -5,24 +5,28 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "core/field_error.hpp"
 #include "core/numerical_error.hpp"
+#include "core/stop.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace swarmnav;
+  // first, so that a signal at any moment, even while the command line is read, is a clean stop
+  const cli::SignalStop stop;
   CLI::App app{"swarmnav: swarm and pheromone reinforcement learning for robot path search"};
   app.set_version_flag("--version", std::string("swarmnav ") + SWARMNAV_VERSION);
   app.require_subcommand(1);
-  cli::Action action;
-  cli::add_run(app, action);
-  cli::add_solve(app, action);
-  cli::add_check_world(app, action);
-  cli::add_validate(app, action);
-  cli::add_calibrate(app, action);
-  cli::add_export(app, action);
-  cli::add_render(app, action);
-  cli::add_sweep(app, action);
-  cli::add_report(app, action);
+  cli::Command command;
+  cli::add_run(app, command);
+  cli::add_solve(app, command);
+  cli::add_check_world(app, command);
+  cli::add_validate(app, command);
+  cli::add_calibrate(app, command);
+  cli::add_export(app, command);
+  cli::add_render(app, command);
+  cli::add_sweep(app, command);
+  cli::add_report(app, command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,19 +36,22 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << " (see swarmnav --help)\n";
+    std::cerr << "error: " << printable(e.what()) << " (see swarmnav --help)\n";
     return cli::kBadInput;
   }
+  // every message may quote user text (paths, names, values): printable() keeps it one line
   try {
-    return action ? action() : cli::kOk;
+    return command ? command(stop) : cli::kOk;
+  } catch (const Interrupted&) {
+    return stop.report("nothing was written");
   } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << printable(e.what()) << '\n';
     return cli::kBadInput;
   } catch (const NumericalError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << printable(e.what()) << '\n';
     return cli::kNumericalFailure;
   } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << '\n';
+    std::cerr << "internal error: " << printable(e.what()) << '\n';
     return cli::kInternalError;
   }
 }

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/figures_output.hpp"
 #include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 #include "io/pose_trace_csv.hpp"
 #include "io/robot_json.hpp"
 #include "io/world_json.hpp"
@@ -19,8 +20,8 @@ struct RenderOptions {
   bool quiet = false;
 };
 
-int render(const RenderOptions& o) {
-  // every input read and checked before anything is drawn or written
+int render(const RenderOptions& o, const SignalStop& stop) {
+  // every input read and checked against the world before anything is drawn or written
   const WorldDef world = load_world(o.world);
   const std::string dir = o.out.empty() ? "renders/" + world.name : o.out;
   if (o.results.empty() && o.trace.empty())
@@ -28,20 +29,24 @@ int render(const RenderOptions& o) {
   std::vector<Figure> figures;
   const FigureOptions options{o.size};
   if (!o.results.empty()) figures = run_figures(world, o.results, options);
+  stop.check();
   if (!o.trace.empty()) {
     const PoseTrace trace = read_pose_trace(o.trace);
     if (trace.empty()) throw InputError(o.trace, "", "the trace has no poses");
+    refuse_trace_of_another_world(world, trace, o.trace);
     const RobotDrawing robot = robot_drawing(o.robot);
     for (Figure& f : validation_figures(world, trace, robot, world.name + " · robots' trajectories, rollout 0", options))
       figures.push_back(std::move(f));
   }
-  write_figures(dir, "--out", figures);
+  stop.check();
+  OutputDir out(dir, "--out", OutputKind::renders);
+  write_figures(out, figures);
   if (!o.quiet) print_figures(dir, figures);
   return kOk;
 }
 }  // namespace
 
-void add_render(CLI::App& app, Action& action) {
+void add_render(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("render", "draw a run's path snapshots, learning curves, pheromone maps and 3-D view as PNG");
   auto o = std::make_shared<RenderOptions>();
   cmd->add_option("--world", o->world, "the world the run was made on")->required();
@@ -49,9 +54,9 @@ void add_render(CLI::App& app, Action& action) {
   cmd->add_option("--trace", o->trace, "a validation's poses.csv: trajectories.png and view3d.png");
   cmd->add_option("--robot", o->robot, "robot model file for the 3-D view (default: the built-in TurtleBot3 Burger)");
   cmd->add_option("--out", o->out, "output directory (default renders/<world name>)");
-  cmd->add_option("--size", o->size, "image side in pixels (default 1024)")->check(CLI::Range(64, 4096));
+  cmd->add_option("--size", o->size, "image side in pixels (default 1024)")->check(CLI::Range(kMinFigureSize, 4096));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  cmd->callback([&action, o] { action = [o] { return render(*o); }; });
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return render(*o, stop); }; });
 }
 
 }  // namespace swarmnav::cli

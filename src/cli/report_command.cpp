@@ -14,20 +14,20 @@ struct ReportOptions {
   bool quiet = false;
 };
 
-int report(const ReportOptions& o) {
-  const std::vector<std::string> files = write_report(o.dir, o.claims);
+int report(const ReportOptions& o, const SignalStop& stop) {
+  const std::vector<std::string> files = write_report(o.dir, o.claims, stop.flag());
   if (!o.quiet) std::printf("report: %s/REPORT.md (%zu files)\n", o.dir.c_str(), files.size());
   return kOk;
 }
 }  // namespace
 
-void add_report(CLI::App& app, Action& action) {
+void add_report(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("report", "write DIR/REPORT.md for a sweep: tables, curves, the thesis's claims");
   auto o = std::make_shared<ReportOptions>();
   cmd->add_option("dir", o->dir, "a sweep's output directory")->required();
   cmd->add_option("--claims", o->claims, "the claims to evaluate (default: the thesis's, experiments/claims.json as built)");
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  cmd->callback([&action, o] { action = [o] { return report(*o); }; });
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return report(*o, stop); }; });
 }
 
 }  // namespace swarmnav::cli

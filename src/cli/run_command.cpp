@@ -11,7 +11,7 @@
 #include "cli/inputs.hpp"
 #include "cli/interrupt.hpp"
 #include "experiment/experiment.hpp"
-#include "io/atomic_file.hpp"
+#include "io/output_dir.hpp"
 #include "io/input_error.hpp"
 #include "io/spec_json.hpp"
 #include "io/world_json.hpp"
@@ -53,7 +53,7 @@ void print_table(const ResultsDoc& doc, const std::string& dir) {
   std::printf("results: %s, %s/summary.json, %s/timing.json\n", files.c_str(), dir.c_str(), dir.c_str());
 }
 
-int run(const RunOptions& o) {
+int run(const RunOptions& o, const SignalStop& stop) {
   if (o.help_params) {
     std::cout << "parameters (--set name=value, or keys of a --spec JSON object):\n" << params_help();
     return kOk;
@@ -65,32 +65,35 @@ int run(const RunOptions& o) {
   const ParamSet& set = in.set;
   check_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
   const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
-  prepare_output_dir(dir, "--out", kResultFiles);
+  OutputDir out(dir, "--out", OutputKind::run, kResultFiles, "summary.json");
   refuse_another_run(dir, "--out", world, source, set.params);
-  if (o.render) prepare_output_dir(dir + "/renders", "--out");
+  std::optional<OutputDir> renders;
+  if (o.render) renders.emplace(dir + "/renders", "--out", OutputKind::renders);
 
-  // SIGINT or SIGTERM: the runs unwind between attempts and nothing is written
-  const SignalStop stop;
+  // SIGINT or SIGTERM: the runs unwind between attempts (and between the statistics' stages),
+  // nothing is written and the folders the claims made go again
   ResultsDoc doc;
   try {
     doc = run_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every, stop.flag()});
+    stop.check();
   } catch (const Interrupted&) {
     return stop.report("nothing was written to " + dir + "; run the same command again to start over");
   }
   write_results(dir, doc);
+  out.keep();
   if (!o.quiet) print_table(doc, dir);
-  if (o.render) {
+  if (renders) {
     // the figures from the files just written, so that `swarmnav render` makes the same ones
     const std::vector<Figure> figures = run_figures(world, dir);
-    write_figures(dir + "/renders", "--out", figures);
-    if (!o.quiet) print_figures(dir + "/renders", figures);
+    write_figures(*renders, figures);
+    if (!o.quiet) print_figures(renders->path(), figures);
   }
   return kOk;
 }
 
 }  // namespace
 
-void add_run(CLI::App& app, Action& action) {
+void add_run(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("run", "train learners on a world; write curves.csv, summary.json, timing.json");
   auto o = std::make_shared<RunOptions>();
   add_input_options(cmd, o->inputs);
@@ -101,7 +104,7 @@ void add_run(CLI::App& app, Action& action) {
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->add_flag("--render", o->render, "also draw the path snapshots, curves and pheromone maps into <out>/renders");
   cmd->add_flag("--help-params", o->help_params, "list every parameter with its default and exit");
-  cmd->callback([&action, o] { action = [o] { return run(*o); }; });
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return run(*o, stop); }; });
 }
 
 }  // namespace swarmnav::cli

@@ -16,13 +16,11 @@
 namespace swarmnav::cli {
 
 namespace {
-int sweep(const SweepCliOptions& o) {
+int sweep(const SweepCliOptions& o, const SignalStop& stop) {
 #ifdef SWARMNAV_WITH_MPI
-  if (mpi::launched_by_mpi()) return sweep_over_ranks(o);
+  if (mpi::launched_by_mpi()) return sweep_over_ranks(o, stop);
 #endif
-  // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay (set
-  // first, so that a signal while the spec and its worlds load is a clean stop too)
-  const SignalStop stop;
+  // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay
   const SweepSpec spec = load_sweep(o.spec);
   const std::string dir = o.out.empty() ? "results/" + spec.name : o.out;
   auto bar = std::make_shared<ProgressBar>();
@@ -41,14 +39,14 @@ int sweep(const SweepCliOptions& o) {
 }
 }  // namespace
 
-void add_sweep(CLI::App& app, Action& action) {
+void add_sweep(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("sweep", "run every job of a sweep spec (worlds x agents x algorithms), resumable");
   auto o = std::make_shared<SweepCliOptions>();
   cmd->add_option("spec", o->spec, "sweep spec (JSON), e.g. experiments/thesis.json")->required();
   cmd->add_option("--out", o->out, "output directory (default results/<sweep name>)");
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success (no progress either)");
-  cmd->callback([&action, o] { action = [o] { return sweep(*o); }; });
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return sweep(*o, stop); }; });
 }
 
 }  // namespace swarmnav::cli

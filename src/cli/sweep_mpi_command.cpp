@@ -24,10 +24,9 @@ std::string per_rank_text(const std::vector<int>& jobs) {
 }
 }  // namespace
 
-int sweep_over_ranks(const SweepCliOptions& o) {
+int sweep_over_ranks(const SweepCliOptions& o, const SignalStop& stop) {
   const mpi::Session session;
   const bool lead = session.rank() == 0;
-  const SignalStop stop;
   try {
     const SweepSpec spec = load_sweep(o.spec);
     const std::string dir = o.out.empty() ? "results/" + spec.name : o.out;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <string>
 
+#include "cli/interrupt.hpp"
 #include "experiment/sweep.hpp"
 
 namespace swarmnav::cli {
@@ -31,6 +32,6 @@ class ProgressBar {
 
 // the MPI build's sweep (cli/sweep_mpi_command.cpp): under mpirun or srun it replaces the
 // thread pool's
-int sweep_over_ranks(const SweepCliOptions& o);
+int sweep_over_ranks(const SweepCliOptions& o, const SignalStop& stop);
 
 }  // namespace swarmnav::cli

@@ -1,6 +1,7 @@
 // swarmnav validate: train on the cell model, drive the greedy policy with the robots
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/figures_output.hpp"
@@ -8,7 +9,7 @@
 #include "cli/interrupt.hpp"
 #include "io/robot_json.hpp"
 #include "experiment/validation.hpp"
-#include "io/atomic_file.hpp"
+#include "io/output_dir.hpp"
 #include "io/results.hpp"
 
 namespace swarmnav::cli {
@@ -22,27 +23,29 @@ struct ValidateOptions {
   bool render = false;
 };
 
-int validate(const ValidateOptions& o) {
+int validate(const ValidateOptions& o, const SignalStop& stop) {
   const Inputs in = read_inputs(o.inputs);
   const std::string dir = o.out.empty() ? "results/" + in.world.name + "-validation" : o.out;
   const ExperimentParams& params = in.set.params;
   check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
-  prepare_output_dir(dir, "--out", kValidationFiles);
+  OutputDir out(dir, "--out", OutputKind::run, kValidationFiles, "validation.json");
   refuse_another_run(dir, "--out", in.world, in.source, params);
-  if (o.render) prepare_output_dir(dir + "/renders", "--out");
-  const SignalStop stop;
+  std::optional<OutputDir> renders;
+  if (o.render) renders.emplace(dir + "/renders", "--out", OutputKind::renders);
   ValidationReport r;
   try {
     r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads, stop.flag());
+    stop.check();
   } catch (const Interrupted&) {
     return stop.report("nothing was written to " + dir + "; run the same command again to start over");
   }
   write_validation(dir, in.world, params, r);
+  out.keep();
   std::vector<Figure> figures;
-  if (o.render) {
+  if (renders) {
     const std::string title = in.world.name + " · " + r.algorithm + " driven by the robots (rollout 0)";
     figures = validation_figures(in.world, r.poses, robot_drawing(params.plan.robot), title);
-    write_figures(dir + "/renders", "--out", figures);
+    write_figures(*renders, figures);
   }
   if (o.quiet) return kOk;
   std::printf("%s: %s trained on the cell model, driven by %d robot%s, %d rollouts\n", in.world.name.c_str(),
@@ -59,7 +62,7 @@ int validate(const ValidateOptions& o) {
 }
 }  // namespace
 
-void add_validate(CLI::App& app, Action& action) {
+void add_validate(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("validate", "train on the cell model, then drive the greedy policy with the robots");
   auto o = std::make_shared<ValidateOptions>();
   add_input_options(cmd, o->inputs);
@@ -68,7 +71,7 @@ void add_validate(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "output directory (default results/<world name>-validation)");
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->add_flag("--render", o->render, "also draw the trajectories and the 3-D view into <out>/renders");
-  cmd->callback([&action, o] { action = [o] { return validate(*o); }; });
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return validate(*o, stop); }; });
 }
 
 }  // namespace swarmnav::cli

@@ -1,5 +1,7 @@
 # core: cells, worlds, the exact cell model, BFS and Q-iteration; the standard library only
 add_library(swarmnav_core
+  field_error.cpp
+  file_name.cpp
   grid_env.cpp
   grid_model.cpp
   model_env.cpp

@@ -11,20 +11,12 @@ struct FieldError {
   std::string message;  // what is wrong, for a human
 };
 
-// text from an input, made safe for a one-line message: control characters become \xNN
-inline std::string printable(std::string_view text) {
-  static constexpr char hex[] = "0123456789abcdef";
-  std::string out;
-  for (unsigned char ch : text) {
-    if (ch >= 0x20 && ch != 0x7f) {
-      out += static_cast<char>(ch);
-    } else {
-      out += "\\x";
-      out += hex[ch >> 4];
-      out += hex[ch & 15];
-    }
-  }
-  return out;
-}
+// text from an input, made safe for a one-line message (docs/reliability.md "One line"): valid
+// UTF-8 stays as it is, except the code points that break or reorder a line, which become
+// \u{XXXX} (C1 controls such as U+0085 NEXT LINE, U+2028/U+2029, the bidirectional controls
+// such as U+202E, zero-width characters); control bytes and bytes that are not UTF-8 become \xNN
+std::string printable(std::string_view text);
+// whether printable(text) == text: nothing in it would be escaped
+bool is_printable(std::string_view text);
 
 }  // namespace swarmnav

@@ -46,7 +46,8 @@ void check_calibration(const WorldDef& world, const std::string& world_source, i
 }
 
 TransitionModel calibrate(const WorldDef& world, const std::string& world_source, const RobotDef& robot,
-                          const RobotNoise& noise, int samples, std::uint64_t seed, int threads) {
+                          const RobotNoise& noise, int samples, std::uint64_t seed, int threads,
+                          const StopFlag* stop) {
   check_calibration(world, world_source, samples);
   const GridModel model = GridModel::build(world);
   const int goal = model.goal_cells.front();
@@ -60,6 +61,7 @@ TransitionModel calibrate(const WorldDef& world, const std::string& world_source
     const int c = cells[job];
     const auto run = static_cast<std::uint64_t>(c);
     physics::PhysicsEnv env(world, model, robot, 1, seed, run, {}, noise);
+    env.set_stop(stop);  // polled inside every primitive: a stop unwinds as Interrupted
     Rng headings = stream_rng(seed, run, stream::calibration);
     for (Action a : kActions) {
       Tally tally;

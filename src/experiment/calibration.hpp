@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/robot_def.hpp"
+#include "core/stop.hpp"
 #include "core/transition_model.hpp"
 #include "core/world_def.hpp"
 
@@ -18,8 +19,9 @@ void check_calibration(const WorldDef& world, const std::string& world_source, i
 // every free cell that is not the goal, each of the 4 actions, `samples` times: the robot at
 // rest on the cell's slot, facing one of the 4 cardinal headings (drawn from the seeded
 // stream of that cell), executes the action once. Each cell has its own PhysicsEnv (run =
-// cell index), so the model is the same whatever the thread count.
+// cell index), so the model is the same whatever the thread count. `stop` set: Interrupted.
 TransitionModel calibrate(const WorldDef& world, const std::string& world_source, const RobotDef& robot,
-                          const RobotNoise& noise, int samples, std::uint64_t seed, int threads = 0);
+                          const RobotNoise& noise, int samples, std::uint64_t seed, int threads = 0,
+                          const StopFlag* stop = nullptr);
 
 }  // namespace swarmnav

@@ -319,9 +319,12 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   doc.world = &world_;
   doc.world_source = world_source_;
   doc.params = &params_;
+  // a stop is polled between the stages (and algorithms): the statistics take seconds
+  throw_if_stopped(record_.stop);
   doc.optima = optimal_makespans(model_, plan.agents);
   if (model_.has_movers()) doc.free_optima = optimal_makespans(model_, plan.agents, true);
   doc.search = search_optimum_of(model_, plan.agents);
+  throw_if_stopped(record_.stop);
   // the optimum of the calibrated model itself: V*(start) by stochastic Q-iteration
   if (plan.env == EnvKind::model)
     doc.model_start_value = state_value(stochastic_q_iteration(transitions_, params_.learn.gamma), model_.start);
@@ -330,6 +333,7 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   for (const GoalOptimum& o : walks_move() ? doc.free_optima : doc.optima) optimal.push_back(o.length);
   const Yardstick yardstick{reference_length(doc), plan.evaluate_every, plan.attempts};
   for (std::size_t a = 0; a < algos_.size(); ++a) {
+    throw_if_stopped(record_.stop);
     const std::span<const RunLog> mine(&logs[a * runs], runs);
     AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal, plan.seed, yardstick),
                            makespan_curve(mine),

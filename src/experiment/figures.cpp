@@ -9,6 +9,7 @@
 #include "core/search_optimum.hpp"
 #include "io/curves_csv.hpp"
 #include "io/input_error.hpp"
+#include "io/results.hpp"
 #include "io/robot_json.hpp"
 #include "render/arena_scene.hpp"
 #include "render/gl_draw.hpp"
@@ -60,6 +61,23 @@ std::vector<Figure> draw_snapshots(const WorldDef& world, const std::vector<Path
   return out;
 }
 
+// every cell of the walks on the grid, every field the grid's size (refuse_foreign_results has
+// checked the name; these catch a file edited or copied from another grid)
+void refuse_off_grid(const WorldDef& world, const std::vector<PathData>& paths, const std::vector<FieldData>& fields,
+                     const std::string& dir) {
+  for (const PathData& p : paths)
+    for (const auto& [x, y] : p.cells)
+      if (!world.grid().contains({x, y}))
+        throw InputError(dir + "/paths.csv", p.algorithm + " agent " + std::to_string(p.agent),
+                         "cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is off the " + std::to_string(world.size) +
+                             "x" + std::to_string(world.size) + " grid of " + world.name);
+  for (const FieldData& f : fields)
+    if (f.n != world.size)
+      throw InputError(dir + "/pheromone.csv", f.algorithm + " attempt " + std::to_string(f.attempt),
+                       "a field of " + std::to_string(f.n) + "x" + std::to_string(f.n) + " cells on the " +
+                           std::to_string(world.size) + "x" + std::to_string(world.size) + " grid of " + world.name);
+}
+
 }  // namespace
 
 render::PlotSeries curve_series(const CurveData& c) {
@@ -108,17 +126,22 @@ render::PlotDef curves_plot(const WorldDef& world, const std::vector<CurveData>&
 }
 
 std::vector<Figure> path_snapshots(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
-  return draw_snapshots(world, read_paths_csv(dir + "/paths.csv"), options);
+  const std::vector<PathData> paths = read_paths_csv(dir + "/paths.csv");
+  refuse_foreign_results(dir + "/summary.json", world);
+  refuse_off_grid(world, paths, {}, dir);
+  return draw_snapshots(world, paths, options);
 }
 
 std::vector<Figure> run_figures(const WorldDef& world, const std::string& dir, const FigureOptions& options) {
-  // every input read before anything is drawn
+  // every input read and checked against the world before anything is drawn
   const std::vector<PathData> paths = read_paths_csv(dir + "/paths.csv");
+  refuse_foreign_results(dir + "/summary.json", world);
   const std::vector<CurveData> curves = read_curves_csv(dir + "/curves.csv");
   const bool fields = fs::exists(dir + "/pheromone.csv");
   const std::vector<FieldData> pheromone = fields ? read_pheromone_csv(dir + "/pheromone.csv") : std::vector<FieldData>{};
   const bool evaluated = fs::exists(dir + "/evaluation.csv");
   const std::vector<CurveData> evaluation = evaluated ? read_evaluation_csv(dir + "/evaluation.csv") : std::vector<CurveData>{};
+  refuse_off_grid(world, paths, pheromone, dir);
   std::vector<Figure> out = draw_snapshots(world, paths, options);
   out.push_back({"curves.png", render::encode_png(render::plot_curves(curves_plot(world, curves, options.size)))});
   if (!evaluation.empty()) {
@@ -192,6 +215,15 @@ std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& t
   out.push_back({"view3d.png", render::encode_png(render::draw_arena(gl, scene, robot.mesh ? &*robot.mesh : nullptr,
                                                                       render::default_camera(scene), half))});
   return out;
+}
+
+void refuse_off_arena(const WorldDef& world, const PoseTrace& trace, const std::string& source) {
+  const double side = world.size * world.cell_size, slack = world.cell_size / 2;
+  for (const PoseSample& s : trace)
+    if (!(s.x >= -slack && s.x <= side + slack && s.y >= -slack && s.y <= side + slack))
+      throw InputError(source, "rollout " + std::to_string(s.rollout) + " agent " + std::to_string(s.agent) + " step " + std::to_string(s.step),
+                       "pose (" + std::to_string(s.x) + ", " + std::to_string(s.y) + ") is outside the " + std::to_string(side) +
+                           " m arena of " + world.name);
 }
 
 bool is_figure_name(const std::string& name) {

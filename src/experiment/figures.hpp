@@ -56,6 +56,13 @@ RobotDrawing robot_drawing(const std::string& file);
 std::vector<Figure> validation_figures(const WorldDef& world, const PoseTrace& trace, const RobotDrawing& robot,
                                        const std::string& title, const FigureOptions& options = {});
 
+// InputError naming `source` (a pose trace) when a pose lies outside the world's arena by more
+// than half a cell (a robot's centre never does): a trace of another, larger world
+void refuse_off_arena(const WorldDef& world, const PoseTrace& trace, const std::string& source);
+
+// the smallest image side the figures take: a plot is side x 3/4 side, at least 100 x 100
+inline constexpr int kMinFigureSize = 134;
+
 // the names run_figures and validation_figures may write, for output-directory checks
 bool is_figure_name(const std::string& name);
 

@@ -12,6 +12,8 @@
 #include "experiment/figures.hpp"
 #include "experiment/report_tables.hpp"
 #include "io/curves_csv.hpp"
+#include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 #include "io/sweep_json.hpp"
 #include "io/world_json.hpp"
 #include "render/image.hpp"
@@ -250,9 +252,15 @@ std::set<std::string> curve_plots(const std::string& dir, const std::vector<JobS
 }
 }  // namespace
 
-std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path) {
-  // every input read first: the jobs, the claims
-  const std::vector<JobSummary> all_jobs = read_job_summaries(dir + "/jobs");
+std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path, const StopFlag* stop) {
+  // the folder first (a sweep's, not being written by another process), then every input
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::path(dir) / "sweep.json", ec))
+    throw InputError(dir, "", "not a sweep's folder (it holds no sweep.json): give the --out of a swarmnav sweep");
+  OutputDir out(dir, "DIR", OutputKind::sweep, {"REPORT.md"}, "sweep.json");
+  const std::optional<std::vector<std::string>> listed = recorded_jobs(dir);
+  std::vector<std::string> left_out;
+  const std::vector<JobSummary> all_jobs = read_job_summaries(dir + "/jobs", listed ? &*listed : nullptr, &left_out);
   const std::vector<Claim> claims = claims_path.empty() ? parse_claims(embedded_thesis_claims(), "experiments/claims.json (built in)")
                                                        : load_claims(claims_path);
   std::vector<FileContent> files;
@@ -298,8 +306,11 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
   std::set<std::string> snapshots;
   std::map<std::string, WorldDef> worlds;
   for (const JobSummary& j : all_jobs) {
+    throw_if_stopped(stop);
     const std::string world_file = dir + "/worlds/" + j.world + ".json";
-    if (!j.variant.empty() || !fs::exists(world_file)) continue;
+    if (!j.variant.empty()) continue;
+    if (!fs::exists(world_file))
+      throw InputError(world_file, "", "missing: the sweep's copy of world " + j.world + ", on which job " + j.id + "'s paths are drawn");
     if (!worlds.count(j.world)) worlds.emplace(j.world, load_world(world_file));
     for (Figure& f : path_snapshots(worlds.at(j.world), dir + "/jobs/" + j.id, FigureOptions{512})) {
       files.push_back({dir + "/snapshot-" + j.id + ".png", std::string(f.png.begin(), f.png.end())});
@@ -312,9 +323,17 @@ std::vector<std::string> write_report(const std::string& dir, const std::string&
     md += "\n## Parameter studies\n\nThe converged length against each varied parameter (the others at their base values).\n\n";
     for (const std::string& f : study_plots) md += "![" + f + "](" + f + ")\n";
   }
+  if (!left_out.empty()) {
+    md += "\n## Folders left out\n\n" + std::to_string(left_out.size()) +
+          " folders in jobs/ are not jobs of this sweep's spec (jobs.json) and are not reported:";
+    for (const std::string& folder : left_out) md += " `" + printable(folder) + "`";
+    md += "\n";
+  }
   files.push_back({dir + "/REPORT.md", md});
-  prepare_output_dir(dir, "DIR");  // a killed report's temporaries go
+  for (const FileContent& f : files) out.file(fs::path(f.path).filename().string());  // every name one plain entry
+  throw_if_stopped(stop);
   write_files_atomic(files);
+  out.keep();
   std::vector<std::string> written;
   for (const FileContent& f : files) written.push_back(f.path);
   return written;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stop.hpp"
 #include "io/claims_json.hpp"
 #include "io/job_summary.hpp"
 
@@ -35,9 +36,12 @@ std::string report_markdown(const std::string& name, const std::vector<JobSummar
                             const std::set<std::string>& snapshots = {}, const std::set<std::string>& evaluation_plots = {});
 
 // reads DIR/jobs/*, draws DIR/curves-<world>-<agents>a.png for every case and agent count
-// and DIR/snapshot-<job>.png for every job whose world is in DIR/worlds/, and writes
-// DIR/REPORT.md (all atomically), with the claims of `claims_path` (empty: the thesis's,
-// built in); returns the files written
-std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path = {});
+// and DIR/snapshot-<job>.png for every job at the base parameters (on its world's copy in
+// DIR/worlds/: InputError when it is missing), and writes DIR/REPORT.md (all atomically), with
+// the claims of `claims_path` (empty: the thesis's, built in); only the jobs DIR/jobs.json
+// lists, the report naming the other folders it left out. `stop` set: Interrupted, nothing
+// written. Returns the files written
+std::vector<std::string> write_report(const std::string& dir, const std::string& claims_path = {},
+                                      const StopFlag* stop = nullptr);
 
 }  // namespace swarmnav

@@ -7,14 +7,18 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <utility>
 
+#include "core/field_error.hpp"
+#include "core/file_name.hpp"
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "experiment/validation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "io/output_dir.hpp"
 
 namespace swarmnav {
 
@@ -54,23 +58,36 @@ ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
 }
 
 namespace {
-// DIR/sweep.json holds the spec of the sweep in DIR; another spec is refused
-void claim_dir(const SweepSpec& spec, const std::string& dir, const std::string& flag) {
-  prepare_output_dir(dir, flag, {"sweep.json"});
-  const std::string record = dir + "/sweep.json";
+// a half-written job: a hidden name no job id can have (ids pass the file-name rule); the
+// second prefix is what earlier versions staged under
+constexpr std::string_view kStagingPrefix = ".swarmnav-staging-", kOldStagingPrefix = ".staging-";
+
+// DIR/sweep.json holds the spec of the sweep in DIR; another spec is refused. DIR/jobs.json
+// lists the spec's job ids (the report leaves out folders that are not among them)
+std::unique_ptr<OutputDir> claim_dir(const SweepSpec& spec, const std::vector<SweepJob>& jobs, const std::string& dir,
+                                     const std::string& flag) {
+  auto out = std::make_unique<OutputDir>(dir, flag, OutputKind::sweep, std::vector<std::string>{"sweep.json", "jobs.json"},
+                                         "sweep.json");
+  const std::string record = out->file("sweep.json");
+  remove_temporaries(dir + "/worlds");
   if (fs::exists(record)) {
     if (json_read::read_text(record) != spec.canonical)
       throw InputError(flag, "", dir + " holds the results of a different sweep (its sweep.json differs from this spec): "
                                        "use another --out, or remove it to start over");
-    return;
+  } else {
+    // the worlds beside it, so that the directory is whole without the spec (the report draws them)
+    std::vector<FileContent> worlds;
+    for (std::size_t i = 0; i < spec.worlds.size(); ++i)
+      worlds.push_back({dir + "/worlds/" + spec.worlds[i].name + ".json", json_read::read_text(spec.world_paths[i])});
+    fs::create_directories(fs::path(dir) / "worlds");
+    write_files_atomic(worlds);
+    write_file_atomic(record, spec.canonical);
   }
-  // the worlds beside it, so that the directory is whole without the spec (the report draws them)
-  std::vector<FileContent> worlds;
-  for (std::size_t i = 0; i < spec.worlds.size(); ++i)
-    worlds.push_back({dir + "/worlds/" + spec.worlds[i].name + ".json", json_read::read_text(spec.world_paths[i])});
-  prepare_output_dir(dir + "/worlds", flag);
-  write_files_atomic(worlds);
-  write_file_atomic(record, spec.canonical);
+  std::vector<std::string> ids;
+  for (const SweepJob& job : jobs) ids.push_back(job.id);
+  write_file_atomic(out->file("jobs.json"), jobs_json(ids));
+  out->keep();  // what a sweep has written is its resume, whatever happens next
+  return out;
 }
 }  // namespace
 
@@ -113,7 +130,7 @@ bool run_unit(PendingJob& job, std::size_t k, const StopFlag* stop) {
 // (`drives`: the twin's drives so far in the job's world with its agent count, or null)
 bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int threads, const StopFlag* stop,
                DriveCache* drives) {
-  const fs::path staging = root / (".staging-" + job.def.id);
+  const fs::path staging = root / (std::string(kStagingPrefix) + job.def.id);
   try {
     const double wall = std::chrono::duration<double>(Clock::now() - job.start).count();
     const ResultsDoc doc = job.plan.assemble(std::move(job.logs), threads, wall);
@@ -142,8 +159,15 @@ bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int
 void check_sweep(const SweepSpec& spec, int at_once) {
   // an algorithm unknown for its agent count, a world too small: refused before anything runs
   std::vector<std::uint64_t> bytes;
+  std::set<std::string> ids;
   for (const SweepJob& job : sweep_jobs(spec)) {
-    check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), 1, {});
+    // a job's id is its folder: one plain name, its own (the parser refuses repeated entries;
+    // this holds it for names that would spell another job's id)
+    if (auto why = file_name_problem(job.id, kMaxJobIdBytes))
+      throw InputError(spec.source, "", "the id of job " + printable(job.id) + ", its folder's name, " + *why);
+    if (!ids.insert(job.id).second) throw InputError(spec.source, "", "two jobs would share the folder jobs/" + job.id);
+    // with fewer jobs than threads a job's runs share the pool: checked at that many threads
+    check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), std::max(1, at_once), {});
     if (has_twin(spec, job))
       check_validation(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), spec.twin_rollouts, 1);
     bytes.push_back(estimated_bytes(spec.worlds[job.world], job_params(spec, job), 1, {}));
@@ -162,13 +186,15 @@ void check_sweep(const SweepSpec& spec, int at_once) {
 
 SweepState open_sweep(const SweepSpec& spec, const std::string& dir, const std::string& flag, int at_once) {
   check_sweep(spec, at_once);
-  claim_dir(spec, dir, flag);
+  SweepState state{sweep_jobs(spec), {}, 0, nullptr};
+  state.claim = claim_dir(spec, state.jobs, dir, flag);
   const fs::path root = fs::path(dir) / "jobs";
   fs::create_directories(root);
   // what an earlier start left: finished jobs stay, half-staged ones go
-  for (const auto& entry : fs::directory_iterator(root))
-    if (entry.path().filename().string().starts_with(".staging-")) fs::remove_all(entry.path());
-  SweepState state{sweep_jobs(spec), {}, 0};
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(kStagingPrefix) || name.starts_with(kOldStagingPrefix)) fs::remove_all(entry.path());
+  }
   for (std::size_t k = 0; k < state.jobs.size(); ++k) {
     if (fs::exists(root / state.jobs[k].id))
       ++state.skipped;

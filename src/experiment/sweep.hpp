@@ -7,12 +7,14 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/stop.hpp"
 #include "experiment/validation.hpp"
+#include "io/output_dir.hpp"
 #include "io/sweep_json.hpp"
 
 namespace swarmnav {
@@ -28,6 +30,8 @@ struct SweepJob {
 };
 
 std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);
+// the longest job id (the staging prefix and the report's "snapshot-" and ".png" fit beside it)
+inline constexpr std::size_t kMaxJobIdBytes = 200;
 // whether a job also drives its policies with robots (SweepSpec::twin_rollouts)
 bool has_twin(const SweepSpec& spec, const SweepJob& job);
 // the parameters of one job: the spec's, its agent count and algorithm, its value
@@ -55,6 +59,7 @@ struct SweepState {
   std::vector<SweepJob> jobs;
   std::vector<std::size_t> todo;  // indices into jobs
   int skipped = 0;
+  std::unique_ptr<OutputDir> claim;  // DIR, held (and locked) while the sweep runs
 };
 
 // every job checked against its world and parameters (InputError) before anything runs, and

@@ -8,6 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SWARMNAV_WORLDS
 
 add_library(swarmnav_io
   atomic_file.cpp
+  output_dir.cpp
   curves_csv.cpp
   claims_json.cpp
   job_summary.cpp

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/input_error.hpp"
 
 namespace swarmnav {
 
@@ -22,22 +21,12 @@ namespace {
 }  // namespace
 
 namespace {
-
-// a temporary is its target's name, this tag, and mkstemp's six letters or digits
-constexpr std::string_view kTemporaryTag = ".tmp-";
-
-bool is_temporary_name(std::string_view name) {
-  const std::size_t tag = name.rfind(kTemporaryTag);
-  if (tag == std::string_view::npos || tag == 0 || name.size() != tag + kTemporaryTag.size() + 6) return false;
-  const std::string_view letters = name.substr(tag + kTemporaryTag.size());
-  return std::all_of(letters.begin(), letters.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
-}
-
 // writes content to a fresh temporary beside `path` and returns its name
 std::string stage(const std::string& path, std::string_view content) {
   // the temporary lives in the same directory, so rename() stays on one file system
-  std::string tmp = path;
-  tmp.append(kTemporaryTag).append("XXXXXX");
+  const std::filesystem::path target(path);
+  std::string tmp = (target.parent_path() / kTemporaryPrefix).string();
+  tmp.append(target.filename().string().substr(0, 200)).append("-XXXXXX");
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) fail(path, "cannot create a temporary file");
   std::size_t done = 0;
@@ -91,23 +80,17 @@ void write_files_atomic(const std::vector<FileContent>& files) {
   }
 }
 
-void prepare_output_dir(const std::string& dir, const std::string& flag, const std::vector<std::string>& names) {
-  namespace fs = std::filesystem;
+bool is_temporary_name(std::string_view name) {
+  if (!name.starts_with(kTemporaryPrefix) || name.size() < kTemporaryPrefix.size() + 8) return false;
+  const std::string_view letters = name.substr(name.size() - 6);
+  return name[name.size() - 7] == '-' &&
+         std::all_of(letters.begin(), letters.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
+}
+
+void remove_temporaries(const std::string& dir) {
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError(flag, "", "'" + dir + "' exists and is not a directory");
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(flag, "", "cannot create '" + dir + "': " + ec.message());
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag, "", "'" + dir + "' is not writable");
-  for (const std::string& name : names) {
-    const fs::path target = fs::path(dir) / name;
-    if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
-      throw InputError(flag, "", "'" + target.string() + "' exists and is not a regular file");
-  }
-  // a writer killed between staging and rename (SIGKILL cannot be caught) left its
-  // temporaries: they were never results, and a resumed run must not carry them
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.is_regular_file(ec) && is_temporary_name(entry.path().filename().string())) fs::remove(entry.path(), ec);
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.is_regular_file(ec) && is_temporary_name(entry.path().filename().string())) std::filesystem::remove(entry.path(), ec);
 }
 
 }  // namespace swarmnav

@@ -19,9 +19,12 @@ struct FileContent {
 };
 void write_files_atomic(const std::vector<FileContent>& files);
 
-// creates `dir` and its parents; throws InputError naming `flag` if it is a file, is
-// unwritable, or holds one of `names` as something other than a regular file; removes the
-// temporaries (NAME.tmp-XXXXXX) that a killed writer left in `dir` (one writer per folder)
-void prepare_output_dir(const std::string& dir, const std::string& flag, const std::vector<std::string>& names = {});
+// a temporary's name: this prefix, its target's name (cut at 200 bytes) and '-' with mkstemp's
+// six letters or digits; no name from data can start with '.' (core/file_name.hpp), so no user
+// file and no result is ever taken for one
+inline constexpr std::string_view kTemporaryPrefix = ".swarmnav-tmp-";
+bool is_temporary_name(std::string_view name);
+// removes the temporaries in `dir` (not below it) that a killed writer left there
+void remove_temporaries(const std::string& dir);
 
 }  // namespace swarmnav

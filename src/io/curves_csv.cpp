@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/field_error.hpp"
+#include "core/file_name.hpp"
 #include "io/input_error.hpp"
 
 namespace swarmnav {
@@ -87,8 +88,9 @@ class Table {
     return v;
   }
 
+  // an algorithm's name names the figures drawn of it (snapshot-<name>.png): the file-name rule
   std::string name(const Row& r, std::size_t i, std::string_view column) const {
-    if (r.fields[i].empty()) fail(r.line, column, "empty");
+    if (auto why = file_name_problem(r.fields[i])) fail(r.line, column, *why);
     return std::string(r.fields[i]);
   }
 

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/file_name.hpp"
+#include "io/input_error.hpp"
 #include "io/json_reader.hpp"
 
 namespace swarmnav {
@@ -101,13 +103,24 @@ JobSummary read_job_summary(const std::string& dir) {
   return j;
 }
 
-std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir) {
+std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir, const std::vector<std::string>* listed,
+                                           std::vector<std::string>* left_out) {
   std::vector<std::string> dirs;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(jobs_dir, ec))
-    if (e.is_directory() && !e.path().filename().string().starts_with(".")) dirs.push_back(e.path().string());
+  for (const auto& e : fs::directory_iterator(jobs_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_directory() || name.starts_with(".")) continue;  // staging, or not a job
+    if (listed && std::find(listed->begin(), listed->end(), name) == listed->end()) {
+      if (left_out) left_out->push_back(name);
+      continue;
+    }
+    // a job's id names the report's files drawn of it
+    if (auto why = file_name_problem(name, 200)) throw InputError(e.path().string(), "", "a job folder's name " + *why);
+    dirs.push_back(e.path().string());
+  }
   if (ec) throw InputError(jobs_dir, "", "cannot list the jobs: " + ec.message());
   std::sort(dirs.begin(), dirs.end());
+  if (left_out) std::sort(left_out->begin(), left_out->end());
   std::vector<JobSummary> out;
   for (const std::string& d : dirs) out.push_back(read_job_summary(d));
   return out;

@@ -55,7 +55,10 @@ struct JobSummary {
 // the job in folder `dir` (its name is the id); throws InputError naming the file and field
 JobSummary read_job_summary(const std::string& dir);
 // every finished job under `jobs_dir` (staging folders skipped), in name order
-std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir);
+// with `listed` (the sweep's jobs.json), only the folders it names; the others' names go into
+// `left_out`. A job folder whose name fails the file-name rule is refused (InputError)
+std::vector<JobSummary> read_job_summaries(const std::string& jobs_dir, const std::vector<std::string>* listed = nullptr,
+                                           std::vector<std::string>* left_out = nullptr);
 
 // a metric of a job by name: greedy_length_mean, optimal_fraction, converged_length,
 // attempts_to_converge, converge_censored, cohesion, seconds_per_run,

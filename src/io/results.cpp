@@ -251,4 +251,18 @@ void refuse_another_run(const std::string& dir, const std::string& flag, const W
   refuse_another_record(dir, "validation.json", "validation", flag, world, world_source, params);
 }
 
+void refuse_foreign_results(const std::string& record, const WorldDef& world) {
+  nlohmann::json doc = json_read::parse(json_read::read_text(record), record);
+  const auto alien = [&](const std::string& why) { throw InputError(record, "world", why); };
+  if (!doc.is_object() || !doc.contains("world")) alien("missing: not a swarmnav summary or validation");
+  const nlohmann::json& w = doc["world"];  // a summary's world is an object, a validation's its name
+  const nlohmann::json name = w.is_object() ? w.value("name", nlohmann::json()) : w;
+  if (!name.is_string()) alien("expected the world's name");
+  const std::string there = name.get<std::string>();
+  if (there != world.name)
+    alien("the results are of world '" + there + "', not of '" + world.name + "' (--world): give the world they were made on");
+  if (w.is_object() && w.contains("size") && w["size"] != nlohmann::json(world.size))
+    alien("the results are of a " + w["size"].dump() + "-cell grid, the world is " + std::to_string(world.size));
+}
+
 }  // namespace swarmnav

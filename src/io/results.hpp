@@ -60,6 +60,11 @@ void write_results(const std::string& dir, const ResultsDoc& doc);
 void refuse_another_run(const std::string& dir, const std::string& flag, const WorldDef& world,
                         const std::string& world_source, const ExperimentParams& params);
 
+// InputError naming `record` (DIR/summary.json, or validation.json beside a pose trace) when
+// it is missing, not one of ours, or names a world other than `world` (by name and size):
+// results are drawn only on the world they were made on
+void refuse_foreign_results(const std::string& record, const WorldDef& world);
+
 // the names write_results may write
 inline const std::vector<std::string> kResultFiles{"curves.csv", "agent_curves.csv", "pheromone.csv", "paths.csv",
                                                   "timing.json", "summary.json"};

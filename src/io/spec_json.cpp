@@ -67,6 +67,19 @@ nlohmann::ordered_json to_json(const T& value) {
   else return value;
 }
 
+// a value is checked where it is given, alone over the defaults, so that one a later source
+// overrides is refused too (a spec's runs -5 under --runs 10); the limits that tie parameters
+// together wait for check(), since a later source may complete them
+template <class T>
+void check_alone(std::string_view name, const T& value, const std::string& origin) {
+  ExperimentParams probe;
+  visit_params(probe, [&](std::string_view n, auto& f, std::string_view) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(f)>, T>)
+      if (n == name) f = value;
+  });
+  if (auto e = validate_fields(probe)) throw InputError(origin, *e);
+}
+
 }  // namespace
 
 void ParamSet::apply_spec_file(const std::string& path) { apply_spec(json_read::read_text(path), path); }
@@ -80,6 +93,7 @@ void ParamSet::apply_spec_object(const nlohmann::json& root, const std::string& 
   visit_params(params, [&](std::string_view name, auto& field, std::string_view) {
     if (!o.has(name)) return;
     from_json(o.field(name), field);
+    check_alone(name, field, source_name);
     source[std::string(name)] = source_name;
   });
   o.finish();
@@ -96,6 +110,7 @@ void ParamSet::apply_setting(std::string_view assignment, const std::string& ori
     known = true;
     std::string why;
     if (!from_text(text, field, why)) throw InputError(origin, printable(key), why);
+    check_alone(name, field, origin);
     source[std::string(key)] = origin;
   });
   if (!known) throw InputError(origin, printable(key), "unknown parameter (see swarmnav run --help-params)");

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "core/file_name.hpp"
 #include "io/json_reader.hpp"
 #include "io/world_json.hpp"
 #include "learn/algorithm.hpp"
@@ -22,6 +23,21 @@ std::string as_setting(const Field& f) {
   f.fail("expected a number or a string");
 }
 
+// entry i of `list` against the ones before it: the same entry twice would be one job run
+// twice into one folder (refused, naming both)
+template <class T, class Same>
+void refuse_repeat(const Field& list, const std::vector<T>& items, std::size_t i, Same same) {
+  for (std::size_t j = 0; j < i; ++j)
+    if (same(items[j], items[i])) list.at(i).fail("the same as " + list.at(j).path + " (" + list.at(j).value.dump() + "): a job is listed once");
+}
+
+// the agent count and the algorithm of a job are the sweep's lists, not parameters
+void refuse_job_keys(const Field& parameters) {
+  Object o(parameters);
+  if (o.has("agents")) o.field("agents").fail("set by the sweep's \"agents\" list, not here");
+  if (o.has("algo")) o.field("algo").fail("set by the sweep's \"algorithms\" lists, not here");
+}
+
 // a variant's name becomes the end of job folder names (<job>+<name>): a plain word
 bool is_variant_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
@@ -37,6 +53,7 @@ void parse_variants(const Field& v, SweepSpec& spec, const std::string& source) 
     Object o(body);
     SweepSpec::Variant variant{item.key(), spec.parameters, {}};
     const Field p = o.required("parameters");
+    refuse_job_keys(p);
     variant.parameters.apply_spec_object(p.value, p.path, source);
     if (o.has("worlds")) {
       const Field worlds = o.field("worlds");
@@ -60,8 +77,10 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   const json root = json_read::parse(text, source);
   Object o(Field{root, "", source});
   SweepSpec spec;
+  spec.source = source;
   spec.name = string(o.required("name"));
-  if (spec.name.empty() || spec.name.find('/') != std::string::npos) o.field("name").fail("must be a non-empty name without '/'");
+  // the name is the default output folder (results/<name>), as a world's name is
+  if (auto why = file_name_problem(spec.name)) o.field("name").fail(*why);
   if (o.has("description")) string(o.field("description"));
   // the worlds, each read and validated now: a bad one is named before any job runs
   const Field worlds = o.required("worlds");
@@ -78,22 +97,29 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   }
   const Field agents = o.required("agents");
   if (array(agents).empty()) agents.fail("must list at least one agent count");
-  for (std::size_t i = 0; i < agents.value.size(); ++i) spec.agents.push_back(static_cast<int>(integer(agents.at(i), 1, kMaxAgents)));
+  for (std::size_t i = 0; i < agents.value.size(); ++i) {
+    spec.agents.push_back(static_cast<int>(integer(agents.at(i), 1, kMaxAgents)));
+    refuse_repeat(agents, spec.agents, i, [](int a, int b) { return a == b; });
+  }
   // per agent count its algorithms; every count listed needs them
   Object algos(o.required("algorithms"));
   for (int n : spec.agents) {
     const Field list = algos.required(std::to_string(n));
     if (array(list).empty()) list.fail("must name at least one algorithm");
+    std::vector<std::vector<const AlgorithmDef*>> resolved;
     for (std::size_t i = 0; i < list.value.size(); ++i) {
       // a name unknown, or unfit for this agent count, is refused here, where the file names it
       spec.algorithms[n].push_back(string(list.at(i)));
-      std::vector<const AlgorithmDef*> resolved;
-      if (auto e = resolve_algorithms(spec.algorithms[n].back(), n, resolved)) list.at(i).fail(e->message);
+      resolved.emplace_back();
+      if (auto e = resolve_algorithms(spec.algorithms[n].back(), n, resolved.back())) list.at(i).fail(e->message);
+      // two entries that run the same learners ("q" twice, "all" beside "q,sarsa,...") are one job
+      refuse_repeat(list, resolved, i, [](const auto& a, const auto& b) { return a == b; });
     }
   }
   algos.finish();
   if (o.has("parameters")) {
     const Field p = o.field("parameters");
+    refuse_job_keys(p);
     spec.parameters.apply_spec_object(p.value, p.path, source);
   }
   if (o.has("vary")) {
@@ -104,13 +130,17 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
       SweepSpec::Study study{item.key(), {}};
       const Field values = vary.required(study.parameter);
       if (array(values).empty() || values.value.size() > kMaxValues) values.fail("must list 1 to 10000 values");
+      std::vector<std::string> effects;  // each value's parameters, as summary.json would record them
       for (std::size_t i = 0; i < values.value.size(); ++i) {
         study.values.push_back(as_setting(values.at(i)));
-        if (study.values.back().find('/') != std::string::npos) values.at(i).fail("a varied value names a job folder: no '/'");
+        if (auto why = file_name_problem(study.values.back())) values.at(i).fail("a varied value names job folders: it " + *why);
         // each value must be a valid setting of its parameter
         ParamSet probe = spec.parameters;
         probe.apply_setting(study.parameter + "=" + study.values.back(), source + ": " + values.at(i).path);
         probe.check();
+        // 0.1 and 0.10000000000000001 are one double: one job, not two
+        effects.push_back(params_to_json(probe.params).dump());
+        refuse_repeat(values, effects, i, [](const std::string& a, const std::string& b) { return a == b; });
       }
       spec.vary.push_back(std::move(study));
     }
@@ -165,6 +195,21 @@ std::vector<SweepSpec::Study> recorded_studies(const std::string& dir) {
 
 SweepSpec load_sweep(const std::string& path) {
   return parse_sweep(json_read::read_text(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+std::string jobs_json(const std::vector<std::string>& ids) { return ordered{{"jobs", ids}}.dump(1) + "\n"; }
+
+std::optional<std::vector<std::string>> recorded_jobs(const std::string& dir) {
+  const std::string path = dir + "/jobs.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  const json root = json_read::parse(json_read::read_text(path), path);
+  Object o(Field{root, "", path});
+  const Field list = o.required("jobs");
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < array(list).size(); ++i) ids.push_back(string(list.at(i)));
+  o.finish();
+  return ids;
 }
 
 }  // namespace swarmnav

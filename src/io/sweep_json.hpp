@@ -13,6 +13,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 namespace swarmnav {
 
 struct SweepSpec {
+  std::string source;  // the spec file, for errors found after parsing
   std::string name;
   std::vector<std::string> world_files;  // as the spec names them
   std::vector<std::string> world_paths;  // resolved against the spec's folder
@@ -50,5 +52,11 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
 // the parameter studies of a sweep directory's record (DIR/sweep.json): what the report plots
 std::vector<SweepSpec::Study> recorded_studies(const std::string& dir);
 SweepSpec load_sweep(const std::string& path);
+
+// DIR/jobs.json: the ids of the jobs of the sweep in DIR, as the sweep wrote them
+std::string jobs_json(const std::vector<std::string>& ids);
+// the ids recorded in DIR/jobs.json, or nothing when DIR has none (a sweep of an earlier
+// version); InputError naming the file when it is malformed
+std::optional<std::vector<std::string>> recorded_jobs(const std::string& dir);
 
 }  // namespace swarmnav

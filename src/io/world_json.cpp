@@ -1,5 +1,6 @@
 #include "io/world_json.hpp"
 
+#include "core/file_name.hpp"
 #include "io/json_reader.hpp"
 
 namespace swarmnav {
@@ -74,12 +75,8 @@ WorldDef parse_world(std::string_view text, const std::string& source) {
   const json root = json_read::parse(text, source);
   Object o(Field{root, "", source});
   const std::string name = string(o.required("name"));
-  if (name.empty()) o.field("name").fail("must not be empty");
   // the name becomes the default output directory and is printed on one line
-  for (unsigned char ch : name)
-    if (ch < 0x20 || ch == 0x7f || ch == '/' || ch == '\\')
-      o.field("name").fail("must be printable and hold no '/' or '\\'");
-  if (name == "." || name == "..") o.field("name").fail("must not be '.' or '..'");
+  if (auto why = file_name_problem(name)) o.field("name").fail(*why);
   WorldDef w = default_world(static_cast<int>(integer(o.required("size"), kMinGridSize, kMaxGridSize)));
   w.name = name;
   if (o.has("description")) w.description = string(o.field("description"));

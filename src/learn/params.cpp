@@ -47,7 +47,7 @@ std::optional<FieldError> check_schedule(const std::string& name, const Schedule
 
 }  // namespace
 
-std::optional<FieldError> validate(const ExperimentParams& p) {
+std::optional<FieldError> validate_fields(const ExperimentParams& p) {
   if (p.plan.algo.empty()) return FieldError{"algo", "must name an algorithm or be all"};
   if (auto e = count_in("agents", p.plan.agents, kMaxAgents)) return e;
   if (auto e = count_in("runs", p.plan.runs, kMaxRuns)) return e;
@@ -57,18 +57,12 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (p.plan.evaluate_every < 0 || p.plan.evaluate_every > kMaxAttempts)
     return FieldError{"evaluate_every", "must be an integer in [0, " + std::to_string(kMaxAttempts) + "] (got " +
                                             std::to_string(p.plan.evaluate_every) + ")"};
-  const std::int64_t logged = static_cast<std::int64_t>(p.plan.runs) * p.plan.attempts * (p.plan.agents + 1);
-  if (logged > kMaxLoggedAttempts)
-    return FieldError{"runs", "runs × attempts × (agents + 1) = " + std::to_string(logged) + " exceeds the limit " +
-                                  std::to_string(kMaxLoggedAttempts) + " of logged attempt lengths"};
   const RobotNoise& noise = p.plan.noise;
   if (auto e = real_in("wheel_noise", noise.wheel_noise, 0.0, 0.5)) return e;
   if (auto e = real_in("wheel_slip", noise.wheel_slip, 0.0, 0.5)) return e;
   if (auto e = real_in("wheel_radius_error", noise.wheel_radius_error, 0.0, 0.2)) return e;
   if (auto e = real_in("motor_torque", noise.motor_torque, 0.0, 1000.0)) return e;
   if (auto e = real_in("motor_speed", noise.motor_speed, 0.0, 1000.0)) return e;
-  if (p.plan.env == EnvKind::model && p.plan.model.empty())
-    return FieldError{"model", "env = model needs a transition-model file (--model FILE, from swarmnav calibrate)"};
   const LearnParams& l = p.learn;
   if (auto e = real_in("alpha", l.alpha, 0.0, 1.0)) return e;
   if (l.alpha <= 0.0) return FieldError{"alpha", "must be > 0"};
@@ -77,8 +71,6 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (auto e = real_in("trace_decay", l.trace_decay, 0.0, 1.0)) return e;
   if (auto e = check_schedule("epsilon", l.epsilon, 1.0)) return e;
   if (auto e = check_schedule("temperature", l.temperature, 1e9)) return e;
-  if (l.exploration == Exploration::boltzmann && (l.temperature.start <= 0.0 || l.temperature.final_value <= 0.0))
-    return FieldError{"temperature", "Boltzmann exploration needs a temperature > 0 at every attempt"};
   const PheromoneParams& f = l.pheromone;
   if (auto e = real_in("phe_max", f.max, 0.0, 1e9)) return e;
   if (f.max <= 0.0) return FieldError{"phe_max", "must be > 0"};
@@ -96,6 +88,20 @@ std::optional<FieldError> validate(const ExperimentParams& p) {
   if (auto e = real_in("swarm_c1", w.c1, 0.0, 100.0)) return e;
   if (auto e = real_in("swarm_c2", w.c2, 0.0, 100.0)) return e;
   if (auto e = real_in("swarm_d", w.d, 0.0, 1.0)) return e;
+  return std::nullopt;
+}
+
+std::optional<FieldError> validate(const ExperimentParams& p) {
+  if (auto e = validate_fields(p)) return e;
+  const std::int64_t logged = static_cast<std::int64_t>(p.plan.runs) * p.plan.attempts * (p.plan.agents + 1);
+  if (logged > kMaxLoggedAttempts)
+    return FieldError{"runs", "runs × attempts × (agents + 1) = " + std::to_string(logged) + " exceeds the limit " +
+                                  std::to_string(kMaxLoggedAttempts) + " of logged attempt lengths"};
+  if (p.plan.env == EnvKind::model && p.plan.model.empty())
+    return FieldError{"model", "env = model needs a transition-model file (--model FILE, from swarmnav calibrate)"};
+  const LearnParams& l = p.learn;
+  if (l.exploration == Exploration::boltzmann && (l.temperature.start <= 0.0 || l.temperature.final_value <= 0.0))
+    return FieldError{"temperature", "Boltzmann exploration needs a temperature > 0 at every attempt"};
   return std::nullopt;
 }
 

@@ -84,7 +84,10 @@ inline constexpr int kMaxAttempts = 10'000'000;
 inline constexpr int kMaxSteps = 100'000'000;
 inline constexpr std::int64_t kMaxLoggedAttempts = 1LL << 28;  // runs × attempts × (agents + 1)
 
-// the first parameter out of range, named as in the spec
+// the first parameter out of its own range, named as in the spec
+std::optional<FieldError> validate_fields(const ExperimentParams& params);
+// validate_fields, then the limits that tie parameters together (runs × attempts, env =
+// model needs a model, Boltzmann needs a temperature)
 std::optional<FieldError> validate(const ExperimentParams& params);
 
 // names of enum values, as written in specs and summaries

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 
 namespace swarmnav::mpi {
@@ -146,12 +147,12 @@ MpiSweepOutcome lead(const Session& session, const SweepSpec& spec, const SweepS
 MpiSweepOutcome run_sweep_mpi(const Session& session, const SweepSpec& spec, const std::string& dir,
                               const std::string& dir_flag, const SweepOptions& options) {
   // every rank checks the spec alike; rank 0 alone claims DIR, then says whether it could
-  check_sweep(spec);
+  check_sweep(spec, resolve_threads(options.threads));
   SweepState state;
   std::exception_ptr refused;
   if (session.rank() == 0) {
     try {
-      state = open_sweep(spec, dir, dir_flag);
+      state = open_sweep(spec, dir, dir_flag, resolve_threads(options.threads));
     } catch (const InputError&) {
       refused = std::current_exception();
     }

@@ -195,6 +195,21 @@ std::string DiffDriveRobot::non_finite_state() const {
   return {};
 }
 
+std::string DiffDriveRobot::implausible_state(double lo, double hi, double top_speed) const {
+  const btVector3 at = chassis_->getWorldTransform().getOrigin();
+  if (!(at.x() >= lo && at.x() <= hi && at.y() >= lo && at.y() <= hi))
+    return "chassis position " + text(at) + " is outside the arena [" + number_text(lo) + ", " + number_text(hi) + "]²";
+  if (speed() > top_speed)
+    return "chassis speed " + number_text(speed()) + " m/s is above the " + number_text(top_speed) + " m/s a robot of this model can reach";
+  return {};
+}
+
+double DiffDriveRobot::noisy_top_speed() const {
+  // a uniform draw of standard deviation s reaches s * sqrt(3)
+  const double root3 = std::sqrt(3.0);
+  return def_.max_speed * (1.0 + root3 * noise_.wheel_noise) * (1.0 + root3 * noise_.wheel_radius_error);
+}
+
 void DiffDriveRobot::wheel_speeds(double& left, double& right) const {
   // the axle in world coordinates is the chassis' local +y; a wheel rolling forward spins
   // about +y relative to the chassis

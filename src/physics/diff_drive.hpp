@@ -51,6 +51,12 @@ class DiffDriveRobot {
   void wheel_speeds(double& left, double& right) const;
   // "" while the pose and the velocities are finite, else what is not ("pose (nan, ...)")
   std::string non_finite_state() const;
+  // "" while the chassis is inside the square [lo, hi]² and no faster than `top_speed` (m/s),
+  // else what is not: a finite state no robot reaches (an integration that blew up)
+  std::string implausible_state(double lo, double hi, double top_speed) const;
+  // the fastest the chassis may go: the top speed commanded, with the largest wheel noise and
+  // radius error the noise model draws
+  double noisy_top_speed() const;
   const RobotDef& def() const { return def_; }
   bool owns(const void* body) const;
   // puts the robot at rest at `at` (a reset between attempts; never used inside a primitive);

@@ -164,7 +164,13 @@ void PhysicsEnv::advance() {
 
 void PhysicsEnv::check_robots() const {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
-    const std::string bad = robots_[i]->non_finite_state();
+    std::string bad = robots_[i]->non_finite_state();
+    // a robot outside the walls by more than a cell, or far faster than its motors drive it,
+    // is a numerical failure too: the integration has left physics behind
+    // (a gliding obstacle may push a robot along at up to twice its own speed)
+    const double cell = arena_.cell_size(), side = model_->grid.n * cell;
+    const double pushed = model_->mover_starts.empty() ? 0.0 : 2.0 * cell / kGlideSeconds;
+    if (bad.empty()) bad = robots_[i]->implausible_state(-cell, side + cell, 1.5 * robots_[i]->noisy_top_speed() + pushed);
     if (bad.empty()) continue;
     // the engine's state is garbage from here on: stop, saying which robot and when
     std::string m = "robot ";

@@ -288,8 +288,8 @@ TEST_F(Cli, RunWritesItsFourFiles) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"curves.csv", "evaluation.csv", "paths.csv", "summary.json", "timing.json"}));
-  for (const std::string& n : names) EXPECT_EQ(n.find(".tmp-"), std::string::npos) << n;
+  EXPECT_EQ(names, (std::vector<std::string>{".swarmnav", "curves.csv", "evaluation.csv", "paths.csv", "summary.json", "timing.json"}));
+  EXPECT_EQ(read_file(out / ".swarmnav"), "swarmnav run\n");
 
   // paths.csv: run 0's greedy walk of each algorithm, from the start, one 4-neighbour move a row
   const std::vector<std::string> path_rows = lines_of(read_file(out / "paths.csv"));
@@ -528,10 +528,10 @@ TEST_F(Cli, TheSameRunMayBeRedoneButAnotherIsRefused) {
   EXPECT_EQ(read_file(out / "curves.csv"), curves);
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(out)) {
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    EXPECT_FALSE(e.path().filename().string().starts_with(".swarmnav-tmp-")) << e.path();
     ++files;
   }
-  EXPECT_EQ(files, 5u);
+  EXPECT_EQ(files, 6u);  // the five and the marker
   // a summary.json that is not ours is not overwritten either
   fs::create_directories(dir_ / "alien");
   put("alien/summary.json", "{\"hello\": 1}");

@@ -70,7 +70,7 @@ TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
   ASSERT_EQ(rest.status, 0) << rest.err;
   // no staging folder left, and the same bytes as the sweep that ran through (timing aside)
   for (const auto& e : fs::directory_iterator(broken / "jobs"))
-    EXPECT_FALSE(e.path().filename().string().starts_with(".staging-")) << e.path();
+    EXPECT_FALSE(e.path().filename().string().starts_with(".swarmnav-staging-")) << e.path();
   EXPECT_TRUE(same_bytes(result_bytes(broken), result_bytes(whole)));
 }
 
@@ -80,16 +80,17 @@ TEST_F(Sweep, AStartKilledWhileWritingLeavesNoTemporaryInTheResults) {
   const fs::path file = spec(2), whole = dir_ / "whole", broken = dir_ / "broken";
   ASSERT_EQ(run("sweep " + quoted(file.string()) + " --quiet --out " + quoted(whole.string())).status, 0);
   fs::create_directories(broken / "worlds");
-  std::ofstream(broken / "sweep.json.tmp-Xy12Z9") << "{";
-  std::ofstream(broken / "worlds" / "case-1a.json.tmp-Qw34Er") << "{";
+  std::ofstream(broken / ".swarmnav") << "swarmnav sweep\n";  // the claim's marker comes first
+  std::ofstream(broken / ".swarmnav-tmp-sweep.json-Xy12Z9") << "{";
+  std::ofstream(broken / "worlds" / ".swarmnav-tmp-case-1a.json-Qw34Er") << "{";
   ASSERT_EQ(run("sweep " + quoted(file.string()) + " --quiet --out " + quoted(broken.string())).status, 0);
   EXPECT_TRUE(same_bytes(result_bytes(broken), result_bytes(whole)));
   // the same for a killed report
-  std::ofstream(broken / "REPORT.md.tmp-Ab12Cd") << "#";
+  std::ofstream(broken / ".swarmnav-tmp-REPORT.md-Ab12Cd") << "#";
   const fs::path claims = put("claims.json", R"({"claims": [{"id": "a", "text": "t", "worlds": ["case-1a"], "agents": [1],
       "algorithms": ["q"], "metric": "converged_length", "test": "at_most", "threshold": 18.0}]})");
   ASSERT_EQ(run("report " + quoted(broken.string()) + " --claims " + quoted(claims.string())).status, 0);
-  EXPECT_FALSE(fs::exists(broken / "REPORT.md.tmp-Ab12Cd"));
+  EXPECT_FALSE(fs::exists(broken / ".swarmnav-tmp-REPORT.md-Ab12Cd"));
   EXPECT_TRUE(fs::is_regular_file(broken / "REPORT.md"));
 }
 

@@ -9,7 +9,6 @@
 #include <set>
 #include <string>
 
-#include "io/input_error.hpp"
 
 using namespace swarmnav;
 namespace fs = std::filesystem;
@@ -52,24 +51,13 @@ TEST_F(AtomicFile, WritesEveryFileWholeAndLeavesNoTemporary) {
   EXPECT_EQ(names(dir_), (std::set<std::string>{"a.csv", "b.json", "c.csv"}));
 }
 
-TEST_F(AtomicFile, PreparingAFolderRemovesTheTemporariesOfAKilledWriter) {
-  // what SIGKILL between staging and rename leaves, beside files that only look alike
-  for (const char* name : {"a.csv.tmp-Ab12Cd", "sweep.json.tmp-ZZZZZZ", "a.csv", "notes.tmp-abc", "x.tmp-ABCDEFG",
-                           ".tmp-abcdef", "y.tmp-ab_cde"})
-    put(dir_ / name, "text");
-  fs::create_directories(dir_ / "sub");
-  put(dir_ / "sub" / "b.csv.tmp-Qw34Er", "deeper: another folder's writer");
-  prepare_output_dir(dir_.string(), "--out", {"a.csv"});
-  EXPECT_EQ(names(dir_), (std::set<std::string>{"a.csv", "notes.tmp-abc", "x.tmp-ABCDEFG", ".tmp-abcdef", "y.tmp-ab_cde", "sub"}));
-  EXPECT_EQ(names(dir_ / "sub"), (std::set<std::string>{"b.csv.tmp-Qw34Er"}));
-  EXPECT_EQ(read(dir_ / "a.csv"), "text");
-}
-
-TEST_F(AtomicFile, PreparingRefusesAFileWhereTheFolderOrAnOutputGoes) {
-  put(dir_ / "plain", "x");
-  EXPECT_THROW(prepare_output_dir((dir_ / "plain").string(), "--out"), InputError);
-  fs::create_directories(dir_ / "out" / "summary.json");
-  EXPECT_THROW(prepare_output_dir((dir_ / "out").string(), "--out", {"summary.json"}), InputError);
-  prepare_output_dir((dir_ / "new" / "deep").string(), "--out");
-  EXPECT_TRUE(fs::is_directory(dir_ / "new" / "deep"));
+TEST_F(AtomicFile, TemporariesAreHiddenAndNamedSoThatNoUserFileIsTakenForOne) {
+  write_file_atomic((dir_ / "a.csv").string(), "x");
+  EXPECT_EQ(names(dir_), (std::set<std::string>{"a.csv"}));
+  // the exact shape: prefix, a name, '-', six letters or digits
+  EXPECT_TRUE(is_temporary_name(".swarmnav-tmp-a.csv-Ab12Cd"));
+  EXPECT_TRUE(is_temporary_name(".swarmnav-tmp-x-ZZZZZZ"));
+  for (const char* user : {"notes.tmp-XYZ123", "a.csv.tmp-Ab12Cd", ".swarmnav-tmp-a.csv-Ab12C", ".swarmnav-tmp-a.csv_Ab12Cd",
+                           ".swarmnav-tmp-a-Ab12C!", "swarmnav-tmp-a-Ab12Cd", ".swarmnav-tmp--abc"})
+    EXPECT_FALSE(is_temporary_name(user)) << user;
 }

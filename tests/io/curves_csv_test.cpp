@@ -125,7 +125,7 @@ TEST(CurvesCsv, AMalformedRowIsNamedByLineAndColumn) {
   EXPECT_EQ(error_of(curves, head + "1,q,12.5,-1,10,15\n"), "curves.csv: line 2, std: negative");
   EXPECT_EQ(error_of(curves, head + "1,q,12.5,1,16,15\n"), "curves.csv: line 2, min: above max (16 > 15)");
   EXPECT_EQ(error_of(curves, head + "1,q,9,1,10,15\n"), "curves.csv: line 2, mean: outside [min, max]");
-  EXPECT_EQ(error_of(curves, head + "1,,12.5,1,10,15\n"), "curves.csv: line 2, algorithm: empty");
+  EXPECT_EQ(error_of(curves, head + "1,,12.5,1,10,15\n"), "curves.csv: line 2, algorithm: must not be empty");
   EXPECT_EQ(error_of(curves, head + "1,q,inf,1,10,15\n"), "curves.csv: line 2, mean: not a finite number: 'inf'");
   EXPECT_EQ(error_of(curves, head + "1,q,12.5,1,10,15\n\n"), "curves.csv: line 3: empty line");
   EXPECT_EQ(error_of(curves, "attempt,algo,mean\n"),
@@ -170,6 +170,13 @@ TEST(CurvesCsv, ReadsBackThePathsResultsWrites) {
   EXPECT_THAT(error_of(paths, "algorithm,agent,step,x,y\nq,1,0,0,0\nq,1,2,1,0\n"), HasSubstr("line 3, step"));
   EXPECT_THAT(error_of(paths, "algorithm,agent,step,x,y\nq,1,1,0,0\n"), HasSubstr("line 2, step"));
   EXPECT_THAT(error_of(paths, "algorithm,agent,step,x\n"), HasSubstr("header"));
+  // an algorithm's name names a figure file: the file-name rule, in every file that carries one
+  EXPECT_EQ(error_of(paths, "algorithm,agent,step,x,y\nq,1,0,0,0\nx/../../../PWNED,1,0,0,0\n"),
+            "curves.csv: line 3, algorithm: must not hold '/' or '\\'");
+  const auto fields = [](const std::string& t, const std::string& src) { return parse_pheromone_csv(t, src); };
+  EXPECT_EQ(error_of(fields, "algorithm,attempt,x,y,level\n..,1,0,0,0.5\n"), "curves.csv: line 2, algorithm: must not start with '.'");
+  EXPECT_THAT(error_of(curves, "attempt,algorithm,mean,std,se,min,max\n1,q\x1b[2J,12.5,1,0.1,10,15\n"),
+              HasSubstr("line 2, algorithm: must hold no control"));
 }
 
 TEST(CurvesCsv, TheStandardErrorColumnIsCheckedAndOlderFilesReadWithoutIt) {

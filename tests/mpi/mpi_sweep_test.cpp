@@ -110,7 +110,7 @@ TEST_F(MpiSweep, AKilledRankLosesOnlyItsJobAndTheSweepResumes) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_THAT(again.out, HasSubstr(std::to_string(finished) + " finished before"));
   for (const auto& e : fs::directory_iterator(out / "jobs"))
-    EXPECT_FALSE(e.path().filename().string().starts_with(".staging-")) << e.path();
+    EXPECT_FALSE(e.path().filename().string().starts_with(".swarmnav-staging-")) << e.path();
   EXPECT_TRUE(same_bytes(result_bytes(out), result_bytes(pool)));
 }
 

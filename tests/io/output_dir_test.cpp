@@ -1,0 +1,137 @@
+#include "io/output_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+
+using namespace swarmnav;
+namespace fs = std::filesystem;
+
+namespace {
+class OutputFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "swarmnav-out-XXXXXX").string();
+    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  void put(const fs::path& p, const std::string& text) const { std::ofstream(p) << text; }
+  std::string read(const fs::path& p) const {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  std::set<std::string> names(const fs::path& d) const {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator(d)) out.insert(e.path().filename().string());
+    return out;
+  }
+  std::string refusal(const fs::path& p, OutputKind kind, const std::string& record = "") const {
+    try {
+      OutputDir claim(p.string(), "--out", kind, {}, record);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+}  // namespace
+
+TEST_F(OutputFolder, AKeptClaimLeavesItsMarkerAndAFailedOneLeavesNothing) {
+  {
+    OutputDir out((dir_ / "a" / "b").string(), "--out", OutputKind::run);
+    write_file_atomic(out.file("curves.csv"), "x");
+    out.keep();
+  }
+  EXPECT_EQ(names(dir_ / "a" / "b"), (std::set<std::string>{".swarmnav", "curves.csv"}));
+  EXPECT_EQ(read(dir_ / "a" / "b" / ".swarmnav"), "swarmnav run\n");
+  {
+    // not kept (the command failed after the claim): the folders it made and its marker go
+    OutputDir out((dir_ / "c" / "d").string(), "--out", OutputKind::run);
+    EXPECT_TRUE(fs::is_directory(dir_ / "c" / "d"));
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c"));
+  // an existing empty folder given back as it was: empty
+  fs::create_directories(dir_ / "empty");
+  { OutputDir out((dir_ / "empty").string(), "--out", OutputKind::run); }
+  EXPECT_TRUE(names(dir_ / "empty").empty());
+}
+
+TEST_F(OutputFolder, RefusesAForeignFolderAFolderOfAnotherKindAndASecondWriter) {
+  // a non-empty folder swarmnav did not make (what --out /etc would be)
+  put(dir_ / "passwd", "root:x:0:0");
+  EXPECT_NE(refusal(dir_, OutputKind::run).find("holds no .swarmnav marker"), std::string::npos);
+  EXPECT_EQ(names(dir_), (std::set<std::string>{"passwd"}));  // nothing written
+  // one made before markers existed is recognised by its record
+  EXPECT_NE(refusal(dir_, OutputKind::run, "summary.json").find("marker"), std::string::npos);
+  put(dir_ / "summary.json", "{}");
+  EXPECT_EQ(refusal(dir_, OutputKind::run, "summary.json"), "");
+  // a run's folder is not a sweep's
+  {
+    OutputDir run((dir_ / "r").string(), "--out", OutputKind::run);
+    run.keep();
+  }
+  EXPECT_NE(refusal(dir_ / "r", OutputKind::sweep).find("is a swarmnav run folder, not a sweep folder"), std::string::npos);
+  // two writers: the second is refused while the first holds the folder
+  OutputDir first((dir_ / "r").string(), "--out", OutputKind::run);
+  EXPECT_NE(refusal(dir_ / "r", OutputKind::run).find("being written by another swarmnav process"), std::string::npos);
+  // a file where the folder goes
+  put(dir_ / "f", "x");
+  EXPECT_NE(refusal(dir_ / "f", OutputKind::run).find("exists and is not a directory"), std::string::npos);
+}
+
+TEST_F(OutputFolder, RemovesOnlyItsOwnTemporaries) {
+  {
+    OutputDir out((dir_ / "o").string(), "--out", OutputKind::run);
+    out.keep();
+  }
+  for (const char* name : {".swarmnav-tmp-a.csv-Ab12Cd", "notes.tmp-XYZ123", "a.csv.tmp-Ab12Cd", "a.csv"}) put(dir_ / "o" / name, "t");
+  fs::create_directories(dir_ / "o" / "sub");
+  put(dir_ / "o" / "sub" / ".swarmnav-tmp-b-Qw34Er", "another folder's writer");
+  OutputDir again((dir_ / "o").string(), "--out", OutputKind::run, {"a.csv"});
+  EXPECT_EQ(names(dir_ / "o"), (std::set<std::string>{".swarmnav", "notes.tmp-XYZ123", "a.csv.tmp-Ab12Cd", "a.csv", "sub"}));
+  EXPECT_EQ(names(dir_ / "o" / "sub"), (std::set<std::string>{".swarmnav-tmp-b-Qw34Er"}));
+}
+
+TEST_F(OutputFolder, FileNamesFromDataMustBePlainEntries) {
+  OutputDir out(dir_.string(), "--out", OutputKind::run);
+  EXPECT_EQ(out.file("snapshot-q.png"), (dir_ / "snapshot-q.png").string());
+  EXPECT_THROW(out.file("snapshot-x/../../../PWNED.png"), std::logic_error);
+  EXPECT_THROW(out.file(".."), std::logic_error);
+}
+
+TEST_F(OutputFolder, AnOutputFileRefusesAFolderAndAFileOfAnotherKind) {
+  const auto never = [](const std::string&) { return false; };
+  const auto always = [](const std::string&) { return true; };
+  const auto refused = [&](const std::string& path, const auto& same_kind) {
+    try {
+      OutputFile f(path, "--out", "model", same_kind);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refused((dir_ / "newdir").string() + "/", never).find("names a folder"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "newdir"));
+  put(dir_ / "world.json", "{}");
+  EXPECT_NE(refused((dir_ / "world.json").string(), never).find("is not a model"), std::string::npos);
+  EXPECT_EQ(refused((dir_ / "world.json").string(), always), "");
+  // parents made at write, and only then
+  const OutputFile f((dir_ / "x" / "y" / "m.json").string(), "--out", "model", never);
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+  f.write("{}");
+  EXPECT_EQ(read(dir_ / "x" / "y" / "m.json"), "{}");
+}
