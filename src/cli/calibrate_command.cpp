@@ -97,14 +97,14 @@ int calibrate_command(const CalibrateOptions& o, const SignalStop& stop) {
 void add_calibrate(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("calibrate", "execute every (cell, action) M times with the robot; write P(s'|s,a) as JSON");
   auto o = std::make_shared<CalibrateOptions>();
-  cmd->add_option("--world", o->world, "world file (static: no moving obstacles or goal)")->required();
+  cmd->add_option("--world", o->world, "world file (static: no moving obstacles or goal)")->check(kPath)->required();
   cmd->add_option("--samples", o->samples, "executions per (cell, action) pair")
       ->required()
       ->check(CLI::Range(1, kMaxCalibrationSamples));
   cmd->add_option("--seed", o->seed, "base seed (default 1)");
   cmd->add_option("--set", o->settings, "physics parameter name=value (wheel_noise, wheel_slip, motor_torque, ...)");
-  cmd->add_option("--robot", o->robot, "robot model file (default: the built-in TurtleBot3 Burger)");
-  cmd->add_option("--out", o->out, "model file (default results/<world name>-model.json)");
+  cmd->add_option("--robot", o->robot, "robot model file (default: the built-in TurtleBot3 Burger)")->check(kPath);
+  cmd->add_option("--out", o->out, "model file (default results/<world name>-model.json)")->check(kPath);
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return calibrate_command(*o, stop); }; });

@@ -14,6 +14,11 @@ inline constexpr int kInternalError = 1;
 inline constexpr int kBadInput = 2;
 inline constexpr int kNumericalFailure = 3;  // a guard caught a NaN or an infinity
 
+// every option naming a file or folder: an empty one ("--world ''") is refused, not read as
+// "not given" (which would mean the built-in world, or the default folder)
+inline const CLI::Validator kPath(
+    [](std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); }, "PATH");
+
 // a chosen subcommand: its code, given the process's one signal stop (installed before the
 // command line is read) to poll; returns the exit status
 using Command = std::function<int(const SignalStop&)>;

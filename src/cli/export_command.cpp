@@ -78,11 +78,11 @@ int export_command(const ExportOptions& o, const SignalStop& stop) {
 void add_export(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("export", "write the arena, robots and trajectories as a glTF binary (.glb) for Blender");
   auto o = std::make_shared<ExportOptions>();
-  cmd->add_option("--world", o->world, "world file")->required();
-  cmd->add_option("--trace", o->trace, "poses.csv written by swarmnav validate (default: the arena alone)");
+  cmd->add_option("--world", o->world, "world file")->check(kPath)->required();
+  cmd->add_option("--trace", o->trace, "poses.csv written by swarmnav validate (default: the arena alone)")->check(kPath);
   cmd->add_option("--rollout", o->rollout, "the rollout of the trace to draw (default: its first)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--robot", o->robot, "robot model file whose mesh draws the robots (default: the built-in TurtleBot3 Burger)");
-  cmd->add_option("--out", o->out, "the .glb file to write")->required();
+  cmd->add_option("--robot", o->robot, "robot model file whose mesh draws the robots (default: the built-in TurtleBot3 Burger)")->check(kPath);
+  cmd->add_option("--out", o->out, "the .glb file to write")->check(kPath)->required();
   cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return export_command(*o, stop); }; });
 }
 

@@ -2,13 +2,14 @@
 
 #include <utility>
 
+#include "cli/commands.hpp"
 #include "io/world_json.hpp"
 
 namespace swarmnav::cli {
 
 void add_input_options(CLI::App* cmd, InputOptions& o) {
-  cmd->add_option("--world", o.world, "world file (default: thesis case I(a), built in)");
-  cmd->add_option("--spec", o.spec, "experiment spec: a JSON object of parameters");
+  cmd->add_option("--world", o.world, "world file (default: thesis case I(a), built in)")->check(kPath);
+  cmd->add_option("--spec", o.spec, "experiment spec: a JSON object of parameters")->check(kPath);
   cmd->add_option("--set", o.settings, "parameter override name=value (repeatable; see run --help-params)");
   auto& f = o.flags;
   cmd->add_option("--algo", f[0].value, "algorithm: q, sarsa, a comma-separated list, or all (default all)");
@@ -19,8 +20,8 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--seed", f[5].value, "base seed (default 1)");
   cmd->add_option("--env", f[6].value,
                   "grid (the exact cell model, default), physics (robots in Bullet) or model (a calibrated P(s'|s,a))");
-  cmd->add_option("--robot", f[7].value, "physics: robot model file (default: the built-in TurtleBot3 Burger)");
-  cmd->add_option("--model", f[8].value, "model: transition-model file written by swarmnav calibrate");
+  cmd->add_option("--robot", f[7].value, "physics: robot model file (default: the built-in TurtleBot3 Burger)")->check(kPath);
+  cmd->add_option("--model", f[8].value, "model: transition-model file written by swarmnav calibrate")->check(kPath);
   cmd->add_option("--noise", f[9].value, "physics: wheel-speed noise, the wheel_noise parameter (default 0)");
   cmd->add_option("--localization", f[10].value, "physics: truth (default) | odometry (encoders + gyro) | encoders");
   cmd->add_option("--threads", o.threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));

@@ -11,6 +11,7 @@ namespace {
 StopFlag stop_requested{false};
 volatile std::sig_atomic_t arrived = 0;
 struct sigaction previous_int {}, previous_term {};
+volatile std::sig_atomic_t installed = 0;
 
 extern "C" void on_signal(int signo) {
   arrived = signo;
@@ -18,19 +19,29 @@ extern "C" void on_signal(int signo) {
 }
 }  // namespace
 
-SignalStop::SignalStop() {
-  stop_requested.store(false);
-  arrived = 0;
+void install_signal_handlers() {
+  if (installed) return;
+  installed = 1;
   struct sigaction action {};
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &previous_int);
   sigaction(SIGTERM, &action, &previous_term);
+  // a parent may have started us with them blocked: a signal held pending since then arrives now
+  sigset_t ours;
+  sigemptyset(&ours);
+  sigaddset(&ours, SIGINT);
+  sigaddset(&ours, SIGTERM);
+  sigprocmask(SIG_UNBLOCK, &ours, nullptr);
 }
+
+// the flag is not cleared: a signal that came before (while the process started) still counts
+SignalStop::SignalStop() { install_signal_handlers(); }
 
 SignalStop::~SignalStop() {
   sigaction(SIGINT, &previous_int, nullptr);
   sigaction(SIGTERM, &previous_term, nullptr);
+  installed = 0;
 }
 
 const StopFlag* SignalStop::flag() const { return &stop_requested; }

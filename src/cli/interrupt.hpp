@@ -8,8 +8,14 @@
 
 namespace swarmnav::cli {
 
-// installs the handlers for its lifetime; main() makes the one of the process, first (a signal
-// handler can reach only static storage, so the flag behind it is the process's one)
+// installs the SIGINT and SIGTERM handlers (once); the swarmnav executable calls it from its
+// .preinit_array, before any shared library's constructors run, so that a signal while the
+// process starts (loading Mesa and Bullet takes tens of milliseconds) is caught too
+void install_signal_handlers();
+
+// the handlers for its lifetime (installed if they are not yet); main() makes the one of the
+// process (a signal handler can reach only static storage, so the flag behind it is the
+// process's one)
 class SignalStop {
  public:
   SignalStop();

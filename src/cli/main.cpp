@@ -5,15 +5,19 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "core/field_error.hpp"
 #include "core/numerical_error.hpp"
 #include "core/stop.hpp"
 #include "io/input_error.hpp"
 
+// before the shared libraries' constructors: a signal at any moment of the start is a clean stop
+extern "C" void swarmnav_preinit(int, char**, char**) { swarmnav::cli::install_signal_handlers(); }
+__attribute__((section(".preinit_array"), used)) static void (*const preinit)(int, char**, char**) = swarmnav_preinit;
+
 int main(int argc, char** argv) {
   using namespace swarmnav;
-  // first, so that a signal at any moment, even while the command line is read, is a clean stop
-  const cli::SignalStop stop;
+  const cli::SignalStop stop;  // the handlers the start installed, and the flag they set
   CLI::App app{"swarmnav: swarm and pheromone reinforcement learning for robot path search"};
   app.set_version_flag("--version", std::string("swarmnav ") + SWARMNAV_VERSION);
   app.require_subcommand(1);

@@ -49,11 +49,11 @@ int render(const RenderOptions& o, const SignalStop& stop) {
 void add_render(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("render", "draw a run's path snapshots, learning curves, pheromone maps and 3-D view as PNG");
   auto o = std::make_shared<RenderOptions>();
-  cmd->add_option("--world", o->world, "the world the run was made on")->required();
-  cmd->add_option("--results", o->results, "a run's output directory (paths.csv, curves.csv, pheromone.csv)");
-  cmd->add_option("--trace", o->trace, "a validation's poses.csv: trajectories.png and view3d.png");
-  cmd->add_option("--robot", o->robot, "robot model file for the 3-D view (default: the built-in TurtleBot3 Burger)");
-  cmd->add_option("--out", o->out, "output directory (default renders/<world name>)");
+  cmd->add_option("--world", o->world, "the world the run was made on")->check(kPath)->required();
+  cmd->add_option("--results", o->results, "a run's output directory (paths.csv, curves.csv, pheromone.csv)")->check(kPath);
+  cmd->add_option("--trace", o->trace, "a validation's poses.csv: trajectories.png and view3d.png")->check(kPath);
+  cmd->add_option("--robot", o->robot, "robot model file for the 3-D view (default: the built-in TurtleBot3 Burger)")->check(kPath);
+  cmd->add_option("--out", o->out, "output directory (default renders/<world name>)")->check(kPath);
   cmd->add_option("--size", o->size, "image side in pixels (default 1024)")->check(CLI::Range(kMinFigureSize, 4096));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return render(*o, stop); }; });

@@ -97,7 +97,7 @@ void add_run(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("run", "train learners on a world; write curves.csv, summary.json, timing.json");
   auto o = std::make_shared<RunOptions>();
   add_input_options(cmd, o->inputs);
-  cmd->add_option("--out", o->out, "output directory (default results/<world name>)");
+  cmd->add_option("--out", o->out, "output directory (default results/<world name>)")->check(kPath);
   cmd->add_option("--pheromone-every", o->pheromone_every,
                   "Phe-*: write run 0's pheromone field after every k-th attempt to pheromone.csv")
       ->check(CLI::Range(0, 10'000'000));

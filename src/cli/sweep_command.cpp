@@ -42,8 +42,8 @@ int sweep(const SweepCliOptions& o, const SignalStop& stop) {
 void add_sweep(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("sweep", "run every job of a sweep spec (worlds x agents x algorithms), resumable");
   auto o = std::make_shared<SweepCliOptions>();
-  cmd->add_option("spec", o->spec, "sweep spec (JSON), e.g. experiments/thesis.json")->required();
-  cmd->add_option("--out", o->out, "output directory (default results/<sweep name>)");
+  cmd->add_option("spec", o->spec, "sweep spec (JSON), e.g. experiments/thesis.json")->check(kPath)->required();
+  cmd->add_option("--out", o->out, "output directory (default results/<sweep name>)")->check(kPath);
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success (no progress either)");
   cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return sweep(*o, stop); }; });

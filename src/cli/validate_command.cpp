@@ -68,7 +68,7 @@ void add_validate(CLI::App& app, Command& command) {
   add_input_options(cmd, o->inputs);
   cmd->add_option("--rollouts", o->rollouts, "policies trained (runs 0..K-1) and driven once each (default 10)")
       ->check(CLI::Range(1, 10000));
-  cmd->add_option("--out", o->out, "output directory (default results/<world name>-validation)");
+  cmd->add_option("--out", o->out, "output directory (default results/<world name>-validation)")->check(kPath);
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->add_flag("--render", o->render, "also draw the trajectories and the 3-D view into <out>/renders");
   cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return validate(*o, stop); }; });

@@ -32,7 +32,7 @@ void add_solve(CLI::App& app, Command& command) {
       "solve", "print the optimal path length, the number of shortest paths and, for a goal band, the search optimum (JSON)");
   auto world = std::make_shared<std::string>();
   auto agents = std::make_shared<int>(1);
-  cmd->add_option("--world", *world, "world file")->required();
+  cmd->add_option("--world", *world, "world file")->check(kPath)->required();
   cmd->add_option("--agents", *agents, "agents (matters with agents_block)")->check(CLI::Range(1, 64));
   cmd->callback([&command, world, agents] {
     command = [world, agents](const SignalStop& stop) {
@@ -67,7 +67,7 @@ void add_solve(CLI::App& app, Command& command) {
 void add_check_world(CLI::App& app, Command& command) {
   auto* cmd = app.add_subcommand("check-world", "validate a world file and print a one-line summary");
   auto world = std::make_shared<std::string>();
-  cmd->add_option("file", *world, "world file")->required();
+  cmd->add_option("file", *world, "world file")->check(kPath)->required();
   cmd->callback([&command, world] {
     command = [world](const SignalStop& stop) {
       const WorldDef w = load_world(*world);

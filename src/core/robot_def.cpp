@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/numerical_error.hpp"
+
 namespace swarmnav {
 
 double RobotDef::footprint_radius() const {
@@ -12,21 +14,26 @@ double RobotDef::footprint_radius() const {
 }
 
 std::optional<FieldError> validate(const RobotDef& r) {
-  // every size, mass and limit is a finite positive number within reason (a robot of at most 2 m)
-  const std::pair<const char*, double> positive[] = {
-      {"chassis.length", r.chassis_length}, {"chassis.width", r.chassis_width},   {"chassis.height", r.chassis_height},
-      {"chassis.mass", r.chassis_mass},     {"wheel.radius", r.wheel_radius},     {"wheel.width", r.wheel_width},
-      {"wheel.mass", r.wheel_mass},         {"wheel.track", r.track},             {"wheel.friction", r.wheel_friction},
-      {"caster.radius", r.caster_radius},   {"motor.max_speed", r.max_speed},     {"motor.max_turn_rate", r.max_turn_rate},
-      {"motor.max_wheel_torque", r.max_wheel_torque}};
-  for (const auto& [field, value] : positive)
-    if (!std::isfinite(value) || value <= 0.0 || value > 1000.0)
-      return FieldError{field, "must be a finite number in (0, 1000] (got " + std::to_string(value) + ")"};
-  if (!std::isfinite(r.caster_friction) || r.caster_friction < 0.0 || r.caster_friction > 10.0)
-    return FieldError{"caster.friction", "must be in [0, 10]"};
-  if (!std::isfinite(r.clearance) || r.clearance < 0.0 || r.clearance > 1.0)
-    return FieldError{"chassis.clearance", "must be in [0, 1]"};
-  if (r.chassis_length > 2.0 || r.track > 2.0) return FieldError{"chassis.length", "a robot larger than 2 m is refused"};
+  // every length, mass and limit within the range of a mobile robot that fits on a desk or a
+  // warehouse floor (docs/reliability.md "Physical inputs"): a wheel of 1000 m, or a chassis
+  // 1000 m high, is a typing error, and Bullet in single precision would not simulate it
+  struct Range {
+    const char* field;
+    double value, lo, hi;  // (lo, hi] for sizes that must be positive, [lo, hi] when lo is 0
+  };
+  const Range ranges[] = {
+      {"chassis.length", r.chassis_length, 0.02, 2.0},  {"chassis.width", r.chassis_width, 0.02, 2.0},
+      {"chassis.height", r.chassis_height, 0.01, 2.0},  {"chassis.mass", r.chassis_mass, 0.01, 1000.0},
+      {"chassis.clearance", r.clearance, 0.0, 0.5},     {"wheel.radius", r.wheel_radius, 0.005, 0.5},
+      {"wheel.width", r.wheel_width, 0.002, 0.5},       {"wheel.mass", r.wheel_mass, 0.001, 100.0},
+      {"wheel.track", r.track, 0.01, 2.0},              {"wheel.friction", r.wheel_friction, 0.01, 10.0},
+      {"caster.radius", r.caster_radius, 0.001, 0.5},   {"caster.friction", r.caster_friction, 0.0, 10.0},
+      {"motor.max_speed", r.max_speed, 0.001, 5.0},     {"motor.max_turn_rate", r.max_turn_rate, 0.001, 50.0},
+      {"motor.max_wheel_torque", r.max_wheel_torque, 0.0001, 1000.0}};
+  for (const Range& g : ranges)
+    if (!std::isfinite(g.value) || g.value < g.lo || g.value > g.hi)
+      return FieldError{g.field, "must be a finite number in [" + number_text(g.lo) + ", " + number_text(g.hi) + "] (got " +
+                                     number_text(g.value) + ")"};
   if (r.track <= r.wheel_width) return FieldError{"wheel.track", "must be wider than a wheel"};
   if (r.wheel_radius < r.clearance) return FieldError{"wheel.radius", "the wheels must reach the floor below the chassis"};
   if (r.caster_radius > r.chassis_length / 2.0) return FieldError{"caster.radius", "larger than half the chassis"};

@@ -4,6 +4,7 @@
 #include <set>
 #include <utility>
 
+#include "core/numerical_error.hpp"
 #include "core/shortest_path.hpp"
 
 namespace swarmnav {
@@ -69,7 +70,7 @@ std::optional<FieldError> check_moving(const WorldDef& w, const CellSet& goals, 
     for (std::size_t k = 0; k < m.region.size(); ++k) {
       const Cell c = m.region[k];
       if (!w.grid().contains(c)) return FieldError{indexed(field + ".region", k), "the region leaves the grid: " + outside(c, w.size)};
-      region.insert({c.x, c.y});
+      if (!region.insert({c.x, c.y}).second) return FieldError{indexed(field + ".region", k), "the region lists " + to_string(c) + " twice"};
     }
     const Cell s = m.start;
     if (!w.grid().contains(s)) return FieldError{field + ".start", outside(s, w.size)};
@@ -101,8 +102,10 @@ std::optional<FieldError> check_agents(const WorldDef& w) {
 }
 
 std::optional<FieldError> check_parameters(const WorldDef& w) {
-  if (!std::isfinite(w.cell_size) || w.cell_size <= 0.0)
-    return FieldError{"cell_size", "must be a finite number > 0 (got " + std::to_string(w.cell_size) + ")"};
+  // a cell of 5 cm to 10 m: the physical twin's robots must fit one, and a 1000-cell arena
+  // of 10 m cells is as far as single-precision positions stay millimetre-exact
+  if (!std::isfinite(w.cell_size) || w.cell_size < kMinCellSize || w.cell_size > kMaxCellSize)
+    return FieldError{"cell_size", "must be a finite number in [0.05, 10] metres (got " + number_text(w.cell_size) + ")"};
   const std::pair<const char*, double> rewards[] = {
       {"rewards.goal", w.rewards.goal}, {"rewards.collision", w.rewards.collision}, {"rewards.step", w.rewards.step}};
   // bounded so that no sum of discounted rewards can overflow to infinity (and then NaN)

@@ -15,6 +15,7 @@ inline constexpr int kMinGridSize = 2;
 inline constexpr int kMaxGridSize = 1000;
 // moving obstacles × cells: each mover's move table covers the grid (512 MiB at the limit)
 inline constexpr std::uint64_t kMaxMoverCells = 1ULL << 25;
+inline constexpr double kMinCellSize = 0.05, kMaxCellSize = 10.0;  // metres
 inline constexpr double kMaxReward = 1e6;  // |reward| bound: Q values stay far from overflow
 
 // a moving obstacle glides between 4-neighbours inside its region
@@ -59,7 +60,7 @@ struct WorldDef {
   std::vector<MovingObstacleDef> moving_obstacles;
   std::vector<AgentDef> agents;  // empty: every agent starts on `start` and seeks `goal`
   bool agents_block = false;  // one agent per cell (DESIGN §4) instead of shared cells
-  double cell_size = 0.5;     // metres, for the physical twin
+  double cell_size = 0.5;     // metres, for the physical twin, in [kMinCellSize, kMaxCellSize]
   Rewards rewards;
 
   Grid grid() const { return Grid{size}; }

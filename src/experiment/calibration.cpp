@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/rng.hpp"
+#include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 #include "io/transition_json.hpp"
@@ -40,6 +41,7 @@ void check_calibration(const WorldDef& world, const std::string& world_source, i
     throw InputError(world_source, "goal", "calibration needs a fixed goal: the cell-only state cannot carry a moving one");
   if (world.own_goals())
     throw InputError(world_source, "agents", "calibration needs one start and goal, not agents with their own");
+  check_arena_size(world, world_source, 1);
   if (samples < 1 || samples > kMaxCalibrationSamples)
     throw InputError("--samples", "", "must be between 1 and " + std::to_string(kMaxCalibrationSamples) + " (got " +
                                           std::to_string(samples) + ")");

@@ -239,6 +239,7 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
                            " joint states: more than the memory limit of " + std::to_string(kMaxExperimentBytes >> 20) + " MiB");
   }
   if (params.plan.env == EnvKind::physics) {
+    check_arena_size(world, world_source, params.plan.agents);
     // DESIGN §4: a robot too large for its slot is refused
     const std::string source = params.plan.robot.empty() ? kEmbeddedRobotSource : params.plan.robot;
     const RobotDef robot = robot_for(params.plan.robot);
@@ -349,6 +350,14 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   doc.threads = threads;
   doc.wall_seconds = wall_seconds;
   return doc;
+}
+
+void check_arena_size(const WorldDef& world, const std::string& world_source, int robots) {
+  const std::size_t bodies = physics::arena_bodies(world, robots);
+  if (bodies > physics::kMaxArenaBodies)
+    throw InputError(world_source, "obstacles",
+                     "the robots' arena would hold " + std::to_string(bodies) + " bodies, more than the limit of " +
+                         std::to_string(physics::kMaxArenaBodies) + " for the physical twin (fewer obstacles, or the grid alone)");
 }
 
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,

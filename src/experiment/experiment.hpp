@@ -98,6 +98,10 @@ class ExperimentPlan {
   std::vector<Unit> units_;
 };
 
+// InputError naming `world_source` when the robots' arena of `world` would hold more bodies
+// than the physical twin takes (physics::kMaxArenaBodies)
+void check_arena_size(const WorldDef& world, const std::string& world_source, int robots);
+
 // the whole experiment: every unit of its plan on `threads` threads, then assembled
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                           int threads, const RecordOptions& record = {});

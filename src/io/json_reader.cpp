@@ -30,9 +30,44 @@ std::string shown(const json& v) {
   std::string s = v.dump();
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
+// the streaming pass: counts depth and values, and stops at the first excess (or at a syntax
+// error, which the document's own pass then reports with its line and column)
+struct BoundsCheck : nlohmann::json_sax<json> {
+  int depth = 0;
+  std::size_t values = 0;
+  std::string excess;
+  bool value() {
+    if (++values <= kMaxJsonValues) return true;
+    excess = "holds more than " + std::to_string(kMaxJsonValues) + " values, the limit of an input";
+    return false;
+  }
+  bool open() {
+    if (!value()) return false;
+    if (++depth <= kMaxJsonDepth) return true;
+    excess = "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels, the limit of an input";
+    return false;
+  }
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(); }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return --depth, true; }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return --depth, true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
 }  // namespace
 
 json parse(std::string_view text, const std::string& source) {
+  BoundsCheck bounds;
+  json::sax_parse(text.begin(), text.end(), &bounds);
+  if (!bounds.excess.empty()) throw InputError(source, "", bounds.excess);
   // a key given twice in one object is refused (nlohmann would silently keep the last)
   std::vector<std::set<std::string>> keys;
   std::string duplicate;

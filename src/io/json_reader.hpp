@@ -19,6 +19,11 @@ using nlohmann::json;
 // parses text, turning a syntax error into "source: line L, column C: ..."
 json parse(std::string_view text, const std::string& source);
 inline constexpr std::uintmax_t kMaxInputBytes = 64u << 20;  // world, spec and model files
+// what a document may hold, checked by a streaming pass before the document is built, so that
+// a refusal costs no more memory than the text: nesting (the deepest input the project reads
+// is six levels) and values (a 64 MiB file of "0," would be 32 M)
+inline constexpr int kMaxJsonDepth = 64;
+inline constexpr std::size_t kMaxJsonValues = 1u << 24;
 // reads a whole regular file of at most kMaxInputBytes ("source: cannot read ..." if it cannot)
 std::string read_text(const std::string& path);
 

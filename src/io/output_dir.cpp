@@ -156,8 +156,8 @@ OutputFile::OutputFile(std::string path, const std::string& flag, const std::str
   if (auto why = file_name_problem(fs::path(path_).filename().string(), 200)) refuse(in_quotes(path_) + ": the file name " + *why);
   // the nearest existing ancestor must be a folder we may write into
   fs::path dir = fs::path(path_).parent_path();
+  while (!dir.empty() && !fs::exists(dir, ec) && dir.parent_path() != dir) dir = dir.parent_path();
   if (dir.empty()) dir = ".";
-  while (!fs::exists(dir, ec) && dir.has_parent_path() && dir.parent_path() != dir) dir = dir.parent_path();
   if (!fs::is_directory(dir, ec)) refuse(in_quotes(dir.string()) + " is not a directory");
   if (::access(dir.c_str(), W_OK) != 0) refuse(in_quotes(dir.string()) + " is not writable");
 }

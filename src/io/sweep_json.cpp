@@ -113,6 +113,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
       resolved.emplace_back();
       if (auto e = resolve_algorithms(spec.algorithms[n].back(), n, resolved.back())) list.at(i).fail(e->message);
       // two entries that run the same learners ("q" twice, "all" beside "q,sarsa,...") are one job
+      std::sort(resolved.back().begin(), resolved.back().end());  // the same learners in another order
       refuse_repeat(list, resolved, i, [](const auto& a, const auto& b) { return a == b; });
     }
   }

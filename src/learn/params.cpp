@@ -73,7 +73,8 @@ std::optional<FieldError> validate_fields(const ExperimentParams& p) {
   if (auto e = check_schedule("temperature", l.temperature, 1e9)) return e;
   const PheromoneParams& f = l.pheromone;
   if (auto e = real_in("phe_max", f.max, 0.0, 1e9)) return e;
-  if (f.max <= 0.0) return FieldError{"phe_max", "must be > 0"};
+  // a smaller cap would leave the field's levels subnormal, and its ratios not finite
+  if (f.max < 1e-6) return FieldError{"phe_max", "must be at least 1e-06 (got " + number_text(f.max) + ")"};
   if (auto e = real_in("phe_search", f.search, 0.0, 1e9)) return e;
   if (auto e = real_in("phe_nest", f.nest, 0.0, 1e9)) return e;
   if (auto e = real_in("phe_evaporation", f.evaporation, 0.0, 1.0)) return e;

@@ -41,6 +41,10 @@ Arena::Arena(const WorldDef& world, unsigned solver_seed)
   }
 }
 
+std::size_t arena_bodies(const WorldDef& world, int robots) {
+  return 5 + world.obstacles.size() + world.moving_obstacles.size() + 3 * static_cast<std::size_t>(robots);
+}
+
 Arena::~Arena() {
   // constraints and robots are removed by their owners first; here the static world
   for (auto& body : bodies_) world_->removeRigidBody(body.get());

@@ -2,6 +2,7 @@
 // fixed obstacle and a kinematic box per moving obstacle. The only module that sees Bullet.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -34,6 +35,13 @@ inline constexpr int kWheelGroup = 1 << 7;
 
 // what a body in the arena is, for the contact monitor
 enum class BodyKind { floor, wall, obstacle, mover, robot };
+
+// the bodies of an arena: the floor, four walls, every obstacle and mover, and three per robot
+// (chassis and two wheels). Bullet visits every body in every step, so a world with more than
+// kMaxArenaBodies is refused before an arena is built: it keeps one step to milliseconds and a
+// signal answered within a second (docs/reliability.md "Interruptions")
+inline constexpr std::size_t kMaxArenaBodies = 40'000;
+std::size_t arena_bodies(const WorldDef& world, int robots);
 
 class Arena {
  public:

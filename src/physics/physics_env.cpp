@@ -156,6 +156,7 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
 }
 
 void PhysicsEnv::advance() {
+  throw_if_stopped(stop_);  // one physics step is the longest a signal waits
   arena_.step();
   ++stats_.physics_steps;
   check_robots();
@@ -166,11 +167,13 @@ void PhysicsEnv::check_robots() const {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     std::string bad = robots_[i]->non_finite_state();
     // a robot outside the walls by more than a cell, or far faster than its motors drive it,
-    // is a numerical failure too: the integration has left physics behind
-    // (a gliding obstacle may push a robot along at up to twice its own speed)
+    // is a numerical failure too: the integration has left physics behind. Twice the top
+    // speed, since today's controller overshoots a lowered motor limit by half again
+    // (PhysicsEnv.MotorLimitsBoundTheRobotAndSlipIsSeeded: 0.168 m/s under a 0.11 m/s limit);
+    // a gliding obstacle may push a robot along at up to twice its own speed
     const double cell = arena_.cell_size(), side = model_->grid.n * cell;
     const double pushed = model_->mover_starts.empty() ? 0.0 : 2.0 * cell / kGlideSeconds;
-    if (bad.empty()) bad = robots_[i]->implausible_state(-cell, side + cell, 1.5 * robots_[i]->noisy_top_speed() + pushed);
+    if (bad.empty()) bad = robots_[i]->implausible_state(-cell, side + cell, 2.0 * robots_[i]->noisy_top_speed() + pushed);
     if (bad.empty()) continue;
     // the engine's state is garbage from here on: stop, saying which robot and when
     std::string m = "robot ";

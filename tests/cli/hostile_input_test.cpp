@@ -33,6 +33,41 @@ void write_fixtures(const fs::path& dir) {
   write_file(dir / "robot-big.json", R"({"name": "r", "chassis": {"mass": 1e400}})");
   write_file(dir / "sweep.json", R"({"name": "s", "worlds": ["w.json"], "agents": [1], "algorithms": {"1": ["dqn"]}})");
   write_file(dir / "a-file", "");
+  // names that would leave --out, or break the error line
+  fs::create_directories(dir / "evil");
+  write_file(dir / "evil" / "paths.csv", "algorithm,agent,step,x,y\nx/../../../PWNED,1,0,0,0\n");
+  write_file(dir / "dots.json", R"({"name": "..", "worlds": ["w.json"], "agents": [1], "algorithms": {"1": ["q"]}})");
+  write_file(dir / "esc.json", R"({"name": "a\u001b[2J", "size": 10})");
+  write_file(dir / "bidi.json", "{\"name\": \"\u202egnp.exe\", \"size\": 10}");
+  write_file(dir / "nel.json", "{\"name\": \"a\u0085b\", \"size\": 10}");
+  fs::create_directories(dir / "foreign");
+  write_file(dir / "foreign" / "passwd", "root:x:0:0");
+  fs::create_directories(dir / "a-run");
+  write_file(dir / "a-run" / ".swarmnav", "swarmnav run\n");
+  write_file(dir / "a-run" / "summary.json", "{}");
+  fs::create_directories(dir / "a-sweep");
+  write_file(dir / "a-sweep" / ".swarmnav", "swarmnav sweep\n");
+  // sweeps that look legal
+  const std::string sweep_head = R"({"name": "s", "worlds": ["w.json"], )";
+  write_file(dir / "ok-sweep.json", sweep_head + R"("agents": [1], "algorithms": {"1": ["q"]}, "parameters": {"runs": 1, "attempts": 5}})");
+  write_file(dir / "dup-algo.json", sweep_head + R"("agents": [1], "algorithms": {"1": ["q", "q"]}})");
+  write_file(dir / "dup-all.json", sweep_head + R"("agents": [2], "algorithms": {"2": ["q,sarsa", "sarsa,q"]}})");
+  write_file(dir / "dup-agents.json", sweep_head + R"("agents": [1, 1], "algorithms": {"1": ["q"]}})");
+  write_file(dir / "dup-vary.json", sweep_head + R"("agents": [1], "algorithms": {"1": ["q"]}, "vary": {"alpha": [0.1, 0.10000000000000001]}})");
+  write_file(dir / "sweep-agents.json", sweep_head + R"("agents": [1], "algorithms": {"1": ["q"]}, "parameters": {"agents": 2}})");
+  // physical sense
+  write_file(dir / "robot-wheel.json", R"({"name": "r", "wheel": {"radius": 1000}})");
+  write_file(dir / "robot-tall.json", R"({"name": "r", "chassis": {"height": 1000}})");
+  write_file(dir / "cell-1e30.json", R"({"name": "c", "size": 10, "cell_size": 1e30})");
+  write_file(dir / "cell-1e300.json", R"({"name": "c", "size": 10, "cell_size": 1e300})");
+  // data that hides or repeats
+  write_file(dir / "neg-runs.json", R"({"runs": -5})");
+  write_file(dir / "region-twice.json", R"({"name": "r", "size": 10, "moving_obstacles": [{"start": [3, 5], "region": [[3, 5], [3, 5]]}]})");
+  write_file(dir / "deep.json", std::string(100, '[') + std::string(100, ']'));
+  fs::create_directories(dir / "other-run");
+  write_file(dir / "other-run" / "paths.csv", "algorithm,agent,step,x,y\nq,1,0,0,0\n");
+  write_file(dir / "other-run" / "curves.csv", "attempt,algorithm,mean,std,se,min,max\n1,q,5,0,0,5,5\n");
+  write_file(dir / "other-run" / "summary.json", R"({"world": {"name": "case-1b", "size": 10}})");
 }
 
 const std::string W = "--world w.json --quiet";
@@ -52,7 +87,7 @@ std::vector<Hostile> rows() {
       {"an unknown algorithm in a sweep", "sweep sweep.json", "sweep.json: algorithms.1[0]: unknown algorithm 'dqn' (known: q, sarsa, phe-q, phe-sarsa, q-swarm, sarsa-swarm, "
        "phe-q-swarm, phe-sarsa-swarm, ffq, foe-q, all)"},
       {"a negative wheel radius", "run " + W + " --env physics --robot robot-neg.json",
-       "robot-neg.json: wheel.radius: must be a finite number in (0, 1000] (got -1.000000)"},
+       "robot-neg.json: wheel.radius: must be a finite number in [0.005, 0.5] (got -1)"},
       {"a robot mass beyond double", "run " + W + " --env physics --robot robot-big.json",
        "robot-big.json: not valid JSON: number overflow parsing '1e400'"},
       {"10⁹ runs", "run " + W + " --runs 1000000000", "--runs: runs: must be an integer in [1, 100000] (got 1000000000)"},
@@ -79,6 +114,58 @@ std::vector<Hostile> rows() {
       {"an --out that cannot be made", "run " + W + " --out /proc/swarmnav-out",
        "--out: cannot create '/proc/swarmnav-out': No such file or directory"},
       {"zero rollouts", "validate --world w.json --rollouts 0", "--rollouts: Value 0 not in range 1 to 10000 (see swarmnav --help)"},
+      // names built into files, and text that would forge a second line
+      {"an algorithm name that climbs out of --out", "render --world w.json --results evil --out o",
+       "evil/paths.csv: line 2, algorithm: must not hold '/' or '\\'"},
+      {"a sweep named ..", "sweep dots.json", "dots.json: name: must not start with '.'"},
+      {"an escape sequence in a world name", "run --world esc.json",
+       "esc.json: name: must hold no control, bidirectional or invalid UTF-8 character (got 'a\\x1b[2J')"},
+      {"a right-to-left override in a world name", "run --world bidi.json",
+       "bidi.json: name: must hold no control, bidirectional or invalid UTF-8 character (got '\\u{202e}gnp.exe')"},
+      {"a NEXT LINE (U+0085) in a world name", "run --world nel.json",
+       "nel.json: name: must hold no control, bidirectional or invalid UTF-8 character (got 'a\\u{0085}b')"},
+      {"a newline in a file path", "run --world 'a\nb.json'", "a\\x0ab.json: cannot open the file"},
+      {"an empty --world", "run --world ''", "--world: must not be empty (see swarmnav --help)"},
+      // output folders and files
+      {"an --out that is a folder swarmnav did not make (--out /etc)", "run " + W + " --out foreign",
+       "--out: 'foreign' is not empty and holds no .swarmnav marker, so swarmnav did not make it: use a new or empty folder as --out"},
+      {"a sweep into a run's folder", "sweep ok-sweep.json --quiet --out a-run",
+       "--out: 'a-run' is a swarmnav run folder, not a sweep folder: use another --out"},
+      {"a run into a sweep's folder", "run " + W + " --out a-sweep",
+       "--out: 'a-sweep' is a swarmnav sweep folder, not a run folder: use another --out"},
+      {"export over its own world file", "export --world w.json --out w.json",
+       "--out: 'w.json' is not a glTF binary; remove it or choose another --out"},
+      {"calibrate into a folder name", "calibrate --world w.json --samples 1 --out newdir/",
+       "--out: 'newdir/' names a folder; give a file name"},
+      // sweeps that look legal
+      {"an algorithm listed twice in a sweep", "sweep dup-algo.json",
+       "dup-algo.json: algorithms.1[1]: the same as algorithms.1[0] (\"q\"): a job is listed once"},
+      {"two lists of the same algorithms in a sweep", "sweep dup-all.json",
+       "dup-all.json: algorithms.2[1]: the same as algorithms.2[0] (\"q,sarsa\"): a job is listed once"},
+      {"an agent count listed twice", "sweep dup-agents.json", "dup-agents.json: agents[1]: the same as agents[0] (1): a job is listed once"},
+      {"0.1 and 0.10000000000000001 in a study", "sweep dup-vary.json",
+       "dup-vary.json: vary.alpha[1]: the same as vary.alpha[0] (0.1): a job is listed once"},
+      {"a sweep's parameters setting the agents", "sweep sweep-agents.json",
+       "sweep-agents.json: parameters.agents: set by the sweep's \"agents\" list, not here"},
+      // physical sense
+      {"a wheel of 1000 m", "run " + W + " --env physics --robot robot-wheel.json",
+       "robot-wheel.json: wheel.radius: must be a finite number in [0.005, 0.5] (got 1000)"},
+      {"a chassis 1000 m high", "run " + W + " --env physics --robot robot-tall.json",
+       "robot-tall.json: chassis.height: must be a finite number in [0.01, 2] (got 1000)"},
+      {"a cell of 1e30 m", "run --world cell-1e30.json", "cell-1e30.json: cell_size: must be a finite number in [0.05, 10] metres (got 1e+30)"},
+      {"a cell of 1e300 m", "run --world cell-1e300.json",
+       "cell-1e300.json: cell_size: must be a finite number in [0.05, 10] metres (got 1e+300)"},
+      {"a pheromone cap of 5e-324", "run " + W + " --set phe_max=5e-324", "--set: phe_max: must be at least 1e-06 (got 4.94066e-324)"},
+      // data that hides, repeats or belongs elsewhere
+      {"a spec's negative runs under --runs", "run " + W + " --spec neg-runs.json --runs 10",
+       "neg-runs.json: runs: must be an integer in [1, 100000] (got -5)"},
+      {"a region listing a cell twice", "run --world region-twice.json",
+       "region-twice.json: moving_obstacles[0].region[1]: the region lists (3, 5) twice"},
+      {"a file nested 100 levels deep", "run --world deep.json", "deep.json: nested deeper than 64 levels, the limit of an input"},
+      {"results of another world", "render --world w.json --results other-run --out o",
+       "other-run/summary.json: world: the results are of world 'case-1b', not of 'case-1a' (--world): give the world they were made on"},
+      {"an image below the plots' minimum", "render --world w.json --results other-run --size 100 --out o",
+       "--size: Value 100 not in range 134 to 4096 (see swarmnav --help)"},
   };
 }
 
@@ -129,5 +216,5 @@ TEST_F(Cli, DivergingSwarmWeightsStopTheRunWithANumericalError) {
   EXPECT_THAT(o.err, StartsWith("error: numerical error: swarm exchange "));
   EXPECT_THAT(o.err, HasSubstr("swarm_w, swarm_c1 and swarm_c2 let the velocities diverge"));
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
-  EXPECT_TRUE(!fs::exists(dir_ / "r") || fs::is_empty(dir_ / "r"));
+  EXPECT_FALSE(fs::exists(dir_ / "r"));  // the folder the run made went again
 }

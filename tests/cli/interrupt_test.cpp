@@ -26,7 +26,9 @@ class Interrupt : public Cli {
  protected:
   // starts swarmnav with `args` in the test directory, signals it after `after` seconds,
   // and times its exit (killed after 10 s so that a hang fails instead of blocking)
-  Stopped signalled(const std::vector<std::string>& args, int signo, double after) const {
+  // `blocked`: started with the signal blocked and sent at once, so that it is pending before
+  // the program's first instruction (the start before any handler could be installed)
+  Stopped signalled(const std::vector<std::string>& args, int signo, double after, bool blocked = false) const {
     std::vector<std::string> argv{bin_};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> raw;
@@ -39,10 +41,20 @@ class Interrupt : public Cli {
     posix_spawn_file_actions_addopen(&files, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const fs::path cwd = fs::current_path();
     fs::current_path(dir_);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    if (blocked) {
+      sigset_t mask;
+      sigemptyset(&mask);
+      sigaddset(&mask, signo);
+      posix_spawnattr_setsigmask(&attributes, &mask);
+      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+    }
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, raw[0], &files, nullptr, raw.data(), environ);
+    const int spawned = posix_spawn(&pid, raw[0], &files, &attributes, raw.data(), environ);
     fs::current_path(cwd);
     posix_spawn_file_actions_destroy(&files);
+    posix_spawnattr_destroy(&attributes);
     Stopped s;
     if (spawned != 0) return s;
     std::this_thread::sleep_for(std::chrono::duration<double>(after));
@@ -62,13 +74,6 @@ class Interrupt : public Cli {
     s.err = read_file(err_file);
     return s;
   }
-  // no result file anywhere under `dir`
-  static int files_under(const fs::path& dir) {
-    int n = 0;
-    if (fs::exists(dir))
-      for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.is_regular_file();
-    return n;
-  }
 };
 
 // long enough that no machine finishes before the signal: moving obstacles and goal,
@@ -84,7 +89,29 @@ TEST_F(Interrupt, RunStopsWithinASecondOfSigintAndWritesNothing) {
   EXPECT_EQ(s.status, 130) << s.err;
   EXPECT_LT(s.seconds, 1.0);
   EXPECT_THAT(s.err, HasSubstr("interrupted by SIGINT: nothing was written to r; run the same command again"));
-  EXPECT_EQ(files_under(dir_ / "r"), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "r"));  // the folder the run made went again
+}
+
+TEST_F(Interrupt, ASignalBeforeTheHandlersAreInstalledIsAStopLikeAnyOther) {
+  // pending from the first instruction: handled once the start installs the handlers (before
+  // the libraries' constructors), then polled like a signal in the middle of the run
+  std::vector<std::string> args{"run", "--out", "r"};
+  args.insert(args.end(), kLongRun.begin(), kLongRun.end());
+  const Stopped s = signalled(args, SIGTERM, 0.0, true);
+  EXPECT_EQ(s.status, 143) << s.err;
+  EXPECT_THAT(s.err, HasSubstr("interrupted by SIGTERM: nothing was written to r"));
+  EXPECT_FALSE(fs::exists(dir_ / "r"));
+  // a command without a loop polls between its stages
+  const Stopped solve = signalled({"solve", "--world", world("case-1a")}, SIGINT, 0.0, true);
+  EXPECT_EQ(solve.status, 130) << solve.err;
+  EXPECT_THAT(solve.err, HasSubstr("interrupted by SIGINT: nothing was written"));
+}
+
+TEST_F(Interrupt, CalibrateStopsWithinASecondAndLeavesNoFolder) {
+  const Stopped s = signalled({"calibrate", "--world", world("case-1a"), "--samples", "400", "--out", "m/model.json"}, SIGINT, 1.0);
+  EXPECT_EQ(s.status, 130) << s.err;
+  EXPECT_LT(s.seconds, 1.0);
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
 }
 
 TEST_F(Interrupt, RunOnTheRobotsStopsWithinASecondOfSigterm) {
@@ -94,7 +121,7 @@ TEST_F(Interrupt, RunOnTheRobotsStopsWithinASecondOfSigterm) {
   EXPECT_EQ(s.status, 143) << s.err;
   EXPECT_LT(s.seconds, 1.0);
   EXPECT_THAT(s.err, HasSubstr("interrupted by SIGTERM"));
-  EXPECT_EQ(files_under(dir_ / "p"), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
 }
 
 TEST_F(Interrupt, ValidateStopsWithinASecond) {
@@ -102,7 +129,7 @@ TEST_F(Interrupt, ValidateStopsWithinASecond) {
                                "--out", "v"}, SIGINT, 1.0);
   EXPECT_EQ(s.status, 130) << s.err;
   EXPECT_LT(s.seconds, 1.0);
-  EXPECT_EQ(files_under(dir_ / "v"), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "v"));
 }
 
 TEST_F(Interrupt, SweepAbandonsRunningJobsAndSaysHowToResume) {

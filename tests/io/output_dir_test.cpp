@@ -129,6 +129,11 @@ TEST_F(OutputFolder, AnOutputFileRefusesAFolderAndAFileOfAnotherKind) {
   put(dir_ / "world.json", "{}");
   EXPECT_NE(refused((dir_ / "world.json").string(), never).find("is not a model"), std::string::npos);
   EXPECT_EQ(refused((dir_ / "world.json").string(), always), "");
+  // a relative path whose folders do not exist yet: checked against the working folder
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir_);
+  EXPECT_EQ(refused("new/sub/m.json", never), "");
+  fs::current_path(cwd);
   // parents made at write, and only then
   const OutputFile f((dir_ / "x" / "y" / "m.json").string(), "--out", "model", never);
   EXPECT_FALSE(fs::exists(dir_ / "x"));

@@ -43,10 +43,14 @@ std::string setting_error(std::string_view assignment) {
 }
 
 // applies the settings (each from `origin`), then checks the whole set
+// the settings applied and the set checked: an error from either (a value out of its own
+// range is refused where it is given)
 std::string check_error(const std::vector<std::string>& settings, const std::string& origin = "--set") {
   ParamSet set;
-  for (const std::string& s : settings) set.apply_setting(s, origin);
-  return error_of([&] { set.check(); });
+  return error_of([&] {
+    for (const std::string& s : settings) set.apply_setting(s, origin);
+    set.check();
+  });
 }
 
 std::vector<std::string> param_names() {
@@ -217,8 +221,18 @@ TEST(ParamCheck, RunsNegative) {
 
 TEST(ParamCheck, SourceIsTheSpecFileWhenItSetTheValue) {
   ParamSet set;
-  set.apply_spec(R"({"runs": 0})", "s.json");
-  EXPECT_THAT(error_of([&] { set.check(); }), StartsWith("s.json: runs: "));
+  EXPECT_THAT(error_of([&] { set.apply_spec(R"({"runs": 0})", "s.json"); }), StartsWith("s.json: runs: "));
+}
+
+TEST(ParamCheck, AValueOutOfRangeIsRefusedEvenWhenALaterSourceOverridesIt) {
+  // a spec's runs of -5 under --runs 10 is still a bad spec; limits that tie parameters
+  // together wait for the last source (runs 100000 is fine once --attempts is 10)
+  ParamSet set;
+  EXPECT_THAT(error_of([&] { set.apply_spec(R"({"runs": -5})", "s.json"); }), StartsWith("s.json: runs: must be an integer in [1, 100000]"));
+  ParamSet together;
+  together.apply_setting("runs=100000", "--runs");
+  together.apply_setting("attempts=10", "--attempts");
+  EXPECT_NO_THROW(together.check());
 }
 
 TEST(ParamCheck, AlphaZeroAndAboveOne) {
