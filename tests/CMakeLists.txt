@@ -69,6 +69,7 @@ swarmnav_test(experiment_tests
 swarmnav_test(cli_tests
   cli/cli_test.cpp
   cli/hostile_input_test.cpp
+  cli/hostile_text_test.cpp
   cli/interrupt_test.cpp
   cli/sweep_test.cpp)
 add_dependencies(cli_tests swarmnav)

@@ -19,6 +19,10 @@ inline constexpr int kNumericalFailure = 3;  // a guard caught a NaN or an infin
 inline const CLI::Validator kPath(
     [](std::string& path) { return path.empty() ? std::string("must not be empty") : std::string(); }, "PATH");
 
+// the output path a command writes: `given` (--out), else `fallback`, with '.' and '..' taken
+// by their text ("x/../out" is "out": no folder x is made on the way) and no trailing '/'
+std::string output_path(const std::string& given, const std::string& fallback);
+
 // a chosen subcommand: its code, given the process's one signal stop (installed before the
 // command line is read) to poll; returns the exit status
 using Command = std::function<int(const SignalStop&)>;

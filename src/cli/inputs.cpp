@@ -1,5 +1,6 @@
 #include "cli/inputs.hpp"
 
+#include <filesystem>
 #include <utility>
 
 #include "cli/commands.hpp"
@@ -26,6 +27,12 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--localization", f[10].value, "physics: truth (default) | odometry (encoders + gyro) | encoders");
   cmd->add_option("--threads", o.threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
   cmd->add_option("--swarm-preset", o.swarm_preset, "swarm settings: default | literature (applied first)");
+}
+
+std::string output_path(const std::string& given, const std::string& fallback) {
+  std::string path = std::filesystem::path(given.empty() ? fallback : given).lexically_normal().string();
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  return path;
 }
 
 Inputs read_inputs(const InputOptions& o) {

@@ -11,9 +11,13 @@
 #include "core/stop.hpp"
 #include "io/input_error.hpp"
 
-// before the shared libraries' constructors: a signal at any moment of the start is a clean stop
+// before the shared libraries' constructors: a signal at any moment of the start is a clean
+// stop. Not in sanitizer builds: their runtimes (shared libraries) must initialise before
+// anything calls the sigaction they intercept; there main() installs the handlers
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 extern "C" void swarmnav_preinit(int, char**, char**) { swarmnav::cli::install_signal_handlers(); }
 __attribute__((section(".preinit_array"), used)) static void (*const preinit)(int, char**, char**) = swarmnav_preinit;
+#endif
 
 int main(int argc, char** argv) {
   using namespace swarmnav;

@@ -23,7 +23,7 @@ struct RenderOptions {
 int render(const RenderOptions& o, const SignalStop& stop) {
   // every input read and checked against the world before anything is drawn or written
   const WorldDef world = load_world(o.world);
-  const std::string dir = o.out.empty() ? "renders/" + world.name : o.out;
+  const std::string dir = output_path(o.out, "renders/" + world.name);
   if (o.results.empty() && o.trace.empty())
     throw InputError("--results", "", "give a run directory (--results DIR) or a pose trace (--trace poses.csv)");
   std::vector<Figure> figures;

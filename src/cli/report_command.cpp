@@ -15,8 +15,9 @@ struct ReportOptions {
 };
 
 int report(const ReportOptions& o, const SignalStop& stop) {
-  const std::vector<std::string> files = write_report(o.dir, o.claims, stop.flag());
-  if (!o.quiet) std::printf("report: %s/REPORT.md (%zu files)\n", o.dir.c_str(), files.size());
+  const std::string dir = output_path(o.dir, "");
+  const std::vector<std::string> files = write_report(dir, o.claims, stop.flag());
+  if (!o.quiet) std::printf("report: %s/REPORT.md (%zu files)\n", dir.c_str(), files.size());
   return kOk;
 }
 }  // namespace

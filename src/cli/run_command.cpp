@@ -64,7 +64,7 @@ int run(const RunOptions& o, const SignalStop& stop) {
   const std::string& source = in.source;
   const ParamSet& set = in.set;
   check_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
-  const std::string dir = o.out.empty() ? "results/" + world.name : o.out;
+  const std::string dir = output_path(o.out, "results/" + world.name);
   OutputDir out(dir, "--out", OutputKind::run, kResultFiles, "summary.json");
   refuse_another_run(dir, "--out", world, source, set.params);
   std::optional<OutputDir> renders;

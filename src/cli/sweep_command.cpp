@@ -22,7 +22,7 @@ int sweep(const SweepCliOptions& o, const SignalStop& stop) {
 #endif
   // SIGINT or SIGTERM: running jobs are abandoned between attempts, finished ones stay
   const SweepSpec spec = load_sweep(o.spec);
-  const std::string dir = o.out.empty() ? "results/" + spec.name : o.out;
+  const std::string dir = output_path(o.out, "results/" + spec.name);
   auto bar = std::make_shared<ProgressBar>();
   SweepOptions options{o.threads, stop.flag(), nullptr};
   if (!o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };

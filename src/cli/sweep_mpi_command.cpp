@@ -29,7 +29,7 @@ int sweep_over_ranks(const SweepCliOptions& o, const SignalStop& stop) {
   const bool lead = session.rank() == 0;
   try {
     const SweepSpec spec = load_sweep(o.spec);
-    const std::string dir = o.out.empty() ? "results/" + spec.name : o.out;
+    const std::string dir = output_path(o.out, "results/" + spec.name);
     auto bar = std::make_shared<ProgressBar>();
     SweepOptions options{o.threads, stop.flag(), nullptr};
     if (lead && !o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };

@@ -25,7 +25,7 @@ struct ValidateOptions {
 
 int validate(const ValidateOptions& o, const SignalStop& stop) {
   const Inputs in = read_inputs(o.inputs);
-  const std::string dir = o.out.empty() ? "results/" + in.world.name + "-validation" : o.out;
+  const std::string dir = output_path(o.out, "results/" + in.world.name + "-validation");
   const ExperimentParams& params = in.set.params;
   check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
   OutputDir out(dir, "--out", OutputKind::run, kValidationFiles, "validation.json");

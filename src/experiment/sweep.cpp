@@ -7,11 +7,8 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <utility>
 
-#include "core/field_error.hpp"
-#include "core/file_name.hpp"
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "experiment/validation.hpp"
@@ -23,26 +20,6 @@
 namespace swarmnav {
 
 namespace fs = std::filesystem;
-
-std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
-  std::vector<SweepJob> jobs;
-  for (int w = 0; w < static_cast<int>(spec.worlds.size()); ++w)
-    for (int n : spec.agents)
-      for (const std::string& algo : spec.algorithms.at(n)) {
-        const std::string id = spec.worlds[w].name + "-" + std::to_string(n) + "a-" + algo;
-        // without a study, the job at the base parameters; with one, a job per value of each
-        if (spec.vary.empty()) jobs.push_back({id, w, n, algo, -1, -1});
-        for (int s = 0; s < static_cast<int>(spec.vary.size()); ++s)
-          for (int v = 0; v < static_cast<int>(spec.vary[s].values.size()); ++v)
-            jobs.push_back({id + "-" + spec.vary[s].parameter + "=" + spec.vary[s].values[v], w, n, algo, s, v});
-        for (int v = 0; v < static_cast<int>(spec.variants.size()); ++v) {
-          const std::vector<std::string>& on = spec.variants[v].worlds;
-          if (on.empty() || std::find(on.begin(), on.end(), spec.worlds[w].name) != on.end())
-            jobs.push_back({id + "+" + spec.variants[v].name, w, n, algo, -1, -1, v});
-        }
-      }
-  return jobs;
-}
 
 bool has_twin(const SweepSpec& spec, const SweepJob& job) {
   const WorldDef& w = spec.worlds[job.world];
@@ -159,13 +136,7 @@ bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int
 void check_sweep(const SweepSpec& spec, int at_once) {
   // an algorithm unknown for its agent count, a world too small: refused before anything runs
   std::vector<std::uint64_t> bytes;
-  std::set<std::string> ids;
   for (const SweepJob& job : sweep_jobs(spec)) {
-    // a job's id is its folder: one plain name, its own (the parser refuses repeated entries;
-    // this holds it for names that would spell another job's id)
-    if (auto why = file_name_problem(job.id, kMaxJobIdBytes))
-      throw InputError(spec.source, "", "the id of job " + printable(job.id) + ", its folder's name, " + *why);
-    if (!ids.insert(job.id).second) throw InputError(spec.source, "", "two jobs would share the folder jobs/" + job.id);
     // with fewer jobs than threads a job's runs share the pool: checked at that many threads
     check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), std::max(1, at_once), {});
     if (has_twin(spec, job))

@@ -19,19 +19,6 @@
 
 namespace swarmnav {
 
-struct SweepJob {
-  std::string id;  // <world>-<agents>a-<algo>[-<parameter>=<value> | +<variant>]: its folder under DIR/jobs
-  int world = 0;   // index into the spec's worlds
-  int agents = 1;
-  std::string algo;
-  int study = -1;  // index into the spec's studies (vary), -1 at the base parameters
-  int value = -1;  // index into that study's values
-  int variant = -1;  // index into the spec's variants, -1 at the base parameters
-};
-
-std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);
-// the longest job id (the staging prefix and the report's "snapshot-" and ".png" fit beside it)
-inline constexpr std::size_t kMaxJobIdBytes = 200;
 // whether a job also drives its policies with robots (SweepSpec::twin_rollouts)
 bool has_twin(const SweepSpec& spec, const SweepJob& job);
 // the parameters of one job: the spec's, its agent count and algorithm, its value

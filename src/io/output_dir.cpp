@@ -60,12 +60,14 @@ bool holds_user_entries(const fs::path& dir) {
 
 OutputDir::OutputDir(std::string path, std::string flag, OutputKind kind, const std::vector<std::string>& names,
                      const std::string& record)
-    : path_(std::move(path)) {
+    : path_(fs::path(path).lexically_normal().string()) {
+  while (path_.size() > 1 && path_.back() == '/') path_.pop_back();
   std::error_code ec;
   if (path_.empty()) throw InputError(flag, "", "must not be empty");
   if (fs::exists(path_, ec) && !fs::is_directory(path_, ec))
     throw InputError(flag, "", in_quotes(path_) + " exists and is not a directory");
-  // made one by one, so that a failure later can take back exactly these
+  // made one by one, so that a failure later can take back exactly these; '..' taken lexically
+  // (as a shell's cd does), so that "x/../../out" makes no folder x on its way
   for (const fs::path& p : missing_folders(path_)) {
     if (::mkdir(p.c_str(), 0755) != 0 && errno != EEXIST) {
       const std::string why = std::strerror(errno);
@@ -148,6 +150,7 @@ OutputFile::OutputFile(std::string path, const std::string& flag, const std::str
   const auto refuse = [&](const std::string& message) { throw InputError(flag, "", message); };
   if (path_.empty()) refuse("must not be empty");
   if (path_.back() == '/' || fs::is_directory(path_, ec)) refuse(in_quotes(path_) + " names a folder; give a file name");
+  path_ = fs::path(path_).lexically_normal().string();
   const auto status = fs::symlink_status(path_, ec);
   if (fs::exists(status)) {
     if (!fs::is_regular_file(status)) refuse(in_quotes(path_) + " exists and is not a regular file");

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <set>
 
+#include "core/field_error.hpp"
 #include "core/file_name.hpp"
+#include "io/input_error.hpp"
 #include "io/json_reader.hpp"
 #include "io/world_json.hpp"
 #include "learn/algorithm.hpp"
@@ -70,6 +73,39 @@ void parse_variants(const Field& v, SweepSpec& spec, const std::string& source) 
     spec.variants.push_back(std::move(variant));
   }
   variants.finish();
+}
+}  // namespace
+
+std::vector<SweepJob> sweep_jobs(const SweepSpec& spec) {
+  std::vector<SweepJob> jobs;
+  for (int w = 0; w < static_cast<int>(spec.worlds.size()); ++w)
+    for (int n : spec.agents)
+      for (const std::string& algo : spec.algorithms.at(n)) {
+        const std::string id = spec.worlds[w].name + "-" + std::to_string(n) + "a-" + algo;
+        // without a study, the job at the base parameters; with one, a job per value of each
+        if (spec.vary.empty()) jobs.push_back({id, w, n, algo, -1, -1});
+        for (int s = 0; s < static_cast<int>(spec.vary.size()); ++s)
+          for (int v = 0; v < static_cast<int>(spec.vary[s].values.size()); ++v)
+            jobs.push_back({id + "-" + spec.vary[s].parameter + "=" + spec.vary[s].values[v], w, n, algo, s, v});
+        for (int v = 0; v < static_cast<int>(spec.variants.size()); ++v) {
+          const std::vector<std::string>& on = spec.variants[v].worlds;
+          if (on.empty() || std::find(on.begin(), on.end(), spec.worlds[w].name) != on.end())
+            jobs.push_back({id + "+" + spec.variants[v].name, w, n, algo, -1, -1, v});
+        }
+      }
+  return jobs;
+}
+
+namespace {
+// a job's id is its folder: one plain name, its own. Repeated entries are refused where they
+// are listed; this holds it for names that would spell another job's id ("a-1a-q" beside "a")
+void refuse_bad_job_ids(const SweepSpec& spec, const std::string& source) {
+  std::set<std::string> ids;
+  for (const SweepJob& job : sweep_jobs(spec)) {
+    if (auto why = file_name_problem(job.id, kMaxJobIdBytes))
+      throw InputError(source, "", "the id of job " + printable(job.id) + ", its folder's name, " + *why);
+    if (!ids.insert(job.id).second) throw InputError(source, "", "two jobs would share the folder jobs/" + printable(job.id));
+  }
 }
 }  // namespace
 
@@ -155,6 +191,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   }
   o.finish();
   spec.parameters.check();
+  refuse_bad_job_ids(spec, source);
   // the canonical record: the spec as parsed, and every parameter of the base set
   ordered canonical;
   canonical["name"] = spec.name;

@@ -48,6 +48,24 @@ struct SweepSpec {
   std::string canonical;            // the spec as the sweep records it: a changed spec differs
 };
 
+// one job of a sweep: a world, an agent count and an algorithm entry, at the base parameters,
+// at one value of a study, or under a variant
+struct SweepJob {
+  std::string id;  // <world>-<agents>a-<algo>[-<parameter>=<value> | +<variant>]: its folder under DIR/jobs
+  int world = 0;   // index into the spec's worlds
+  int agents = 1;
+  std::string algo;
+  int study = -1;    // index into the spec's studies (vary), -1 at the base parameters
+  int value = -1;    // index into that study's values
+  int variant = -1;  // index into the spec's variants, -1 at the base parameters
+};
+
+std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);
+// the longest job id (the staging prefix and the report's "snapshot-" and ".png" fit beside it)
+inline constexpr std::size_t kMaxJobIdBytes = 200;
+
+// the spec, every world it names read and checked; its jobs' ids are distinct and pass the
+// file-name rule (core/file_name.hpp), or the spec is refused
 SweepSpec parse_sweep(std::string_view text, const std::string& source, const std::string& base_dir);
 // the parameter studies of a sweep directory's record (DIR/sweep.json): what the report plots
 std::vector<SweepSpec::Study> recorded_studies(const std::string& dir);

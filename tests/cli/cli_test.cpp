@@ -150,7 +150,7 @@ TEST_F(Cli, BrokenWorldFiles) {
        "rewards.collision: "},
       {"slash.json", R"({"name": "../../escaped", "size": 10})", "name: "},
       {"newline.json", "{\"name\": \"a\", \"size\": 10, \"a\\nb\": 1}", "unknown key"},
-      {"nested.json", nested.c_str(), "start: "},
+      {"nested.json", nested.c_str(), "nested deeper than 64 levels"},
       {"regions.json", R"({"name": "a", "size": 10, "moving_obstacles": [)"
                        R"({"start": [5, 5], "region": {"min": [0, 0], "max": [9, 9]}},)"
                        R"({"start": [5, 6], "region": {"min": [0, 0], "max": [9, 9]}},)"

@@ -1,5 +1,5 @@
 // hostile inputs at every entry point (issue 7): each row is a command, the one error line it
-// must print, and no output left behind; README's "Hostile inputs" table lists the same rows
+// must print, and no output left behind; docs/reliability.md's "Hostile inputs" table lists the same rows
 // (checked below), so the documentation cannot drift from what the program says
 #include <fstream>
 
@@ -10,7 +10,7 @@ using namespace cli_test;
 namespace {
 
 struct Hostile {
-  const char* what;     // the README row
+  const char* what;     // the row of docs/reliability.md
   std::string args;     // run in the test directory (the fixture files below are there)
   std::string message;  // the whole stderr line, without "error: " and the newline
 };
@@ -169,9 +169,9 @@ std::vector<Hostile> rows() {
   };
 }
 
-// README's text with markdown's escaped pipes read back as pipes
-std::string readme() {
-  std::string text = read_file(fs::path(SWARMNAV_WORLDS_DIR).parent_path() / "README.md");
+// docs/reliability.md's text with markdown's escaped pipes read back as pipes
+std::string reliability_page() {
+  std::string text = read_file(fs::path(SWARMNAV_WORLDS_DIR).parent_path() / "docs" / "reliability.md");
   for (std::size_t p = 0; (p = text.find("\\|", p)) != std::string::npos;) text.erase(p, 1);
   return text;
 }
@@ -199,11 +199,11 @@ TEST_F(Cli, HostileInputsGetOneErrorLineAndLeaveNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "results"));
 }
 
-TEST(HostileInputTable, EveryRowIsInTheReadme) {
-  const std::string text = readme();
+TEST(HostileInputTable, EveryRowIsInTheReliabilityPage) {
+  const std::string text = reliability_page();
   for (const Hostile& h : rows()) {
-    EXPECT_NE(text.find(std::string("| ") + h.what + " |"), std::string::npos) << "README lacks the row: " << h.what;
-    EXPECT_NE(text.find(h.message), std::string::npos) << "README lacks the message: " << h.message;
+    EXPECT_NE(text.find(std::string("| ") + h.what + " |"), std::string::npos) << "docs/reliability.md lacks the row: " << h.what;
+    EXPECT_NE(text.find(h.message), std::string::npos) << "docs/reliability.md lacks the message: " << h.message;
   }
 }
 

@@ -1,7 +1,9 @@
 // swarmnav sweep end to end: every job's files, resume after kills, a changed spec refused,
 // progress lines on a pipe
+#include <chrono>
 #include <csignal>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -247,4 +249,57 @@ TEST_F(Sweep, StaticCasesAreDrivenByRobotsAndGoalBandsReportedPerCell) {
   // the optimum to (0, 8) from (0, 0) in III(a) is 8 steps straight up (BFS by hand)
   EXPECT_THAT(md, HasSubstr("| (0, 8) | 8 |"));
   EXPECT_THAT(md, HasSubstr("Optimal makespan over the band, the goal known: 8 to 18 steps; not observed, the least expected makespan of any search is 17.5"));
+}
+
+TEST_F(Sweep, ReportLeavesOutFoldersThatAreNotItsJobs) {
+  // the report takes the jobs the sweep's jobs.json lists; a folder put beside them is named,
+  // not reported; a job whose world copy is gone is refused, not silently undrawn
+  const fs::path out = dir_ / "r";
+  const fs::path one = put("one.json", R"({"name": "one", "worlds": [")" + world("case-1a") + R"("], "agents": [1],
+      "algorithms": {"1": ["q"]}, "parameters": {"runs": 2, "attempts": 50, "max_steps": 300}})");
+  ASSERT_EQ(run("sweep " + quoted(one.string()) + " --quiet --out " + quoted(out.string())).status, 0);
+  EXPECT_EQ(json::parse(read_file(out / "jobs.json")).at("jobs"), json::array({"case-1a-1a-q"}));
+  fs::copy(out / "jobs" / "case-1a-1a-q", out / "jobs" / "case-1a-1a-stranger", fs::copy_options::recursive);
+  const Outcome o = run("report " + quoted(out.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string md = read_file(out / "REPORT.md");
+  EXPECT_THAT(md, HasSubstr("1 folders in jobs/ are not jobs of this sweep's spec (jobs.json) and are not reported: `case-1a-1a-stranger`"));
+  EXPECT_FALSE(fs::exists(out / "snapshot-case-1a-1a-stranger.png"));
+  EXPECT_TRUE(fs::exists(out / "snapshot-case-1a-1a-q.png"));
+  fs::remove(out / "worlds" / "case-1a.json");
+  expect_refused("report " + quoted(out.string()),
+                 (out / "worlds" / "case-1a.json").string() + ": missing: the sweep's copy of world case-1a, on which job case-1a-1a-q's paths are drawn");
+}
+
+TEST_F(Sweep, AJobTooLargeIsRefusedBeforeAnyFolderIsMade) {
+  // the memory check (of each job at the threads it may share) comes before sweep.json,
+  // worlds/ or jobs/ exist
+  put("k.json", R"({"name": "k", "size": 1000})");
+  const fs::path big = put("big.json", R"({"name": "big", "worlds": ["k.json"], "agents": [64],
+      "algorithms": {"64": ["q"]}, "parameters": {"runs": 2, "attempts": 1, "max_steps": 10}})");
+  const Outcome o = run("sweep " + quoted(big.string()) + " --threads 2 --out " + quoted((dir_ / "b").string()));
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("MiB"));
+  EXPECT_FALSE(fs::exists(dir_ / "b"));
+}
+
+TEST_F(Sweep, ASecondWriterIntoTheSameFolderIsRefused) {
+  // a long sweep holds its folder's lock while it runs: a second sweep into it is refused with
+  // exit 2; once the first has stopped, the folder can be claimed again
+  const fs::path out = dir_ / "locked", pid_file = dir_ / "first.pid";
+  const fs::path spec_file = put("long.json", R"({"name": "long", "worlds": [")" + world("case-4b") + R"("], "agents": [1],
+      "algorithms": {"1": ["phe-sarsa"]}, "parameters": {"runs": 100}})");
+  const std::string first = "cd " + cli_test::quoted(dir_.string()) + " && { " + cli_test::quoted(bin_) + " sweep " +
+                            cli_test::quoted(spec_file.string()) + " --quiet --threads 1 --out " + cli_test::quoted(out.string()) +
+                            " >/dev/null 2>&1 & echo $! > " + cli_test::quoted(pid_file.string()) + "; }";
+  ASSERT_EQ(std::system(first.c_str()), 0);
+  for (int i = 0; i < 500 && !fs::exists(out / "sweep.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const Outcome second = run("sweep " + quoted(spec_file.string()) + " --quiet --out " + quoted(out.string()));
+  EXPECT_EQ(second.status, 2) << second.err;
+  EXPECT_EQ(second.err, "error: --out: '" + out.string() + "' is being written by another swarmnav process: wait for it, or use another --out\n");
+  const pid_t pid = static_cast<pid_t>(std::stol(read_file(pid_file)));
+  ::kill(pid, SIGINT);
+  for (int i = 0; i < 500 && ::kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const Outcome after = run("report " + quoted(out.string()));
+  EXPECT_EQ(after.err.find("being written by another"), std::string::npos) << after.err;
 }

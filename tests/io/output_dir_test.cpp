@@ -68,6 +68,13 @@ TEST_F(OutputFolder, AKeptClaimLeavesItsMarkerAndAFailedOneLeavesNothing) {
   fs::create_directories(dir_ / "empty");
   { OutputDir out((dir_ / "empty").string(), "--out", OutputKind::run); }
   EXPECT_TRUE(names(dir_ / "empty").empty());
+  // '..' is taken by its text: no folder x is made on the way to out
+  {
+    OutputDir out((dir_ / "x" / ".." / "out").string(), "--out", OutputKind::run);
+    out.keep();
+  }
+  EXPECT_TRUE(fs::is_directory(dir_ / "out"));
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 
 TEST_F(OutputFolder, RefusesAForeignFolderAFolderOfAnotherKindAndASecondWriter) {

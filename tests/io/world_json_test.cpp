@@ -458,7 +458,12 @@ TEST(WorldErrors, BandCellUnreachable) {
 TEST(WorldErrors, CellSizeNegative) {
   const std::string e = world_error(world_with(R"("cell_size": -0.5)"));
   EXPECT_THAT(e, StartsWith("x.json: cell_size: "));
-  EXPECT_THAT(e, HasSubstr("> 0"));
+  EXPECT_THAT(e, HasSubstr("in [0.05, 10] metres (got -0.5)"));
+  // the range's ends are in it, just outside they are not
+  EXPECT_NO_THROW(parse_world(world_with(R"("cell_size": 0.05)"), "x.json"));
+  EXPECT_NO_THROW(parse_world(world_with(R"("cell_size": 10)"), "x.json"));
+  EXPECT_THAT(world_error(world_with(R"("cell_size": 0.049)")), HasSubstr("got 0.049"));
+  EXPECT_THAT(world_error(world_with(R"("cell_size": 10.01)")), HasSubstr("got 10.01"));
 }
 
 TEST(WorldErrors, CellSizeZero) {
