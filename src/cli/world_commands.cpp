@@ -22,8 +22,8 @@ std::uint64_t total_paths(const std::vector<GoalOptimum>& optima) {
 
 // a count at the top of its range saturated: the true count is at least that
 constexpr std::uint64_t kSaturated = UINT64_MAX;
-std::string count_text(std::uint64_t n) {
-  return n == kSaturated ? "at least " + std::to_string(n) + ", the count saturated" : std::to_string(n);
+std::string paths_text(std::uint64_t n) {
+  return n == kSaturated ? "at least " + std::to_string(n) + " shortest paths: the count saturated" : std::to_string(n) + " shortest paths";
 }
 }  // namespace
 
@@ -77,7 +77,7 @@ void add_check_world(CLI::App& app, Command& command) {
       std::cout << w.name << ": ok, " << w.size << "×" << w.size << ", " << w.obstacles.size() << " fixed and "
                 << w.moving_obstacles.size() << " moving obstacles, goal "
                 << (w.goal_moves() ? std::to_string(w.goal.band.size()) + "-cell band" : to_string(w.goal.cell))
-                << ", optimal length " << mean_length(optima) << " (" << count_text(total_paths(optima)) << " shortest paths)\n";
+                << ", optimal length " << mean_length(optima) << " (" << paths_text(total_paths(optima)) << ")\n";
       return kOk;
     };
   });

@@ -58,32 +58,51 @@ bool holds_user_entries(const fs::path& dir) {
 
 }  // namespace
 
+// the claim, stage by stage (each refusal takes back what the stages before it made):
+// make_folders: path ⇒ the missing folders made, recorded in created_
+// take_lock: the folder ⇒ an exclusive flock held in lock_, or a refusal
+// check_contents: the folder's entries, its marker ⇒ a refusal, or nothing
+// mark: ⇒ stale temporaries gone, the marker written (marked_)
 OutputDir::OutputDir(std::string path, std::string flag, OutputKind kind, const std::vector<std::string>& names,
                      const std::string& record)
-    : path_(fs::path(path).lexically_normal().string()) {
+    : path_(fs::path(path).lexically_normal().string()), flag_(std::move(flag)), kind_(kind) {
   while (path_.size() > 1 && path_.back() == '/') path_.pop_back();
   std::error_code ec;
-  if (path_.empty()) throw InputError(flag, "", "must not be empty");
+  if (path_.empty()) throw InputError(flag_, "", "must not be empty");
   if (fs::exists(path_, ec) && !fs::is_directory(path_, ec))
-    throw InputError(flag, "", in_quotes(path_) + " exists and is not a directory");
-  // made one by one, so that a failure later can take back exactly these; '..' taken lexically
-  // (as a shell's cd does), so that "x/../../out" makes no folder x on its way
+    throw InputError(flag_, "", in_quotes(path_) + " exists and is not a directory");
+  try {
+    make_folders();
+    take_lock();
+    check_contents(names, record);
+    mark();
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void OutputDir::make_folders() {
+  // made one by one, so that a failure later can take back exactly these; '..' taken by its
+  // text (as a shell's cd does), so that "x/../out" makes no folder x on its way
   for (const fs::path& p : missing_folders(path_)) {
-    if (::mkdir(p.c_str(), 0755) != 0 && errno != EEXIST) {
-      const std::string why = std::strerror(errno);
-      release();
-      throw InputError(flag, "", "cannot create " + in_quotes(path_) + ": " + why);
-    }
+    if (::mkdir(p.c_str(), 0755) != 0 && errno != EEXIST)
+      throw InputError(flag_, "", "cannot create " + in_quotes(path_) + ": " + std::strerror(errno));
     created_.push_back(p.string());
   }
-  const auto refuse = [&](const std::string& message) {
-    release();
-    throw InputError(flag, "", message);
-  };
+}
+
+void OutputDir::take_lock() {
   lock_ = ::open(path_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (lock_ < 0) refuse("cannot open " + in_quotes(path_) + ": " + std::strerror(errno));
+  if (lock_ < 0) throw InputError(flag_, "", "cannot open " + in_quotes(path_) + ": " + std::strerror(errno));
   if (::flock(lock_, LOCK_EX | LOCK_NB) != 0)
-    refuse(in_quotes(path_) + " is being written by another swarmnav process: wait for it, or use another " + flag);
+    throw InputError(flag_, "", in_quotes(path_) + " is being written by another swarmnav process: wait for it, or use another " + flag_);
+  locked_ = true;
+}
+
+void OutputDir::check_contents(const std::vector<std::string>& names, const std::string& record) const {
+  std::error_code ec;
+  const auto refuse = [&](const std::string& message) { throw InputError(flag_, "", message); };
   if (::access(path_.c_str(), W_OK) != 0) refuse(in_quotes(path_) + " is not writable");
   for (const std::string& name : names) {
     const fs::path target = fs::path(path_) / name;
@@ -99,26 +118,29 @@ OutputDir::OutputDir(std::string path, std::string flag, OutputKind kind, const 
       } catch (const InputError&) {
       }
     }
-    if (text != marker_text(kind)) {
-      const std::string found = text.starts_with("swarmnav ") ? text.substr(9, text.find('\n') - 9) : "unknown";
-      refuse(in_quotes(path_) + " is a swarmnav " + found + " folder, not a " + std::string(kind_name(kind)) +
-             " folder: use another " + flag);
-    }
-  } else if (holds_user_entries(path_) && (record.empty() || !fs::is_regular_file(fs::path(path_) / record, ec))) {
-    refuse(in_quotes(path_) + " is not empty and holds no " + std::string(kMarkerName) +
-           " marker, so swarmnav did not make it: use a new or empty folder as " + flag);
+    if (text == marker_text(kind_)) return;
+    const std::string found = text.starts_with("swarmnav ") ? text.substr(9, text.find('\n') - 9) : "unknown";
+    refuse(in_quotes(path_) + " is a swarmnav " + printable(found) + " folder, not a " + std::string(kind_name(kind_)) +
+           " folder: use another " + flag_);
   }
+  if (holds_user_entries(path_) && (record.empty() || !fs::is_regular_file(fs::path(path_) / record, ec)))
+    refuse(in_quotes(path_) + " is not empty and holds no " + std::string(kMarkerName) +
+           " marker, so swarmnav did not make it: use a new or empty folder as " + flag_);
+}
+
+void OutputDir::mark() {
   // a writer killed between staging and rename (SIGKILL cannot be caught) left its
   // temporaries: they were never results, and a resumed run must not carry them
   remove_temporaries(path_);
-  if (!fs::exists(fs::symlink_status(marker, ec))) {
-    try {
-      write_file_atomic(marker.string(), marker_text(kind));
-    } catch (const std::exception& e) {
-      refuse(std::string("cannot write the marker: ") + e.what());
-    }
-    marked_ = true;
+  const fs::path marker = fs::path(path_) / kMarkerName;
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(marker, ec))) return;
+  try {
+    write_file_atomic(marker.string(), marker_text(kind_));
+  } catch (const std::exception& e) {
+    throw InputError(flag_, "", std::string("cannot write the marker: ") + e.what());
   }
+  marked_ = true;
 }
 
 OutputDir::~OutputDir() { release(); }
@@ -126,7 +148,7 @@ OutputDir::~OutputDir() { release(); }
 void OutputDir::release() {
   if (!kept_) {
     std::error_code ec;
-    if (!path_.empty() && lock_ >= 0) remove_temporaries(path_);
+    if (locked_) remove_temporaries(path_);  // never another writer's: only under our lock
     if (marked_) fs::remove(fs::path(path_) / kMarkerName, ec);
     marked_ = false;
     // innermost first; a folder something else was put into stays
@@ -136,6 +158,7 @@ void OutputDir::release() {
   }
   if (lock_ >= 0) ::close(lock_);
   lock_ = -1;
+  locked_ = false;
 }
 
 std::string OutputDir::file(std::string_view name) const {

@@ -42,9 +42,15 @@ class OutputDir {
   void keep() { kept_ = true; }
 
  private:
+  void make_folders();
+  void take_lock();
+  void check_contents(const std::vector<std::string>& names, const std::string& record) const;
+  void mark();
   void release();  // what the destructor does: a refused claim takes back what it made too
-  std::string path_;
+  std::string path_, flag_;
+  OutputKind kind_;
   int lock_ = -1;
+  bool locked_ = false;
   std::vector<std::string> created_;  // the folders the claim made, outermost first
   bool marked_ = false;               // the claim wrote the marker
   bool kept_ = false;

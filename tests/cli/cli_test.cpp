@@ -99,6 +99,24 @@ TEST_F(Cli, SolveEmptyWorldCountsBinomialPaths) {
   EXPECT_EQ(j.at("shortest_paths").get<std::uint64_t>(), 48620u);
 }
 
+TEST_F(Cli, APathCountBeyondSixtyFourBitsSaysItSaturated) {
+  // 35 × 35 cells: C(68, 34) ≈ 2.8e19 shortest paths, above 2^64 - 1 ≈ 1.8e19; at 34 × 34,
+  // C(66, 33) ≈ 7.2e18 still fits
+  const fs::path big = put("big.json", R"({"name": "big", "size": 35})");
+  const Outcome o = run("solve --world " + quoted(big.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("shortest_paths").get<std::uint64_t>(), UINT64_MAX);
+  EXPECT_TRUE(j.at("shortest_paths_saturated").get<bool>());
+  EXPECT_TRUE(j.at("goals").at(0).at("shortest_paths_saturated").get<bool>());
+  EXPECT_THAT(run("check-world " + quoted(big.string())).out,
+              HasSubstr("(at least 18446744073709551615 shortest paths: the count saturated)"));
+  const fs::path fits = put("fits.json", R"({"name": "fits", "size": 34})");
+  const nlohmann::json f = nlohmann::json::parse(run("solve --world " + quoted(fits.string())).out);
+  EXPECT_EQ(f.at("shortest_paths").get<std::uint64_t>(), 7219428434016265740ULL);  // C(66, 33)
+  EXPECT_FALSE(f.contains("shortest_paths_saturated"));
+}
+
 TEST_F(Cli, SolveSmallWorldWithAWall) {
   // 3×3, (1,1) blocked: only the two border routes of length 4 remain
   const fs::path w = put("wall.json", R"({"name": "w", "size": 3, "obstacles": [[1, 1]]})");

@@ -94,7 +94,9 @@ TEST_F(OutputFolder, RefusesAForeignFolderAFolderOfAnotherKindAndASecondWriter) 
   EXPECT_NE(refusal(dir_ / "r", OutputKind::sweep).find("is a swarmnav run folder, not a sweep folder"), std::string::npos);
   // two writers: the second is refused while the first holds the folder
   OutputDir first((dir_ / "r").string(), "--out", OutputKind::run);
+  put(dir_ / "r" / ".swarmnav-tmp-curves.csv-Ab12Cd", "the first writer's file, in flight");
   EXPECT_NE(refusal(dir_ / "r", OutputKind::run).find("being written by another swarmnav process"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "r" / ".swarmnav-tmp-curves.csv-Ab12Cd"));  // the refused claim took nothing of it
   // a file where the folder goes
   put(dir_ / "f", "x");
   EXPECT_NE(refusal(dir_ / "f", OutputKind::run).find("exists and is not a directory"), std::string::npos);
