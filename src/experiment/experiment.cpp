@@ -336,7 +336,7 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   for (std::size_t a = 0; a < algos_.size(); ++a) {
     throw_if_stopped(record_.stop);
     const std::span<const RunLog> mine(&logs[a * runs], runs);
-    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal, plan.seed, yardstick),
+    AlgorithmResult result{summarize(std::string(algos_[a]->name), mine, optimal, plan.seed, yardstick, record_.stop),
                            makespan_curve(mine),
                            {},
                            evaluation_curve(mine, plan.evaluate_every),

@@ -8,7 +8,7 @@
 namespace swarmnav {
 
 std::vector<std::optional<Interval>> bootstrap_intervals(std::span<const RunFigure> figures, std::uint64_t seed,
-                                                         int replicates) {
+                                                         int replicates, const StopFlag* stop) {
   std::vector<std::optional<Interval>> out(figures.size());
   const std::size_t runs = figures.empty() ? 0 : figures.front().num.size();
   if (runs < 2 || replicates < 1) return out;
@@ -16,6 +16,7 @@ std::vector<std::optional<Interval>> bootstrap_intervals(std::span<const RunFigu
   std::vector<std::uint32_t> drawn(runs);
   Rng rng = stream_rng(seed, 0, stream::bootstrap);
   for (int b = 0; b < replicates; ++b) {
+    throw_if_stopped(stop);
     for (std::uint32_t& r : drawn) r = rng.below(static_cast<std::uint32_t>(runs));
     for (std::size_t f = 0; f < figures.size(); ++f) {
       double num = 0.0, den = 0.0;

@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "core/stop.hpp"
+
 namespace swarmnav {
 
 struct Interval {
@@ -23,8 +25,9 @@ inline constexpr int kBootstrapReplicates = 1000;
 
 // the 2.5 and 97.5 percentiles of every figure over `replicates` resamples of the runs, all
 // figures from the same resamples, drawn from the stream `seed`; none for a figure with fewer
-// than two runs, or whose denominator is 0 in more than one replicate in forty
+// than two runs, or whose denominator is 0 in more than one replicate in forty. `stop` is polled
+// every replicate (Interrupted): with 10^5 runs the intervals take seconds
 std::vector<std::optional<Interval>> bootstrap_intervals(std::span<const RunFigure> figures, std::uint64_t seed,
-                                                         int replicates = kBootstrapReplicates);
+                                                         int replicates = kBootstrapReplicates, const StopFlag* stop = nullptr);
 
 }  // namespace swarmnav

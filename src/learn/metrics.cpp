@@ -108,7 +108,7 @@ std::vector<double> converged_at(std::span<const RunLog> runs, const Yardstick& 
 // each run's part of the summary's figures, for the bootstrap: converged length, greedy success,
 // greedy length, optimal share, greedy length with failures at the cap, attempts to converge
 SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int> optimal, std::uint64_t seed,
-                              std::span<const double> converged) {
+                              std::span<const double> converged, const StopFlag* stop) {
   std::vector<RunFigure> f(converged.empty() ? 5 : 6);
   for (double at : converged) f[5].num.push_back(at), f[5].den.push_back(1.0);
   for (const RunLog& r : runs) {
@@ -132,13 +132,13 @@ SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int>
     f[3].num.push_back(optimal_pairs), f[3].den.push_back(goals);
     f[4].num.push_back(length), f[4].den.push_back(goals);
   }
-  const std::vector<std::optional<Interval>> i = bootstrap_intervals(f, seed);
+  const std::vector<std::optional<Interval>> i = bootstrap_intervals(f, seed, kBootstrapReplicates, stop);
   return {i[0], i[1], i[2], i[3], i[4], converged.empty() ? std::nullopt : i[5]};
 }
 }  // namespace
 
 AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal,
-                           std::uint64_t bootstrap_seed, const Yardstick& yardstick) {
+                           std::uint64_t bootstrap_seed, const Yardstick& yardstick, const StopFlag* stop) {
   AlgorithmSummary s;
   s.name = std::move(name);
   const std::vector<CurvePoint> curve = makespan_curve(runs);
@@ -197,7 +197,7 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     s.loops_in_band /= static_cast<double>(s.loops);
     s.loop_length /= static_cast<double>(s.loops);
   }
-  s.intervals = intervals_of(runs, optimal, bootstrap_seed, converged);
+  s.intervals = intervals_of(runs, optimal, bootstrap_seed, converged, stop);
   if (pairs > 0) {
     s.greedy_length_mean = greedy_sum / static_cast<double>(pairs);
     s.optimal_fraction = static_cast<double>(optimal_pairs) / static_cast<double>(pairs);

@@ -101,8 +101,8 @@ std::optional<int> run_converged_at(const RunLog& run, double reference, int eve
 
 // optimal[g]: the optimal makespan for goal cell g, in the order of RunLog::greedy
 // the intervals are drawn from the stream of `bootstrap_seed` (the experiment's seed): the same
-// bytes for the same runs, whatever the thread count
+// bytes for the same runs, whatever the thread count; `stop` polled while they are drawn
 AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::span<const int> optimal,
-                           std::uint64_t bootstrap_seed = 1, const Yardstick& yardstick = {});
+                           std::uint64_t bootstrap_seed = 1, const Yardstick& yardstick = {}, const StopFlag* stop = nullptr);
 
 }  // namespace swarmnav
