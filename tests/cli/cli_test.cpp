@@ -117,6 +117,20 @@ TEST_F(Cli, APathCountBeyondSixtyFourBitsSaysItSaturated) {
   EXPECT_FALSE(f.contains("shortest_paths_saturated"));
 }
 
+TEST_F(Cli, AWriteThatFailsLeavesNoFolderBehind) {
+  // a full disk, played by a file-size limit (the write fails alike, EFBIG for ENOSPC): exit 1,
+  // one line, and the folder the run made is gone again
+  const std::string cmd = "cd " + quoted(dir_.string()) + " && ulimit -f 16 && trap '' XFSZ && " + cli_test::quoted(bin_) +
+                          " run --world " + quoted(world("case-1a")) + " --algo q --runs 2 --attempts 2000 --quiet --out full/r 2>err.txt";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 1);
+  const std::string err = read_file(dir_ / "err.txt");
+  EXPECT_THAT(err, StartsWith("internal error: full/r/curves.csv: cannot write: File too large"));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "full"));
+}
+
 TEST_F(Cli, SolveSmallWorldWithAWall) {
   // 3×3, (1,1) blocked: only the two border routes of length 4 remain
   const fs::path w = put("wall.json", R"({"name": "w", "size": 3, "obstacles": [[1, 1]]})");
