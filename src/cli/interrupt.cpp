@@ -11,7 +11,7 @@ namespace {
 StopFlag stop_requested{false};
 volatile std::sig_atomic_t arrived = 0;
 struct sigaction previous_int {}, previous_term {};
-volatile std::sig_atomic_t installed = 0;
+bool installed = false;  // not read by the handler
 
 extern "C" void on_signal(int signo) {
   arrived = signo;
@@ -21,7 +21,7 @@ extern "C" void on_signal(int signo) {
 
 void install_signal_handlers() {
   if (installed) return;
-  installed = 1;
+  installed = true;
   struct sigaction action {};
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
@@ -41,7 +41,7 @@ SignalStop::SignalStop() { install_signal_handlers(); }
 SignalStop::~SignalStop() {
   sigaction(SIGINT, &previous_int, nullptr);
   sigaction(SIGTERM, &previous_term, nullptr);
-  installed = 0;
+  installed = false;
 }
 
 const StopFlag* SignalStop::flag() const { return &stop_requested; }
