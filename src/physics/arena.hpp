@@ -1,4 +1,4 @@
-// Arena: the Bullet twin of a cell world (DESIGN §4): a floor, four walls, a static box per
+// Arena: the Bullet twin of a cell world (README "Physics"): a floor, four walls, a static box per
 // fixed obstacle and a kinematic box per moving obstacle. The only module that sees Bullet.
 #pragma once
 
@@ -20,7 +20,7 @@ class btSequentialImpulseConstraintSolver;
 
 namespace swarmnav::physics {
 
-// one fixed physics time step, set here and nowhere else (DESIGN §2): the lowest rate measured
+// one fixed physics time step, set here and nowhere else: the lowest rate measured
 // to keep every primitive within 5 mm and 1 degree of its slot with the odometry check intact
 // (160 Hz keeps the 5 mm / 1 degree but the wheels scrub: encoder odometry drifts 9 cm a loop)
 inline constexpr double kStepHz = 200.0;
@@ -71,7 +71,7 @@ class Arena {
   int robot_of(const btCollisionObject* body) const;
   void register_robot_body(const btCollisionObject* body, int robot);
 
-  // the contacts of this step: manifold points with negative distance (DESIGN §4)
+  // the contacts of this step: manifold points with negative distance (README "Physics")
   struct Contacts {
     std::vector<std::uint8_t> hit;       // robot i touched a wall or an obstacle
     std::vector<std::uint8_t> touched;   // robot i touched another robot (logged, not penalised)

@@ -2,42 +2,20 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <optional>
 #include <set>
 #include <string>
 
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "scratch_folder.hpp"
 
 using namespace swarmnav;
 namespace fs = std::filesystem;
 
 namespace {
-class OutputFolder : public ::testing::Test {
+class OutputFolder : public io_test::ScratchFolder {
  protected:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "swarmnav-out-XXXXXX").string();
-    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  void put(const fs::path& p, const std::string& text) const { std::ofstream(p) << text; }
-  std::string read(const fs::path& p) const {
-    std::ifstream in(p);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
-  std::set<std::string> names(const fs::path& d) const {
-    std::set<std::string> out;
-    for (const auto& e : fs::directory_iterator(d)) out.insert(e.path().filename().string());
-    return out;
-  }
   std::string refusal(const fs::path& p, OutputKind kind, const std::string& record = "") const {
     try {
       OutputDir claim(p.string(), "--out", kind, {}, record);
@@ -46,7 +24,6 @@ class OutputFolder : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 }  // namespace
 
