@@ -240,7 +240,7 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
   }
   if (params.plan.env == EnvKind::physics) {
     check_arena_size(world, world_source, params.plan.agents);
-    // DESIGN §4: a robot too large for its slot is refused
+    // a robot too large for its slot is refused (README "Physics")
     const std::string source = params.plan.robot.empty() ? kEmbeddedRobotSource : params.plan.robot;
     const RobotDef robot = robot_for(params.plan.robot);
     const double half = physics::slot_side(params.plan.agents, world.cell_size) / 2;
