@@ -16,5 +16,5 @@ target_link_libraries(swarmnav_render PUBLIC swarmnav::core PRIVATE PkgConfig::O
   swarmnav_warnings)
 add_library(swarmnav::render ALIAS swarmnav_render)
 
-# the glTF export (issue 5 point 6)
+# the glTF export (README "Exporting a run to Blender (glTF)")
 target_sources(swarmnav_render PRIVATE gltf_export.cpp)
