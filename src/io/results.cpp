@@ -207,6 +207,11 @@ void write_results(const std::string& dir, const ResultsDoc& doc) {
 
 namespace {
 
+// the world a record names: a summary's is an object with its name, a validation's the name
+nlohmann::json recorded_world_name(const nlohmann::json& world) {
+  return world.is_object() ? world.value("name", nlohmann::json()) : world;
+}
+
 // InputError when the record `name` in `dir` (summary.json of run, validation.json of
 // validate) is not one of ours or is of another world or other parameters
 void refuse_another_record(const std::string& dir, const std::string& name, const std::string& what,
@@ -232,7 +237,7 @@ void refuse_another_record(const std::string& dir, const std::string& name, cons
     throw InputError(flag, "", "'" + dir + "' holds another run (" + key + " " + there.dump() + " there, " + here.dump() +
                                    " here)" + hint);
   };
-  const nlohmann::json name_there = w.is_object() ? w.value("name", nlohmann::json()) : w;
+  const nlohmann::json name_there = recorded_world_name(w);
   if (name_there != nlohmann::json(world.name)) differs("world", name_there, world.name);
   if (w.is_object() && w.value("source", nlohmann::json()) != nlohmann::json(world_source))
     differs("world file", w.value("source", nlohmann::json()), world_source);
@@ -255,8 +260,8 @@ void refuse_foreign_results(const std::string& record, const WorldDef& world) {
   nlohmann::json doc = json_read::parse(json_read::read_text(record), record);
   const auto alien = [&](const std::string& why) { throw InputError(record, "world", why); };
   if (!doc.is_object() || !doc.contains("world")) alien("missing: not a swarmnav summary or validation");
-  const nlohmann::json& w = doc["world"];  // a summary's world is an object, a validation's its name
-  const nlohmann::json name = w.is_object() ? w.value("name", nlohmann::json()) : w;
+  const nlohmann::json& w = doc["world"];
+  const nlohmann::json name = recorded_world_name(w);
   if (!name.is_string()) alien("expected the world's name");
   const std::string there = name.get<std::string>();
   if (there != world.name)
