@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "core/grid_model.hpp"
 #include "experiment/calibration.hpp"
+#include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
@@ -59,9 +60,7 @@ int calibrate_command(const CalibrateOptions& o, const SignalStop& stop) {
   check_calibration(world, o.world, o.samples);
   const std::string robot_source = plan.robot.empty() ? kEmbeddedRobotSource : plan.robot;
   const RobotDef robot = robot_for(plan.robot);
-  const double half = physics::slot_side(1, world.cell_size) / 2;
-  if (robot.footprint_radius() > half)
-    throw InputError(robot_source, "chassis", "the robot does not fit a " + std::to_string(world.cell_size) + " m cell");
+  check_cell_capacity(world, o.world, robot, robot_source, 1);
   const std::string out = o.out.empty() ? "results/" + world.name + "-model.json" : o.out;
   // a model may replace a model, never a file of another kind
   const OutputFile file_out(out, "--out", "swarmnav transition model", [](const std::string& path) {

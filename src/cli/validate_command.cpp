@@ -53,6 +53,10 @@ int validate(const ValidateOptions& o, const SignalStop& stop) {
   std::printf("success %.0f%%, steps %.2f (cell model %.2f), collisions %lld, timeouts %lld, agreement %.2f%%\n",
               100.0 * r.successes / r.rollouts, r.steps_mean, r.grid_steps_mean, static_cast<long long>(r.collisions),
               static_cast<long long>(r.timeouts), r.primitives ? 100.0 * static_cast<double>(r.agreements) / static_cast<double>(r.primitives) : 0.0);
+  std::printf("robot contacts %lld (%.2f s), glide contacts %lld, held moves %lld; a joint step %.2f s mean, %.2f s max\n",
+              static_cast<long long>(r.robot_contact_events), r.robot_contact_seconds,
+              static_cast<long long>(r.glide_contacts), static_cast<long long>(r.held), r.joint_step_seconds_mean,
+              r.joint_step_seconds_max);
   std::printf("pose error: %.1f mm mean, %.1f mm max, %.2f deg mean, %.2f deg max; %.0f s simulated\n",
               1000 * r.position_error_mean, 1000 * r.position_error_max, r.heading_error_mean, r.heading_error_max,
               r.sim_seconds);

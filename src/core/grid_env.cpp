@@ -87,6 +87,22 @@ void GridEnv::place_agents(std::span<const int> cells, std::span<const std::uint
   }
 }
 
+void GridEnv::predict_joint(std::span<const Action> actions, std::span<int> cells) const {
+  const int n = agent_count();
+  std::vector<std::uint8_t> gone(n, 0);  // arrived in this step: it has left the grid
+  for (int i = 0; i < n; ++i) cells[i] = cells_[i];
+  for (int i = 0; i < n; ++i) {
+    if (!searching_[i]) continue;
+    const int to = target(cells_[i], actions[i]);
+    if (to == kNoCell) continue;
+    bool held = false;
+    for (int j = 0; j < n && model_->agents_block && !held; ++j) held = j != i && searching_[j] && !gone[j] && cells[j] == to;
+    if (held) continue;
+    cells[i] = to;
+    gone[i] = to == goal_of_[i];
+  }
+}
+
 void GridEnv::move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out) {
   const GridModel& m = *model_;
   // one agent per cell: moves resolve in agent order against cells held or just taken,

@@ -57,6 +57,10 @@ class GridEnv {
     return to == kNoCell ? cells_[agent] : to;
   }
 
+  // the cells the cell model gives every agent for a joint action, the others' moves included
+  // (with agents_block, in agent order as step() resolves them), without taking the step
+  void predict_joint(std::span<const Action> actions, std::span<int> cells) const;
+
   int agent_count() const { return static_cast<int>(cells_.size()); }
   int state_count() const { return model_->state_count(); }
   int cell(int agent) const { return cells_[agent]; }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/grid_env.hpp"
+#include "core/numerical_error.hpp"
 #include "core/model_env.hpp"
 #include "core/optimum.hpp"
 #include "experiment/parallel.hpp"
@@ -243,12 +244,7 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
     // a robot too large for its slot is refused (README "Physics")
     const std::string source = params.plan.robot.empty() ? kEmbeddedRobotSource : params.plan.robot;
     const RobotDef robot = robot_for(params.plan.robot);
-    const double half = physics::slot_side(params.plan.agents, world.cell_size) / 2;
-    if (robot.footprint_radius() > half)
-      throw InputError(source, "chassis",
-                       "the robot (radius " + std::to_string(robot.footprint_radius()) + " m) does not fit its slot of " +
-                           std::to_string(2 * half) + " m in a " + std::to_string(world.cell_size) + " m cell with " +
-                           std::to_string(params.plan.agents) + " agents");
+    check_cell_capacity(world, world_source, robot, source, params.plan.agents);
   }
   if (params.plan.env == EnvKind::model) {
     // the model file is read and checked against the world before anything runs
@@ -358,6 +354,24 @@ void check_arena_size(const WorldDef& world, const std::string& world_source, in
     throw InputError(world_source, "obstacles",
                      "the robots' arena would hold " + std::to_string(bodies) + " bodies, more than the limit of " +
                          std::to_string(physics::kMaxArenaBodies) + " for the physical twin (fewer obstacles, or the grid alone)");
+}
+
+void check_cell_capacity(const WorldDef& world, const std::string& world_source, const RobotDef& robot,
+                         const std::string& robot_source, int agents) {
+  // every robot that may stand in a cell has a slot there that holds the disc it sweeps when it
+  // turns (docs/physics.md "Slots"): all agents on shared cells, one where agents block
+  const int capacity = physics::cell_capacity(world.cell_size, robot.footprint_radius());
+  const int needed = world.agents_block ? 1 : agents;
+  const physics::SlotLattice lattice = physics::slot_lattice(world, agents);
+  if (capacity == 0)
+    throw InputError(robot_source, "chassis",
+                     "the robot (radius " + number_text(robot.footprint_radius()) + " m) does not fit a " +
+                         number_text(world.cell_size) + " m cell");
+  if (lattice.slot_size() < 2.0 * robot.footprint_radius())
+    throw InputError(world_source, "cell_size",
+                     "a " + number_text(world.cell_size) + " m cell holds " + std::to_string(capacity) + " robots of radius " +
+                         number_text(robot.footprint_radius()) + " m, and " + std::to_string(needed) +
+                         " may stand in one (shared cells hold every agent): fewer agents, a larger cell_size or agents_block");
 }
 
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,

@@ -101,6 +101,10 @@ class ExperimentPlan {
 // InputError naming `world_source` when the robots' arena of `world` would hold more bodies
 // than the physical twin takes (physics::kMaxArenaBodies)
 void check_arena_size(const WorldDef& world, const std::string& world_source, int robots);
+// InputError unless a cell holds every robot that may stand in it (the robot file's chassis
+// when not even one fits, else the world's cell_size, naming the capacity)
+void check_cell_capacity(const WorldDef& world, const std::string& world_source, const RobotDef& robot,
+                         const std::string& robot_source, int agents);
 
 // the whole experiment: every unit of its plan on `threads` threads, then assembled
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,

@@ -131,7 +131,8 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   ValidationReport report;
   report.algorithm = std::string(algo.name);
   report.rollouts = rollouts;
-  double steps = 0.0, grid_steps = 0.0, position = 0.0, heading = 0.0;
+  double steps = 0.0, grid_steps = 0.0, position = 0.0, heading = 0.0, joint_seconds = 0.0;
+  std::int64_t joint_steps = 0;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const DriveCache::Drive& r = *results[k].drive;
     report.drives += results[k].drove;
@@ -142,6 +143,13 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     report.collisions += r.stats.collisions;
     report.robot_contact_steps += r.stats.robot_contacts;
     report.timeouts += r.stats.timeouts;
+    report.robot_contact_events += r.stats.robot_contact_events;
+    report.robot_contact_seconds += r.stats.robot_contact_seconds;
+    report.glide_contacts += r.stats.glide_contacts;
+    report.held += r.stats.held;
+    joint_steps += r.stats.joint_steps;
+    joint_seconds += r.stats.joint_step_seconds_sum;
+    report.joint_step_seconds_max = std::max(report.joint_step_seconds_max, r.stats.joint_step_seconds_max);
     report.agreements += r.stats.agreements;
     position += r.stats.position_error_sum;
     heading += r.stats.heading_error_sum;
@@ -152,6 +160,7 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
       report.poses.push_back({static_cast<int>(k), t.agent, t.step, t.time, t.pose.x, t.pose.y, t.pose.heading});
   }
   report.steps_mean = steps / rollouts;
+  if (joint_steps > 0) report.joint_step_seconds_mean = joint_seconds / static_cast<double>(joint_steps);
   report.grid_steps_mean = grid_steps / rollouts;
   if (report.primitives > 0) {
     report.position_error_mean = position / static_cast<double>(report.primitives);

@@ -20,8 +20,13 @@ std::string validation_json(const WorldDef& world, const ExperimentParams& param
   j["grid_steps_mean"] = r.grid_steps_mean;
   j["primitives"] = r.primitives;
   j["collisions"] = r.collisions;
+  j["robot_contacts"] = r.robot_contact_events;
+  j["robot_contact_seconds"] = r.robot_contact_seconds;
   j["robot_contact_steps"] = r.robot_contact_steps;
+  j["glide_contacts"] = r.glide_contacts;
   j["timeouts"] = r.timeouts;
+  j["held_moves"] = r.held;
+  j["joint_step_seconds"] = {{"mean", r.joint_step_seconds_mean}, {"max", r.joint_step_seconds_max}};
   // the share of primitives whose discretized outcome is the cell model's prediction
   j["transition_agreement"] = r.primitives > 0 ? static_cast<double>(r.agreements) / static_cast<double>(r.primitives) : 0.0;
   j["pose_error"] = {{"position_mean_m", r.position_error_mean}, {"position_max_m", r.position_error_max},

@@ -22,6 +22,11 @@ struct ValidationReport {
   double steps_mean = 0.0;      // makespan in primitives, the cap where one never arrived
   double grid_steps_mean = 0.0;  // the greedy makespan of the same policies on the cell model
   std::int64_t primitives = 0, collisions = 0, robot_contact_steps = 0, timeouts = 0, agreements = 0;
+  std::int64_t robot_contact_events = 0;  // pairs of robots coming to touch, once per touch
+  double robot_contact_seconds = 0.0;     // summed over touching pairs
+  std::int64_t glide_contacts = 0;        // robots a gliding obstacle touched, once per glide
+  std::int64_t held = 0;                  // moves the execution layer had no room for (the robot waited)
+  double joint_step_seconds_mean = 0.0, joint_step_seconds_max = 0.0;  // first start to last stop
   double position_error_mean = 0.0, position_error_max = 0.0;  // metres, at the end of primitives
   double heading_error_mean = 0.0, heading_error_max = 0.0;    // degrees
   double sim_seconds = 0.0;

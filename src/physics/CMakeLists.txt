@@ -3,6 +3,8 @@ add_library(swarmnav_physics
   arena.cpp
   diff_drive.cpp
   physics_env.cpp
-  primitive.cpp)
+  primitive.cpp
+  step_executor.cpp
+  step_plan.cpp)
 target_link_libraries(swarmnav_physics PUBLIC swarmnav::core PRIVATE PkgConfig::BULLET swarmnav_warnings)
 add_library(swarmnav::physics ALIAS swarmnav_physics)

@@ -62,7 +62,8 @@ btRigidBody* Arena::add_box(double x, double y, double z, double hx, double hy, 
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   btRigidBody* body = bodies_.back().get();
   world_->addRigidBody(body);
-  kinds_.push_back({body, kind, -1});
+  body->setUserIndex(static_cast<int>(kind));
+  body->setUserIndex2(-1);
   return body;
 }
 
@@ -74,7 +75,8 @@ void Arena::add_floor() {
   info.m_friction = 0.8f;
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   world_->addRigidBody(bodies_.back().get(), kFloorGroup, btBroadphaseProxy::AllFilter);
-  kinds_.push_back({bodies_.back().get(), BodyKind::floor, -1});
+  bodies_.back()->setUserIndex(static_cast<int>(BodyKind::floor));
+  bodies_.back()->setUserIndex2(-1);
 }
 
 void Arena::add_static_box(double x, double y, double half_x, double half_y) {
@@ -120,23 +122,27 @@ void Arena::step() {
   time_ += kStep;
 }
 
+// every body the arena or a robot added carries its kind and robot index (one lookup a
+// manifold, however many robots share the floor); a body nobody registered is the floor's kind
 BodyKind Arena::kind_of(const btCollisionObject* body) const {
-  for (const Known& k : kinds_)
-    if (k.body == body) return k.kind;
-  return BodyKind::floor;
+  const int kind = body->getUserIndex();
+  return kind >= 0 && kind <= static_cast<int>(BodyKind::robot) ? static_cast<BodyKind>(kind) : BodyKind::floor;
 }
 
 int Arena::robot_of(const btCollisionObject* body) const {
-  for (const Known& k : kinds_)
-    if (k.body == body) return k.robot;
-  return -1;
+  return kind_of(body) == BodyKind::robot ? body->getUserIndex2() : -1;
 }
 
-void Arena::register_robot_body(const btCollisionObject* body, int robot) { kinds_.push_back({body, BodyKind::robot, robot}); }
+void Arena::register_robot_body(const btCollisionObject* body, int robot) {
+  auto* object = const_cast<btCollisionObject*>(body);  // the user indices are the arena's bookkeeping
+  object->setUserIndex(static_cast<int>(BodyKind::robot));
+  object->setUserIndex2(robot);
+}
 
 void Arena::collect_contacts(Contacts& out) const {
   std::fill(out.hit.begin(), out.hit.end(), 0);
   std::fill(out.touched.begin(), out.touched.end(), 0);
+  out.pairs.clear();
   for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
     bool penetrating = false;
@@ -147,7 +153,10 @@ void Arena::collect_contacts(Contacts& out) const {
     const btCollisionObject* b = manifold->getBody1();
     const int ra = robot_of(a), rb = robot_of(b);
     if (ra >= 0 && rb >= 0) {
-      if (ra != rb) out.touched[ra] = out.touched[rb] = 1;
+      if (ra != rb) {
+        out.touched[ra] = out.touched[rb] = 1;
+        out.pairs.emplace_back(std::min(ra, rb), std::max(ra, rb));
+      }
       continue;
     }
     // a robot against a wall, a fixed or a moving obstacle (the floor does not count)
@@ -156,6 +165,9 @@ void Arena::collect_contacts(Contacts& out) const {
     if (robot >= 0 && (other == BodyKind::wall || other == BodyKind::obstacle || other == BodyKind::mover))
       out.hit[robot] = 1;
   }
+  // the manifolds' order is the broadphase's: the pairs are sorted so that counting them is not
+  std::sort(out.pairs.begin(), out.pairs.end());
+  out.pairs.erase(std::unique(out.pairs.begin(), out.pairs.end()), out.pairs.end());
 }
 
 }  // namespace swarmnav::physics

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/world_def.hpp"
@@ -71,10 +72,11 @@ class Arena {
   int robot_of(const btCollisionObject* body) const;
   void register_robot_body(const btCollisionObject* body, int robot);
 
-  // the contacts of this step: manifold points with negative distance (README "Physics")
+  // the contacts of this step: manifold points with negative distance (docs/physics.md "Contacts")
   struct Contacts {
     std::vector<std::uint8_t> hit;       // robot i touched a wall or an obstacle
-    std::vector<std::uint8_t> touched;   // robot i touched another robot (logged, not penalised)
+    std::vector<std::uint8_t> touched;   // robot i touched another robot (counted, not penalised)
+    std::vector<std::pair<int, int>> pairs;  // the robots that touch, (lower, higher), sorted
   };
   void collect_contacts(Contacts& out) const;
   // adds a box the world file does not know about (tests: the reward comes from contacts)
@@ -97,12 +99,6 @@ class Arena {
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
-  struct Known {
-    const btCollisionObject* body;
-    BodyKind kind;
-    int robot;  // -1 unless kind is robot
-  };
-  std::vector<Known> kinds_;
   std::vector<btRigidBody*> movers_;
   std::vector<Glide> glides_;
 };

@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <cstdlib>
 #include "physics/physics_env.hpp"
 
 #include <algorithm>
@@ -9,28 +11,28 @@
 namespace swarmnav::physics {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kGlideSeconds = 0.5;  // a moving obstacle's glide to its next cell
-double heading_of(Action a) {
-  switch (a) {
-    case Action::up: return kPi / 2;
-    case Action::down: return -kPi / 2;
-    case Action::left: return kPi;
-    case Action::right: return 0.0;
+// a joint step ends by then whatever is still moving: three primitives' time (a robot may wait
+// for the ones ahead of it), so that a robot stuck against another cannot hold the run
+constexpr double kJointStepPrimitives = 3.0;
+// the room a turning robot needs beyond its footprint radius beside a wall: its chassis
+// pitches and rolls by about a centimetre as it stops and turns (a 2 x 2 lattice on 0.5 m
+// cells leaves the TurtleBot3 12 mm, and it touched the walls turning there after a drive)
+constexpr double kTurnRoom = 0.02;
+
+Action cardinal(double heading) {
+  constexpr double kQuarter = 3.14159265358979323846 / 2;
+  switch (static_cast<int>(std::lround(heading / kQuarter)) & 3) {
+    case 1: return Action::up;
+    case 2: return Action::left;
+    case 3: return Action::down;
+    default: return Action::right;
   }
-  return 0.0;
 }
 }  // namespace
 
-double slot_side(int robots, double cell_size) {
-  const int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max(1, robots)))));
-  return cell_size / k;
-}
-
-Slot slot_of(int robot, int robots, double cell_size) {
-  const int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max(1, robots)))));
-  const double side = cell_size / k;
-  return {((robot % k) + 0.5) * side - cell_size / 2, ((robot / k) + 0.5) * side - cell_size / 2};
+SlotLattice slot_lattice(const WorldDef& world, int agents) {
+  return {world.size, slots_per_cell(world.agents_block ? 1 : agents), world.cell_size};
 }
 
 PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents,
@@ -38,28 +40,55 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
     : ShadowedEnv(model, agents, seed, run),
       model_(&model),
       arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
-      primitives_(agents, MotionPrimitive(primitive)) {
+      lattice_(slot_lattice(world, agents)),
+      slots_(agents, SlotPose{-1, Action::right}),
+      planner_(lattice_, lattice_.slot_size() / 2 - robot.footprint_radius() >= kTurnRoom),
+      executor_(lattice_, footprint_of(robot), primitive, agents),
+      primitive_timeout_(primitive.timeout) {
   contacts_.hit.assign(agents, 0);
   contacts_.touched.assign(agents, 0);
   const std::vector<int> starts = model.start_cells(agents);
   for (int i = 0; i < agents; ++i) {
-    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, with_motor_limits(robot, noise), slot_pose(i, starts[i], 0.0),
-                                                       i, noise, stream_rng(seed, run, stream::robot(i))));
+    slots_[i] = {free_slot(starts[i], i, nullptr), Action::right};
+    robots_.push_back(std::make_unique<DiffDriveRobot>(arena_, with_motor_limits(robot, noise), pose_of(slots_[i]), i, noise,
+                                                       stream_rng(seed, run, stream::robot(i))));
   }
 }
 
-Pose PhysicsEnv::slot_pose(int agent, int cell, double heading) const {
-  const Cell c = model_->grid.cell(cell);
-  const Slot s = slot_of(agent, agent_count(), arena_.cell_size());
-  return {arena_.centre_x(c.x) + s.dx, arena_.centre_y(c.y) + s.dy, heading};
+PhysicsEnv::~PhysicsEnv() = default;
+
+Pose PhysicsEnv::pose_of(SlotPose s) const {
+  return {lattice_.centre_x(s.slot), lattice_.centre_y(s.slot), heading_of(s.heading)};
+}
+
+int PhysicsEnv::free_slot(int cell, int agent, const Pose* near) const {
+  // a slot nobody else holds (a robot still unplaced holds -1): the nearest to `near`, or
+  // without it the first in row-major order
+  int best = -1;
+  double best_distance = 0.0;
+  for (int slot : lattice_.slots_of(cell)) {
+    bool held = false;
+    for (int j = 0; j < agent_count() && !held; ++j) held = j != agent && slots_[j].slot == slot;
+    if (held) continue;
+    const double d = near ? std::hypot(lattice_.centre_x(slot) - near->x, lattice_.centre_y(slot) - near->y) : 0.0;
+    if (best < 0 || d < best_distance) {
+      best = slot;
+      best_distance = d;
+    }
+  }
+  // a cell holds every robot that may stand in it (slot_lattice): a full one is a robot that
+  // ended where the cell model put nobody; it shares a slot until the next step moves it
+  return best >= 0 ? best : lattice_.slot_in(cell, 0);
 }
 
 int PhysicsEnv::discretize(Pose p) const { return model_->grid.index(cell_at(model_->grid, p.x, p.y, arena_.cell_size())); }
 
 void PhysicsEnv::place_robots_at_start() {
-  // a new attempt puts every robot back on its start slot at rest, facing +x (step 0 of a trace)
+  // a new attempt puts every robot back on a start slot at rest, facing +x (step 0 of a trace)
+  for (int i = 0; i < agent_count(); ++i) slots_[i].slot = -1;
   for (int i = 0; i < agent_count(); ++i) {
-    robots_[i]->teleport(slot_pose(i, shadow_.cell(i), 0.0));
+    slots_[i] = {free_slot(shadow_.cell(i), i, nullptr), Action::right};
+    robots_[i]->teleport(pose_of(slots_[i]));
     if (recording_) trace_.push_back({i, 0, arena_.time(), robots_[i]->pose()});
   }
   for (std::size_t j = 0; j < model_->mover_starts.size(); ++j)
@@ -67,7 +96,8 @@ void PhysicsEnv::place_robots_at_start() {
 }
 
 void PhysicsEnv::place_robot(int agent, int cell, double heading) {
-  robots_[agent]->teleport(slot_pose(agent, cell, heading));
+  slots_[agent] = {free_slot(cell, agent, nullptr), cardinal(heading)};
+  robots_[agent]->teleport({lattice_.centre_x(slots_[agent].slot), lattice_.centre_y(slots_[agent].slot), heading});
   std::vector<int> cells(agent_count());
   std::vector<std::uint8_t> arrived(agent_count(), 0);
   for (int i = 0; i < agent_count(); ++i) {
@@ -91,68 +121,129 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
   throw_if_stopped(stop_);
   check_robots();  // a robot placed from outside (calibration, a client) is checked too
   const int n = agent_count();
-  std::vector<std::uint8_t> active(n, 0), hit(n, 0), done(n, 1);
-  std::vector<int> from(n), predicted(n);
-  // every searching robot starts its primitive towards its slot in the cell its action names
-  // (outside the grid or in an obstacle too: the contact, not the cell model, decides)
-  for (int i = 0; i < n; ++i) {
+  // the cell model's verdict (actions => the cells it predicts, and what each robot must do)
+  std::vector<int> predicted(n);
+  shadow_.predict_joint(actions, predicted);
+  const std::vector<SlotTask> tasks = tasks_for(actions, predicted);
+  // the plan (tasks => a path on the slot lattice for every robot)
+  std::vector<RobotPlan> plans = planner_.plan(open_cells(), slots_, tasks);
+  // the drive (paths => poses and contacts)
+  std::vector<std::uint8_t> active(n, 0), hit(n, 0);
+  for (int i = 0; i < n; ++i) active[i] = searching(i);
+  drive(std::move(plans), tasks, hit);
+  // the learner's state is the discretizer's reading of the real pose
+  read_cells(active, hit, predicted, out);
+  shadow_.advance_world();
+  glide_obstacles();
+  if (recording_)
+    for (int i = 0; i < n; ++i) trace_.push_back({i, shadow_.steps(), arena_.time(), robots_[i]->pose()});
+}
+
+std::vector<SlotTask> PhysicsEnv::tasks_for(std::span<const Action> actions, std::span<const int> predicted) const {
+  // a robot moves where the cell model moves its agent; one the walls or an obstacle stop
+  // drives into them (the contact, not the cell model, decides); one another agent's cell
+  // stops (agents_block) waits, as does one that is not searching
+  std::vector<SlotTask> tasks(agent_count());
+  for (int i = 0; i < agent_count(); ++i) {
     if (!searching(i)) continue;
-    active[i] = 1;
-    done[i] = 0;
-    from[i] = cell(i);
-    predicted[i] = shadow_.predict(i, actions[i]);
-    const Cell c = model_->grid.cell(from[i]);
-    const Cell to = moved(c, actions[i]);
-    const double heading = heading_of(actions[i]);
-    const Slot s = slot_of(i, n, arena_.cell_size());
-    primitives_[i].start({arena_.centre_x(to.x) + s.dx, arena_.centre_y(to.y) + s.dy, heading}, arena_.time());
-    ++stats_.primitives;
+    if (predicted[i] != cell(i))
+      tasks[i] = {SlotTask::Kind::move, predicted[i], actions[i]};
+    else if (shadow_.predict(i, actions[i]) == cell(i))
+      tasks[i] = {SlotTask::Kind::bump, cell(i), actions[i]};
   }
-  // all primitives run at once, one fixed step at a time, until every one has ended
-  while (std::find(done.begin(), done.end(), 0) != done.end()) {
-    advance();
-    arena_.collect_contacts(contacts_);
-    for (int i = 0; i < n; ++i) {
-      if (done[i]) continue;
-      stats_.robot_contacts += contacts_.touched[i];
-      if (contacts_.hit[i] && !hit[i]) {
-        // a collision: back to the slot of the cell it left, still facing the same way
-        hit[i] = 1;
-        ++stats_.collisions;
-        primitives_[i].start(slot_pose(i, from[i], primitives_[i].target().heading), arena_.time(), true);
-      }
-      const PrimitiveStatus status = primitives_[i].update(*robots_[i], arena_.time());
-      if (status == PrimitiveStatus::running) continue;
-      done[i] = 1;
-      stats_.timeouts += status == PrimitiveStatus::timeout;
-      // how close the robot ended to the slot it was driving to
-      const Pose p = robots_[i]->pose(), t = primitives_[i].target();
-      const double dp = std::hypot(p.x - t.x, p.y - t.y), dh = std::abs(wrap_angle(p.heading - t.heading));
-      stats_.position_error_sum += dp;
-      stats_.heading_error_sum += dh;
-      stats_.position_error_max = std::max(stats_.position_error_max, dp);
-      stats_.heading_error_max = std::max(stats_.heading_error_max, dh);
+  return tasks;
+}
+
+std::vector<std::uint8_t> PhysicsEnv::open_cells() const {
+  std::vector<std::uint8_t> open(model_->state_count());
+  for (int c = 0; c < model_->state_count(); ++c) open[c] = !model_->fixed_blocked[c];
+  for (int c : shadow_.obstacle_cells()) open[c] = 0;
+  return open;
+}
+
+void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> tasks, std::span<std::uint8_t> hit) {
+  const int n = agent_count();
+  const double started = arena_.time();
+  for (int i = 0; i < n; ++i) {
+    stats_.primitives += tasks[i].kind != SlotTask::Kind::stay;
+    stats_.held += plans[i].held;
+    if (plans[i].held && getenv("DBG")) {
+      fprintf(stderr, "held robot %d step %d task %d cell %d heading %d:", i, shadow_.steps(), (int)tasks[i].kind, tasks[i].cell, (int)tasks[i].heading);
+      for (int j = 0; j < n; ++j) fprintf(stderr, " [%d: slot (%d,%d) h%d task %d->%d]", j, lattice_.x(slots_[j].slot), lattice_.y(slots_[j].slot), (int)slots_[j].heading, (int)tasks[j].kind, tasks[j].cell);
+      fprintf(stderr, "\n");
     }
   }
-  // the learner's state is the discretizer's reading of the real pose
+  executor_.start(std::move(plans), tasks, started);
+  const auto moving = [&] {
+    for (int i = 0; i < n; ++i)
+      if (executor_.moving(i)) return true;
+    return false;
+  };
+  if (!moving()) return;
+  // all robots at once, one fixed step at a time, until every one has ended its path
+  while (moving()) {
+    advance();
+    for (int i = 0; i < n; ++i) executor_.observe(i, robots_[i]->believed_pose());
+    const bool late = arena_.time() - started > kJointStepPrimitives * primitive_timeout_;
+    for (int i = 0; i < n; ++i) {
+      if (!executor_.moving(i)) continue;
+      if (late) {
+        executor_.abandon(i);
+        end_move(i, true);
+        continue;
+      }
+      const auto outcome = executor_.update(i, *robots_[i], arena_.time(), contacts_.hit[i] != 0);
+      if (executor_.collided(i) && !hit[i]) {
+        hit[i] = 1;
+        ++stats_.collisions;
+        if (getenv("DBG")) { Pose q = robots_[i]->pose(); fprintf(stderr, "hit robot %d step %d task %d cell %d at (%.3f,%.3f,%.2f) t=%.2f\n", i, shadow_.steps(), (int)tasks[i].kind, cell(i), q.x, q.y, q.heading, arena_.time() - started); }
+      }
+      if (outcome != StepExecutor::Outcome::running) end_move(i, outcome == StepExecutor::Outcome::timeout);
+    }
+  }
+  const double took = arena_.time() - started;
+  ++stats_.joint_steps;
+  stats_.joint_step_seconds_sum += took;
+  stats_.joint_step_seconds_max = std::max(stats_.joint_step_seconds_max, took);
+}
+
+void PhysicsEnv::end_move(int i, bool timed_out) {
+  robots_[i]->drive(0, 0);
+  stats_.timeouts += timed_out;
+  slots_[i] = executor_.final_pose(i);
+  // how close the robot ended to the slot it was driving to
+  const Pose p = robots_[i]->pose(), t = executor_.final_target(i);
+  const double dp = std::hypot(p.x - t.x, p.y - t.y), dh = std::abs(wrap_angle(p.heading - t.heading));
+  stats_.position_error_sum += dp;
+  stats_.heading_error_sum += dh;
+  stats_.position_error_max = std::max(stats_.position_error_max, dp);
+  stats_.heading_error_max = std::max(stats_.heading_error_max, dh);
+}
+
+void PhysicsEnv::read_cells(std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,
+                            std::span<const int> predicted, std::span<AgentStep> out) {
+  const int n = agent_count();
   std::vector<int> cells(n);
   std::vector<std::uint8_t> arrived(n, 0);
   for (int i = 0; i < n; ++i) {
     cells[i] = active[i] ? discretize(robots_[i]->pose()) : cell(i);
     if (!active[i]) continue;
     stats_.agreements += cells[i] == predicted[i];
+    // a robot that ended in another cell than planned takes the nearest free slot there
+    if (lattice_.cell_of(slots_[i].slot) != cells[i]) {
+      const Pose p = robots_[i]->pose();
+      slots_[i].slot = free_slot(cells[i], i, &p);
+    }
     AgentStep& o = out[i];
     o.cell = cells[i];
-    arrived[i] = !hit[i] && cells[i] == shadow_.goal_of(i);
+    // in the goal cell is arrived, a contact on the way or not (the robot backs out to the
+    // last slot it reached, which may be in the goal cell)
+    arrived[i] = cells[i] == shadow_.goal_of(i);
     o.arrived = arrived[i] != 0;
     o.collided = hit[i] != 0;
     o.reward = o.collided ? model_->rewards.collision : o.arrived ? model_->rewards.goal : model_->rewards.step;
   }
   shadow_.place_agents(cells, arrived);
-  shadow_.advance_world();
-  glide_obstacles();
-  if (recording_)
-    for (int i = 0; i < n; ++i) trace_.push_back({i, shadow_.steps(), arena_.time(), robots_[i]->pose()});
 }
 
 void PhysicsEnv::advance() {
@@ -161,6 +252,20 @@ void PhysicsEnv::advance() {
   ++stats_.physics_steps;
   check_robots();
   for (auto& r : robots_) r->integrate_odometry(kStep);
+  count_contacts();
+}
+
+void PhysicsEnv::count_contacts() {
+  arena_.collect_contacts(contacts_);
+  for (std::uint8_t t : contacts_.touched) stats_.robot_contacts += t;
+  stats_.robot_contact_seconds += static_cast<double>(contacts_.pairs.size()) * kStep;
+  // a touch is an event when the pair did not touch a step before (both lists are sorted)
+  std::size_t k = 0;
+  for (const auto& pair : contacts_.pairs) {
+    while (k < touching_.size() && touching_[k] < pair) ++k;
+    stats_.robot_contact_events += k == touching_.size() || touching_[k] != pair;
+  }
+  touching_ = contacts_.pairs;
 }
 
 void PhysicsEnv::check_robots() const {
@@ -192,10 +297,16 @@ void PhysicsEnv::glide_obstacles() {
   if (model_->mover_starts.empty()) return;
   const std::vector<int>& now = shadow_.obstacle_cells();
   for (std::size_t j = 0; j < now.size(); ++j) arena_.glide_mover(static_cast<int>(j), model_->grid.cell(now[j]), kGlideSeconds);
-  // the robots hold still while the obstacles glide (never onto a robot's cell)
+  // the robots hold still while the obstacles glide (never onto a searching robot's cell); a
+  // robot a glide touches anyway is counted, once per glide
+  std::vector<std::uint8_t> touched(robots_.size(), 0);
   for (int k = 0; k < static_cast<int>(kGlideSeconds * kStepHz) + 1; ++k) {
     for (auto& r : robots_) r->drive(0, 0);
     advance();
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      stats_.glide_contacts += contacts_.hit[i] && !touched[i];
+      touched[i] |= contacts_.hit[i];
+    }
   }
 }
 

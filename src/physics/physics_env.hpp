@@ -1,8 +1,9 @@
 // PhysicsEnv: the cell world executed by differential-drive robots, with GridEnv's step
-// contract (README, "Physics"). All robots run their primitives at once; the state each learner gets
-// is the discretizer's reading of its robot's real pose; a contact with a wall or an obstacle
-// during a primitive is the collision (-100) and the robot drives back to its slot in the cell
-// it left. Obstacles and a moving goal follow the cell model (a GridEnv kept in sync).
+// contract (docs/physics.md). A joint step of cell actions is planned on the slot lattice and
+// driven by all robots at once; the state each learner gets is the discretizer's reading of its
+// robot's real pose; a contact with a wall or an obstacle is the collision (-100) and the
+// robot backs out to the slot it came from. Obstacles and a moving goal follow the cell model
+// (a GridEnv kept in sync).
 #pragma once
 
 #include <memory>
@@ -16,16 +17,25 @@
 #include "physics/arena.hpp"
 #include "physics/diff_drive.hpp"
 #include "physics/primitive.hpp"
+#include "physics/slot_lattice.hpp"
+#include "physics/step_executor.hpp"
+#include "physics/step_plan.hpp"
 
 namespace swarmnav::physics {
 
 struct PhysicsStats {
-  std::int64_t primitives = 0;
+  std::int64_t primitives = 0;      // robot moves: one per searching robot and step
   std::int64_t collisions = 0;      // robot against wall or obstacle
-  std::int64_t robot_contacts = 0;  // physics steps with a robot touching another (not penalised)
+  std::int64_t robot_contacts = 0;  // robot-steps with a robot touching another (not penalised)
+  std::int64_t robot_contact_events = 0;  // a pair of robots coming to touch, once per touch
+  double robot_contact_seconds = 0.0;     // summed over the pairs that touch
+  std::int64_t glide_contacts = 0;  // a robot touched by a gliding obstacle, once per glide
+  std::int64_t held = 0;            // moves the planner found no room for: the robot waited
   std::int64_t timeouts = 0;
   std::int64_t physics_steps = 0;
   std::int64_t agreements = 0;      // primitives whose discretized outcome is the cell model's
+  std::int64_t joint_steps = 0;     // steps with a robot moving
+  double joint_step_seconds_sum = 0.0, joint_step_seconds_max = 0.0;  // simulated, first start to last stop
   double position_error_sum = 0.0, position_error_max = 0.0;  // m, at the end of each primitive
   double heading_error_sum = 0.0, heading_error_max = 0.0;    // rad
 };
@@ -38,18 +48,15 @@ struct TracePoint {
   Pose pose;
 };
 
-// the slot of robot i of n in a cell: a ceil(sqrt(n))^2 lattice, its centre for a lone robot
-struct Slot {
-  double dx, dy;  // offset from the cell centre, metres
-};
-Slot slot_of(int robot, int robots, double cell_size);
-// the side of a slot square, for the size check of README's "Physics"
-double slot_side(int robots, double cell_size);
+// the slots of a world for `agents` robots: as many in a cell as may ever stand in one (all of
+// them on shared cells, one where agents block), a lone robot on the cell's centre
+SlotLattice slot_lattice(const WorldDef& world, int agents);
 
 class PhysicsEnv : public ShadowedEnv {
  public:
   PhysicsEnv(const WorldDef& world, const GridModel& model, const RobotDef& robot, int agents, std::uint64_t seed,
              std::uint64_t run, const PrimitiveParams& primitive = {}, const RobotNoise& noise = {});
+  ~PhysicsEnv();
 
   void reset();
   void reset_frozen(int goal_cell);
@@ -63,7 +70,10 @@ class PhysicsEnv : public ShadowedEnv {
   const PhysicsStats& stats() const { return stats_; }
   double sim_time() const { return arena_.time(); }
   Arena& arena() { return arena_; }
-  // puts robot `agent` at rest on its slot in `cell`, facing `heading` (calibration: every
+  // the slot robot `agent` holds, and the lattice
+  SlotPose slot(int agent) const { return slots_[agent]; }
+  const SlotLattice& lattice() const { return lattice_; }
+  // puts robot `agent` at rest on a free slot in `cell`, facing `heading` (calibration: every
   // (cell, action) pair is executed from a chosen start; the cell model follows)
   void place_robot(int agent, int cell, double heading);
   // the cell a pose is in (clamped into the grid)
@@ -75,23 +85,38 @@ class PhysicsEnv : public ShadowedEnv {
   void set_stop(const StopFlag* stop) { stop_ = stop; }
 
  private:
-  Pose slot_pose(int agent, int cell, double heading) const;
+  // the stages of step(), in order
+  std::vector<SlotTask> tasks_for(std::span<const Action> actions, std::span<const int> predicted) const;
+  std::vector<std::uint8_t> open_cells() const;
+  void drive(std::vector<RobotPlan> plans, std::span<const SlotTask> tasks, std::span<std::uint8_t> hit);
+  void end_move(int agent, bool timed_out);
+  void read_cells(std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,
+                  std::span<const int> predicted, std::span<AgentStep> out);
+
+  Pose pose_of(SlotPose s) const;
+  int free_slot(int cell, int agent, const Pose* near) const;  // a slot of the cell nobody else holds
   // NumericalError naming the robot and the step if a pose or a velocity is not finite
   void check_robots() const;
   void place_robots_at_start();
   void glide_obstacles();
-  // one physics step, and every robot's odometry with it
+  // one physics step: every robot's odometry, and the contacts counted
   void advance();
+  void count_contacts();
 
   const GridModel* model_;
   Arena arena_;
+  SlotLattice lattice_;
   std::vector<std::unique_ptr<DiffDriveRobot>> robots_;
-  std::vector<MotionPrimitive> primitives_;
+  std::vector<SlotPose> slots_;
+  StepPlanner planner_;
+  StepExecutor executor_;
   Arena::Contacts contacts_;
+  std::vector<std::pair<int, int>> touching_;  // the robot pairs in contact after the last physics step
   PhysicsStats stats_;
   bool recording_ = false;
   std::vector<TracePoint> trace_;
   const StopFlag* stop_ = nullptr;
+  double primitive_timeout_;
 };
 
 }  // namespace swarmnav::physics

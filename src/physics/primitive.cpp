@@ -24,6 +24,12 @@ void MotionPrimitive::start(Pose target, double now, bool reverse) {
   still_steps_ = 0;
 }
 
+bool MotionPrimitive::retarget(Pose target) {
+  if (phase_ != Phase::turn && phase_ != Phase::drive) return false;
+  target_ = target;
+  return true;
+}
+
 PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
   if (now - started_ > params_.timeout) {
     robot.drive(0, 0);

@@ -30,6 +30,9 @@ class MotionPrimitive {
   // a new target: the slot's position and the action's heading; with `reverse`, a target
   // behind the robot is reached backing up (after a collision, where there is no room to turn)
   void start(Pose target, double now, bool reverse = false);
+  // a new target further along the same heading while still turning towards it or driving
+  // (the execution layer frees the next slot): false once the primitive is past driving
+  bool retarget(Pose target);
   // one physics step: commands the wheels; arrived once at rest within tolerance
   PrimitiveStatus update(DiffDriveRobot& robot, double now);
   Pose target() const { return target_; }

@@ -1,0 +1,205 @@
+#include "physics/step_plan.hpp"
+
+#include <algorithm>
+#include <climits>
+
+namespace swarmnav::physics {
+
+namespace {
+constexpr int kNever = INT_MAX;
+constexpr int kHeadings = 4;
+
+Action turned(Action h, bool left) {
+  // counter-clockwise order: right, up, left, down
+  switch (h) {
+    case Action::right: return left ? Action::up : Action::down;
+    case Action::up: return left ? Action::left : Action::right;
+    case Action::left: return left ? Action::down : Action::up;
+    case Action::down: return left ? Action::right : Action::left;
+  }
+  return h;
+}
+}  // namespace
+
+bool on_cell_edge(const SlotLattice& lattice, int slot, Action d) {
+  const int next = lattice.neighbour(slot, d);
+  return next < 0 || lattice.cell_of(next) != lattice.cell_of(slot);
+}
+
+int StepPlanner::straight_ahead(int slot, const SlotTask& task) const {
+  // a move: the slot one cell on; a bump: the last slot of the cell ahead
+  const int steps = task.kind == SlotTask::Kind::move ? lattice_.per_cell : lattice_.per_cell - 1;
+  for (int k = 0; k < steps && slot >= 0; ++k) {
+    if (task.kind == SlotTask::Kind::bump && on_cell_edge(lattice_, slot, task.heading)) break;
+    slot = lattice_.neighbour(slot, task.heading);
+  }
+  return slot >= 0 && lattice_.cell_of(slot) == task.cell ? slot : -1;
+}
+
+StepPlanner::StepPlanner(const SlotLattice& lattice, bool wall_turns)
+    : lattice_(lattice), wall_turns_(wall_turns), horizon_(6 * lattice.per_cell + 10) {
+  const std::size_t slots = static_cast<std::size_t>(lattice.count());
+  const std::size_t ticks = static_cast<std::size_t>(horizon_) + 1;
+  owner_.assign(ticks * slots, -1);
+  forever_from_.assign(slots, kNever);
+  forever_owner_.assign(slots, -1);
+  seen_.assign(ticks * slots * kHeadings, 0);
+  parent_.assign(ticks * slots * kHeadings, -1);
+}
+
+bool StepPlanner::turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const {
+  if (wall_turns_ || tick == 0) return true;
+  for (Action d : kActions) {
+    const int next = lattice_.neighbour(slot, d);
+    if (next < 0 || !open[lattice_.cell_of(next)]) return false;
+  }
+  return true;
+}
+
+bool StepPlanner::taken(int slot, int tick, int robot) const {
+  const int there = owner_[static_cast<std::size_t>(tick) * lattice_.count() + slot];
+  if (there >= 0 && there != robot) return true;
+  return forever_from_[slot] <= tick && forever_owner_[slot] != robot;
+}
+
+bool StepPlanner::goal(const SlotTask& task, SlotPose p, int tick, int robot) const {
+  if (lattice_.cell_of(p.slot) != task.cell || p.heading != task.heading) return false;
+  if (task.kind == SlotTask::Kind::bump && !on_cell_edge(lattice_, p.slot, task.heading)) return false;
+  // the robot keeps the slot to the end of the step: nobody may be planned through it later
+  if (forever_from_[p.slot] != kNever && forever_owner_[p.slot] != robot) return false;
+  for (int t = tick; t <= horizon_; ++t)
+    if (taken(p.slot, t, robot)) return false;
+  return true;
+}
+
+void StepPlanner::reserve(int robot, const RobotPlan& plan) {
+  for (std::size_t t = 0; t < plan.path.size(); ++t)
+    owner_[t * lattice_.count() + plan.path[t].slot] = robot;
+  forever_from_[plan.path.back().slot] = static_cast<int>(plan.path.size()) - 1;
+  forever_owner_[plan.path.back().slot] = robot;
+}
+
+bool StepPlanner::search(int robot, SlotPose start, const SlotTask& task, int want, std::span<const std::uint8_t> open,
+                         RobotPlan& out) {
+  const int slots = lattice_.count();
+  const auto state = [&](int tick, SlotPose p) {
+    return (static_cast<std::size_t>(tick) * slots + p.slot) * kHeadings + static_cast<int>(p.heading);
+  };
+  ++stamp_;
+  std::vector<std::size_t> layer{state(0, start)}, next;
+  seen_[layer[0]] = stamp_;
+  parent_[layer[0]] = -1;
+  for (int tick = 0; tick <= horizon_ && !layer.empty(); ++tick) {
+    for (const std::size_t s : layer) {
+      const SlotPose p{static_cast<int>((s / kHeadings) % slots), static_cast<Action>(s % kHeadings)};
+      if ((want < 0 || p.slot == want) && goal(task, p, tick, robot)) {
+        // walk the parents back to tick 0
+        out.path.assign(static_cast<std::size_t>(tick) + 1, {});
+        for (std::size_t at = s, t = tick;; --t) {
+          out.path[t] = {static_cast<int>((at / kHeadings) % slots), static_cast<Action>(at % kHeadings)};
+          if (t == 0) break;
+          at = static_cast<std::size_t>(parent_[at]);
+        }
+        return true;
+      }
+      if (tick == horizon_) continue;
+      // forward, turn left, turn right, wait: each takes one tick
+      SlotPose options[4] = {{lattice_.neighbour(p.slot, p.heading), p.heading},
+                             {p.slot, turned(p.heading, true)},
+                             {p.slot, turned(p.heading, false)},
+                             p};
+      for (int o = 0; o < 4; ++o) {
+        const SlotPose q = options[o];
+        if (q.slot < 0 || !open[lattice_.cell_of(q.slot)] || taken(q.slot, tick + 1, robot)) continue;
+        if ((o == 1 || o == 2) && !turn_allowed(p.slot, tick, open)) continue;
+        // a slot another robot held the tick before is entered a tick later: its leaving is
+        // what the executor waits for, never a moment of the plan
+        if (o == 0 && taken(q.slot, tick, robot)) continue;
+        const std::size_t k = state(tick + 1, q);
+        if (seen_[k] == stamp_) continue;
+        seen_[k] = stamp_;
+        parent_[k] = static_cast<int>(s);
+        next.push_back(k);
+      }
+    }
+    layer.swap(next);
+    next.clear();
+  }
+  return false;
+}
+
+std::vector<RobotPlan> StepPlanner::plan(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                         std::span<const SlotTask> tasks) {
+  // a robot left without a path goes first in the next try, until nobody is held or every
+  // held robot has been first once: the try with the fewest held robots stands
+  std::vector<int> first;
+  std::vector<RobotPlan> best;
+  int best_held = -1;
+  for (;;) {
+    std::vector<RobotPlan> plans = plan_in_order(open, at, tasks, first);
+    int held = 0, promote = -1;
+    for (int i = 0; i < static_cast<int>(plans.size()); ++i) {
+      if (!plans[i].held) continue;
+      ++held;
+      if (promote < 0 && std::find(first.begin(), first.end(), i) == first.end()) promote = i;
+    }
+    if (best_held < 0 || held < best_held) {
+      best = std::move(plans);
+      best_held = held;
+    }
+    if (best_held == 0 || promote < 0) return best;
+    first.insert(first.begin(), promote);
+  }
+}
+
+std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                                  std::span<const SlotTask> tasks, std::span<const int> first) {
+  const int n = static_cast<int>(at.size());
+  std::fill(owner_.begin(), owner_.end(), -1);
+  std::fill(forever_from_.begin(), forever_from_.end(), kNever);
+  std::vector<RobotPlan> plans(static_cast<std::size_t>(n));
+  // every robot holds its start slot until it is planned: the robots planned first go around
+  // the ones still standing, so a later robot never finds its own slot promised to another
+  std::vector<int> waiting;
+  for (int i = 0; i < n; ++i) {
+    plans[i].path = {at[i]};
+    forever_from_[at[i].slot] = 0;
+    forever_owner_[at[i].slot] = i;
+    if (tasks[i].kind != SlotTask::Kind::stay) waiting.push_back(i);
+  }
+  // the robots `first` names, then the one whose way ahead is clear of the robots still
+  // standing (one straight into the slot of another that leaves is planned after it); in a
+  // cycle, the lowest index
+  const auto way_is_clear = [&](int i) {
+    int slot = at[i].slot;
+    for (int k = 0; k < lattice_.per_cell; ++k) {
+      slot = lattice_.neighbour(slot, tasks[i].heading);
+      if (slot < 0) return true;
+      const int there = forever_owner_[slot];
+      if (forever_from_[slot] == 0 && there != i && std::find(waiting.begin(), waiting.end(), there) != waiting.end())
+        return false;
+    }
+    return true;
+  };
+  std::size_t named = 0;
+  while (!waiting.empty()) {
+    auto next = waiting.end();
+    while (named < first.size() && next == waiting.end()) next = std::find(waiting.begin(), waiting.end(), first[named++]);
+    if (next == waiting.end()) next = std::find_if(waiting.begin(), waiting.end(), way_is_clear);
+    if (next == waiting.end()) next = waiting.begin();
+    const int i = *next;
+    waiting.erase(next);
+    forever_from_[at[i].slot] = kNever;
+    RobotPlan found;
+    const int ahead = straight_ahead(at[i].slot, tasks[i]);
+    if ((ahead >= 0 && search(i, at[i], tasks[i], ahead, open, found)) || search(i, at[i], tasks[i], -1, open, found)) {
+      plans[i] = std::move(found);
+    } else {
+      plans[i].held = true;  // it stays on its slot: everyone planned so far went around it
+    }
+    reserve(i, plans[i]);
+  }
+  return plans;
+}
+
+}  // namespace swarmnav::physics

@@ -1,0 +1,84 @@
+// The one-step multi-robot path finding of the execution layer (docs/physics.md "Execution"):
+// a joint step of cell moves becomes, for every robot, a path on the slot lattice (a slot and
+// a heading per plan tick) such that no two robots ever hold one slot at one tick and no robot
+// enters a slot another held the tick before. Prioritised planning with waits: robots that
+// stay are fixed first, then each mover in turn searches space-time (breadth-first over
+// slot, heading and tick) around the reservations of those planned before it and the start
+// slots of those not yet planned. Plain data, no engine: tested against hand-made layouts.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/cell.hpp"
+#include "physics/slot_lattice.hpp"
+
+namespace swarmnav::physics {
+
+// what one robot must do in a joint step
+struct SlotTask {
+  enum class Kind : std::uint8_t { stay, move, bump };
+  Kind kind = Kind::stay;
+  int cell = 0;                   // move: the cell to end in; stay, bump: the robot's own cell
+  Action heading = Action::right;  // move, bump: the direction of the cell action
+};
+
+// a robot at a plan tick
+struct SlotPose {
+  int slot = 0;
+  Action heading = Action::right;
+  friend bool operator==(SlotPose, SlotPose) = default;
+};
+
+struct RobotPlan {
+  std::vector<SlotPose> path;  // path[t] for ticks 0..T; the robot holds path.back() after T
+  bool held = false;           // no path was found: the robot waits out the step where it is
+};
+
+// plans one joint step. A robot the priorities leave without a path is put first and the
+// step planned again (the try with the fewest held robots stands). A robot first tries the slot straight ahead of it one cell on (for a
+// bump, the edge slot ahead): robots that share a cell then keep their formation, and one
+// behind another follows it instead of going round; only if that slot cannot be had does it
+// take the earliest slot of its cell it can reach. `open[c]` is 1 for a cell robots may cross (not a fixed or moving
+// obstacle); `at[i]` is robot i's slot and heading, distinct slots. Deterministic: ties go to
+// the lower robot index and to the first of forward, turn left, turn right, wait.
+class StepPlanner {
+ public:
+  // `wall_turns`: whether a robot may turn on a slot beside a wall or an obstacle once it has
+  // driven (false where a slot leaves a robot that turns less room than its chassis rocks:
+  // it would touch them; turning where it stood still at the step's start is always allowed)
+  explicit StepPlanner(const SlotLattice& lattice, bool wall_turns = true);
+  std::vector<RobotPlan> plan(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                              std::span<const SlotTask> tasks);
+  // the ticks a path may take: long enough for a detour around a full cell
+  int horizon() const { return horizon_; }
+
+ private:
+  // the earliest path to `want` (a slot), or with -1 to any slot the task accepts
+  bool search(int robot, SlotPose start, const SlotTask& task, int want, std::span<const std::uint8_t> open,
+              RobotPlan& out);
+  bool taken(int slot, int tick, int robot) const;  // held by another robot at that tick
+  int straight_ahead(int slot, const SlotTask& task) const;  // -1 if it is not in the task's cell
+  bool goal(const SlotTask& task, SlotPose p, int tick, int robot) const;
+  void reserve(int robot, const RobotPlan& plan);
+
+  bool turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const;
+  std::vector<RobotPlan> plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                       std::span<const SlotTask> tasks, std::span<const int> first);
+
+  SlotLattice lattice_;
+  bool wall_turns_;
+  int horizon_;
+  std::vector<int> owner_;        // [tick * slots + slot]: the robot there, -1 for none
+  std::vector<int> forever_from_;  // [slot]: the tick from which a robot holds it to the end
+  std::vector<int> forever_owner_;
+  std::vector<int> seen_;          // [(tick * slots + slot) * 4 + heading]: visit stamp
+  std::vector<int> parent_;        // the state it was reached from
+  int stamp_ = 0;
+};
+
+// the bump's edge: whether `slot` lies on the side of its cell that faces `d`
+bool on_cell_edge(const SlotLattice& lattice, int slot, Action d);
+
+}  // namespace swarmnav::physics
