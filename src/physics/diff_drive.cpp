@@ -14,6 +14,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 btVector3 v3(double x, double y, double z) { return btVector3(btScalar(x), btScalar(y), btScalar(z)); }
 
+// the chassis' centre of mass sits this far behind the axle, over the caster's side: with it
+// on the axle (a box centred there) the chassis balanced on the axle and tipped onto its nose
+// at every start and stop, and a robot turning in place swung its top corners 1 cm out of its
+// footprint and scrubbed its nose on the floor (it touched walls a slot's margin away)
+constexpr double kMassBehindAxle = 0.01;
+btTransform shifted(const btTransform& frame, double x, double y, double z) {
+  return frame * btTransform(btQuaternion::getIdentity(), v3(x, y, z));
+}
+
 // a body with the shape's own inertia, or `given` (a wheel: a disc's, whatever its contact shape)
 std::unique_ptr<btRigidBody> make_body(btCollisionShape* shape, double mass, const btTransform& at, double friction,
                                        const btVector3* given = nullptr) {
@@ -53,19 +62,18 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
   // the chassis box and the caster ball under its rear, one rigid body
   chassis_shape_ = std::make_unique<btCompoundShape>();
   shapes_.push_back(std::make_unique<btBoxShape>(v3(def.chassis_length / 2, def.chassis_width / 2, def.chassis_height / 2)));
+  // (the body's origin is its centre of mass, behind the axle: the shapes sit ahead of it)
   btTransform local;
   local.setIdentity();
+  local.setOrigin(v3(kMassBehindAxle, 0, 0));
   chassis_shape_->addChildShape(local, shapes_.back().get());
   shapes_.push_back(std::make_unique<btSphereShape>(btScalar(def.caster_radius)));
-  local.setOrigin(v3(-(def.chassis_length / 2 - def.caster_radius), 0, def.caster_radius - z0));
+  local.setOrigin(v3(kMassBehindAxle - (def.chassis_length / 2 - def.caster_radius), 0, def.caster_radius - z0));
   chassis_shape_->addChildShape(local, shapes_.back().get());
 
-  btTransform at;
-  at.setIdentity();
-  at.setOrigin(v3(start.x, start.y, z0));
-  at.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(start.heading)));
+  const btTransform at = axle_frame(start);
   // the chassis touches the floor only through the caster: its friction is the caster's
-  chassis_ = make_body(chassis_shape_.get(), def.chassis_mass, at, def.caster_friction);
+  chassis_ = make_body(chassis_shape_.get(), def.chassis_mass, shifted(at, -kMassBehindAxle, 0, 0), def.caster_friction);
   arena.world().addRigidBody(chassis_.get());
   arena.register_robot_body(chassis_.get(), index);
 
@@ -84,7 +92,7 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
     wheels_[side] = make_body(shapes_.back().get(), m, w, def.wheel_friction, &disc);
     arena.world().addRigidBody(wheels_[side].get(), kWheelGroup, kFloorGroup);
     arena.register_robot_body(wheels_[side].get(), index);
-    hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(0, offset, axle_z()),
+    hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(kMassBehindAxle, offset, axle_z()),
                                                         v3(0, 0, 0), v3(0, 1, 0), v3(0, 1, 0));
     arena.world().addConstraint(hinges_[side].get(), true);  // no collisions between the joined bodies
   }
@@ -140,8 +148,17 @@ void DiffDriveRobot::drive(double speed, double turn_rate) {
   set_wheel_speeds((speed - turn_rate * half) / def_.wheel_radius, (speed + turn_rate * half) / def_.wheel_radius);
 }
 
+btTransform DiffDriveRobot::axle_frame(Pose at) const {
+  // the axle's midpoint at the chassis centre's height, facing the heading
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(v3(at.x, at.y, chassis_z()));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(at.heading)));
+  return t;
+}
+
 Pose DiffDriveRobot::pose() const {
-  const btTransform& t = chassis_->getWorldTransform();
+  const btTransform t = shifted(chassis_->getWorldTransform(), kMassBehindAxle, 0, 0);
   const btVector3 forward = t.getBasis() * btVector3(1, 0, 0);
   return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(forward.y()), double(forward.x()))};
 }
@@ -232,13 +249,9 @@ bool DiffDriveRobot::owns(const void* body) const {
 }
 
 void DiffDriveRobot::teleport(Pose at) {
-  const double z0 = chassis_z();
-  btTransform t;
-  t.setIdentity();
-  t.setOrigin(v3(at.x, at.y, z0));
-  t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(at.heading)));
-  chassis_->setWorldTransform(t);
-  chassis_->getMotionState()->setWorldTransform(t);
+  const btTransform t = axle_frame(at), body = shifted(t, -kMassBehindAxle, 0, 0);
+  chassis_->setWorldTransform(body);
+  chassis_->getMotionState()->setWorldTransform(body);
   for (int side = 0; side < 2; ++side) {
     const double offset = (side == 0 ? 1.0 : -1.0) * def_.track / 2;
     const btTransform w = t * btTransform(btQuaternion::getIdentity(), v3(0, offset, axle_z()));

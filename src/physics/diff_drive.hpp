@@ -11,6 +11,7 @@
 #include "physics/arena.hpp"
 
 class btHingeConstraint;
+class btTransform;
 class btRigidBody;
 class btCollisionShape;
 class btCompoundShape;
@@ -68,6 +69,7 @@ class DiffDriveRobot {
   // centre's height above the floor when at rest
   double axle_z() const;
   double chassis_z() const;
+  btTransform axle_frame(Pose at) const;
 
   Arena* arena_;
   RobotDef def_;

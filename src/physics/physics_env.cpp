@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include "physics/physics_env.hpp"
 
 #include <algorithm>
@@ -18,7 +16,7 @@ constexpr double kJointStepPrimitives = 3.0;
 // the room a turning robot needs beyond its footprint radius beside a wall: its chassis
 // pitches and rolls by about a centimetre as it stops and turns (a 2 x 2 lattice on 0.5 m
 // cells leaves the TurtleBot3 12 mm, and it touched the walls turning there after a drive)
-constexpr double kTurnRoom = 0.02;
+constexpr double kTurnRoom = 0.01;
 
 Action cardinal(double heading) {
   constexpr double kQuarter = 3.14159265358979323846 / 2;
@@ -167,11 +165,6 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
   for (int i = 0; i < n; ++i) {
     stats_.primitives += tasks[i].kind != SlotTask::Kind::stay;
     stats_.held += plans[i].held;
-    if (plans[i].held && getenv("DBG")) {
-      fprintf(stderr, "held robot %d step %d task %d cell %d heading %d:", i, shadow_.steps(), (int)tasks[i].kind, tasks[i].cell, (int)tasks[i].heading);
-      for (int j = 0; j < n; ++j) fprintf(stderr, " [%d: slot (%d,%d) h%d task %d->%d]", j, lattice_.x(slots_[j].slot), lattice_.y(slots_[j].slot), (int)slots_[j].heading, (int)tasks[j].kind, tasks[j].cell);
-      fprintf(stderr, "\n");
-    }
   }
   executor_.start(std::move(plans), tasks, started);
   const auto moving = [&] {
@@ -196,7 +189,6 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
       if (executor_.collided(i) && !hit[i]) {
         hit[i] = 1;
         ++stats_.collisions;
-        if (getenv("DBG")) { Pose q = robots_[i]->pose(); fprintf(stderr, "hit robot %d step %d task %d cell %d at (%.3f,%.3f,%.2f) t=%.2f\n", i, shadow_.steps(), (int)tasks[i].kind, cell(i), q.x, q.y, q.heading, arena_.time() - started); }
       }
       if (outcome != StepExecutor::Outcome::running) end_move(i, outcome == StepExecutor::Outcome::timeout);
     }

@@ -58,7 +58,8 @@ void StepExecutor::start(std::vector<RobotPlan> plans, std::span<const SlotTask>
     r = Run{};
     r.path = std::move(plans[i].path);
     r.task = tasks[i];
-    const bool moves = !plans[i].held && tasks[i].kind != SlotTask::Kind::stay;
+    // (a robot told to stay may be given a path to make room for another)
+    const bool moves = !plans[i].held && (tasks[i].kind == SlotTask::Kind::bump || r.path.size() > 1);
     r.stage = moves ? Stage::legs : Stage::done;
     for (int j = 0; j < static_cast<int>(r.path.size()); ++j) {
       if (j == 0 || r.path[j].slot != r.path[j - 1].slot)

@@ -27,6 +27,7 @@ bool on_cell_edge(const SlotLattice& lattice, int slot, Action d) {
 }
 
 int StepPlanner::straight_ahead(int slot, const SlotTask& task) const {
+  if (task.kind == SlotTask::Kind::room) return -1;
   // a move: the slot one cell on; a bump: the last slot of the cell ahead
   const int steps = task.kind == SlotTask::Kind::move ? lattice_.per_cell : lattice_.per_cell - 1;
   for (int k = 0; k < steps && slot >= 0; ++k) {
@@ -63,7 +64,8 @@ bool StepPlanner::taken(int slot, int tick, int robot) const {
 }
 
 bool StepPlanner::goal(const SlotTask& task, SlotPose p, int tick, int robot) const {
-  if (lattice_.cell_of(p.slot) != task.cell || p.heading != task.heading) return false;
+  if (lattice_.cell_of(p.slot) != task.cell) return false;
+  if (task.kind != SlotTask::Kind::room && p.heading != task.heading) return false;
   if (task.kind == SlotTask::Kind::bump && !on_cell_edge(lattice_, p.slot, task.heading)) return false;
   // the robot keeps the slot to the end of the step: nobody may be planned through it later
   if (forever_from_[p.slot] != kNever && forever_owner_[p.slot] != robot) return false;
@@ -130,6 +132,30 @@ bool StepPlanner::search(int robot, SlotPose start, const SlotTask& task, int wa
 
 std::vector<RobotPlan> StepPlanner::plan(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
                                          std::span<const SlotTask> tasks) {
+  int held = 0;
+  std::vector<RobotPlan> best = plan_with_priorities(open, at, tasks, held);
+  // a robot still held may find its cell full of robots that stand: they make room, and the
+  // step is planned again (kept only if no robot that makes room is left where it was)
+  for (int h = 0; h < static_cast<int>(best.size()) && held > 0; ++h) {
+    if (!best[h].held || tasks[h].kind != SlotTask::Kind::move) continue;
+    std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
+    for (int j = 0; j < static_cast<int>(roomy.size()); ++j)
+      if (roomy[j].kind == SlotTask::Kind::stay && lattice_.cell_of(at[j].slot) == tasks[h].cell)
+        roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading};
+    int now = 0;
+    std::vector<RobotPlan> plans = plan_with_priorities(open, at, roomy, now);
+    bool stuck = false;
+    for (int j = 0; j < static_cast<int>(plans.size()); ++j) stuck |= roomy[j].kind == SlotTask::Kind::room && plans[j].held;
+    if (!stuck && now < held) {
+      best = std::move(plans);
+      held = now;
+    }
+  }
+  return best;
+}
+
+std::vector<RobotPlan> StepPlanner::plan_with_priorities(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                                         std::span<const SlotTask> tasks, int& held_out) {
   // a robot left without a path goes first in the next try, until nobody is held or every
   // held robot has been first once: the try with the fewest held robots stands
   std::vector<int> first;
@@ -147,7 +173,10 @@ std::vector<RobotPlan> StepPlanner::plan(std::span<const std::uint8_t> open, std
       best = std::move(plans);
       best_held = held;
     }
-    if (best_held == 0 || promote < 0) return best;
+    if (best_held == 0 || promote < 0) {
+      held_out = best_held;
+      return best;
+    }
     first.insert(first.begin(), promote);
   }
 }
@@ -163,10 +192,13 @@ std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> 
   std::vector<int> waiting;
   for (int i = 0; i < n; ++i) {
     plans[i].path = {at[i]};
+    if (tasks[i].kind != SlotTask::Kind::stay) waiting.push_back(i);
+    // (a robot that makes room goes last, and the others plan through its slot)
+    if (tasks[i].kind == SlotTask::Kind::room) continue;
     forever_from_[at[i].slot] = 0;
     forever_owner_[at[i].slot] = i;
-    if (tasks[i].kind != SlotTask::Kind::stay) waiting.push_back(i);
   }
+  std::stable_partition(waiting.begin(), waiting.end(), [&](int i) { return tasks[i].kind != SlotTask::Kind::room; });
   // the robots `first` names, then the one whose way ahead is clear of the robots still
   // standing (one straight into the slot of another that leaves is planned after it); in a
   // cycle, the lowest index
@@ -185,11 +217,13 @@ std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> 
   while (!waiting.empty()) {
     auto next = waiting.end();
     while (named < first.size() && next == waiting.end()) next = std::find(waiting.begin(), waiting.end(), first[named++]);
-    if (next == waiting.end()) next = std::find_if(waiting.begin(), waiting.end(), way_is_clear);
+    if (next == waiting.end()) next = std::find_if(waiting.begin(), waiting.end(), [&](int i) {
+      return tasks[i].kind != SlotTask::Kind::room && way_is_clear(i);
+    });
     if (next == waiting.end()) next = waiting.begin();
     const int i = *next;
     waiting.erase(next);
-    forever_from_[at[i].slot] = kNever;
+    if (forever_owner_[at[i].slot] == i) forever_from_[at[i].slot] = kNever;
     RobotPlan found;
     const int ahead = straight_ahead(at[i].slot, tasks[i]);
     if ((ahead >= 0 && search(i, at[i], tasks[i], ahead, open, found)) || search(i, at[i], tasks[i], -1, open, found)) {

@@ -18,9 +18,11 @@ namespace swarmnav::physics {
 
 // what one robot must do in a joint step
 struct SlotTask {
-  enum class Kind : std::uint8_t { stay, move, bump };
+  // room: a robot that stays in its cell but may change slot to let another in (the planner
+  // makes a standing robot one when a mover finds no way otherwise)
+  enum class Kind : std::uint8_t { stay, move, bump, room };
   Kind kind = Kind::stay;
-  int cell = 0;                   // move: the cell to end in; stay, bump: the robot's own cell
+  int cell = 0;                   // move: the cell to end in; stay, bump, room: the robot's own cell
   Action heading = Action::right;  // move, bump: the direction of the cell action
 };
 
@@ -37,7 +39,8 @@ struct RobotPlan {
 };
 
 // plans one joint step. A robot the priorities leave without a path is put first and the
-// step planned again (the try with the fewest held robots stands). A robot first tries the slot straight ahead of it one cell on (for a
+// step planned again (the try with the fewest held robots stands); one still held then plans
+// through the slots of the robots standing in its target cell, and they make room. A robot first tries the slot straight ahead of it one cell on (for a
 // bump, the edge slot ahead): robots that share a cell then keep their formation, and one
 // behind another follows it instead of going round; only if that slot cannot be had does it
 // take the earliest slot of its cell it can reach. `open[c]` is 1 for a cell robots may cross (not a fixed or moving
@@ -66,6 +69,9 @@ class StepPlanner {
   bool turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const;
   std::vector<RobotPlan> plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
                                        std::span<const SlotTask> tasks, std::span<const int> first);
+  // the fewest held robots over the priority tries
+  std::vector<RobotPlan> plan_with_priorities(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                              std::span<const SlotTask> tasks, int& held);
 
   SlotLattice lattice_;
   bool wall_turns_;

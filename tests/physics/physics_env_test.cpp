@@ -80,8 +80,8 @@ TEST(PhysicsEnv, AGridTrainedPolicyDrivesTheOptimalPathWithoutCollisions) {
 }
 
 TEST(PhysicsEnv, OnOdometryAWheelOffItsSizeLowersTheTransitionAgreement) {
-  // the controller acting on its own estimate: without noise the drift stays inside the cells
-  // (measured 28 mm on this path); wheels 5 % off their size (std) drift by a cell in 18 moves
+  // the controller acting on its own estimate: without noise the drift stays inside the cells;
+  // wheels 5 % and 10 % off their size (std) drift out of them, the more the larger the error
   const WorldDef w = fixtures::thesis_world("case-1a");
   const GridModel m = GridModel::build(w);
   GridEnv grid(m, 1, 1, 0);
@@ -100,7 +100,8 @@ TEST(PhysicsEnv, OnOdometryAWheelOffItsSizeLowersTheTransitionAgreement) {
     return static_cast<double>(agreed) / static_cast<double>(primitives);
   };
   EXPECT_GE(agreement(0.0), 0.99);
-  EXPECT_LT(agreement(0.05), 0.9);
+  EXPECT_LT(agreement(0.05), 0.97);
+  EXPECT_LT(agreement(0.1), 0.9);
 }
 
 TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
@@ -127,7 +128,7 @@ TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
 }
 
 TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
-  // DESIGN §4: fixed step, seeded solver, one thread, no sleeping: the same poses to the bit.
+  // fixed step, seeded solver, one thread, no sleeping (docs/physics.md): the same poses to the bit.
   // If a change is meant to alter the dynamics, say so in its commit and store the new hash.
   const WorldDef w = fixtures::thesis_world("case-2a");
   const GridModel m = GridModel::build(w);
@@ -148,7 +149,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0x5aee65d76a1a84d2ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0x94062a65d2d124eaULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {

@@ -82,7 +82,7 @@ def test_bad_inputs_are_value_errors_naming_the_field(tmp_path):
     # the world's own checks, as the CLI's: a world of two agents with their own goals
     with pytest.raises(ValueError, match="defines 2 agents"):
         swarmnav.make(world_file("corridor-headon"))
-    with pytest.raises(ValueError, match="does not fit"):
+    with pytest.raises(ValueError, match="cell holds 4 robots"):
         swarmnav.parallel_env(world_file("case-1a"), agents=64, env="physics")
 
 
