@@ -10,9 +10,6 @@ namespace swarmnav::physics {
 
 namespace {
 constexpr double kGlideSeconds = 0.5;  // a moving obstacle's glide to its next cell
-// a joint step ends by then whatever is still moving: three primitives' time (a robot may wait
-// for the ones ahead of it), so that a robot stuck against another cannot hold the run
-constexpr double kJointStepPrimitives = 3.0;
 // the room a turning robot needs beyond its footprint radius beside a wall: its chassis
 // pitches and rolls by about a centimetre as it stops and turns (a 2 x 2 lattice on 0.5 m
 // cells leaves the TurtleBot3 12 mm, and it touched the walls turning there after a drive)
@@ -173,11 +170,12 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
     return false;
   };
   if (!moving()) return;
+  const double limit = executor_.time_limit(primitive_timeout_);
   // all robots at once, one fixed step at a time, until every one has ended its path
   while (moving()) {
     advance();
     for (int i = 0; i < n; ++i) executor_.observe(i, robots_[i]->believed_pose());
-    const bool late = arena_.time() - started > kJointStepPrimitives * primitive_timeout_;
+    const bool late = arena_.time() - started > limit;
     for (int i = 0; i < n; ++i) {
       if (!executor_.moving(i)) continue;
       if (late) {

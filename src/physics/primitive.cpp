@@ -15,7 +15,8 @@ double floored_command(double gain, double error, double floor, double tolerance
 }
 }  // namespace
 
-void MotionPrimitive::start(Pose target, double now, bool reverse) {
+void MotionPrimitive::start(Pose target, double now, bool reverse, double cells) {
+  allowed_ = params_.timeout * std::max(1.0, cells);
   target_ = target;
   reverse_ = reverse;
   phase_ = Phase::turn;
@@ -24,14 +25,18 @@ void MotionPrimitive::start(Pose target, double now, bool reverse) {
   still_steps_ = 0;
 }
 
-bool MotionPrimitive::retarget(Pose target) {
+bool MotionPrimitive::retarget(Pose target, const DiffDriveRobot& robot) {
   if (phase_ != Phase::turn && phase_ != Phase::drive) return false;
+  // driving on: only towards a target ahead (a robot correcting onto its own slot may face
+  // any way)
+  const Pose p = robot.believed_pose();
+  if (phase_ == Phase::drive && std::abs(wrap_angle(std::atan2(target.y - p.y, target.x - p.x) - p.heading)) > 0.5) return false;
   target_ = target;
   return true;
 }
 
 PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
-  if (now - started_ > params_.timeout) {
+  if (now - started_ > allowed_) {
     robot.drive(0, 0);
     return PrimitiveStatus::timeout;
   }

@@ -28,11 +28,12 @@ class MotionPrimitive {
   explicit MotionPrimitive(const PrimitiveParams& p) : params_(p) {}
 
   // a new target: the slot's position and the action's heading; with `reverse`, a target
-  // behind the robot is reached backing up (after a collision, where there is no room to turn)
-  void start(Pose target, double now, bool reverse = false);
-  // a new target further along the same heading while still turning towards it or driving
-  // (the execution layer frees the next slot): false once the primitive is past driving
-  bool retarget(Pose target);
+  // behind the robot is reached backing up (after a collision, where there is no room to turn).
+  // `cells`: how many cells away the target is (a longer drive gets that many timeouts' time)
+  void start(Pose target, double now, bool reverse = false, double cells = 1.0);
+  // a new target further on while still turning, or driving towards it (the execution layer
+  // frees the next slot): false once past driving or facing away from it (then start anew)
+  bool retarget(Pose target, const DiffDriveRobot& robot);
   // one physics step: commands the wheels; arrived once at rest within tolerance
   PrimitiveStatus update(DiffDriveRobot& robot, double now);
   Pose target() const { return target_; }
@@ -43,6 +44,7 @@ class MotionPrimitive {
   Pose target_;
   Phase phase_ = Phase::settle;
   double started_ = 0.0;
+  double allowed_ = 0.0;  // s: the timeout for this target
   double settle_started_ = -1.0;
   int still_steps_ = 0;
   bool reverse_ = false;

@@ -102,7 +102,20 @@ void StepExecutor::begin_leg(int robot, double now) {
   Run& r = runs_[robot];
   r.frontier = r.legs[r.leg].first;
   while (r.frontier < r.legs[r.leg].last && cleared(r.visit_of[r.frontier + 1])) ++r.frontier;
-  primitives_[robot].start(leg_target(r, r.frontier), now);
+  primitives_[robot].start(leg_target(r, r.frontier), now, false, leg_cells(r));
+}
+
+double StepExecutor::leg_cells(const Run& r) const {
+  const Leg& leg = r.legs[r.leg];
+  return static_cast<double>(leg.last - leg.first) / lattice_.per_cell;
+}
+
+double StepExecutor::time_limit(double timeout) const {
+  // a primitive's timeout for every cell the longest path crosses, and two more: a robot may
+  // wait for the ones ahead of it for as long as they drive
+  std::size_t longest = 0;
+  for (const Run& r : runs_) longest = std::max(longest, r.path.size());
+  return timeout * (2.0 + static_cast<double>(longest) / lattice_.per_cell);
 }
 
 void StepExecutor::observe(int robot, Pose p) {
@@ -154,7 +167,8 @@ StepExecutor::Outcome StepExecutor::update(int robot, DiffDriveRobot& body, doub
     const Leg& leg = r.legs[r.leg];
     const int before = r.frontier;
     while (r.frontier < leg.last && cleared(r.visit_of[r.frontier + 1])) ++r.frontier;
-    if (r.frontier != before && !primitive.retarget(leg_target(r, r.frontier))) primitive.start(leg_target(r, r.frontier), now);
+    if (r.frontier != before && !primitive.retarget(leg_target(r, r.frontier), body))
+      primitive.start(leg_target(r, r.frontier), now, false, leg_cells(r));
   }
   const PrimitiveStatus status = primitive.update(body, now);
   if (status == PrimitiveStatus::timeout) {

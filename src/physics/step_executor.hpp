@@ -42,6 +42,9 @@ class StepExecutor {
   void abandon(int robot);
 
   bool collided(int robot) const { return runs_[robot].hit; }
+  // how long this step may take (s) before the robots still moving are stopped, for primitives
+  // that time out after `timeout` seconds: a wait that never ends must not hold the run
+  double time_limit(double timeout) const;
   // the slot and heading it ends the step on, as planned
   SlotPose final_pose(int robot) const { return runs_[robot].path.back(); }
   Pose final_target(int robot) const;
@@ -68,6 +71,7 @@ class StepExecutor {
   static std::vector<Leg> legs_of(const std::vector<SlotPose>& path);
   bool cleared(int visit) const;
   Pose leg_target(const Run& r, int frontier) const;
+  double leg_cells(const Run& r) const;  // the cells its current leg crosses
   void begin_leg(int robot, double now);
   void end_at_reached(int robot);  // its step ends on the last slot it reached
 

@@ -136,29 +136,92 @@ std::vector<RobotPlan> StepPlanner::plan(std::span<const std::uint8_t> open, std
   std::vector<RobotPlan> best = plan_with_priorities(open, at, tasks, held);
   // a robot still held may find its cell full of robots that stand: they make room, and the
   // step is planned again (kept only if no robot that makes room is left where it was)
-  for (int h = 0; h < static_cast<int>(best.size()) && held > 0; ++h) {
-    if (!best[h].held || tasks[h].kind != SlotTask::Kind::move) continue;
-    std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
-    for (int j = 0; j < static_cast<int>(roomy.size()); ++j)
-      if (roomy[j].kind == SlotTask::Kind::stay && lattice_.cell_of(at[j].slot) == tasks[h].cell)
-        roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading};
+  const auto try_plan = [&](std::vector<SlotTask> roomy, const std::vector<int>& order) {
     int now = 0;
-    std::vector<RobotPlan> plans = plan_with_priorities(open, at, roomy, now);
+    std::vector<RobotPlan> plans = plan_with_priorities(open, at, roomy, now, order);
     bool stuck = false;
     for (int j = 0; j < static_cast<int>(plans.size()); ++j) stuck |= roomy[j].kind == SlotTask::Kind::room && plans[j].held;
-    if (!stuck && now < held) {
-      best = std::move(plans);
-      held = now;
+    if (stuck || now >= held) return false;
+    best = std::move(plans);
+    held = now;
+    return true;
+  };
+  for (int h = 0; h < static_cast<int>(best.size()) && held > 0; ++h) {
+    if (!best[h].held || tasks[h].kind != SlotTask::Kind::move) continue;
+    // first the sliding way: the robots between the slot it enters by and the nearest free
+    // slot of its cell each move one slot on, the one beside the free slot first
+    const std::vector<int> chain = room_chain(at, tasks[h], at[h].slot);
+    if (!chain.empty()) {
+      std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
+      std::vector<int> order;
+      wants_.assign(at.size(), -1);
+      for (int k = static_cast<int>(chain.size()) - 2; k >= 0; --k) {
+        const int j = robot_on(at, chain[k]);
+        roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading};
+        wants_[j] = chain[k + 1];
+        order.push_back(j);
+      }
+      wants_[h] = chain[0];
+      order.push_back(h);
+      const bool done = try_plan(roomy, order);
+      wants_.clear();
+      if (done) continue;
     }
+    // else it goes first, then the robots that make room, the nearest to it first: each may take
+    // the slot of one further on, which then moves up in turn
+    std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
+    std::vector<int> order{h};
+    for (int j = 0; j < static_cast<int>(roomy.size()); ++j)
+      if (roomy[j].kind == SlotTask::Kind::stay && lattice_.cell_of(at[j].slot) == tasks[h].cell) {
+        roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading};
+        order.push_back(j);
+      }
+    const auto distance = [&](int j) {
+      return std::abs(lattice_.x(at[j].slot) - lattice_.x(at[h].slot)) + std::abs(lattice_.y(at[j].slot) - lattice_.y(at[h].slot));
+    };
+    std::stable_sort(order.begin() + 1, order.end(), [&](int a, int b) { return distance(a) < distance(b); });
+    try_plan(roomy, order);
   }
   return best;
 }
 
+int StepPlanner::robot_on(std::span<const SlotPose> at, int slot) {
+  for (int j = 0; j < static_cast<int>(at.size()); ++j)
+    if (at[j].slot == slot) return j;
+  return -1;
+}
+
+std::vector<int> StepPlanner::room_chain(std::span<const SlotPose> at, const SlotTask& task, int from) const {
+  // the slot its straight line enters the cell by, then breadth-first inside the cell to the
+  // nearest slot nobody stands on: the chain of slots from the one to the other
+  int entry = from;
+  while (entry >= 0 && lattice_.cell_of(entry) != task.cell) entry = lattice_.neighbour(entry, task.heading);
+  if (entry < 0 || robot_on(at, entry) < 0) return {};
+  std::vector<int> before(static_cast<std::size_t>(lattice_.count()), -2);
+  std::vector<int> queue{entry};
+  before[entry] = -1;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int s = queue[q];
+    if (robot_on(at, s) < 0) {
+      std::vector<int> chain;
+      for (int t = s; t >= 0; t = before[t]) chain.insert(chain.begin(), t);
+      return chain;
+    }
+    for (Action d : kActions) {
+      const int next = lattice_.neighbour(s, d);
+      if (next < 0 || lattice_.cell_of(next) != task.cell || before[next] != -2) continue;
+      before[next] = s;
+      queue.push_back(next);
+    }
+  }
+  return {};
+}
+
 std::vector<RobotPlan> StepPlanner::plan_with_priorities(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
-                                                         std::span<const SlotTask> tasks, int& held_out) {
+                                                         std::span<const SlotTask> tasks, int& held_out,
+                                                         std::vector<int> first) {
   // a robot left without a path goes first in the next try, until nobody is held or every
   // held robot has been first once: the try with the fewest held robots stands
-  std::vector<int> first;
   std::vector<RobotPlan> best;
   int best_held = -1;
   for (;;) {
@@ -225,7 +288,7 @@ std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> 
     waiting.erase(next);
     if (forever_owner_[at[i].slot] == i) forever_from_[at[i].slot] = kNever;
     RobotPlan found;
-    const int ahead = straight_ahead(at[i].slot, tasks[i]);
+    const int ahead = wants_.empty() || wants_[i] < 0 ? straight_ahead(at[i].slot, tasks[i]) : wants_[i];
     if ((ahead >= 0 && search(i, at[i], tasks[i], ahead, open, found)) || search(i, at[i], tasks[i], -1, open, found)) {
       plans[i] = std::move(found);
     } else {

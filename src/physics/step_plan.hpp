@@ -63,15 +63,18 @@ class StepPlanner {
               RobotPlan& out);
   bool taken(int slot, int tick, int robot) const;  // held by another robot at that tick
   int straight_ahead(int slot, const SlotTask& task) const;  // -1 if it is not in the task's cell
+  // the slots from where a robot at `from` enters the task's cell to the nearest free one there
+  std::vector<int> room_chain(std::span<const SlotPose> at, const SlotTask& task, int from) const;
+  static int robot_on(std::span<const SlotPose> at, int slot);  // -1 for none
   bool goal(const SlotTask& task, SlotPose p, int tick, int robot) const;
   void reserve(int robot, const RobotPlan& plan);
 
   bool turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const;
   std::vector<RobotPlan> plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
                                        std::span<const SlotTask> tasks, std::span<const int> first);
-  // the fewest held robots over the priority tries
+  // the fewest held robots over the priority tries, the robots `first` names planned first
   std::vector<RobotPlan> plan_with_priorities(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
-                                              std::span<const SlotTask> tasks, int& held);
+                                              std::span<const SlotTask> tasks, int& held, std::vector<int> first = {});
 
   SlotLattice lattice_;
   bool wall_turns_;
@@ -81,6 +84,7 @@ class StepPlanner {
   std::vector<int> forever_owner_;
   std::vector<int> seen_;          // [(tick * slots + slot) * 4 + heading]: visit stamp
   std::vector<int> parent_;        // the state it was reached from
+  std::vector<int> wants_;         // per robot, the slot it is sent to first (-1: straight ahead)
   int stamp_ = 0;
 };
 
