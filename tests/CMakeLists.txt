@@ -36,8 +36,10 @@ swarmnav_test(learn_tests
   learn/params_test.cpp
   learn/trainer_test.cpp)
 swarmnav_test(physics_tests
+  physics/execution_test.cpp
   physics/physics_env_test.cpp
-  physics/primitive_test.cpp)
+  physics/primitive_test.cpp
+  physics/step_plan_test.cpp)
 target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 
 swarmnav_test(render_tests

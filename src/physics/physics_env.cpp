@@ -160,7 +160,7 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
   const int n = agent_count();
   const double started = arena_.time();
   for (int i = 0; i < n; ++i) {
-    stats_.primitives += tasks[i].kind != SlotTask::Kind::stay;
+    stats_.primitives += searching(i);
     stats_.held += plans[i].held;
   }
   executor_.start(std::move(plans), tasks, started);
@@ -248,14 +248,9 @@ void PhysicsEnv::advance() {
 void PhysicsEnv::count_contacts() {
   arena_.collect_contacts(contacts_);
   for (std::uint8_t t : contacts_.touched) stats_.robot_contacts += t;
-  stats_.robot_contact_seconds += static_cast<double>(contacts_.pairs.size()) * kStep;
-  // a touch is an event when the pair did not touch a step before (both lists are sorted)
-  std::size_t k = 0;
-  for (const auto& pair : contacts_.pairs) {
-    while (k < touching_.size() && touching_[k] < pair) ++k;
-    stats_.robot_contact_events += k == touching_.size() || touching_[k] != pair;
-  }
-  touching_ = contacts_.pairs;
+  contact_log_.add(contacts_.pairs, kStep);
+  stats_.robot_contact_events = contact_log_.events();
+  stats_.robot_contact_seconds = contact_log_.seconds();
 }
 
 void PhysicsEnv::check_robots() const {

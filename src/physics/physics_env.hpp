@@ -15,6 +15,7 @@
 #include "core/shadowed_env.hpp"
 #include "core/robot_def.hpp"
 #include "physics/arena.hpp"
+#include "physics/contact_log.hpp"
 #include "physics/diff_drive.hpp"
 #include "physics/primitive.hpp"
 #include "physics/slot_lattice.hpp"
@@ -24,7 +25,7 @@
 namespace swarmnav::physics {
 
 struct PhysicsStats {
-  std::int64_t primitives = 0;      // robot moves: one per searching robot and step
+  std::int64_t primitives = 0;      // one per searching robot and step (a robot another's cell stops too)
   std::int64_t collisions = 0;      // robot against wall or obstacle
   std::int64_t robot_contacts = 0;  // robot-steps with a robot touching another (not penalised)
   std::int64_t robot_contact_events = 0;  // a pair of robots coming to touch, once per touch
@@ -111,7 +112,7 @@ class PhysicsEnv : public ShadowedEnv {
   StepPlanner planner_;
   StepExecutor executor_;
   Arena::Contacts contacts_;
-  std::vector<std::pair<int, int>> touching_;  // the robot pairs in contact after the last physics step
+  ContactLog contact_log_;
   PhysicsStats stats_;
   bool recording_ = false;
   std::vector<TracePoint> trace_;

@@ -113,6 +113,12 @@ bool StepPlanner::search(int robot, SlotPose start, const SlotTask& task, int wa
       for (int o = 0; o < 4; ++o) {
         const SlotPose q = options[o];
         if (q.slot < 0 || !open[lattice_.cell_of(q.slot)] || taken(q.slot, tick + 1, robot)) continue;
+        // nor may it stand where another robot comes the tick after (a robot making room is
+        // planned after the ones it makes room for)
+        const int after = tick + 2;
+        if (after <= horizon_ ? taken(q.slot, after, robot)
+                              : forever_from_[q.slot] <= after && forever_owner_[q.slot] != robot)
+          continue;
         if ((o == 1 || o == 2) && !turn_allowed(p.slot, tick, open)) continue;
         // a slot another robot held the tick before is entered a tick later: its leaving is
         // what the executor waits for, never a moment of the plan
