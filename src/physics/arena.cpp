@@ -62,6 +62,8 @@ btRigidBody* Arena::add_box(double x, double y, double z, double hx, double hy, 
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   btRigidBody* body = bodies_.back().get();
   world_->addRigidBody(body);
+  // static bodies never move: asleep, the pairs they form with a resting robot are skipped
+  if (mass == 0.0 && kind != BodyKind::mover) body->forceActivationState(ISLAND_SLEEPING);
   body->setUserIndex(static_cast<int>(kind));
   body->setUserIndex2(-1);
   return body;
@@ -75,6 +77,7 @@ void Arena::add_floor() {
   info.m_friction = 0.8f;
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   world_->addRigidBody(bodies_.back().get(), kFloorGroup, btBroadphaseProxy::AllFilter);
+  bodies_.back()->forceActivationState(ISLAND_SLEEPING);
   bodies_.back()->setUserIndex(static_cast<int>(BodyKind::floor));
   bodies_.back()->setUserIndex2(-1);
 }

@@ -127,6 +127,22 @@ void DiffDriveRobot::integrate_odometry(double dt) {
   odometry_.heading = wrap_angle(odometry_.heading + w * dt);
 }
 
+void DiffDriveRobot::rest() {
+  set_wheel_speeds(0, 0);
+  for (btRigidBody* b : {chassis_.get(), wheels_[0].get(), wheels_[1].get()}) {
+    b->setLinearVelocity(btVector3(0, 0, 0));
+    b->setAngularVelocity(btVector3(0, 0, 0));
+    b->forceActivationState(ISLAND_SLEEPING);
+  }
+  resting_ = true;
+}
+
+void DiffDriveRobot::wake() {
+  if (!resting_) return;
+  for (btRigidBody* b : {chassis_.get(), wheels_[0].get(), wheels_[1].get()}) b->forceActivationState(DISABLE_DEACTIVATION);
+  resting_ = false;
+}
+
 void DiffDriveRobot::set_wheel_speeds(double left, double right) {
   // rolling forward (+x) turns a wheel about +y, but Bullet's hinge motor drives the chassis
   // (body A) relative to the wheel (body B): measured, a positive target rolls backwards,
@@ -249,6 +265,7 @@ bool DiffDriveRobot::owns(const void* body) const {
 }
 
 void DiffDriveRobot::teleport(Pose at) {
+  wake();  // it settles onto the floor where it is put
   const btTransform t = axle_frame(at), body = shifted(t, -kMassBehindAxle, 0, 0);
   chassis_->setWorldTransform(body);
   chassis_->getMotionState()->setWorldTransform(body);

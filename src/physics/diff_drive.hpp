@@ -60,6 +60,11 @@ class DiffDriveRobot {
   double noisy_top_speed() const;
   const RobotDef& def() const { return def_; }
   bool owns(const void* body) const;
+  // the robot stands still: its bodies sleep, and Bullet skips them in every step until wake()
+  // or a contact with a moving body (a robot that has ended its move, or waits the step out)
+  void rest();
+  void wake();
+  bool resting() const { return resting_; }
   // puts the robot at rest at `at` (a reset between attempts; never used inside a primitive);
   // the odometry restarts there and, with slip on, each wheel's friction is drawn anew
   void teleport(Pose at);
@@ -76,6 +81,7 @@ class DiffDriveRobot {
   double max_wheel_speed_;
   RobotNoise noise_;
   Rng noise_rng_;
+  bool resting_ = false;
   double wheel_radius_[2];  // the true radii (the model's unless wheel_radius_error is set)
   Pose odometry_;
   std::unique_ptr<btCompoundShape> chassis_shape_;

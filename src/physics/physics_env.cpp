@@ -164,6 +164,13 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
     stats_.held += plans[i].held;
   }
   executor_.start(std::move(plans), tasks, started);
+  // the robots with nothing to do this step sleep (Bullet skips them); the others are woken
+  for (int i = 0; i < n; ++i) {
+    if (executor_.moving(i))
+      robots_[i]->wake();
+    else
+      robots_[i]->rest();
+  }
   const auto moving = [&] {
     for (int i = 0; i < n; ++i)
       if (executor_.moving(i)) return true;
@@ -198,7 +205,6 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
 }
 
 void PhysicsEnv::end_move(int i, bool timed_out) {
-  robots_[i]->drive(0, 0);
   stats_.timeouts += timed_out;
   slots_[i] = executor_.final_pose(i);
   // how close the robot ended to the slot it was driving to
@@ -208,6 +214,7 @@ void PhysicsEnv::end_move(int i, bool timed_out) {
   stats_.heading_error_sum += dh;
   stats_.position_error_max = std::max(stats_.position_error_max, dp);
   stats_.heading_error_max = std::max(stats_.heading_error_max, dh);
+  robots_[i]->rest();
 }
 
 void PhysicsEnv::read_cells(std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,

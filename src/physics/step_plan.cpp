@@ -105,11 +105,12 @@ bool StepPlanner::search(int robot, SlotPose start, const SlotTask& task, int wa
         return true;
       }
       if (tick == horizon_) continue;
-      // forward, turn left, turn right, wait: each takes one tick
+      // forward, wait, turn left, turn right: each takes one tick, and of two ways as quick the
+      // one with fewer turns is found first (a turn takes a robot time, a wait in the plan none)
       SlotPose options[4] = {{lattice_.neighbour(p.slot, p.heading), p.heading},
+                             p,
                              {p.slot, turned(p.heading, true)},
-                             {p.slot, turned(p.heading, false)},
-                             p};
+                             {p.slot, turned(p.heading, false)}};
       for (int o = 0; o < 4; ++o) {
         const SlotPose q = options[o];
         if (q.slot < 0 || !open[lattice_.cell_of(q.slot)] || taken(q.slot, tick + 1, robot)) continue;
@@ -119,7 +120,7 @@ bool StepPlanner::search(int robot, SlotPose start, const SlotTask& task, int wa
         if (after <= horizon_ ? taken(q.slot, after, robot)
                               : forever_from_[q.slot] <= after && forever_owner_[q.slot] != robot)
           continue;
-        if ((o == 1 || o == 2) && !turn_allowed(p.slot, tick, open)) continue;
+        if (o >= 2 && !turn_allowed(p.slot, tick, open)) continue;
         // a slot another robot held the tick before is entered a tick later: its leaving is
         // what the executor waits for, never a moment of the plan
         if (o == 0 && taken(q.slot, tick, robot)) continue;
@@ -282,13 +283,29 @@ std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> 
     }
     return true;
   };
+  // and one whose slot ahead lies on the way of another still waiting goes after that one
+  // (it would stand in its way to the end of the step)
+  const auto in_the_way = [&](int i) {
+    const int goal = straight_ahead(at[i].slot, tasks[i]);
+    if (goal < 0) return false;
+    for (int j : waiting) {
+      if (j == i || tasks[j].kind != SlotTask::Kind::move) continue;
+      int slot = at[j].slot;
+      for (int k = 0; k < lattice_.per_cell && slot >= 0; ++k) {
+        slot = lattice_.neighbour(slot, tasks[j].heading);
+        if (slot == goal && slot != straight_ahead(at[j].slot, tasks[j])) return true;
+      }
+    }
+    return false;
+  };
+  const auto movable = [&](int i) { return tasks[i].kind != SlotTask::Kind::room && way_is_clear(i); };
   std::size_t named = 0;
   while (!waiting.empty()) {
     auto next = waiting.end();
     while (named < first.size() && next == waiting.end()) next = std::find(waiting.begin(), waiting.end(), first[named++]);
-    if (next == waiting.end()) next = std::find_if(waiting.begin(), waiting.end(), [&](int i) {
-      return tasks[i].kind != SlotTask::Kind::room && way_is_clear(i);
-    });
+    if (next == waiting.end())
+      next = std::find_if(waiting.begin(), waiting.end(), [&](int i) { return movable(i) && !in_the_way(i); });
+    if (next == waiting.end()) next = std::find_if(waiting.begin(), waiting.end(), movable);
     if (next == waiting.end()) next = waiting.begin();
     const int i = *next;
     waiting.erase(next);

@@ -45,7 +45,7 @@ struct RobotPlan {
 // behind another follows it instead of going round; only if that slot cannot be had does it
 // take the earliest slot of its cell it can reach. `open[c]` is 1 for a cell robots may cross (not a fixed or moving
 // obstacle); `at[i]` is robot i's slot and heading, distinct slots. Deterministic: ties go to
-// the lower robot index and to the first of forward, turn left, turn right, wait.
+// the lower robot index and to the first of forward, wait, turn left, turn right.
 class StepPlanner {
  public:
   // `wall_turns`: whether a robot may turn on a slot beside a wall or an obstacle once it has

@@ -65,3 +65,13 @@ TEST(Validation, ACacheSharedByTwoLearnersReusesTheFirstOnesDrivesWithTheSameRep
   expect_same_report(w, sarsa, second, alone);
   expect_same_report(w, q, first, validate_on_robots(w, "ring.json", q, 4, 1, nullptr, false));
 }
+
+TEST(Validation, FourRobotsSharingTheFloorGiveTheSameBytesOnOneAndTwoThreads) {
+  // the execution layer plans and drives deterministically: the same poses to the bit
+  const WorldDef w = ring();
+  const ExperimentParams p = q_learning(4);
+  const ValidationReport one = validate_on_robots(w, "ring.json", p, 3, 1, nullptr, false);
+  expect_same_report(w, p, one, validate_on_robots(w, "ring.json", p, 3, 2, nullptr, false));
+  EXPECT_EQ(one.robot_contact_events, 0);
+  EXPECT_EQ(one.collisions, 0);
+}

@@ -128,7 +128,8 @@ TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
 }
 
 TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
-  // fixed step, seeded solver, one thread, no sleeping (docs/physics.md): the same poses to the bit.
+  // fixed step, seeded solver, one thread, robots asleep only between their moves
+  // (docs/physics.md): the same poses to the bit.
   // If a change is meant to alter the dynamics, say so in its commit and store the new hash.
   const WorldDef w = fixtures::thesis_world("case-2a");
   const GridModel m = GridModel::build(w);
@@ -149,7 +150,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0x94062a65d2d124eaULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0x1894e1ae4f318f67ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
