@@ -145,6 +145,16 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
 }
 }  // namespace
 
+namespace {
+TwinCounts twin_counts(const physics::PhysicsStats& s) {
+  TwinCounts t;
+  t.primitives = s.primitives, t.collisions = s.collisions, t.timeouts = s.timeouts, t.agreements = s.agreements;
+  t.held = s.held, t.robot_contacts = s.robot_contact_events, t.glide_contacts = s.glide_contacts;
+  t.robot_contact_seconds = s.robot_contact_seconds;
+  return t;
+}
+}  // namespace
+
 RunLog run_on_physics(const WorldDef& world, const GridModel& model, const RobotDef& robot, const AlgorithmDef& algo,
                       const ExperimentParams& params, int run, const RecordOptions& record) {
   const auto t0 = Clock::now();
@@ -159,6 +169,8 @@ RunLog run_on_physics(const WorldDef& world, const GridModel& model, const Robot
   }
   RunLog log;
   train_and_evaluate(env, probe ? &*probe : nullptr, env, model, algo, params, run, record, log);
+  log.twin = twin_counts(env.stats());
+  if (probe) log.twin->add(twin_counts(probe->stats()));
   log.seconds = seconds_since(t0);
   return log;
 }

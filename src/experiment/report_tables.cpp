@@ -134,6 +134,22 @@ std::string goal_band_section(const std::vector<JobSummary>& jobs) {
          "in case III.\n" + md;
 }
 
+namespace {
+// the execution layer's targets (docs/physics.md "Execution"): every robot arrives, no contact
+// with a wall, an obstacle or another robot, no timeout, agreement at least 99.5 %
+std::string twin_verdict(const TwinResult& t) {
+  std::string why;
+  const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : ", ") + reason; };
+  if (t.success_rate < 1.0) add("success " + fixed(100 * t.success_rate, 0) + " %");
+  if (t.collisions_per_rollout > 0.0) add(fixed(t.collisions_per_rollout * t.rollouts, 0) + " collisions");
+  if (!t.robot_contacts) add("robot contacts not counted");
+  else if (*t.robot_contacts > 0) add(std::to_string(*t.robot_contacts) + " robot contacts");
+  if (t.timeouts && *t.timeouts > 0) add(std::to_string(*t.timeouts) + " timeouts");
+  if (t.transition_agreement < 0.995) add("agreement " + fixed(100 * t.transition_agreement, 1) + " % < 99.5 %");
+  return why.empty() ? "reproduced" : "not reproduced: " + why;
+}
+}  // namespace
+
 std::string twin_section(const std::vector<JobSummary>& jobs) {
   std::string rows;
   for (const JobSummary& j : jobs) {
@@ -141,14 +157,18 @@ std::string twin_section(const std::vector<JobSummary>& jobs) {
     const TwinResult& t = *j.twin;
     rows += "| " + j.world + " | " + std::to_string(j.agents) + " | " + j.algorithm + " | " + std::to_string(t.rollouts) + " | " +
             fixed(100 * t.success_rate, 0) + " % | " + fixed(t.grid_steps_mean, 1) + " | " + fixed(t.steps_mean, 1) + " | " +
-            fixed(t.collisions_per_rollout, 2) + " | " + fixed(100 * t.transition_agreement, 1) + " % |\n";
+            fixed(t.collisions_per_rollout, 2) + " | " + (t.robot_contacts ? std::to_string(*t.robot_contacts) : "-") + " | " +
+            (t.timeouts ? std::to_string(*t.timeouts) : "-") + " | " + fixed(100 * t.transition_agreement, 1) + " % | " +
+            twin_verdict(t) + " |\n";
   }
   if (rows.empty()) return rows;
   return "\n## Physical twin (static cases)\n\nThe final greedy policies of the first runs (the same seeds), trained on the cell "
-         "model and executed by the differential-drive robots in Bullet: success is every robot reaching the goal; agreement is "
-         "the share of motion primitives whose discretized outcome is the cell model's.\n\n" +
+         "model and executed by the differential-drive robots in Bullet through the execution layer (docs/physics.md): success is "
+         "every robot reaching the goal; robot contacts count a pair of robots coming to touch, once per touch; agreement is the "
+         "share of motion primitives whose discretized outcome is the cell model's. A row is reproduced when every robot arrives "
+         "with no collision, robot contact or timeout and an agreement of at least 99.5 %.\n\n" +
          header({"case", "agents", "algorithm", "rollouts", "success", "grid steps", "robot steps", "collisions per rollout",
-                 "agreement"}) + rows;
+                 "robot contacts", "timeouts", "agreement", "verdict"}) + rows;
 }
 
 }  // namespace swarmnav::report

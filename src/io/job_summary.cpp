@@ -94,6 +94,8 @@ JobSummary read_job_summary(const std::string& dir) {
     r.grid_steps_mean = number(t.required("grid_steps_mean"));
     r.collisions_per_rollout = number(t.required("collisions")) / r.rollouts;
     r.transition_agreement = number(t.required("transition_agreement"));
+    if (t.has("robot_contacts")) r.robot_contacts = integer(t.field("robot_contacts"), 0, std::int64_t{1} << 62);
+    r.timeouts = integer(t.required("timeouts"), 0, std::int64_t{1} << 62);
     j.twin = r;
   }
   const json timing = parse(read_text(timing_path), timing_path);

@@ -24,6 +24,9 @@ struct TwinResult {
   double steps_mean = 0.0, grid_steps_mean = 0.0;
   double collisions_per_rollout = 0.0;
   double transition_agreement = 0.0;
+  // robot-robot contact events and primitive timeouts, over all rollouts (none: a
+  // validation.json written before they were counted)
+  std::optional<std::int64_t> robot_contacts, timeouts;
 };
 
 struct JobSummary {

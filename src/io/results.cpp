@@ -151,6 +151,19 @@ std::string summary_json(const ResultsDoc& doc) {
                      {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)},
                      {"agent_converged_lengths", per_agent},
                      {"intervals", intervals_json(s.intervals)}};
+    // runs on the robots: what the twin counted (the grid's summaries keep their bytes)
+    if (s.twin) {
+      const TwinCounts& t = *s.twin;
+      algos[s.name]["twin"] = {
+          {"primitives", t.primitives},
+          {"collisions", t.collisions},
+          {"robot_contacts", t.robot_contacts},
+          {"robot_contact_seconds", rounded(t.robot_contact_seconds)},
+          {"glide_contacts", t.glide_contacts},
+          {"timeouts", t.timeouts},
+          {"held_moves", t.held},
+          {"transition_agreement", t.primitives > 0 ? rounded(static_cast<double>(t.agreements) / static_cast<double>(t.primitives)) : ordered(nullptr)}};
+    }
     // a goal band: the evaluation per goal cell, in the order of optimal_lengths (a fixed
     // goal's summary keeps its bytes)
     if (s.per_goal.size() > 1) {

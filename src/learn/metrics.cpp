@@ -162,6 +162,10 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
     s.agent_steps += r.agent_steps;
     s.seconds += r.seconds;
     s.q_abs_max = std::max(s.q_abs_max, r.q_abs_max);
+    if (r.twin) {
+      if (!s.twin) s.twin.emplace();
+      s.twin->add(*r.twin);
+    }
     cohesion_sum += r.cohesion_sum;
     cohesion_steps += r.cohesion_steps;
     // a pair is one walk: a (run, goal cell) pair, or one of its rollouts

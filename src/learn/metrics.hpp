@@ -75,6 +75,7 @@ struct AlgorithmSummary {
   double q_abs_max = 0.0;          // largest |Q| of any table at the end of any run (divergence shows here)
   std::optional<double> cohesion;  // multi-agent: mean pairwise distance of searching agents per step
   double seconds = 0.0;  // sum of the runs' compute times (timing.json)
+  std::optional<TwinCounts> twin;  // runs on the robots: the twin's counts summed over the runs
   SummaryIntervals intervals;
 };
 

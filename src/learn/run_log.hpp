@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace swarmnav {
@@ -16,6 +17,19 @@ struct FieldSnapshot {
 struct GreedyLoop {
   int length = 0;        // its cells (1: a move into a wall or an obstacle, again and again)
   bool in_band = false;  // every one of them a goal cell
+};
+
+// what the physical twin counted in a run on the robots (run --env physics): the training's
+// drives and the evaluation walks' together (plain numbers: the physics module fills them)
+struct TwinCounts {
+  std::int64_t primitives = 0, collisions = 0, timeouts = 0, agreements = 0, held = 0;
+  std::int64_t robot_contacts = 0, glide_contacts = 0;  // events: a pair coming to touch, once per touch
+  double robot_contact_seconds = 0.0;
+  void add(const TwinCounts& o) {
+    primitives += o.primitives, collisions += o.collisions, timeouts += o.timeouts, agreements += o.agreements;
+    held += o.held, robot_contacts += o.robot_contacts, glide_contacts += o.glide_contacts;
+    robot_contact_seconds += o.robot_contact_seconds;
+  }
 };
 
 struct RunLog {
@@ -38,6 +52,7 @@ struct RunLog {
   std::int64_t cohesion_steps = 0; //   between agents still searching (steps with two or more)
   std::vector<FieldSnapshot> pheromone;  // on request: the field every few attempts
   double seconds = 0.0;            // compute time of this run (timing.json only)
+  std::optional<TwinCounts> twin;  // runs on the robots only
 };
 
 }  // namespace swarmnav

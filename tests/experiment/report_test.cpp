@@ -152,12 +152,22 @@ TEST(Report, GoalBandAndPhysicalTwinSectionsAndTheirMetrics) {
   std::vector<JobSummary> jobs = {job("case-3a", 1, "q", 30.0, 900), job("case-1a", 1, "q", 18.0, 700)};
   jobs[0].goals = {{0, 8, 8, 8.0, 1.0}, {9, 9, 18, 5000.0, 0.0}};
   jobs[0].search_optimum = 17.5;
-  jobs[1].twin = TwinResult{10, 0.9, 18.5, 18.0, 0.2, 0.995};
+  jobs[1].twin = TwinResult{10, 0.9, 18.5, 18.0, 0.2, 0.995, 3, 0};
   const std::string md = report_markdown("t", jobs, {});
   EXPECT_NE(md.find("Optimal makespan over the band, the goal known: 8 to 18 steps; not observed, the least expected makespan of any search is 17.5"), std::string::npos) << md;
   EXPECT_NE(md.find("| (0, 8) | 8 | 8.0 (100 %) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| (9, 9) | 18 | 5000.0 (0 %) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| case-1a | 1 | q | 10 | 90 % | 18.0 | 18.5 | 0.20 | 99.5 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| case-1a | 1 | q | 10 | 90 % | 18.0 | 18.5 | 0.20 | 3 | 0 | 99.5 % | not reproduced: success 90 %, 2 "
+                    "collisions, 3 robot contacts |"),
+            std::string::npos)
+      << md;
+  // a row that meets every target is reproduced; one written before contacts were counted says so
+  std::vector<JobSummary> clean = {jobs[1]};
+  clean[0].twin = TwinResult{10, 1.0, 18.0, 18.0, 0.0, 0.996, 0, 0};
+  EXPECT_NE(report_markdown("t", clean, {}).find("| 0 | 0 | 99.6 % | reproduced |"), std::string::npos);
+  clean[0].twin->robot_contacts.reset();
+  EXPECT_NE(report_markdown("t", clean, {}).find("| - | 0 | 99.6 % | not reproduced: robot contacts not counted |"),
+            std::string::npos);
   // the twin's numbers are claim metrics; a job without a twin cannot be compared
   Claim twin = optimal_claim();
   twin.algorithms = {"q"}, twin.metric = "twin_success_rate", twin.test = ClaimTest::at_least, twin.threshold = 1.0;
