@@ -111,3 +111,30 @@ TEST(DiffDrive, ANonFiniteWheelSpeedShowsAsANonFiniteState) {
   EXPECT_TRUE(bad.find(" velocity: linear (") != std::string::npos || bad.find(" pose: position (") != std::string::npos) << bad;
   EXPECT_NE(bad.find("nan"), std::string::npos) << bad;
 }
+
+TEST(Primitive, TurningInPlaceBesideAWallNeverTouchesIt) {
+  // a 2 x 2 slot lattice on 0.5 m cells leaves the TurtleBot3 12 mm beyond its footprint radius:
+  // on the slot by the left wall it turns through every heading and back, and never touches it
+  // (with its mass on the axle, the chassis tipped onto its nose and its corners reached the wall)
+  const RobotDef def = burger();
+  Arena arena(default_world(4), 1);
+  ASSERT_LT(0.125 - def.footprint_radius(), 0.013);
+  DiffDriveRobot robot(arena, def, {0.125, 1.125, 0.0});
+  MotionPrimitive m;
+  Arena::Contacts contacts;
+  contacts.hit.assign(1, 0);
+  contacts.touched.assign(1, 0);
+  int touching = 0;
+  for (double heading : {kPi / 2, 0.0, -kPi / 2, kPi, kPi / 2, 0.0}) {
+    m.start({0.125, 1.125, heading}, arena.time());
+    for (int k = 0; k < 2000; ++k) {
+      arena.step();
+      arena.collect_contacts(contacts);
+      touching += contacts.hit[0];
+      if (m.update(robot, arena.time()) != PrimitiveStatus::running) break;
+    }
+  }
+  EXPECT_EQ(touching, 0);
+  const Pose p = robot.pose();
+  EXPECT_LT(std::hypot(p.x - 0.125, p.y - 1.125), 0.005);
+}
