@@ -81,50 +81,59 @@ void StepPlanner::reserve(int robot, const RobotPlan& plan) {
   forever_owner_[plan.path.back().slot] = robot;
 }
 
+std::size_t StepPlanner::state_of(int tick, SlotPose p) const {
+  return (static_cast<std::size_t>(tick) * lattice_.count() + p.slot) * kHeadings + static_cast<int>(p.heading);
+}
+
+SlotPose StepPlanner::pose_of_state(std::size_t state) const {
+  return {static_cast<int>((state / kHeadings) % lattice_.count()), static_cast<Action>(state % kHeadings)};
+}
+
+bool StepPlanner::may_step(int robot, SlotPose from, SlotPose to, int tick, std::span<const std::uint8_t> open) const {
+  if (to.slot < 0 || !open[lattice_.cell_of(to.slot)] || taken(to.slot, tick + 1, robot)) return false;
+  // nor may it stand where another robot comes the tick after (a robot making room is planned
+  // after the ones it makes room for)
+  const int after = tick + 2;
+  if (after <= horizon_ ? taken(to.slot, after, robot) : forever_from_[to.slot] <= after && forever_owner_[to.slot] != robot)
+    return false;
+  if (to.heading != from.heading && !turn_allowed(from.slot, tick, open)) return false;
+  // a slot another robot held the tick before is entered a tick later: its leaving is what the
+  // executor waits for, never a moment of the plan
+  return to.slot == from.slot || !taken(to.slot, tick, robot);
+}
+
+void StepPlanner::walk_back(std::size_t state, int tick, RobotPlan& out) const {
+  out.path.assign(static_cast<std::size_t>(tick) + 1, {});
+  for (int t = tick;; --t) {
+    out.path[static_cast<std::size_t>(t)] = pose_of_state(state);
+    if (t == 0) break;
+    state = static_cast<std::size_t>(parent_[state]);
+  }
+}
+
 bool StepPlanner::search(int robot, SlotPose start, const SlotTask& task, int want, std::span<const std::uint8_t> open,
                          RobotPlan& out) {
-  const int slots = lattice_.count();
-  const auto state = [&](int tick, SlotPose p) {
-    return (static_cast<std::size_t>(tick) * slots + p.slot) * kHeadings + static_cast<int>(p.heading);
-  };
   ++stamp_;
-  std::vector<std::size_t> layer{state(0, start)}, next;
+  std::vector<std::size_t> layer{state_of(0, start)}, next;
   seen_[layer[0]] = stamp_;
   parent_[layer[0]] = -1;
   for (int tick = 0; tick <= horizon_ && !layer.empty(); ++tick) {
     for (const std::size_t s : layer) {
-      const SlotPose p{static_cast<int>((s / kHeadings) % slots), static_cast<Action>(s % kHeadings)};
+      const SlotPose p = pose_of_state(s);
       if ((want < 0 || p.slot == want) && goal(task, p, tick, robot)) {
-        // walk the parents back to tick 0
-        out.path.assign(static_cast<std::size_t>(tick) + 1, {});
-        for (std::size_t at = s, t = tick;; --t) {
-          out.path[t] = {static_cast<int>((at / kHeadings) % slots), static_cast<Action>(at % kHeadings)};
-          if (t == 0) break;
-          at = static_cast<std::size_t>(parent_[at]);
-        }
+        walk_back(s, tick, out);
         return true;
       }
       if (tick == horizon_) continue;
       // forward, wait, turn left, turn right: each takes one tick, and of two ways as quick the
       // one with fewer turns is found first (a turn takes a robot time, a wait in the plan none)
-      SlotPose options[4] = {{lattice_.neighbour(p.slot, p.heading), p.heading},
-                             p,
-                             {p.slot, turned(p.heading, true)},
-                             {p.slot, turned(p.heading, false)}};
-      for (int o = 0; o < 4; ++o) {
-        const SlotPose q = options[o];
-        if (q.slot < 0 || !open[lattice_.cell_of(q.slot)] || taken(q.slot, tick + 1, robot)) continue;
-        // nor may it stand where another robot comes the tick after (a robot making room is
-        // planned after the ones it makes room for)
-        const int after = tick + 2;
-        if (after <= horizon_ ? taken(q.slot, after, robot)
-                              : forever_from_[q.slot] <= after && forever_owner_[q.slot] != robot)
-          continue;
-        if (o >= 2 && !turn_allowed(p.slot, tick, open)) continue;
-        // a slot another robot held the tick before is entered a tick later: its leaving is
-        // what the executor waits for, never a moment of the plan
-        if (o == 0 && taken(q.slot, tick, robot)) continue;
-        const std::size_t k = state(tick + 1, q);
+      const SlotPose options[4] = {{lattice_.neighbour(p.slot, p.heading), p.heading},
+                                   p,
+                                   {p.slot, turned(p.heading, true)},
+                                   {p.slot, turned(p.heading, false)}};
+      for (const SlotPose q : options) {
+        if (!may_step(robot, p, q, tick, open)) continue;
+        const std::size_t k = state_of(tick + 1, q);
         if (seen_[k] == stamp_) continue;
         seen_[k] = stamp_;
         parent_[k] = static_cast<int>(s);
@@ -141,55 +150,59 @@ std::vector<RobotPlan> StepPlanner::plan(std::span<const std::uint8_t> open, std
                                          std::span<const SlotTask> tasks) {
   int held = 0;
   std::vector<RobotPlan> best = plan_with_priorities(open, at, tasks, held);
+  for (int h = 0; h < static_cast<int>(best.size()) && held > 0; ++h)
+    if (best[h].held && tasks[h].kind == SlotTask::Kind::move) make_room_for(h, open, at, tasks, best, held);
+  return best;
+}
+
+void StepPlanner::make_room_for(int h, std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                std::span<const SlotTask> tasks, std::vector<RobotPlan>& best, int& held) {
   // a robot still held may find its cell full of robots that stand: they make room, and the
-  // step is planned again (kept only if no robot that makes room is left where it was)
-  const auto try_plan = [&](std::vector<SlotTask> roomy, const std::vector<int>& order) {
+  // step is planned again (kept only if fewer are held and none that makes room is stuck)
+  const auto adopt = [&](const std::vector<SlotTask>& roomy, const std::vector<int>& order) {
     int now = 0;
     std::vector<RobotPlan> plans = plan_with_priorities(open, at, roomy, now, order);
-    bool stuck = false;
-    for (int j = 0; j < static_cast<int>(plans.size()); ++j) stuck |= roomy[j].kind == SlotTask::Kind::room && plans[j].held;
-    if (stuck || now >= held) return false;
+    for (std::size_t j = 0; j < plans.size(); ++j)
+      if (roomy[j].kind == SlotTask::Kind::room && plans[j].held) return false;
+    if (now >= held) return false;
     best = std::move(plans);
     held = now;
     return true;
   };
-  for (int h = 0; h < static_cast<int>(best.size()) && held > 0; ++h) {
-    if (!best[h].held || tasks[h].kind != SlotTask::Kind::move) continue;
-    // first the sliding way: the robots between the slot it enters by and the nearest free
-    // slot of its cell each move one slot on, the one beside the free slot first
-    const std::vector<int> chain = room_chain(at, tasks[h], at[h].slot);
-    if (!chain.empty()) {
-      std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
-      std::vector<int> order;
-      wants_.assign(at.size(), -1);
-      for (int k = static_cast<int>(chain.size()) - 2; k >= 0; --k) {
-        const int j = robot_on(at, chain[k]);
-        roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading};
-        wants_[j] = chain[k + 1];
-        order.push_back(j);
-      }
-      wants_[h] = chain[0];
-      order.push_back(h);
-      const bool done = try_plan(roomy, order);
-      wants_.clear();
-      if (done) continue;
+  std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
+  const auto make_room = [&](int j) { roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading}; };
+  // first the sliding way: the robots between the slot it enters by and the nearest free slot
+  // of its cell each move one slot on, the one beside the free slot first
+  const std::vector<int> chain = room_chain(at, tasks[h], at[h].slot);
+  if (!chain.empty()) {
+    std::vector<int> order;
+    wants_.assign(at.size(), -1);
+    for (int k = static_cast<int>(chain.size()) - 2; k >= 0; --k) {
+      const int j = robot_on(at, chain[k]);
+      make_room(j);
+      wants_[j] = chain[k + 1];
+      order.push_back(j);
     }
-    // else it goes first, then the robots that make room, the nearest to it first: each may take
-    // the slot of one further on, which then moves up in turn
-    std::vector<SlotTask> roomy(tasks.begin(), tasks.end());
-    std::vector<int> order{h};
-    for (int j = 0; j < static_cast<int>(roomy.size()); ++j)
-      if (roomy[j].kind == SlotTask::Kind::stay && lattice_.cell_of(at[j].slot) == tasks[h].cell) {
-        roomy[j] = {SlotTask::Kind::room, tasks[h].cell, at[j].heading};
-        order.push_back(j);
-      }
-    const auto distance = [&](int j) {
-      return std::abs(lattice_.x(at[j].slot) - lattice_.x(at[h].slot)) + std::abs(lattice_.y(at[j].slot) - lattice_.y(at[h].slot));
-    };
-    std::stable_sort(order.begin() + 1, order.end(), [&](int a, int b) { return distance(a) < distance(b); });
-    try_plan(roomy, order);
+    wants_[h] = chain[0];
+    order.push_back(h);
+    const bool done = adopt(roomy, order);
+    wants_.clear();
+    if (done) return;
+    roomy.assign(tasks.begin(), tasks.end());
   }
-  return best;
+  // else it goes first, then every robot standing in its cell, the nearest to it first: each may
+  // take the slot of one further on, which then moves up in turn
+  std::vector<int> order{h};
+  for (int j = 0; j < static_cast<int>(roomy.size()); ++j)
+    if (roomy[j].kind == SlotTask::Kind::stay && lattice_.cell_of(at[j].slot) == tasks[h].cell) {
+      make_room(j);
+      order.push_back(j);
+    }
+  const auto distance = [&](int j) {
+    return std::abs(lattice_.x(at[j].slot) - lattice_.x(at[h].slot)) + std::abs(lattice_.y(at[j].slot) - lattice_.y(at[h].slot));
+  };
+  std::stable_sort(order.begin() + 1, order.end(), [&](int a, int b) { return distance(a) < distance(b); });
+  adopt(roomy, order);
 }
 
 int StepPlanner::robot_on(std::span<const SlotPose> at, int slot) {
@@ -251,60 +264,69 @@ std::vector<RobotPlan> StepPlanner::plan_with_priorities(std::span<const std::ui
   }
 }
 
-std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
-                                                  std::span<const SlotTask> tasks, std::span<const int> first) {
-  const int n = static_cast<int>(at.size());
-  std::fill(owner_.begin(), owner_.end(), -1);
-  std::fill(forever_from_.begin(), forever_from_.end(), kNever);
-  std::vector<RobotPlan> plans(static_cast<std::size_t>(n));
+bool StepPlanner::way_is_clear(int i, std::span<const SlotPose> at, std::span<const SlotTask> tasks,
+                               std::span<const int> waiting) const {
+  // its way ahead crosses no robot still standing (one straight into the slot of another that
+  // leaves is planned after it)
+  int slot = at[i].slot;
+  for (int k = 0; k < lattice_.per_cell; ++k) {
+    slot = lattice_.neighbour(slot, tasks[i].heading);
+    if (slot < 0) return true;
+    const int there = forever_owner_[slot];
+    if (forever_from_[slot] == 0 && there != i && std::find(waiting.begin(), waiting.end(), there) != waiting.end())
+      return false;
+  }
+  return true;
+}
+
+bool StepPlanner::in_the_way(int i, std::span<const SlotPose> at, std::span<const SlotTask> tasks,
+                             std::span<const int> waiting) const {
+  // its slot ahead lies on the way of another still waiting: it would stand there to the end of
+  // the step
+  const int goal = straight_ahead(at[i].slot, tasks[i]);
+  if (goal < 0) return false;
+  for (int j : waiting) {
+    if (j == i || tasks[j].kind != SlotTask::Kind::move) continue;
+    int slot = at[j].slot;
+    for (int k = 0; k < lattice_.per_cell && slot >= 0; ++k) {
+      slot = lattice_.neighbour(slot, tasks[j].heading);
+      if (slot == goal && slot != straight_ahead(at[j].slot, tasks[j])) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<int> StepPlanner::hold_start_slots(std::span<const SlotPose> at, std::span<const SlotTask> tasks) {
   // every robot holds its start slot until it is planned: the robots planned first go around
   // the ones still standing, so a later robot never finds its own slot promised to another
+  // (a robot that makes room goes last, and the others plan through its slot)
+  std::fill(owner_.begin(), owner_.end(), -1);
+  std::fill(forever_from_.begin(), forever_from_.end(), kNever);
   std::vector<int> waiting;
-  for (int i = 0; i < n; ++i) {
-    plans[i].path = {at[i]};
+  for (int i = 0; i < static_cast<int>(at.size()); ++i) {
     if (tasks[i].kind != SlotTask::Kind::stay) waiting.push_back(i);
-    // (a robot that makes room goes last, and the others plan through its slot)
     if (tasks[i].kind == SlotTask::Kind::room) continue;
     forever_from_[at[i].slot] = 0;
     forever_owner_[at[i].slot] = i;
   }
   std::stable_partition(waiting.begin(), waiting.end(), [&](int i) { return tasks[i].kind != SlotTask::Kind::room; });
-  // the robots `first` names, then the one whose way ahead is clear of the robots still
-  // standing (one straight into the slot of another that leaves is planned after it); in a
-  // cycle, the lowest index
-  const auto way_is_clear = [&](int i) {
-    int slot = at[i].slot;
-    for (int k = 0; k < lattice_.per_cell; ++k) {
-      slot = lattice_.neighbour(slot, tasks[i].heading);
-      if (slot < 0) return true;
-      const int there = forever_owner_[slot];
-      if (forever_from_[slot] == 0 && there != i && std::find(waiting.begin(), waiting.end(), there) != waiting.end())
-        return false;
-    }
-    return true;
-  };
-  // and one whose slot ahead lies on the way of another still waiting goes after that one
-  // (it would stand in its way to the end of the step)
-  const auto in_the_way = [&](int i) {
-    const int goal = straight_ahead(at[i].slot, tasks[i]);
-    if (goal < 0) return false;
-    for (int j : waiting) {
-      if (j == i || tasks[j].kind != SlotTask::Kind::move) continue;
-      int slot = at[j].slot;
-      for (int k = 0; k < lattice_.per_cell && slot >= 0; ++k) {
-        slot = lattice_.neighbour(slot, tasks[j].heading);
-        if (slot == goal && slot != straight_ahead(at[j].slot, tasks[j])) return true;
-      }
-    }
-    return false;
-  };
-  const auto movable = [&](int i) { return tasks[i].kind != SlotTask::Kind::room && way_is_clear(i); };
+  return waiting;
+}
+
+std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                                                  std::span<const SlotTask> tasks, std::span<const int> first) {
+  std::vector<RobotPlan> plans(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) plans[i].path = {at[i]};
+  std::vector<int> waiting = hold_start_slots(at, tasks);
+  // the robots `first` names; then one whose way is clear and is in nobody's way; then one whose
+  // way is clear; in a cycle, the lowest index
+  const auto movable = [&](int i) { return tasks[i].kind != SlotTask::Kind::room && way_is_clear(i, at, tasks, waiting); };
   std::size_t named = 0;
   while (!waiting.empty()) {
     auto next = waiting.end();
     while (named < first.size() && next == waiting.end()) next = std::find(waiting.begin(), waiting.end(), first[named++]);
     if (next == waiting.end())
-      next = std::find_if(waiting.begin(), waiting.end(), [&](int i) { return movable(i) && !in_the_way(i); });
+      next = std::find_if(waiting.begin(), waiting.end(), [&](int i) { return movable(i) && !in_the_way(i, at, tasks, waiting); });
     if (next == waiting.end()) next = std::find_if(waiting.begin(), waiting.end(), movable);
     if (next == waiting.end()) next = waiting.begin();
     const int i = *next;
@@ -312,11 +334,10 @@ std::vector<RobotPlan> StepPlanner::plan_in_order(std::span<const std::uint8_t> 
     if (forever_owner_[at[i].slot] == i) forever_from_[at[i].slot] = kNever;
     RobotPlan found;
     const int ahead = wants_.empty() || wants_[i] < 0 ? straight_ahead(at[i].slot, tasks[i]) : wants_[i];
-    if ((ahead >= 0 && search(i, at[i], tasks[i], ahead, open, found)) || search(i, at[i], tasks[i], -1, open, found)) {
+    if ((ahead >= 0 && search(i, at[i], tasks[i], ahead, open, found)) || search(i, at[i], tasks[i], -1, open, found))
       plans[i] = std::move(found);
-    } else {
+    else
       plans[i].held = true;  // it stays on its slot: everyone planned so far went around it
-    }
     reserve(i, plans[i]);
   }
   return plans;

@@ -70,6 +70,17 @@ class StepPlanner {
   void reserve(int robot, const RobotPlan& plan);
 
   bool turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const;
+  std::size_t state_of(int tick, SlotPose p) const;  // a search state's index
+  SlotPose pose_of_state(std::size_t state) const;
+  // whether the robot may go from `from` at `tick` to `to` at tick + 1 (the plan's rules)
+  bool may_step(int robot, SlotPose from, SlotPose to, int tick, std::span<const std::uint8_t> open) const;
+  void walk_back(std::size_t state, int tick, RobotPlan& out) const;  // the path the parents give
+  void make_room_for(int held_robot, std::span<const std::uint8_t> open, std::span<const SlotPose> at,
+                     std::span<const SlotTask> tasks, std::vector<RobotPlan>& best, int& held);
+  bool way_is_clear(int i, std::span<const SlotPose> at, std::span<const SlotTask> tasks, std::span<const int> waiting) const;
+  bool in_the_way(int i, std::span<const SlotPose> at, std::span<const SlotTask> tasks, std::span<const int> waiting) const;
+  // every robot but those that make room holds its start slot; the robots to plan, in order
+  std::vector<int> hold_start_slots(std::span<const SlotPose> at, std::span<const SlotTask> tasks);
   std::vector<RobotPlan> plan_in_order(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
                                        std::span<const SlotTask> tasks, std::span<const int> first);
   // the fewest held robots over the priority tries, the robots `first` names planned first
