@@ -10,9 +10,10 @@ namespace swarmnav::physics {
 
 namespace {
 constexpr double kGlideSeconds = 0.5;  // a moving obstacle's glide to its next cell
-// the room a turning robot needs beyond its footprint radius beside a wall: its chassis
-// pitches and rolls by about a centimetre as it stops and turns (a 2 x 2 lattice on 0.5 m
-// cells leaves the TurtleBot3 12 mm, and it touched the walls turning there after a drive)
+// the room beyond its footprint radius a robot must have to turn beside a wall once it has
+// driven (a chassis still rocking from a stop reaches past its footprint); with less, it turns
+// there only where it stood still at the step's start. The TurtleBot3 on a 2 x 2 lattice of
+// 0.5 m cells has 12 mm (docs/physics.md "Decisions")
 constexpr double kTurnRoom = 0.01;
 
 Action cardinal(double heading) {

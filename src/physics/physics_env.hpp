@@ -2,7 +2,7 @@
 // contract (docs/physics.md). A joint step of cell actions is planned on the slot lattice and
 // driven by all robots at once; the state each learner gets is the discretizer's reading of its
 // robot's real pose; a contact with a wall or an obstacle is the collision (-100) and the
-// robot backs out to the slot it came from. Obstacles and a moving goal follow the cell model
+// robot backs out to the last slot it reached. Obstacles and a moving goal follow the cell model
 // (a GridEnv kept in sync).
 #pragma once
 
