@@ -84,10 +84,9 @@ TEST(Primitive, TheEngineMovesTheRobotWithinItsLimitsAndTheOdometryAgrees) {
       if (m.update(robot, arena.time()) != PrimitiveStatus::running) break;
     }
   }
-  // the chassis centre, the pose's point, rocks past the wheels' speed as the robot pitches
-  // when it starts and stops: this model balances its chassis over the axle (the real Burger
-  // carries its axle ahead of the centre; moving it needs the controller retuned). Measured
-  // 1.42: the bound is 1.5, and an engine that teleported or tunnelled would break it
+  // the pose's point, the axle's midpoint, rocks past the wheels' speed as the chassis pitches
+  // when it starts and stops: the bound of 1.5 leaves room for that, and an engine that
+  // teleported or tunnelled would break it
   EXPECT_LE(worst, 1.5);
   // after a 2 m loop with four turns, the encoders' estimate is within 3 cm and 3 degrees
   const Pose p = robot.pose();
