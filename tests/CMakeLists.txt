@@ -92,10 +92,10 @@ foreach(spec IN LISTS SWARMNAV_SPECS)
   endif()
 endforeach()
 
-# the direction of dependence of DESIGN §2 on every #include (header-only crossings too)
+# the direction of dependence of README "Layout" on every #include (header-only crossings too)
 add_test(NAME layering_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layering.py ${PROJECT_SOURCE_DIR}/src)
 
-# the glTF export (issue 5 point 6): the exporter test re-imports with assimp
+# the glTF export: the exporter test re-imports with assimp
 target_sources(render_tests PRIVATE render/gltf_export_test.cpp)
 target_link_libraries(render_tests PRIVATE assimp::assimp)
 target_sources(io_tests PRIVATE io/pose_trace_csv_test.cpp)

@@ -1,4 +1,4 @@
-// GridEnv: the changing data of the exact cell model (DESIGN §3).
+// GridEnv: the changing data of the exact cell model (README "Semantics").
 // One step: every searching agent moves at once against the current obstacles and is
 // rewarded; then each moving obstacle moves; then a goal that moves every step moves.
 #pragma once

@@ -1,4 +1,4 @@
-// the optimal makespan a greedy policy is compared with (DESIGN §3 "Measures"): BFS with the
+// the optimal makespan a greedy policy is compared with (docs/semantics.md §4): BFS with the
 // moving obstacles frozen at their start cells (or their cells free), one entry per goal cell
 #pragma once
 
@@ -17,7 +17,7 @@ struct GoalOptimum {
 };
 
 // exact for shared cells, and for two blocking agents on grids of up to kJointBfsCells cells
-// (a BFS over joint states with DESIGN §4's rules); otherwise a lower bound. With
+// (a BFS over joint states with the blocking rules of README "Semantics"); otherwise a lower bound. With
 // `movers_free`, the moving obstacles' cells count as free: a lower bound of any walk among
 // obstacles that move (docs/semantics.md §4)
 std::vector<GoalOptimum> optimal_makespans(const GridModel& model, int agents, bool movers_free = false);

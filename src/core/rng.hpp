@@ -70,7 +70,7 @@ class Rng {
   std::uint64_t s_[4] = {};
 };
 
-// the streams a run owns (DESIGN §2): agents, moving obstacles, the goal
+// the streams a run owns (README "Semantics"): agents, moving obstacles, the goal
 namespace stream {
 constexpr std::uint64_t agent(int i) { return 0x1000'0000ULL + static_cast<std::uint64_t>(i); }
 constexpr std::uint64_t obstacle(int j) { return 0x2000'0000ULL + static_cast<std::uint64_t>(j); }

@@ -1,4 +1,4 @@
-// metrics over the runs of one algorithm (DESIGN §3 "Measures")
+// metrics over the runs of one algorithm (docs/semantics.md §4)
 #pragma once
 
 #include <cstdint>

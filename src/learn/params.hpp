@@ -1,4 +1,4 @@
-// every parameter of an experiment, with its default and its meaning (DESIGN §3: none is
+// every parameter of an experiment, with its default and its meaning (README "Semantics": none is
 // hidden in code). io reads and echoes them through visit_params, so this list is the one
 // place a parameter is declared.
 #pragma once

@@ -1,4 +1,4 @@
-// the pheromone field of Phe-Q / Phe-SARSA (thesis §5.3, DESIGN §3): one field per run,
+// the pheromone field of Phe-Q / Phe-SARSA (thesis §5.3; README "Algorithms"): one field per run,
 // shared by all agents. Deposits aggregate up to saturation; every step the field evaporates
 // and diffuses to the 4 neighbours; walls and fixed obstacles hold none.
 #pragma once

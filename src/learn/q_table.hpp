@@ -31,7 +31,7 @@ inline double max_value(const double* row) {
   return m;
 }
 
-// the greedy action, ties to the lowest action (the evaluation rule of DESIGN §3)
+// the greedy action, ties to the lowest action (the evaluation rule of docs/semantics.md §4)
 inline Action greedy_action(const double* row) {
   int best = 0;
   for (int a = 1; a < kActionCount; ++a)

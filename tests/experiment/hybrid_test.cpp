@@ -63,7 +63,7 @@ TEST(Hybrid, TheMechanismsChangeTablesAndCurvesOnTheSameSeed) {
 }
 
 TEST(Hybrid, TheLiteratureSwarmSettingDiverges) {
-  // DESIGN §3, measured: W = 0, C1 = C2 = 2.2, R per entry, E of the exploring attempt
+  // README "Algorithms", measured: W = 0, C1 = C2 = 2.2, R per entry, E of the exploring attempt
   LearnParams p;
   p.swarm = literature_swarm();
   const Trained lit = train("q-swarm", 2, p, 500);
@@ -85,7 +85,7 @@ TEST(Hybrid, ResultsDoNotDependOnTheThreadCount) {
 }
 
 TEST(Hybrid, EveryThesisCaseRunsEveryAlgorithmForOneTwoAndFourAgents) {
-  // issue 3 point 5 at small sizes: every case, every agent count, --algo all
+  // the whole thesis matrix at small sizes: every case, every agent count, --algo all
   for (const char* name : {"case-1a", "case-1b", "case-1c", "case-2a", "case-2b", "case-3a", "case-3b", "case-3c",
                            "case-4a", "case-4b"}) {
     const WorldDef w = fixtures::thesis_world(name);
