@@ -39,8 +39,7 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
       lattice_(slot_lattice(world, agents)),
       slots_(agents, SlotPose{-1, Action::right}),
       planner_(lattice_, lattice_.slot_size() / 2 - robot.footprint_radius() >= kTurnRoom),
-      executor_(lattice_, footprint_of(robot), primitive, agents),
-      primitive_timeout_(primitive.timeout) {
+      executor_(lattice_, footprint_of(robot), primitive, agents) {
   contacts_.hit.assign(agents, 0);
   contacts_.touched.assign(agents, 0);
   const std::vector<int> starts = model.start_cells(agents);
@@ -178,7 +177,7 @@ void PhysicsEnv::drive(std::vector<RobotPlan> plans, std::span<const SlotTask> t
     return false;
   };
   if (!moving()) return;
-  const double limit = executor_.time_limit(primitive_timeout_);
+  const double limit = executor_.time_limit();
   // all robots at once, one fixed step at a time, until every one has ended its path
   while (moving()) {
     advance();

@@ -117,7 +117,6 @@ class PhysicsEnv : public ShadowedEnv {
   bool recording_ = false;
   std::vector<TracePoint> trace_;
   const StopFlag* stop_ = nullptr;
-  double primitive_timeout_;
 };
 
 }  // namespace swarmnav::physics

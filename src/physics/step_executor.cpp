@@ -31,7 +31,8 @@ bool covers(const Footprint& f, Pose p, const SlotLattice& lattice, int slot) {
 
 StepExecutor::StepExecutor(const SlotLattice& lattice, const Footprint& footprint, const PrimitiveParams& params,
                            int robots)
-    : lattice_(lattice), footprint_(footprint), runs_(robots), primitives_(robots, MotionPrimitive(params)) {}
+    : lattice_(lattice), footprint_(footprint), timeout_(params.timeout), runs_(robots),
+      primitives_(robots, MotionPrimitive(params)) {}
 
 std::vector<StepExecutor::Leg> StepExecutor::legs_of(const std::vector<SlotPose>& path) {
   // a leg ends where a turn follows a drive: the turns before a drive are its first phase
@@ -110,12 +111,12 @@ double StepExecutor::leg_cells(const Run& r) const {
   return static_cast<double>(leg.last - leg.first) / lattice_.per_cell;
 }
 
-double StepExecutor::time_limit(double timeout) const {
+double StepExecutor::time_limit() const {
   // a primitive's timeout for every cell the longest path crosses, and two more: a robot may
   // wait for the ones ahead of it for as long as they drive
   std::size_t longest = 0;
   for (const Run& r : runs_) longest = std::max(longest, r.path.size());
-  return timeout * (2.0 + static_cast<double>(longest) / lattice_.per_cell);
+  return timeout_ * (2.0 + static_cast<double>(longest) / lattice_.per_cell);
 }
 
 void StepExecutor::observe(int robot, Pose p) {

@@ -42,9 +42,9 @@ class StepExecutor {
   void abandon(int robot);
 
   bool collided(int robot) const { return runs_[robot].hit; }
-  // how long this step may take (s) before the robots still moving are stopped, for primitives
-  // that time out after `timeout` seconds: a wait that never ends must not hold the run
-  double time_limit(double timeout) const;
+  // how long this step may take (s) before the robots still moving are stopped: a wait that
+  // never ends must not hold the run
+  double time_limit() const;
   // the slot and heading it ends the step on, as planned
   SlotPose final_pose(int robot) const { return runs_[robot].path.back(); }
   Pose final_target(int robot) const;
@@ -77,6 +77,7 @@ class StepExecutor {
 
   SlotLattice lattice_;
   Footprint footprint_;
+  double timeout_;  // a primitive's, s
   std::vector<Run> runs_;
   std::vector<MotionPrimitive> primitives_;
   std::vector<Visit> visits_;  // sorted by slot, then by the tick the robot comes
