@@ -5,6 +5,7 @@ add_library(swarmnav_physics
   physics_env.cpp
   primitive.cpp
   step_executor.cpp
-  step_plan.cpp)
+  step_plan.cpp
+  wheel_contact.cpp)
 target_link_libraries(swarmnav_physics PUBLIC swarmnav::core PRIVATE PkgConfig::BULLET swarmnav_warnings)
 add_library(swarmnav::physics ALIAS swarmnav_physics)

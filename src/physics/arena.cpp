@@ -42,7 +42,7 @@ Arena::Arena(const WorldDef& world, unsigned solver_seed)
 }
 
 std::size_t arena_bodies(const WorldDef& world, int robots) {
-  return 5 + world.obstacles.size() + world.moving_obstacles.size() + 3 * static_cast<std::size_t>(robots);
+  return 5 + world.obstacles.size() + world.moving_obstacles.size() + static_cast<std::size_t>(robots);
 }
 
 Arena::~Arena() {
@@ -74,7 +74,7 @@ void Arena::add_floor() {
   btTransform at;
   at.setIdentity();
   btRigidBody::btRigidBodyConstructionInfo info(0.0f, new btDefaultMotionState(at), shapes_.back().get(), btVector3(0, 0, 0));
-  info.m_friction = 0.8f;
+  info.m_friction = btScalar(kFloorFriction);
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   world_->addRigidBody(bodies_.back().get(), kFloorGroup, btBroadphaseProxy::AllFilter);
   bodies_.back()->forceActivationState(ISLAND_SLEEPING);
@@ -121,9 +121,12 @@ void Arena::step() {
                           btScalar(kWallHeight / 2)));
     movers_[j]->getMotionState()->setWorldTransform(t);
   }
+  for (Actuator* a : actuators_) a->actuate(kStep);
   world_->stepSimulation(btScalar(kStep), 1, btScalar(kStep));
   time_ += kStep;
 }
+
+void Arena::remove_actuator(Actuator* a) { actuators_.erase(std::remove(actuators_.begin(), actuators_.end(), a), actuators_.end()); }
 
 // every body the arena or a robot added carries its kind and robot index (one lookup a
 // manifold, however many robots share the floor); a body nobody registered is the floor's kind

@@ -29,16 +29,25 @@ inline constexpr int kSolverIterations = 6;
 inline constexpr double kStep = 1.0 / kStepHz;
 inline constexpr double kWallHeight = kArenaWallHeight;  // metres; obstacles are as tall (core/world_def)
 
-// collision groups beyond Bullet's defaults: the wheels touch the floor and nothing else (they
-// sit inside the chassis footprint, so the chassis meets every wall and robot first)
+// the floor's own collision group: robots solve their floor contacts themselves (physics/
+// wheel_contact.hpp), so their bodies never pair with it
 inline constexpr int kFloorGroup = 1 << 6;
-inline constexpr int kWheelGroup = 1 << 7;
+// the floor's Coulomb coefficient; a contact's is the product of its two bodies' (Bullet's rule)
+inline constexpr double kFloorFriction = 0.8;
+
+// a body that sets its own velocity before each physics step (a robot on its wheels)
+class Actuator {
+ public:
+  virtual void actuate(double dt) = 0;
+
+ protected:
+  ~Actuator() = default;
+};
 
 // what a body in the arena is, for the contact monitor
 enum class BodyKind { floor, wall, obstacle, mover, robot };
 
-// the bodies of an arena: the floor, four walls, every obstacle and mover, and three per robot
-// (chassis and two wheels). Bullet visits every body in every step, so a world with more than
+// the bodies of an arena: the floor, four walls, every obstacle and mover, and one per robot. Bullet visits every body in every step, so a world with more than
 // kMaxArenaBodies is refused before an arena is built: it keeps one step to milliseconds and a
 // signal answered within a second (docs/reliability.md "Interruptions")
 inline constexpr std::size_t kMaxArenaBodies = 40'000;
@@ -62,8 +71,11 @@ class Arena {
   // moving obstacle j glides to the centre of cell c over `seconds` (kinematic: it pushes)
   void glide_mover(int j, Cell to, double seconds);
   void place_mover(int j, Cell at);
-  // advances kinematic movers and the world by one fixed step
+  // advances kinematic movers, the actuators (in the order they were added) and the world by
+  // one fixed step
   void step();
+  void add_actuator(Actuator* a) { actuators_.push_back(a); }
+  void remove_actuator(Actuator* a);
   double time() const { return time_; }
 
   // the kind of a collision object (robot bodies are registered by their owner), and for a
@@ -101,6 +113,7 @@ class Arena {
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<btRigidBody*> movers_;
   std::vector<Glide> glides_;
+  std::vector<Actuator*> actuators_;
 };
 
 }  // namespace swarmnav::physics

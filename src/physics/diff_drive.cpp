@@ -14,28 +14,37 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 btVector3 v3(double x, double y, double z) { return btVector3(btScalar(x), btScalar(y), btScalar(z)); }
 
-// the chassis' centre of mass sits this far behind the axle, over the caster's side: with it
-// on the axle (a box centred there) the chassis balanced on the axle and tipped onto its nose
-// at every start and stop, and a robot turning in place swung its top corners 1 cm out of its
-// footprint and scrubbed its nose on the floor (it touched walls a slot's margin away)
+// the robot's centre of mass sits this far behind the axle, over the caster's side: it puts
+// a sixth of the weight on the caster (a real base behind its axle) and makes the body turn
+// about a point ahead of its centre, as the robot does
 constexpr double kMassBehindAxle = 0.01;
-btTransform shifted(const btTransform& frame, double x, double y, double z) {
-  return frame * btTransform(btQuaternion::getIdentity(), v3(x, y, z));
-}
+// the chassis' shell slides along walls and other robots almost freely: a touch is a collision
+// or a counted contact, never a grip
+constexpr double kChassisFriction = 0.02;
 
-// a body with the shape's own inertia, or `given` (a wheel: a disc's, whatever its contact shape)
-std::unique_ptr<btRigidBody> make_body(btCollisionShape* shape, double mass, const btTransform& at, double friction,
-                                       const btVector3* given = nullptr) {
-  btVector3 inertia(0, 0, 0);
-  if (given)
-    inertia = *given;
-  else
-    shape->calculateLocalInertia(btScalar(mass), inertia);
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), new btDefaultMotionState(at), shape, inertia);
-  info.m_friction = btScalar(friction);
-  auto body = std::make_unique<btRigidBody>(info);
-  body->setActivationState(DISABLE_DEACTIVATION);  // sleeping bodies ignore their motors
-  return body;
+// u uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
+double uniform_spread(Rng& rng, double s) { return std::sqrt(3.0) * s * (2.0 * rng.uniform01() - 1.0); }
+
+// the floor contact's view of the robot: the whole mass in one planar body, the wheels' spin
+WheelGeometry wheel_geometry(const RobotDef& def, const double radius[2]) {
+  WheelGeometry g;
+  const double wheels = 2 * def.wheel_mass, a = kMassBehindAxle, half = def.track / 2;
+  g.mass = def.chassis_mass + wheels;
+  // the chassis box centred on the axle, the wheels as discs on it, all about the centre of mass
+  const double box = def.chassis_mass * (def.chassis_length * def.chassis_length + def.chassis_width * def.chassis_width) / 12;
+  const double across = def.wheel_mass * (3 * def.wheel_radius * def.wheel_radius + def.wheel_width * def.wheel_width) / 12;
+  g.yaw_inertia = box + g.mass * a * a + 2 * across + wheels * half * half;
+  g.axle_ahead = a;
+  g.half_track = half;
+  g.caster_behind = def.chassis_length / 2 - def.caster_radius - a;
+  for (int s = 0; s < 2; ++s) {
+    g.radius[s] = radius[s];
+    g.wheel_inertia[s] = def.wheel_mass * radius[s] * radius[s] / 2;  // a disc about its axle
+  }
+  g.max_torque = def.max_wheel_torque;
+  g.wheel_friction = def.wheel_friction * kFloorFriction;
+  g.caster_friction = def.caster_friction * kFloorFriction;
+  return g;
 }
 }  // namespace
 
@@ -45,9 +54,6 @@ double wrap_angle(double a) {
   return a;
 }
 
-// u uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
-static double uniform_spread(Rng& rng, double s) { return std::sqrt(3.0) * s * (2.0 * rng.uniform01() - 1.0); }
-
 DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index, const RobotNoise& noise, Rng rng)
     : arena_(&arena),
       def_(def),
@@ -56,57 +62,48 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
       noise_rng_(rng),
       odometry_(start) {
   // a wheel built a little off its specification stays so for the run
-  for (double& r : wheel_radius_)
+  double radius[2];
+  for (double& r : radius)
     r = def.wheel_radius * (noise.wheel_radius_error > 0.0 ? 1.0 + uniform_spread(noise_rng_, noise.wheel_radius_error) : 1.0);
-  const double z0 = chassis_z();  // chassis centre above the floor
-  // the chassis box and the caster ball under its rear, one rigid body
+  const WheelGeometry g = wheel_geometry(def, radius);
+  contact_ = WheelContact(g);
+  // the chassis box centred on the axle; the body's origin is its centre of mass, behind it.
+  // It moves in the floor's plane only: it cannot pitch, roll or sink
   chassis_shape_ = std::make_unique<btCompoundShape>();
-  shapes_.push_back(std::make_unique<btBoxShape>(v3(def.chassis_length / 2, def.chassis_width / 2, def.chassis_height / 2)));
-  // (the body's origin is its centre of mass, behind the axle: the shapes sit ahead of it)
+  box_ = std::make_unique<btBoxShape>(v3(def.chassis_length / 2, def.chassis_width / 2, def.chassis_height / 2));
   btTransform local;
   local.setIdentity();
   local.setOrigin(v3(kMassBehindAxle, 0, 0));
-  chassis_shape_->addChildShape(local, shapes_.back().get());
-  shapes_.push_back(std::make_unique<btSphereShape>(btScalar(def.caster_radius)));
-  local.setOrigin(v3(kMassBehindAxle - (def.chassis_length / 2 - def.caster_radius), 0, def.caster_radius - z0));
-  chassis_shape_->addChildShape(local, shapes_.back().get());
-
-  const btTransform at = axle_frame(start);
-  // the chassis touches the floor only through the caster: its friction is the caster's
-  chassis_ = make_body(chassis_shape_.get(), def.chassis_mass, shifted(at, -kMassBehindAxle, 0, 0), def.caster_friction);
-  arena.world().addRigidBody(chassis_.get());
+  chassis_shape_->addChildShape(local, box_.get());
+  const btVector3 inertia = v3(g.yaw_inertia, g.yaw_inertia, g.yaw_inertia);  // only the vertical is free
+  btRigidBody::btRigidBodyConstructionInfo info(btScalar(g.mass), new btDefaultMotionState(body_frame(start)),
+                                                chassis_shape_.get(), inertia);
+  info.m_friction = btScalar(kChassisFriction);
+  chassis_ = std::make_unique<btRigidBody>(info);
+  chassis_->setLinearFactor(btVector3(1, 1, 0));
+  chassis_->setAngularFactor(btVector3(0, 0, 1));
+  chassis_->setActivationState(DISABLE_DEACTIVATION);
+  arena.world().addRigidBody(chassis_.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter & ~kFloorGroup);
   arena.register_robot_body(chassis_.get(), index);
-
-  // wheels: cylinders about the axle (local y), at +-track/2 beside the centre, axle at radius
-  for (int side = 0; side < 2; ++side) {
-    const double r = wheel_radius_[side];
-    // the wheel rolls on a sphere of its radius: one contact point with the floor, the same
-    // kinematics as a thin disc, and about a fifth less work a step than a cylinder's patch
-    // (README, speed); its inertia is the disc's
-    shapes_.push_back(std::make_unique<btSphereShape>(btScalar(r)));
-    const double offset = (side == 0 ? 1.0 : -1.0) * def.track / 2;  // left is +y in the robot frame
-    btTransform w = at * btTransform(btQuaternion::getIdentity(), v3(0, offset, axle_z()));
-    // a disc of radius r and width w: m r^2 / 2 about its axle (y), m (3 r^2 + w^2) / 12 across
-    const double m = def.wheel_mass, across = m * (3 * r * r + def.wheel_width * def.wheel_width) / 12;
-    const btVector3 disc = v3(across, m * r * r / 2, across);
-    wheels_[side] = make_body(shapes_.back().get(), m, w, def.wheel_friction, &disc);
-    arena.world().addRigidBody(wheels_[side].get(), kWheelGroup, kFloorGroup);
-    arena.register_robot_body(wheels_[side].get(), index);
-    hinges_[side] = std::make_unique<btHingeConstraint>(*chassis_, *wheels_[side], v3(kMassBehindAxle, offset, axle_z()),
-                                                        v3(0, 0, 0), v3(0, 1, 0), v3(0, 1, 0));
-    arena.world().addConstraint(hinges_[side].get(), true);  // no collisions between the joined bodies
-  }
+  arena.add_actuator(this);
   set_wheel_speeds(0, 0);
 }
 
 DiffDriveRobot::~DiffDriveRobot() {
-  for (auto& h : hinges_) arena_->world().removeConstraint(h.get());
-  for (auto& w : wheels_) {
-    arena_->world().removeRigidBody(w.get());
-    delete w->getMotionState();
-  }
+  arena_->remove_actuator(this);
   arena_->world().removeRigidBody(chassis_.get());
   delete chassis_->getMotionState();
+}
+
+void DiffDriveRobot::actuate(double dt) {
+  if (!chassis_->isActive()) return;  // asleep: at rest, and Bullet skips it
+  const btVector3 v = chassis_->getLinearVelocity();
+  const Pose p = pose();
+  const double c = std::cos(p.heading), s = std::sin(p.heading);
+  PlanarVelocity body{c * v.x() + s * v.y(), -s * v.x() + c * v.y(), chassis_->getAngularVelocity().z()};
+  body = contact_.solve(body, dt);
+  chassis_->setLinearVelocity(v3(c * body.forward - s * body.lateral, s * body.forward + c * body.lateral, 0));
+  chassis_->setAngularVelocity(v3(0, 0, body.turn));
 }
 
 void DiffDriveRobot::integrate_odometry(double dt) {
@@ -129,32 +126,26 @@ void DiffDriveRobot::integrate_odometry(double dt) {
 
 void DiffDriveRobot::rest() {
   set_wheel_speeds(0, 0);
-  for (btRigidBody* b : {chassis_.get(), wheels_[0].get(), wheels_[1].get()}) {
-    b->setLinearVelocity(btVector3(0, 0, 0));
-    b->setAngularVelocity(btVector3(0, 0, 0));
-    b->forceActivationState(ISLAND_SLEEPING);
-  }
+  contact_.stop();
+  chassis_->setLinearVelocity(btVector3(0, 0, 0));
+  chassis_->setAngularVelocity(btVector3(0, 0, 0));
+  chassis_->forceActivationState(ISLAND_SLEEPING);
   resting_ = true;
 }
 
 void DiffDriveRobot::wake() {
   if (!resting_) return;
-  for (btRigidBody* b : {chassis_.get(), wheels_[0].get(), wheels_[1].get()}) b->forceActivationState(DISABLE_DEACTIVATION);
+  chassis_->forceActivationState(DISABLE_DEACTIVATION);
   resting_ = false;
 }
 
 void DiffDriveRobot::set_wheel_speeds(double left, double right) {
-  // rolling forward (+x) turns a wheel about +y, but Bullet's hinge motor drives the chassis
-  // (body A) relative to the wheel (body B): measured, a positive target rolls backwards,
-  // so the target is the negated wheel speed (tested: DiffDrive.PositiveWheelSpeedsDriveForward)
   const double limit = max_wheel_speed_;
-  const double impulse = def_.max_wheel_torque * kStep;
   if (noise_.wheel_noise > 0.0) {
     left *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
     right *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
   }
-  hinges_[0]->enableAngularMotor(true, btScalar(-std::clamp(left, -limit, limit)), btScalar(impulse));
-  hinges_[1]->enableAngularMotor(true, btScalar(-std::clamp(right, -limit, limit)), btScalar(impulse));
+  contact_.set_targets(std::clamp(left, -limit, limit), std::clamp(right, -limit, limit));
 }
 
 void DiffDriveRobot::drive(double speed, double turn_rate) {
@@ -164,19 +155,23 @@ void DiffDriveRobot::drive(double speed, double turn_rate) {
   set_wheel_speeds((speed - turn_rate * half) / def_.wheel_radius, (speed + turn_rate * half) / def_.wheel_radius);
 }
 
-btTransform DiffDriveRobot::axle_frame(Pose at) const {
-  // the axle's midpoint at the chassis centre's height, facing the heading
+btTransform DiffDriveRobot::body_frame(Pose at) const {
+  // `at` is the axle's midpoint; the body's origin, its centre of mass, sits behind it at the
+  // chassis centre's height
+  const double c = std::cos(at.heading), s = std::sin(at.heading);
   btTransform t;
   t.setIdentity();
-  t.setOrigin(v3(at.x, at.y, chassis_z()));
+  t.setOrigin(v3(at.x - kMassBehindAxle * c, at.y - kMassBehindAxle * s, def_.clearance + def_.chassis_height / 2));
   t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(at.heading)));
   return t;
 }
 
 Pose DiffDriveRobot::pose() const {
-  const btTransform t = shifted(chassis_->getWorldTransform(), kMassBehindAxle, 0, 0);
+  const btTransform& t = chassis_->getWorldTransform();
   const btVector3 forward = t.getBasis() * btVector3(1, 0, 0);
-  return {t.getOrigin().x(), t.getOrigin().y(), std::atan2(double(forward.y()), double(forward.x()))};
+  const double heading = std::atan2(double(forward.y()), double(forward.x()));
+  return {t.getOrigin().x() + kMassBehindAxle * std::cos(heading), t.getOrigin().y() + kMassBehindAxle * std::sin(heading),
+          heading};
 }
 
 double DiffDriveRobot::speed() const {
@@ -201,30 +196,17 @@ std::string text(const btVector3& v) {
 }  // namespace
 
 std::string DiffDriveRobot::non_finite_state() const {
-  // every body of the robot: a NaN in a wheel reaches the chassis through the hinge a step later
-  const btRigidBody* bodies[3] = {chassis_.get(), wheels_[0].get(), wheels_[1].get()};
-  const char* names[3] = {"chassis", "left wheel", "right wheel"};
-  for (int b = 0; b < 3; ++b) {
-    const btTransform& t = bodies[b]->getWorldTransform();
-    const btMatrix3x3& r = t.getBasis();  // the basis itself: a quaternion read from a NaN basis may look finite
-    const btVector3 v = bodies[b]->getLinearVelocity(), w = bodies[b]->getAngularVelocity();
-    std::string m = names[b];
-    if (!finite(t.getOrigin()) || !finite(r[0]) || !finite(r[1]) || !finite(r[2])) {
-      m += " pose: position ";
-      m += text(t.getOrigin());
-      m += ", heading ";
-      m += number_text(pose().heading);
-      return m;
-    }
-    if (!finite(v) || !finite(w)) {
-      m += " velocity: linear ";
-      m += text(v);
-      m += " m/s, angular ";
-      m += text(w);
-      m += " rad/s";
-      return m;
-    }
-  }
+  const btTransform& t = chassis_->getWorldTransform();
+  const btMatrix3x3& r = t.getBasis();  // the basis itself: a quaternion read from a NaN basis may look finite
+  const btVector3 v = chassis_->getLinearVelocity(), w = chassis_->getAngularVelocity();
+  if (!finite(t.getOrigin()) || !finite(r[0]) || !finite(r[1]) || !finite(r[2]))
+    return "chassis pose: position " + text(t.getOrigin()) + ", heading " + number_text(pose().heading);
+  if (!finite(v) || !finite(w)) return "chassis velocity: linear " + text(v) + " m/s, angular " + text(w) + " rad/s";
+  // a wheel's NaN reaches the chassis through the floor contact in the next step
+  const char* names[2] = {"left wheel", "right wheel"};
+  for (int side = 0; side < 2; ++side)
+    if (!std::isfinite(contact_.wheel_speed(side)))
+      return std::string(names[side]) + " velocity: angular " + number_text(contact_.wheel_speed(side)) + " rad/s";
   return {};
 }
 
@@ -244,50 +226,27 @@ double DiffDriveRobot::noisy_top_speed() const {
 }
 
 void DiffDriveRobot::wheel_speeds(double& left, double& right) const {
-  // the axle in world coordinates is the chassis' local +y; a wheel rolling forward spins
-  // about +y relative to the chassis
-  const btVector3 axle = chassis_->getWorldTransform().getBasis() * btVector3(0, 1, 0);
-  const btVector3 base = chassis_->getAngularVelocity();
-  left = (wheels_[0]->getAngularVelocity() - base).dot(axle);
-  right = (wheels_[1]->getAngularVelocity() - base).dot(axle);
+  left = contact_.wheel_speed(0);
+  right = contact_.wheel_speed(1);
 }
 
-double DiffDriveRobot::axle_z() const { return def_.wheel_radius - (def_.clearance + def_.chassis_height / 2); }
-
-double DiffDriveRobot::chassis_z() const {
-  // the larger wheel stands on the floor and lifts the chassis by its extra radius
-  const double lift = std::max(0.0, std::max(wheel_radius_[0], wheel_radius_[1]) - def_.wheel_radius);
-  return def_.clearance + def_.chassis_height / 2 + lift;
-}
-
-bool DiffDriveRobot::owns(const void* body) const {
-  return body == chassis_.get() || body == wheels_[0].get() || body == wheels_[1].get();
-}
+bool DiffDriveRobot::owns(const void* body) const { return body == chassis_.get(); }
 
 void DiffDriveRobot::teleport(Pose at) {
-  wake();  // it settles onto the floor where it is put
-  const btTransform t = axle_frame(at), body = shifted(t, -kMassBehindAxle, 0, 0);
-  chassis_->setWorldTransform(body);
-  chassis_->getMotionState()->setWorldTransform(body);
-  for (int side = 0; side < 2; ++side) {
-    const double offset = (side == 0 ? 1.0 : -1.0) * def_.track / 2;
-    const btTransform w = t * btTransform(btQuaternion::getIdentity(), v3(0, offset, axle_z()));
-    wheels_[side]->setWorldTransform(w);
-    wheels_[side]->getMotionState()->setWorldTransform(w);
-  }
-  for (btRigidBody* b : {chassis_.get(), wheels_[0].get(), wheels_[1].get()}) {
-    b->setLinearVelocity(btVector3(0, 0, 0));
-    b->setAngularVelocity(btVector3(0, 0, 0));
-    b->clearForces();
-  }
+  wake();
+  const btTransform t = body_frame(at);
+  chassis_->setWorldTransform(t);
+  chassis_->getMotionState()->setWorldTransform(t);
+  chassis_->setLinearVelocity(btVector3(0, 0, 0));
+  chassis_->setAngularVelocity(btVector3(0, 0, 0));
+  chassis_->clearForces();
+  contact_.stop();
   set_wheel_speeds(0, 0);
   odometry_ = at;
   if (noise_.wheel_slip > 0.0) {
     // friction variation: each wheel's grip drawn anew, never below a tenth of the model's
-    for (auto& wheel : wheels_) {
-      const double scale = std::max(0.1, 1.0 + uniform_spread(noise_rng_, noise_.wheel_slip));
-      wheel->setFriction(btScalar(def_.wheel_friction * scale));
-    }
+    for (int side = 0; side < 2; ++side)
+      contact_.scale_friction(side, std::max(0.1, 1.0 + uniform_spread(noise_rng_, noise_.wheel_slip)));
   }
 }
 

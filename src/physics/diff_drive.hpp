@@ -1,16 +1,17 @@
-// DiffDriveRobot: a chassis with a ball caster and two wheels on hinge joints driven by
-// velocity motors (README, "Physics"). What a controller sees is tiny: a pose and two wheel speeds.
+// DiffDriveRobot: one planar rigid body in Bullet (the chassis; it meets walls, obstacles and
+// other robots there) carried by two driven wheels and a ball caster whose floor contacts are
+// solved by the robot itself (docs/physics.md "Robot"). What a controller sees is tiny: a pose
+// and two wheel speeds.
 #pragma once
 
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "core/rng.hpp"
 #include "core/robot_def.hpp"
 #include "physics/arena.hpp"
+#include "physics/wheel_contact.hpp"
 
-class btHingeConstraint;
 class btTransform;
 class btRigidBody;
 class btCollisionShape;
@@ -23,7 +24,7 @@ struct Pose {
   double heading = 0.0;     // radians, 0 along +x, counter-clockwise
 };
 
-class DiffDriveRobot {
+class DiffDriveRobot : private Actuator {
  public:
   // `index` names the robot in the arena's contact reports; `noise` (core/robot_def.hpp) makes
   // it differ from its model, every draw from `rng`
@@ -60,7 +61,7 @@ class DiffDriveRobot {
   double noisy_top_speed() const;
   const RobotDef& def() const { return def_; }
   bool owns(const void* body) const;
-  // the robot stands still: its bodies sleep, and Bullet skips them in every step until wake()
+  // the robot stands still: its body sleeps, and Bullet skips it in every step until wake()
   // or a contact with a moving body (a robot that has ended its move, or waits the step out)
   void rest();
   void wake();
@@ -70,11 +71,10 @@ class DiffDriveRobot {
   void teleport(Pose at);
 
  private:
-  // the axle's height in the chassis frame (where the design mounts it), and the chassis
-  // centre's height above the floor when at rest
-  double axle_z() const;
-  double chassis_z() const;
-  btTransform axle_frame(Pose at) const;
+  // wheels and caster on the floor ⇒ the chassis' planar velocity and the wheels' speeds,
+  // before Bullet's step (which then meets walls and robots with that velocity)
+  void actuate(double dt) override;
+  btTransform body_frame(Pose at) const;
 
   Arena* arena_;
   RobotDef def_;
@@ -82,13 +82,11 @@ class DiffDriveRobot {
   RobotNoise noise_;
   Rng noise_rng_;
   bool resting_ = false;
-  double wheel_radius_[2];  // the true radii (the model's unless wheel_radius_error is set)
+  WheelContact contact_;  // the wheels' and the caster's floor contacts, and the wheels' state
   Pose odometry_;
   std::unique_ptr<btCompoundShape> chassis_shape_;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::unique_ptr<btCollisionShape> box_;
   std::unique_ptr<btRigidBody> chassis_;
-  std::unique_ptr<btRigidBody> wheels_[2];  // left, right
-  std::unique_ptr<btHingeConstraint> hinges_[2];
 };
 
 double wrap_angle(double a);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../core/test_worlds.hpp"
@@ -107,7 +108,7 @@ TEST(Execution, WithAgentsBlockingTheRobotsMoveAsTheCellModelAndFollowInTurn) {
 
 TEST(Execution, ContactEventsCountEachTouchOnceAndTheTimeItLasts) {
   // a scripted bump with no execution layer: two robots 0.3 m apart drive at each other and
-  // push, back well off, and do it again: two touches (a push chatters, and counts once), and
+  // push, back off for 1.5 s, and do it again: two touches (a push chatters, and counts once), and
   // contact time for as long as they touch
   Arena arena(fixtures::empty_world(4), 1);
   DiffDriveRobot a(arena, burger(), {0.5, 1.0, 0.0}, 0), b(arena, burger(), {0.8, 1.0, kPi}, 1);
@@ -116,8 +117,9 @@ TEST(Execution, ContactEventsCountEachTouchOnceAndTheTimeItLasts) {
   contacts.hit.assign(2, 0);
   contacts.touched.assign(2, 0);
   int touching_steps = 0;
-  for (double speed : {0.1, -0.1, 0.1, -0.1}) {
-    for (int k = 0; k < 500; ++k) {  // 2.5 s each way
+  // 2.5 s towards each other (0.16 m apart, they meet after 0.8 s and push), 1.5 s back
+  for (auto [speed, steps] : {std::pair{0.1, 500}, {-0.1, 300}, {0.1, 500}, {-0.1, 300}}) {
+    for (int k = 0; k < steps; ++k) {
       a.drive(speed, 0.0);
       b.drive(speed, 0.0);
       arena.step();

@@ -150,7 +150,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0x1894e1ae4f318f67ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0x7ff6cdc4e18e4041ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
