@@ -39,7 +39,8 @@ swarmnav_test(physics_tests
   physics/execution_test.cpp
   physics/physics_env_test.cpp
   physics/primitive_test.cpp
-  physics/step_plan_test.cpp)
+  physics/step_plan_test.cpp
+  physics/wheel_contact_test.cpp)
 target_link_libraries(physics_tests PRIVATE swarmnav::physics)
 
 swarmnav_test(render_tests

@@ -62,8 +62,6 @@ TEST(Primitive, TheEngineMovesTheRobotWithinItsLimitsAndTheOdometryAgrees) {
   const RobotDef def = burger();
   Arena arena(default_world(3), 1);
   DiffDriveRobot robot(arena, def, {0.75, 0.75, 0.0});
-  // let the bodies settle on the floor first (they start a hair above it)
-  for (int k = 0; k < 240; ++k) arena.step();
   MotionPrimitive m;
   Pose odometry = robot.pose();
   double worst = 0.0;  // the largest step, as a multiple of what the top speed allows
@@ -84,10 +82,9 @@ TEST(Primitive, TheEngineMovesTheRobotWithinItsLimitsAndTheOdometryAgrees) {
       if (m.update(robot, arena.time()) != PrimitiveStatus::running) break;
     }
   }
-  // the pose's point, the axle's midpoint, rocks past the wheels' speed as the chassis pitches
-  // when it starts and stops: the bound of 1.5 leaves room for that, and an engine that
-  // teleported or tunnelled would break it
-  EXPECT_LE(worst, 1.5);
+  // the pose's point, the axle's midpoint, moves at the wheels' mean rim speed: an engine that
+  // teleported or tunnelled would break the bound
+  EXPECT_LE(worst, 1.0 + 1e-3);
   // after a 2 m loop with four turns, the encoders' estimate is within 3 cm and 3 degrees
   const Pose p = robot.pose();
   EXPECT_LT(std::hypot(p.x - odometry.x, p.y - odometry.y), 0.03);
@@ -113,8 +110,8 @@ TEST(DiffDrive, ANonFiniteWheelSpeedShowsAsANonFiniteState) {
 
 TEST(Primitive, TurningInPlaceBesideAWallNeverTouchesIt) {
   // a 2 x 2 slot lattice on 0.5 m cells leaves the TurtleBot3 12 mm beyond its footprint radius:
-  // on the slot by the left wall it turns through every heading and back, and never touches it
-  // (with its mass on the axle, the chassis tipped onto its nose and its corners reached the wall)
+  // on the slot by the left wall it turns through every heading and back about its axle, and
+  // never touches it
   const RobotDef def = burger();
   Arena arena(default_world(4), 1);
   ASSERT_LT(0.125 - def.footprint_radius(), 0.013);
