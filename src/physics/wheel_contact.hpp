@@ -51,6 +51,11 @@ class WheelContact {
  private:
   WheelGeometry g_;
   double wheel_load_ = 0.0, caster_load_ = 0.0;
+  // each row's effective mass (impulse per unit of its velocity), fixed by the geometry: along
+  // with the wheel spinning free, and with the motor holding it
+  double along_mass_[2] = {0.0, 0.0};
+  double held_along_mass_ = 0.0;
+  double across_mass_ = 0.0, caster_along_mass_ = 0.0, caster_across_mass_ = 0.0;
   double omega_[2] = {0.0, 0.0};
   double target_[2] = {0.0, 0.0};
   double friction_scale_[2] = {1.0, 1.0};

@@ -150,7 +150,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0x7ff6cdc4e18e4041ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0xde7adf954a54b650ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {
