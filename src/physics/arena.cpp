@@ -14,8 +14,8 @@ Arena::Arena(const WorldDef& world, unsigned solver_seed)
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
       world_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get())) {
   solver_->setRandSeed(solver_seed);
-  // 6 solver iterations (Bullet's default is 10): measured, the 5 mm / 1 degree accuracy and
-  // the odometry check hold at 200 Hz with 6, and a step costs 20 % less (README, speed)
+  // 6 solver iterations (Bullet's default is 10): a contact here is a robot against a wall, an
+  // obstacle or another robot, ended by a back-out or counted, never a load to carry
   world_->getSolverInfo().m_numIterations = kSolverIterations;
   world_->setGravity(btVector3(0, 0, -9.81f));
   const double extent = size_ * cell_;

@@ -21,9 +21,9 @@ class btSequentialImpulseConstraintSolver;
 
 namespace swarmnav::physics {
 
-// one fixed physics time step, set here and nowhere else: the lowest rate measured
-// to keep every primitive within 5 mm and 1 degree of its slot with the odometry check intact
-// (160 Hz keeps the 5 mm / 1 degree but the wheels scrub: encoder odometry drifts 9 cm a loop)
+// one fixed physics time step, set here and nowhere else: the rate every figure in
+// docs/physics.md rests on (a lower one is a speed lever, bench/RESULTS.md "A fleet at work").
+// Bullet's solver now meets only robots against walls, obstacles and each other
 inline constexpr double kStepHz = 200.0;
 inline constexpr int kSolverIterations = 6;
 inline constexpr double kStep = 1.0 / kStepHz;
