@@ -24,6 +24,13 @@ WheelGeometry round_robot() {
   g.caster_friction = 0.0;
   return g;
 }
+
+// `steps` physics steps from `from` with both wheels told `left`, `right` rad/s
+PlanarVelocity drive(WheelContact& w, double left, double right, int steps, PlanarVelocity from = {}) {
+  w.set_targets(left, right);
+  for (int k = 0; k < steps; ++k) from = w.solve(from, kDt);
+  return from;
+}
 }  // namespace
 
 TEST(WheelContact, TheWeightIsSharedByMomentsAboutTheAxle) {
@@ -39,9 +46,7 @@ TEST(WheelContact, AWheelSpunFarAboveTheGroundSpeedPullsAtTheFrictionLimit) {
   WheelGeometry g = round_robot();
   g.caster_friction = 0.02;
   WheelContact w(g);
-  w.set_targets(100, 100);
-  PlanarVelocity v;
-  for (int k = 0; k < 10; ++k) v = w.solve(v, kDt);
+  const PlanarVelocity v = drive(w, 100, 100, 10);
   const double accel = (2 * 0.5 * w.wheel_load() - 0.02 * w.caster_load()) / 1.0;
   EXPECT_NEAR(v.forward, accel * 10 * kDt, 1e-9);
   EXPECT_NEAR(v.lateral, 0.0, 1e-12);
@@ -55,9 +60,7 @@ TEST(WheelContact, ATorqueLimitedStartRollsWithoutSlip) {
   WheelGeometry g = round_robot();
   g.max_torque = 0.001;
   WheelContact w(g);
-  w.set_targets(100, 100);
-  PlanarVelocity v;
-  v = w.solve(v, kDt);
+  const PlanarVelocity v = drive(w, 100, 100, 1);
   const double accel = (2 * 0.001 / 0.05) / (1.0 + 2 * 1e-4 / (0.05 * 0.05));
   EXPECT_NEAR(v.forward, accel * kDt, 1e-9);
   EXPECT_NEAR(w.wheel_speed(0) * 0.05, v.forward, 1e-9);  // rolling
@@ -68,9 +71,7 @@ TEST(WheelContact, CommandedWheelSpeedsBecomeTheUnicycleMotion) {
   // 0.15 m/s forward, the body turns (0.2 - 0.1) / 0.2 = 0.5 rad/s, and the axle does not skid,
   // so the centre of mass 0.1 m behind it moves sideways at -0.05 m/s
   WheelContact w(round_robot());
-  w.set_targets(2, 4);
-  PlanarVelocity v;
-  for (int k = 0; k < 400; ++k) v = w.solve(v, kDt);
+  const PlanarVelocity v = drive(w, 2, 4, 400);
   EXPECT_NEAR(v.turn, 0.5, 1e-6);
   EXPECT_NEAR(v.forward, 0.15, 1e-6);
   EXPECT_NEAR(v.lateral, -0.1 * 0.5, 1e-6);
@@ -80,17 +81,16 @@ TEST(WheelContact, CommandedWheelSpeedsBecomeTheUnicycleMotion) {
 
 TEST(WheelContact, ASidewaysShoveIsStoppedByTheWheelsGrip) {
   // pushed sideways at 1 m/s with the wheels held still: the wheels skid, each gripping with
-  // mu N, and the caster too; until it stops
+  // mu N, and the caster too, until it stops
   WheelGeometry g = round_robot();
   g.caster_friction = 0.1;
   WheelContact w(g);
-  PlanarVelocity v{0.0, 1.0, 0.0};
-  v = w.solve(v, kDt);
+  PlanarVelocity v = drive(w, 0, 0, 1, {0.0, 1.0, 0.0});
   // every row saturates at its bound on the first step, all pushing the same way: the centre
   // of mass loses (2 mu N + mu_c N_c) dt / m, whatever turn the different levers give
   const double decel = 2 * 0.5 * w.wheel_load() + 0.1 * w.caster_load();
   EXPECT_NEAR(v.lateral, 1.0 - decel * kDt, 1e-9);
-  for (int k = 0; k < 200; ++k) v = w.solve(v, kDt);
+  v = drive(w, 0, 0, 200, v);
   EXPECT_NEAR(v.lateral, 0.0, 1e-9);
   EXPECT_NEAR(v.turn, 0.0, 1e-9);
 }
