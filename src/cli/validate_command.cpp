@@ -1,4 +1,5 @@
-// swarmnav validate: train on the cell model, drive the greedy policy with the robots
+// swarmnav validate: train (on the cell model, a calibrated model or the robots), drive the
+// greedy policy with the robots
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -48,8 +49,8 @@ int validate(const ValidateOptions& o, const SignalStop& stop) {
     write_figures(*renders, figures);
   }
   if (o.quiet) return kOk;
-  std::printf("%s: %s trained on the cell model, driven by %d robot%s, %d rollouts\n", in.world.name.c_str(),
-              r.algorithm.c_str(), params.plan.agents, params.plan.agents == 1 ? "" : "s", r.rollouts);
+  std::printf("%s: %s trained on %s, driven by %d robot%s, %d rollouts\n", in.world.name.c_str(),
+              r.algorithm.c_str(), trained_on(params.plan.env).c_str(), params.plan.agents, params.plan.agents == 1 ? "" : "s", r.rollouts);
   std::printf("success %.0f%%, steps %.2f (cell model %.2f), collisions %lld, timeouts %lld, agreement %.2f%%\n",
               100.0 * r.successes / r.rollouts, r.steps_mean, r.grid_steps_mean, static_cast<long long>(r.collisions),
               static_cast<long long>(r.timeouts), r.primitives ? 100.0 * static_cast<double>(r.agreements) / static_cast<double>(r.primitives) : 0.0);
@@ -67,7 +68,7 @@ int validate(const ValidateOptions& o, const SignalStop& stop) {
 }  // namespace
 
 void add_validate(CLI::App& app, Command& command) {
-  auto* cmd = app.add_subcommand("validate", "train on the cell model, then drive the greedy policy with the robots");
+  auto* cmd = app.add_subcommand("validate", "train (on the cell model, a calibrated model or the robots: --env), then drive the greedy policy with the robots");
   auto o = std::make_shared<ValidateOptions>();
   add_input_options(cmd, o->inputs);
   cmd->add_option("--rollouts", o->rollouts, "policies trained (runs 0..K-1) and driven once each (default 10)")

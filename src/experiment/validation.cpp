@@ -3,14 +3,18 @@
 #include <array>
 #include <cmath>
 #include <mutex>
+#include <optional>
+#include <type_traits>
 #include <span>
 
 #include "core/grid_env.hpp"
 #include "core/grid_model.hpp"
+#include "core/model_env.hpp"
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
 #include "io/robot_json.hpp"
+#include "io/transition_json.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/trainer.hpp"
 #include "physics/physics_env.hpp"
@@ -84,6 +88,21 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
   physical.plan.env = EnvKind::physics;
   physical.plan.runs = rollouts;
   check_experiment(world, world_source, physical, threads, {});
+  // training on a calibrated model: its file is checked as `run --env model` checks it
+  if (params.plan.env == EnvKind::model) {
+    ExperimentParams trained = params;
+    trained.plan.runs = rollouts;
+    check_experiment(world, world_source, trained, threads, {});
+  }
+}
+
+std::string trained_on(EnvKind env) {
+  switch (env) {
+    case EnvKind::grid: return "the cell model";
+    case EnvKind::model: return "the calibrated transition model";
+    case EnvKind::physics: return "the robots";
+  }
+  return "";
 }
 
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
@@ -104,27 +123,51 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   // unless its policy makes every decision of a drive already done (a converged case's
   // policies often agree along their path: 480 rollouts of the thesis sweep are 333 drives)
   std::vector<Rollout> results(static_cast<std::size_t>(rollouts));
+  std::optional<TransitionModel> transitions;
+  if (plan.env == EnvKind::model) transitions = load_transition_model(plan.model, world, world_source).model;
   parallel_for(results.size(), threads, [&](std::size_t k) {
     const auto run = static_cast<std::uint64_t>(k);
-    GridEnv grid(model, plan.agents, plan.seed, run);
-    Trainer<GridEnv> trainer(algo, params.learn, plan.agents, model, plan.seed, run);
-    RunLog log;
-    trainer.train(grid, plan.attempts, plan.max_steps, log, 0, stop);
     Rollout& r = results[k];
-    r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps, trainer.observer());
-    if (reuse && (r.drive = cache.find(trainer.tables()))) return;
-    physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
-    env.record_trace(true);
-    env.set_stop(stop);
-    auto drive = std::make_shared<DriveCache::Drive>();
-    drive->robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables(), trainer.observer()}, &drive->decisions},
-                                model.goal_cells.front(), plan.max_steps);
-    drive->stats = env.stats();
-    drive->sim_seconds = env.sim_time();
-    drive->trace = env.trace();
-    r.drive = drive;
-    r.drove = true;
-    if (reuse) cache.add(std::move(drive));
+    // the drive of a trained policy: its greedy walk on the robots, or an earlier one it repeats
+    // (`grid` gives the cell model's makespan of the same policy)
+    const auto drive_policy = [&](const auto& trainer, GridEnv& grid) {
+      r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps, trainer.observer());
+      if (reuse && (r.drive = cache.find(trainer.tables()))) return;
+      physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
+      env.record_trace(true);
+      env.set_stop(stop);
+      auto drive = std::make_shared<DriveCache::Drive>();
+      drive->robots = greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables(), trainer.observer()}, &drive->decisions},
+                                  model.goal_cells.front(), plan.max_steps);
+      drive->stats = env.stats();
+      drive->sim_seconds = env.sim_time();
+      drive->trace = env.trace();
+      r.drive = drive;
+      r.drove = true;
+      if (reuse) cache.add(std::move(drive));
+    };
+    // training on the environment the plan names
+    GridEnv grid(model, plan.agents, plan.seed, run);
+    const auto train_on = [&](auto& env) {
+      Trainer<std::remove_reference_t<decltype(env)>> trainer(algo, params.learn, plan.agents, model, plan.seed, run);
+      RunLog log;
+      trainer.train(env, plan.attempts, plan.max_steps, log, 0, stop);
+      drive_policy(trainer, grid);
+    };
+    switch (plan.env) {
+      case EnvKind::grid: train_on(grid); break;
+      case EnvKind::model: {
+        ModelEnv env(model, *transitions, plan.agents, plan.seed, run);
+        train_on(env);
+        break;
+      }
+      case EnvKind::physics: {
+        physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
+        env.set_stop(stop);
+        train_on(env);
+        break;
+      }
+    }
   });
 
   // gathered in rollout order: the same bytes whatever the thread count

@@ -1,5 +1,5 @@
-// grid -> physics validation (the physics issue): a policy trained on the cell model is
-// executed by the robots; one policy per rollout (run k of the seed), each driven once
+// grid -> physics validation: a policy trained on the cell model (or on a calibrated model, or on
+// the robots: plan.env) is executed by the robots; one policy per rollout (run k of the seed), each driven once
 #pragma once
 
 #include <memory>
@@ -16,6 +16,8 @@
 
 namespace swarmnav {
 
+// what validate trains on, in words ("the cell model", "the calibrated transition model", "the robots")
+std::string trained_on(EnvKind env);
 // plan.algo must name one independent learner, and the robot must fit its slot: InputError
 void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
                       int rollouts, int threads);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/grid_model.hpp"
+#include "core/transition_model.hpp"
+#include "io/transition_json.hpp"
 #include "io/world_json.hpp"
 
 using namespace swarmnav;
@@ -74,4 +76,32 @@ TEST(Validation, FourRobotsSharingTheFloorGiveTheSameBytesOnOneAndTwoThreads) {
   expect_same_report(w, p, one, validate_on_robots(w, "ring.json", p, 3, 2, nullptr, false));
   EXPECT_EQ(one.robot_contact_events, 0);
   EXPECT_EQ(one.collisions, 0);
+}
+
+TEST(Validation, EnvModelTrainsOnTheCalibratedModel) {
+  // a calibrated model in which "right" from the start bumps (stays, -100) where the world is
+  // open: trained on it, every policy leaves the start upwards; trained on the cell model,
+  // some take the route to the right
+  const WorldDef w = ring();
+  const GridModel m = GridModel::build(w);
+  TransitionFile file;
+  file.world = w.name;
+  file.robot = "turtlebot3-burger";
+  file.model = deterministic_model(m, m.goal_cells[0]);
+  file.model.at(m.start, Action::right).outcomes = {{m.start, 1.0, -100.0}};
+  const std::string path = ::testing::TempDir() + "ring-right-bumps.json";
+  write_transition_model(path, file);
+  const auto first_moves_right = [](const ValidationReport& r) {
+    int right = 0;
+    for (const PoseRow& p : r.poses) right += p.step == 1 && p.x > p.y + 0.1;
+    return right;
+  };
+  ExperimentParams p = q_learning(1);
+  const ValidationReport grid = validate_on_robots(w, "ring.json", p, 6, 1, nullptr, false);
+  EXPECT_GT(first_moves_right(grid), 0);
+  p.plan.env = EnvKind::model;
+  p.plan.model = path;
+  const ValidationReport model = validate_on_robots(w, "ring.json", p, 6, 1, nullptr, false);
+  EXPECT_EQ(model.rollouts, 6);
+  EXPECT_EQ(first_moves_right(model), 0);
 }
