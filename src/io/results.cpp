@@ -162,7 +162,9 @@ std::string summary_json(const ResultsDoc& doc) {
           {"glide_contacts", t.glide_contacts},
           {"timeouts", t.timeouts},
           {"held_moves", t.held},
-          {"transition_agreement", t.primitives > 0 ? rounded(static_cast<double>(t.agreements) / static_cast<double>(t.primitives)) : ordered(nullptr)}};
+          {"transition_agreement", t.primitives > 0 ? rounded(static_cast<double>(t.agreements) / static_cast<double>(t.primitives)) : ordered(nullptr)},
+          // the robots drove on the engine's own pose, which no real robot has
+          {"oracle", doc.params->plan.noise.localization == Localization::truth}};
     }
     // a goal band: the evaluation per goal cell, in the order of optimal_lengths (a fixed
     // goal's summary keeps its bytes)

@@ -117,6 +117,7 @@ std::string transition_json(const TransitionFile& file) {
   head["samples"] = m.samples;
   head["seed"] = file.seed;
   head["noise"] = noise_json(file.noise);
+  head["oracle"] = file.noise.localization == Localization::truth;  // the robots drove on the engine's pose
   // one line per pair keeps the file readable and diffable
   std::string pairs;
   for (int s = 0; s < m.grid.cell_count(); ++s) {
@@ -156,6 +157,10 @@ TransitionFile parse_transition_model(std::string_view text, const std::string& 
   file.model = empty_model(grid, goal, samples);
   file.seed = unsigned_integer(o.required("seed"));
   file.noise = read_noise(o.required("noise"));
+  // optional (a file written by hand may leave it out), never contradicting the localization
+  if (o.has("oracle") && boolean(o.field("oracle")) != (file.noise.localization == Localization::truth))
+    o.field("oracle").fail("contradicts the noise's localization \"" + std::string(enum_name(file.noise.localization)) +
+                           "\" (oracle: the robots drove on the engine's own pose, localization truth)");
   const Field list = o.required("pairs");
   for (std::size_t i = 0; i < array(list).size(); ++i) {
     Object p(list.at(i));

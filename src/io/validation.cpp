@@ -32,6 +32,10 @@ std::string validation_json(const WorldDef& world, const ExperimentParams& param
   j["pose_error"] = {{"position_mean_m", r.position_error_mean}, {"position_max_m", r.position_error_max},
                      {"heading_mean_deg", r.heading_error_mean}, {"heading_max_deg", r.heading_error_max}};
   j["sim_seconds"] = r.sim_seconds;
+  // what the robots' controllers and the cell read took their poses from; the engine's own
+  // (truth) is an oracle no real robot has
+  j["localization"] = enum_name(params.plan.noise.localization);
+  j["oracle"] = params.plan.noise.localization == Localization::truth;
   j["parameters"] = params_to_json(params);
   return j.dump(2) + "\n";
 }

@@ -609,6 +609,9 @@ TEST_F(Cli, ValidateDrivesTheGridPolicyWithTheRobots) {
   EXPECT_GE(v.at("transition_agreement").get<double>(), 0.99);
   EXPECT_LT(v.at("pose_error").at("position_max_m").get<double>(), 0.005);
   EXPECT_LT(v.at("pose_error").at("heading_max_deg").get<double>(), 1.0);
+  // the default localization is the engine's own pose: an oracle, and said so
+  EXPECT_EQ(v.at("localization"), "truth");
+  EXPECT_EQ(v.at("oracle"), true);
   EXPECT_EQ(lines_of(read_file(out / "poses.csv")).size(), 1u + 2u * 19u);  // the start and one per primitive
   // validate takes one independent learner
   expect_bad_input("validate --world " + quoted(world("case-1c")) + " --algo all --rollouts 1", {"--algo: algo: "});
@@ -658,6 +661,8 @@ TEST_F(Cli, ValidateWithNoiseReportsItsSettingsAndTheAgreement) {
   ASSERT_EQ(o.status, 0) << o.err;
   const nlohmann::json v = nlohmann::json::parse(read_file(out / "validation.json"));
   EXPECT_EQ(v.at("parameters").at("localization"), "odometry");
+  EXPECT_EQ(v.at("localization"), "odometry");
+  EXPECT_EQ(v.at("oracle"), false);
   EXPECT_EQ(v.at("parameters").at("wheel_radius_error"), 0.05);
   EXPECT_GT(v.at("pose_error").at("position_max_m").get<double>(), 0.05);
 }
@@ -674,6 +679,7 @@ TEST_F(Cli, CalibrateWritesTheModelAndRunTrainsOnIt) {
   const nlohmann::json j = nlohmann::json::parse(read_file(model));
   EXPECT_EQ(j.at("world"), "ring");
   EXPECT_EQ(j.at("pairs").size(), 28u);
+  EXPECT_EQ(j.at("oracle"), true);  // calibrated on the engine's own pose
   // a model may replace a model: the same command again writes the same bytes
   const std::string first = read_file(model);
   ASSERT_EQ(run("calibrate --world " + quoted(w.string()) + " --samples 1 --quiet --out " + quoted(model.string())).status, 0);

@@ -83,6 +83,9 @@ TEST(TransitionFile, MalformedFieldsAreNamed) {
   EXPECT_THAT(model_error(edited("\"samples\": 3", "\"samples\": 0")), StartsWith("m.json: samples: "));
   EXPECT_THAT(model_error(edited("\"seed\": 42", "\"seed\": 42, \"colour\": 1")), StartsWith("m.json: colour: unknown key"));
   EXPECT_THAT(model_error(edited("\"wheel_slip\": 0.0,", "")), StartsWith("m.json: noise.wheel_slip: missing"));
+  // the sample drove on odometry: no oracle, and a file may not claim one
+  EXPECT_THAT(model_error(edited("\"oracle\": false", "\"oracle\": true")),
+              StartsWith("m.json: oracle: contradicts the noise's localization \"odometry\""));
   EXPECT_THAT(model_error(edited("\"reward\":-100.0", "\"reward\":\"ouch\"")),
               StartsWith("m.json: pairs[0].outcomes[0].reward: "));
   EXPECT_THAT(model_error("{\"format\": \"swarmnav transition model\""), StartsWith("m.json: line 1"));
