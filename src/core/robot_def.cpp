@@ -8,9 +8,15 @@
 
 namespace swarmnav {
 
+double RobotDef::half_length() const { return std::max(chassis_offset + chassis_length / 2, wheel_radius); }
+
+double RobotDef::half_width() const { return std::max(chassis_width, track + wheel_width) / 2; }
+
 double RobotDef::footprint_radius() const {
-  const double width = std::max(chassis_width, track + wheel_width);
-  return 0.5 * std::hypot(chassis_length, width);
+  // the chassis' far corners (behind the axle) or the wheels' outer rims
+  const double chassis = std::hypot(chassis_offset + chassis_length / 2, chassis_width / 2);
+  const double wheels = std::hypot(wheel_radius, (track + wheel_width) / 2);
+  return std::max(chassis, wheels);
 }
 
 std::optional<FieldError> validate(const RobotDef& r) {
@@ -29,7 +35,10 @@ std::optional<FieldError> validate(const RobotDef& r) {
       {"wheel.track", r.track, 0.01, 2.0},              {"wheel.friction", r.wheel_friction, 0.01, 10.0},
       {"caster.radius", r.caster_radius, 0.001, 0.5},   {"caster.friction", r.caster_friction, 0.0, 10.0},
       {"motor.max_speed", r.max_speed, 0.001, 5.0},     {"motor.max_turn_rate", r.max_turn_rate, 0.001, 50.0},
-      {"motor.max_wheel_torque", r.max_wheel_torque, 0.0001, 1000.0}};
+      {"motor.max_wheel_torque", r.max_wheel_torque, 0.0001, 1000.0}, {"chassis.offset", r.chassis_offset, 0.0, 1.0},
+      {"motor.no_load_speed", r.no_load_speed, 0.0, 1000.0},
+      {"motor.max_accel", r.max_accel, 0.01, 100.0},    {"motor.max_turn_accel", r.max_turn_accel, 0.01, 1000.0},
+      {"controller.rate", r.command_rate, 1.0, 1000.0}, {"controller.latency", r.command_latency, 0.0, 1.0}};
   for (const Range& g : ranges)
     if (!std::isfinite(g.value) || g.value < g.lo || g.value > g.hi)
       return FieldError{g.field, "must be a finite number in [" + number_text(g.lo) + ", " + number_text(g.hi) + "] (got " +

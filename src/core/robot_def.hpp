@@ -11,13 +11,16 @@ namespace swarmnav {
 
 struct RobotDef {
   std::string name = "robot";
-  // chassis: a box (metres, kilograms); its bottom sits `clearance` above the floor
-  double chassis_length = 0.138;
-  double chassis_width = 0.178;
-  double chassis_height = 0.192;
+  // chassis: a box (metres, kilograms); its bottom sits `clearance` above the floor and its
+  // centre `offset` behind the axle (a base behind its wheels, resting on the caster); the
+  // chassis' mass sits at the box's centre
+  double chassis_length = 0.140;
+  double chassis_width = 0.140;
+  double chassis_height = 0.143;
   double chassis_mass = 0.82;
   double clearance = 0.01;
-  // two driven wheels on one axle through the chassis centre
+  double chassis_offset = 0.032;
+  // two driven wheels on one axle
   double wheel_radius = 0.033;
   double wheel_width = 0.018;
   double wheel_mass = 0.03;
@@ -29,11 +32,24 @@ struct RobotDef {
   // motor limits of the real robot
   double max_speed = 0.22;        // m/s
   double max_turn_rate = 2.84;    // rad/s
-  double max_wheel_torque = 0.5;  // N m
+  double max_wheel_torque = 1.4;  // N m, each motor's stall torque
+  double no_load_speed = 5.97;    // rad/s, a motor's speed with no load (its torque falls to zero
+                                  // there, linearly); 0: the torque never falls
+  double max_accel = 2.5;         // m/s²: the commanded speed changes no faster
+  double max_turn_accel = 3.2;    // rad/s²: the commanded turn rate likewise
+  // the controller: velocity commands are taken at `command_rate` and reach the motors
+  // `command_latency` later
+  double command_rate = 30.0;     // Hz
+  double command_latency = 0.02;  // s
   std::string mesh;               // drawing only: an OBJ named relative to the model file (load_robot
                                   // resolves it; the built-in robot keeps the bare name)
 
-  // the footprint's half diagonal: the radius a slot must offer
+  // how far the robot reaches from its axle's midpoint, either way along its heading and to
+  // either side: the chassis (behind the axle by its offset) or the wheels, whichever is larger
+  double half_length() const;
+  double half_width() const;
+  // the radius of the disc the robot sweeps turning about its axle's midpoint: the radius a
+  // slot must offer
   double footprint_radius() const;
 };
 

@@ -27,14 +27,18 @@ RobotDef parse_robot(std::string_view text, const std::string& source) {
   if (o.has("description")) string(o.field("description"));
   if (o.has("chassis"))
     read_numbers(o.field("chassis"), {{"length", &r.chassis_length}, {"width", &r.chassis_width}, {"height", &r.chassis_height},
-                                      {"mass", &r.chassis_mass}, {"clearance", &r.clearance}});
+                                      {"mass", &r.chassis_mass}, {"clearance", &r.clearance},
+                                      {"offset", &r.chassis_offset}});
   if (o.has("wheel"))
     read_numbers(o.field("wheel"), {{"radius", &r.wheel_radius}, {"width", &r.wheel_width}, {"mass", &r.wheel_mass},
                                     {"track", &r.track}, {"friction", &r.wheel_friction}});
   if (o.has("caster")) read_numbers(o.field("caster"), {{"radius", &r.caster_radius}, {"friction", &r.caster_friction}});
   if (o.has("motor"))
     read_numbers(o.field("motor"), {{"max_speed", &r.max_speed}, {"max_turn_rate", &r.max_turn_rate},
-                                    {"max_wheel_torque", &r.max_wheel_torque}});
+                                    {"max_wheel_torque", &r.max_wheel_torque}, {"no_load_speed", &r.no_load_speed}, {"max_accel", &r.max_accel},
+                                    {"max_turn_accel", &r.max_turn_accel}});
+  if (o.has("controller"))
+    read_numbers(o.field("controller"), {{"rate", &r.command_rate}, {"latency", &r.command_latency}});
   if (o.has("mesh")) r.mesh = string(o.field("mesh"));
   o.finish();
   if (auto e = validate(r)) throw InputError(source, *e);

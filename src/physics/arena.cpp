@@ -121,7 +121,7 @@ void Arena::step() {
                           btScalar(kWallHeight / 2)));
     movers_[j]->getMotionState()->setWorldTransform(t);
   }
-  for (Actuator* a : actuators_) a->actuate(kStep);
+  for (Actuator* a : actuators_) a->actuate(time_, kStep);
   world_->stepSimulation(btScalar(kStep), 1, btScalar(kStep));
   time_ += kStep;
 }

@@ -35,10 +35,11 @@ inline constexpr int kFloorGroup = 1 << 6;
 // the floor's Coulomb coefficient; a contact's is the product of its two bodies' (Bullet's rule)
 inline constexpr double kFloorFriction = 0.8;
 
-// a body that sets its own velocity before each physics step (a robot on its wheels)
+// a body that sets its own velocity before each physics step (a robot on its wheels): the
+// step from `now` to `now + dt`
 class Actuator {
  public:
-  virtual void actuate(double dt) = 0;
+  virtual void actuate(double now, double dt) = 0;
 
  protected:
   ~Actuator() = default;

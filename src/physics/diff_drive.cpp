@@ -14,10 +14,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 btVector3 v3(double x, double y, double z) { return btVector3(btScalar(x), btScalar(y), btScalar(z)); }
 
-// the robot's centre of mass sits this far behind the axle, over the caster's side: it puts
-// a sixth of the weight on the caster (a real base behind its axle) and makes the body turn
-// about a point ahead of its centre, as the robot does
-constexpr double kMassBehindAxle = 0.01;
 // the chassis' shell slides along walls and other robots almost freely: a touch is a collision
 // or a counted contact, never a grip
 constexpr double kChassisFriction = 0.02;
@@ -25,23 +21,32 @@ constexpr double kChassisFriction = 0.02;
 // u uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
 double uniform_spread(Rng& rng, double s) { return std::sqrt(3.0) * s * (2.0 * rng.uniform01() - 1.0); }
 
+// the centre of mass behind the axle: the chassis' mass at the box's centre, the wheels' on the axle
+double mass_behind_axle(const RobotDef& def) {
+  return def.chassis_mass * def.chassis_offset / (def.chassis_mass + 2 * def.wheel_mass);
+}
+
 // the floor contact's view of the robot: the whole mass in one planar body, the wheels' spin
 WheelGeometry wheel_geometry(const RobotDef& def, const double radius[2]) {
   WheelGeometry g;
-  const double wheels = 2 * def.wheel_mass, a = kMassBehindAxle, half = def.track / 2;
+  const double wheels = 2 * def.wheel_mass, a = mass_behind_axle(def), half = def.track / 2;
   g.mass = def.chassis_mass + wheels;
-  // the chassis box centred on the axle, the wheels as discs on it, all about the centre of mass
-  const double box = def.chassis_mass * (def.chassis_length * def.chassis_length + def.chassis_width * def.chassis_width) / 12;
+  // about the centre of mass: the chassis box (its centre `offset` behind the axle), the wheels
+  // as discs on the axle
+  const double box_arm = def.chassis_offset - a;
+  const double box = def.chassis_mass * ((def.chassis_length * def.chassis_length + def.chassis_width * def.chassis_width) / 12 +
+                                         box_arm * box_arm);
   const double across = def.wheel_mass * (3 * def.wheel_radius * def.wheel_radius + def.wheel_width * def.wheel_width) / 12;
-  g.yaw_inertia = box + g.mass * a * a + 2 * across + wheels * half * half;
+  g.yaw_inertia = box + 2 * across + wheels * (a * a + half * half);
   g.axle_ahead = a;
   g.half_track = half;
-  g.caster_behind = def.chassis_length / 2 - def.caster_radius - a;
+  g.caster_behind = def.chassis_offset + def.chassis_length / 2 - def.caster_radius - a;
   for (int s = 0; s < 2; ++s) {
     g.radius[s] = radius[s];
     g.wheel_inertia[s] = def.wheel_mass * radius[s] * radius[s] / 2;  // a disc about its axle
   }
   g.max_torque = def.max_wheel_torque;
+  g.no_load_speed = def.no_load_speed;
   g.wheel_friction = def.wheel_friction * kFloorFriction;
   g.caster_friction = def.caster_friction * kFloorFriction;
   return g;
@@ -67,14 +72,23 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
     r = def.wheel_radius * (noise.wheel_radius_error > 0.0 ? 1.0 + uniform_spread(noise_rng_, noise.wheel_radius_error) : 1.0);
   const WheelGeometry g = wheel_geometry(def, radius);
   contact_ = WheelContact(g);
-  // the chassis box centred on the axle; the body's origin is its centre of mass, behind it.
-  // It moves in the floor's plane only: it cannot pitch, roll or sink
+  mass_ahead_ = g.axle_ahead;
+  // the chassis box `offset` behind the axle and the two wheels beside it, in the frame of the
+  // centre of mass (the body's origin). It moves in the floor's plane only: it cannot pitch,
+  // roll or sink
   chassis_shape_ = std::make_unique<btCompoundShape>();
   box_ = std::make_unique<btBoxShape>(v3(def.chassis_length / 2, def.chassis_width / 2, def.chassis_height / 2));
   btTransform local;
   local.setIdentity();
-  local.setOrigin(v3(kMassBehindAxle, 0, 0));
+  local.setOrigin(v3(g.axle_ahead - def.chassis_offset, 0, 0));
   chassis_shape_->addChildShape(local, box_.get());
+  for (int side = 0; side < 2; ++side) {
+    // a wheel: a cylinder about the axle (local y), its centre at the axle's height
+    wheel_shapes_[side] = std::make_unique<btCylinderShape>(v3(radius[side], def.wheel_width / 2, radius[side]));
+    local.setOrigin(v3(g.axle_ahead, (side == 0 ? 1.0 : -1.0) * def.track / 2,
+                       radius[side] - (def.clearance + def.chassis_height / 2)));
+    chassis_shape_->addChildShape(local, wheel_shapes_[side].get());
+  }
   const btVector3 inertia = v3(g.yaw_inertia, g.yaw_inertia, g.yaw_inertia);  // only the vertical is free
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(g.mass), new btDefaultMotionState(body_frame(start)),
                                                 chassis_shape_.get(), inertia);
@@ -86,7 +100,6 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
   arena.world().addRigidBody(chassis_.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter & ~kFloorGroup);
   arena.register_robot_body(chassis_.get(), index);
   arena.add_actuator(this);
-  set_wheel_speeds(0, 0);
 }
 
 DiffDriveRobot::~DiffDriveRobot() {
@@ -95,8 +108,13 @@ DiffDriveRobot::~DiffDriveRobot() {
   delete chassis_->getMotionState();
 }
 
-void DiffDriveRobot::actuate(double dt) {
+void DiffDriveRobot::actuate(double now, double dt) {
   if (!chassis_->isActive()) return;  // asleep: at rest, and Bullet skips it
+  take_command(now);
+  ramp(dt);
+  const double half = def_.track / 2;
+  command_wheels((ramped_.speed - ramped_.turn * half) / def_.wheel_radius,
+                 (ramped_.speed + ramped_.turn * half) / def_.wheel_radius);
   const btVector3 v = chassis_->getLinearVelocity();
   const Pose p = pose();
   const double c = std::cos(p.heading), s = std::sin(p.heading);
@@ -104,6 +122,34 @@ void DiffDriveRobot::actuate(double dt) {
   body = contact_.solve(body, dt);
   chassis_->setLinearVelocity(v3(c * body.forward - s * body.lateral, s * body.forward + c * body.lateral, 0));
   chassis_->setAngularVelocity(v3(0, 0, body.turn));
+}
+
+void DiffDriveRobot::take_command(double now) {
+  // the controller's command is taken at the command rate (the first at once after a rest)
+  // and reaches the motors the latency later; between, the motors keep the last one
+  constexpr double kSlack = 1e-9;  // the fixed step's rounding
+  if (now + kSlack >= next_take_) {
+    in_flight_.emplace_back(now + def_.command_latency, requested_);
+    next_take_ += 1.0 / def_.command_rate;
+    if (next_take_ <= now + kSlack) next_take_ = now + 1.0 / def_.command_rate;  // after a rest
+  }
+  while (!in_flight_.empty() && in_flight_.front().first <= now + kSlack) {
+    applied_ = in_flight_.front().second;
+    in_flight_.pop_front();
+  }
+}
+
+void DiffDriveRobot::ramp(double dt) {
+  // the set point moves towards the applied command within the acceleration limits
+  const double dv = def_.max_accel * dt, dw = def_.max_turn_accel * dt;
+  ramped_.speed += std::clamp(applied_.speed - ramped_.speed, -dv, dv);
+  ramped_.turn += std::clamp(applied_.turn - ramped_.turn, -dw, dw);
+}
+
+void DiffDriveRobot::stop_commands() {
+  requested_ = applied_ = ramped_ = {};
+  in_flight_.clear();
+  contact_.stop();
 }
 
 void DiffDriveRobot::integrate_odometry(double dt) {
@@ -125,8 +171,7 @@ void DiffDriveRobot::integrate_odometry(double dt) {
 }
 
 void DiffDriveRobot::rest() {
-  set_wheel_speeds(0, 0);
-  contact_.stop();
+  stop_commands();
   chassis_->setLinearVelocity(btVector3(0, 0, 0));
   chassis_->setAngularVelocity(btVector3(0, 0, 0));
   chassis_->forceActivationState(ISLAND_SLEEPING);
@@ -139,8 +184,13 @@ void DiffDriveRobot::wake() {
   resting_ = false;
 }
 
-void DiffDriveRobot::set_wheel_speeds(double left, double right) {
-  const double limit = max_wheel_speed_;
+void DiffDriveRobot::command_wheels(double left, double right) {
+  // the motors' limit: both wheels scaled alike, so that the curvature is kept
+  const double limit = max_wheel_speed_, fastest = std::max(std::abs(left), std::abs(right));
+  if (fastest > limit) {
+    left *= limit / fastest;
+    right *= limit / fastest;
+  }
   if (noise_.wheel_noise > 0.0) {
     left *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
     right *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
@@ -149,10 +199,7 @@ void DiffDriveRobot::set_wheel_speeds(double left, double right) {
 }
 
 void DiffDriveRobot::drive(double speed, double turn_rate) {
-  speed = std::clamp(speed, -def_.max_speed, def_.max_speed);
-  turn_rate = std::clamp(turn_rate, -def_.max_turn_rate, def_.max_turn_rate);
-  const double half = def_.track / 2;
-  set_wheel_speeds((speed - turn_rate * half) / def_.wheel_radius, (speed + turn_rate * half) / def_.wheel_radius);
+  requested_ = {std::clamp(speed, -def_.max_speed, def_.max_speed), std::clamp(turn_rate, -def_.max_turn_rate, def_.max_turn_rate)};
 }
 
 btTransform DiffDriveRobot::body_frame(Pose at) const {
@@ -161,7 +208,7 @@ btTransform DiffDriveRobot::body_frame(Pose at) const {
   const double c = std::cos(at.heading), s = std::sin(at.heading);
   btTransform t;
   t.setIdentity();
-  t.setOrigin(v3(at.x - kMassBehindAxle * c, at.y - kMassBehindAxle * s, def_.clearance + def_.chassis_height / 2));
+  t.setOrigin(v3(at.x - mass_ahead_ * c, at.y - mass_ahead_ * s, def_.clearance + def_.chassis_height / 2));
   t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(at.heading)));
   return t;
 }
@@ -170,8 +217,7 @@ Pose DiffDriveRobot::pose() const {
   const btTransform& t = chassis_->getWorldTransform();
   const btVector3 forward = t.getBasis() * btVector3(1, 0, 0);
   const double heading = std::atan2(double(forward.y()), double(forward.x()));
-  return {t.getOrigin().x() + kMassBehindAxle * std::cos(heading), t.getOrigin().y() + kMassBehindAxle * std::sin(heading),
-          heading};
+  return {t.getOrigin().x() + mass_ahead_ * std::cos(heading), t.getOrigin().y() + mass_ahead_ * std::sin(heading), heading};
 }
 
 double DiffDriveRobot::speed() const {
@@ -240,8 +286,7 @@ void DiffDriveRobot::teleport(Pose at) {
   chassis_->setLinearVelocity(btVector3(0, 0, 0));
   chassis_->setAngularVelocity(btVector3(0, 0, 0));
   chassis_->clearForces();
-  contact_.stop();
-  set_wheel_speeds(0, 0);
+  stop_commands();
   odometry_ = at;
   if (noise_.wheel_slip > 0.0) {
     // friction variation: each wheel's grip drawn anew, never below a tenth of the model's

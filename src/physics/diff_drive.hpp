@@ -4,8 +4,10 @@
 // and two wheel speeds.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "core/rng.hpp"
 #include "core/robot_def.hpp"
@@ -34,9 +36,9 @@ class DiffDriveRobot : private Actuator {
   DiffDriveRobot(const DiffDriveRobot&) = delete;
   DiffDriveRobot& operator=(const DiffDriveRobot&) = delete;
 
-  // wheel angular speeds in rad/s (positive drives forward), clamped to the motor limits
-  void set_wheel_speeds(double left, double right);
-  // the same from a body velocity: forward m/s and turn rate rad/s, clamped to the robot's own
+  // the controller's command: forward m/s and turn rate rad/s, clamped to the robot's limits.
+  // It is taken at the robot's command rate, reaches the motors its latency later, and the
+  // motors follow it within the acceleration limits (docs/physics.md "Robot")
   void drive(double speed, double turn_rate);
 
   // the pose the controller acts on: the engine's, or the odometry estimate
@@ -71,9 +73,17 @@ class DiffDriveRobot : private Actuator {
   void teleport(Pose at);
 
  private:
-  // wheels and caster on the floor ⇒ the chassis' planar velocity and the wheels' speeds,
-  // before Bullet's step (which then meets walls and robots with that velocity)
-  void actuate(double dt) override;
+  struct Command {
+    double speed = 0.0, turn = 0.0;
+  };
+  // the stages of a physics step before Bullet's: the command taken and delayed ⇒ the
+  // ramped body velocity ⇒ wheel targets ⇒ the floor contact's velocity (Bullet then meets
+  // walls and robots with it)
+  void actuate(double now, double dt) override;
+  void take_command(double now);
+  void ramp(double dt);
+  void command_wheels(double left, double right);
+  void stop_commands();
   btTransform body_frame(Pose at) const;
 
   Arena* arena_;
@@ -83,9 +93,15 @@ class DiffDriveRobot : private Actuator {
   Rng noise_rng_;
   bool resting_ = false;
   WheelContact contact_;  // the wheels' and the caster's floor contacts, and the wheels' state
+  double mass_ahead_ = 0.0;  // the axle's midpoint ahead of the centre of mass, m
+  Command requested_;        // what the controller asks now
+  Command applied_;          // the last command to have reached the motors
+  Command ramped_;           // the motors' velocity set point, within the acceleration limits
+  std::deque<std::pair<double, Command>> in_flight_;  // taken, not arrived: (arrival time, command)
+  double next_take_ = 0.0;   // when the next command is taken
   Pose odometry_;
   std::unique_ptr<btCompoundShape> chassis_shape_;
-  std::unique_ptr<btCollisionShape> box_;
+  std::unique_ptr<btCollisionShape> box_, wheel_shapes_[2];
   std::unique_ptr<btRigidBody> chassis_;
 };
 

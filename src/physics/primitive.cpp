@@ -6,11 +6,17 @@
 namespace swarmnav::physics {
 
 namespace {
-// a proportional command that never falls into the drive's friction deadband, and stops
-// inside the tolerance
-double floored_command(double gain, double error, double floor, double tolerance) {
+// the share of the acceleration limit a command plans to brake with: the rest absorbs the
+// command's latency and its sampling (the robot goes on at its speed until a new command lands)
+constexpr double kBrakeShare = 0.7;
+
+// a proportional command that never asks for more speed than braking at kBrakeShare of
+// `accel` can take away before the target, never falls into the drive's friction deadband,
+// and stops inside the tolerance
+double floored_command(double gain, double error, double floor, double tolerance, double accel) {
   if (std::abs(error) < tolerance) return 0.0;
-  const double w = gain * error;
+  const double brake = std::sqrt(2.0 * kBrakeShare * accel * std::abs(error));
+  const double w = std::copysign(std::min(gain * std::abs(error), brake), error);
   return std::abs(w) < floor ? std::copysign(floor, error) : w;
 }
 }  // namespace
@@ -53,7 +59,8 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
       // face the target slot (or, when already on it, the action's heading)
       const double want = distance > 4 * params_.position_tolerance ? std::atan2(dy, dx) : target_.heading;
       const double e = wrap_angle(want - p.heading);
-      robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
+      robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance,
+                                     robot.def().max_turn_accel));
       if (std::abs(e) < params_.heading_tolerance && std::abs(robot.turn_rate()) < 0.05)
         phase_ = distance > 4 * params_.position_tolerance ? Phase::drive : Phase::align;
       break;
@@ -65,13 +72,16 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
       const double nose = reverse_ && along < 0 ? p.heading + 3.14159265358979323846 : p.heading;
       const double bearing = wrap_angle(std::atan2(dy, dx) - nose);
       const double steer = distance > 0.02 ? params_.steer_gain * bearing : 0.0;
-      robot.drive(floored_command(params_.drive_gain, along, params_.min_drive_speed, params_.position_tolerance), steer);
+      robot.drive(floored_command(params_.drive_gain, along, params_.min_drive_speed, params_.position_tolerance,
+                                  robot.def().max_accel),
+                  steer);
       if (std::abs(along) < params_.position_tolerance || (!reverse_ && along < 0)) phase_ = Phase::align;
       break;
     }
     case Phase::align: {
       const double e = wrap_angle(target_.heading - p.heading);
-      robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance));
+      robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance,
+                                     robot.def().max_turn_accel));
       if (std::abs(e) < params_.heading_tolerance) phase_ = Phase::settle;
       break;
     }

@@ -17,8 +17,8 @@ double heading_of(Action a) {
 }
 
 Footprint footprint_of(const RobotDef& robot) {
-  // the wheels stand out of a narrow chassis: the wider of the two (RobotDef::footprint_radius)
-  return {robot.chassis_length / 2, std::max(robot.chassis_width, robot.track + robot.wheel_width) / 2, 0.005};
+  // the chassis behind the axle or the wheels beside it, the farther either way
+  return {robot.half_length(), robot.half_width(), 0.005};
 }
 
 bool covers(const Footprint& f, Pose p, const SlotLattice& lattice, int slot) {

@@ -20,6 +20,17 @@ double accumulate(double& total, double wanted, double bound) {
 }
 // the part `wanted` would add to `total` within [-bound, bound], without adding it
 double accumulate_preview(double total, double wanted, double bound) { return std::clamp(total + wanted, -bound, bound) - total; }
+
+// the torque range of a DC motor at wheel speed w, as shares of its stall torque: from full
+// reverse voltage (-1 - w/w0) to full forward (1 - w/w0), within the current limit of +-1
+struct MotorEnvelope {
+  double lo, hi;
+};
+MotorEnvelope envelope(double w, double no_load) {
+  if (no_load <= 0.0) return {-1.0, 1.0};
+  const double back_emf = w / no_load;
+  return {std::max(-1.0, -1.0 - back_emf), std::min(1.0, 1.0 - back_emf)};
+}
 }  // namespace
 
 WheelContact::WheelContact(const WheelGeometry& g) : g_(g) {
@@ -30,7 +41,6 @@ WheelContact::WheelContact(const WheelGeometry& g) : g_(g) {
   wheel_load_ = (weight - caster_load_) / 2;
   const double inv_m = 1.0 / g.mass, inv_i = 1.0 / g.yaw_inertia;
   const double a = g.axle_ahead, c = g.caster_behind, y = g.half_track;
-  for (int s = 0; s < 2; ++s) along_mass_[s] = 1.0 / (inv_m + y * y * inv_i + g.radius[s] * g.radius[s] / g.wheel_inertia[s]);
   held_along_mass_ = 1.0 / (inv_m + y * y * inv_i);
   across_mass_ = 1.0 / (inv_m + a * a * inv_i);
   caster_along_mass_ = g.mass;
@@ -50,8 +60,16 @@ void WheelContact::stop() {
 PlanarVelocity WheelContact::solve(PlanarVelocity v, double dt) {
   const double inv_m = 1.0 / g_.mass, inv_i = 1.0 / g_.yaw_inertia;
   const double a = g_.axle_ahead, c = g_.caster_behind;
-  double motor[2] = {0, 0}, along[2] = {0, 0}, across[2] = {0, 0}, caster_along = 0, caster_across = 0;
-  const double motor_bound = g_.max_torque * dt;
+  double along[2] = {0, 0}, across[2] = {0, 0}, caster_along = 0, caster_across = 0;
+  // a non-finite target (a controller's NaN) reaches the wheels and the body as it is, for the
+  // engine's guard to name, instead of being taken for a push one way
+  for (int s = 0; s < 2; ++s)
+    if (!std::isfinite(target_[s])) {
+      omega_[s] = target_[s];
+      v.forward += target_[s];
+    }
+  if (!std::isfinite(v.forward)) return v;
+  const double start[2] = {omega_[0], omega_[1]};  // the wheels' speeds at the step's start
   const double caster_bound = g_.caster_friction * caster_load_ * dt;
   const double grip[2] = {g_.wheel_friction * friction_scale_[0] * wheel_load_ * dt,
                           g_.wheel_friction * friction_scale_[1] * wheel_load_ * dt};
@@ -66,22 +84,33 @@ PlanarVelocity WheelContact::solve(PlanarVelocity v, double dt) {
       const double r = g_.radius[s], j = g_.wheel_inertia[s];
       // a wheel's motor and grip together, as one block: solved one after the other, the light
       // wheel would take nearly all of each impulse and the pair would converge over hundreds
-      // of sweeps. The motor holds the wheel at its target while its torque allows; then the
-      // floor meets a rim of known speed and pushes the body alone
+      // of sweeps. The motor holds the wheel at its target while its torque allows (the
+      // envelope at the target speed); then the floor meets a rim of known speed and pushes
+      // the body alone
       const double held = accumulate_preview(along[s], -(v.forward - v.turn * y - target_[s] * r) * held_along_mass_, grip[s]);
-      const double needed = (target_[s] - omega_[s]) * j + held * r;  // spin up and hold against the floor
+      const double needed = (target_[s] - start[s]) * j + (along[s] + held) * r;  // over the step
+      const MotorEnvelope e = envelope(target_[s], g_.no_load_speed);
       double p = 0.0;
-      if (std::abs(motor[s] + needed) <= motor_bound) {
-        motor[s] += applied(needed);
+      if (needed >= e.lo * g_.max_torque * dt && needed <= e.hi * g_.max_torque * dt) {
         along[s] += applied(held);
+        applied(target_[s] - omega_[s]);
         omega_[s] = target_[s];
         p = held;
       } else {
-        // the torque limit binds: the motor gives what it can, the wheel spins free against the floor
-        omega_[s] += applied(accumulate(motor[s], needed, motor_bound)) / j;
+        // full voltage the way it must push: the torque t_s (sign - w/w0) falls with the wheel's
+        // speed at the step's end (implicit: the back-EMF damps a light wheel far faster than a
+        // step), or is t_s where the current limit holds it (the wheel turning against it)
+        const double sign = needed > 0.0 ? 1.0 : -1.0;
+        const double damping = g_.no_load_speed > 0.0 && sign * start[s] >= 0.0 ? g_.max_torque * dt / g_.no_load_speed : 0.0;
+        const double spun = j + damping;  // the wheel's inertia with the motor's damping
+        const double before = omega_[s];
+        omega_[s] = (j * start[s] + sign * g_.max_torque * dt - along[s] * r) / spun;
+        // a servo stops at its target: the light wheel, free of its load, would spin past it
+        omega_[s] = sign > 0.0 ? std::min(omega_[s], target_[s]) : std::max(omega_[s], target_[s]);
+        applied(omega_[s] - before);
         const double slip = v.forward - v.turn * y - omega_[s] * r;
-        p = applied(accumulate(along[s], -slip * along_mass_[s], grip[s]));
-        omega_[s] -= p * r / j;
+        p = applied(accumulate(along[s], -slip / (inv_m + y * y * inv_i + r * r / spun), grip[s]));
+        omega_[s] -= p * r / spun;
       }
       // the floor's push forward on the body is a push backward on the rim
       v.forward += p * inv_m;

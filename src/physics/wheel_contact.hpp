@@ -1,5 +1,6 @@
 // WheelContact: the floor under a differential-drive robot, solved in the robot's own frame.
-// Two motors drive the wheels towards their commanded speeds within a torque limit; each wheel
+// Two motors drive the wheels towards their commanded speeds within a DC motor's torque
+// envelope (the stall torque, falling linearly to zero at the no-load speed); each wheel
 // grips the floor along and across its rolling direction within Coulomb friction of its load;
 // the ball caster slides with its own small friction. The rows are solved by sequential impulses
 // with accumulated clamping, as Bullet solves its joints and contacts (docs/physics.md "Robot").
@@ -23,7 +24,8 @@ struct WheelGeometry {
   double caster_behind = 0.05;  // m, the caster behind the centre of mass
   double radius[2] = {0.033, 0.033};            // m, left and right, as built
   double wheel_inertia[2] = {1.6e-5, 1.6e-5};   // kg m², about the axle
-  double max_torque = 0.5;      // N m, each motor
+  double max_torque = 0.5;      // N m, each motor's stall torque
+  double no_load_speed = 0.0;   // rad/s, where the motor's torque falls to zero (0: it never falls)
   double wheel_friction = 1.0;  // Coulomb coefficient, wheel on floor
   double caster_friction = 0.0;
 };
@@ -51,9 +53,8 @@ class WheelContact {
  private:
   WheelGeometry g_;
   double wheel_load_ = 0.0, caster_load_ = 0.0;
-  // each row's effective mass (impulse per unit of its velocity), fixed by the geometry: along
-  // with the wheel spinning free, and with the motor holding it
-  double along_mass_[2] = {0.0, 0.0};
+  // each row's effective mass (impulse per unit of its velocity), fixed by the geometry (along:
+  // with the motor holding the wheel)
   double held_along_mass_ = 0.0;
   double across_mass_ = 0.0, caster_along_mass_ = 0.0, caster_across_mass_ = 0.0;
   double omega_[2] = {0.0, 0.0};

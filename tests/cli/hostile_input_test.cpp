@@ -153,7 +153,7 @@ std::vector<Hostile> rows() {
       {"a chassis 1000 m high", "run " + W + " --env physics --robot robot-tall.json",
        "robot-tall.json: chassis.height: must be a finite number in [0.01, 2] (got 1000)"},
       {"five robots that may share a cell holding four", "validate " + W + " --algo q --agents 5",
-       "w.json: cell_size: a 0.5 m cell holds 4 robots of radius 0.112614 m, and 5 may stand in one (shared cells hold "
+       "w.json: cell_size: a 0.5 m cell holds 4 robots of radius 0.123709 m, and 5 may stand in one (shared cells hold "
        "every agent): fewer agents, a larger cell_size or agents_block"},
       {"a cell of 1e30 m", "run --world cell-1e30.json", "cell-1e30.json: cell_size: must be a finite number in [0.05, 10] metres (got 1e+30)"},
       {"a cell of 1e300 m", "run --world cell-1e300.json",

@@ -54,7 +54,9 @@ TEST(PhysicsEnv, ABoxOnlyInTheArenaIsACollision) {
   const GridModel m = GridModel::build(w);
   PhysicsEnv env(w, m, burger(), 1, 1, 0);
   env.reset();
-  env.arena().add_static_box(0.75, 0.25, 0.2, 0.2);  // in cell (1, 0)
+  // filling cell (1, 0) as an obstacle does: the robot's nose is 38 mm ahead of its axle, so
+  // a box set 50 mm into the cell would let the axle (the pose) into it before the touch
+  env.arena().add_static_box(0.75, 0.25, 0.25, 0.25);
   const AgentStep o = step1(env, Action::right);
   EXPECT_EQ(o.reward, -100.0);
   EXPECT_EQ(o.cell, m.grid.index({0, 0}));
@@ -107,8 +109,10 @@ TEST(PhysicsEnv, OnOdometryAWheelOffItsSizeLowersTheTransitionAgreement) {
 TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   const GridModel m = GridModel::build(w);
-  auto one_move = [&](const RobotNoise& noise, std::uint64_t seed) {
-    PhysicsEnv env(w, m, burger(), 1, seed, 0, {}, noise);
+  auto one_move = [&](const RobotNoise& noise, std::uint64_t seed, double friction = 1.2) {
+    RobotDef robot = burger();
+    robot.wheel_friction = friction;
+    PhysicsEnv env(w, m, robot, 1, seed, 0, {}, noise);
     env.reset();
     step1(env, Action::right);  // 0.5 m straight ahead, no turn
     return std::pair{env.sim_time(), env.pose(0)};
@@ -118,10 +122,12 @@ TEST(PhysicsEnv, MotorLimitsBoundTheRobotAndSlipIsSeeded) {
   // difference is over a second (a limit that did not act would give none)
   const double quick = one_move({}, 1).first, slow = one_move(RobotNoise{.motor_speed = 0.11}, 1).first;
   EXPECT_GT(slow - quick, 1.0);
-  // slip draws each wheel's friction per attempt from the robot's own stream
-  const RobotNoise slip{.wheel_slip = 0.4};
-  const Pose a = one_move(slip, 1).second, b = one_move(slip, 1).second, c = one_move(slip, 2).second;
-  const Pose none = one_move({}, 1).second;
+  // slip draws each wheel's friction per attempt from the robot's own stream; on the shipped
+  // wheels a start at 2.5 m/s² needs a third of their grip, so the floor here is slippery
+  // (friction 0.3, where the start needs all of it) for the draws to show
+  const RobotNoise slip{.wheel_slip = 0.5};
+  const Pose a = one_move(slip, 1, 0.3).second, b = one_move(slip, 1, 0.3).second, c = one_move(slip, 2, 0.3).second;
+  const Pose none = one_move({}, 1, 0.3).second;
   EXPECT_EQ(a.x, b.x);
   EXPECT_NE(a.x, c.x);
   EXPECT_NE(a.x, none.x);
@@ -150,7 +156,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0xde7adf954a54b650ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0xe49583f3ae04db63ULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {

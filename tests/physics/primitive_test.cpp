@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "io/robot_json.hpp"
 
@@ -13,6 +15,32 @@ using namespace swarmnav::physics;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 RobotDef burger() { return load_robot(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json"); }
+
+// a robot driven straight from rest, asked for 0.22 m/s: its speed after each physics step
+std::vector<double> speeds_from_rest(const RobotDef& def, int steps = 200) {
+  Arena arena(default_world(4), 1);
+  DiffDriveRobot robot(arena, def, {0.5, 1.0, 0.0});
+  std::vector<double> speeds;
+  for (int k = 0; k < steps; ++k) {
+    robot.drive(0.22, 0.0);
+    arena.step();
+    speeds.push_back(robot.speed());
+  }
+  return speeds;
+}
+
+double peak_acceleration(const std::vector<double>& v) {
+  double peak = 0.0;
+  for (std::size_t k = 1; k < v.size(); ++k) peak = std::max(peak, (v[k] - v[k - 1]) / kStep);
+  return peak;
+}
+
+// the acceleration over the step in which the speed first passes `at`
+double acceleration_at(const std::vector<double>& v, double at) {
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (v[k] >= at) return (v[k] - v[k - 1]) / kStep;
+  return 0.0;
+}
 
 // runs one primitive to its end; returns the steps it took
 int run(Arena& arena, DiffDriveRobot& robot, MotionPrimitive& m, Pose target) {
@@ -37,6 +65,41 @@ TEST(DiffDrive, PositiveWheelSpeedsDriveForward) {
   EXPECT_GT(p.x, 0.75 + 0.05);  // one second at up to 0.1 m/s, after the start-up
   EXPECT_NEAR(p.y, 0.75, 0.01);
   EXPECT_NEAR(robot.speed(), 0.1, 0.01);
+}
+
+TEST(DiffDrive, ThePeakAccelerationIsTheConfiguredLimit) {
+  // the Burger's own 2.5 m/s², and a limit of 2 m/s² that changes the motion: measured from the
+  // speed step to step, the peak is within 5 % of the limit
+  RobotDef def = burger();
+  const std::vector<double> quick = speeds_from_rest(def);
+  EXPECT_NEAR(peak_acceleration(quick), 2.5, 0.05 * 2.5);
+  def.max_accel = 2.0;
+  const std::vector<double> slow = speeds_from_rest(def);
+  EXPECT_NEAR(peak_acceleration(slow), 2.0, 0.05 * 2.0);
+  // ten steps (50 ms) after the first command lands (the latency, 20 ms): 0.125 m/s against 0.10
+  EXPECT_NEAR(quick[13] - slow[13], 0.025, 0.003);
+}
+
+TEST(DiffDrive, AWeakMotorCannotKeepUpTheAcceleration) {
+  // a 0.1 N m stall torque (the Burger's is 1.4): at 0.15 m/s the two motors give
+  // 2 t_s (1 - w / w0) / r, less the caster's drag mu_c N_c, to the robot and its wheels'
+  // spin, m + 2 J / r²: by hand about 1.5 m/s², below the 2.5 m/s² the full motors keep
+  RobotDef def = burger();
+  const std::vector<double> strong = speeds_from_rest(def);
+  EXPECT_NEAR(acceleration_at(strong, 0.15), 2.5, 0.05 * 2.5);
+  def.max_wheel_torque = 0.1;
+  const double r = def.wheel_radius, w = 0.15 / r;
+  const double drive = 2 * 0.1 * (1 - w / def.no_load_speed) / r;
+  // the caster's load: the weight's moment about the axle (centre of mass a behind it, caster
+  // 92 mm behind it)
+  const double mass = def.chassis_mass + 2 * def.wheel_mass, weight = mass * 9.81;
+  const double a = def.chassis_mass * def.chassis_offset / mass;
+  const double caster = def.chassis_offset + def.chassis_length / 2 - def.caster_radius;
+  const double drag = def.caster_friction * kFloorFriction * weight * a / caster;
+  const double spin = 2 * (def.wheel_mass * r * r / 2) / (r * r);
+  const double expected = (drive - drag) / (mass + spin);
+  EXPECT_NEAR(acceleration_at(speeds_from_rest(def), 0.15), expected, 0.05 * expected);
+  EXPECT_LT(expected, 1.7);
 }
 
 TEST(Primitive, EndsWithinFiveMillimetresAndOneDegreeOfTheSlot) {
@@ -91,15 +154,15 @@ TEST(Primitive, TheEngineMovesTheRobotWithinItsLimitsAndTheOdometryAgrees) {
   EXPECT_LT(std::abs(wrap_angle(p.heading - odometry.heading)), 3 * kPi / 180);
 }
 
-TEST(DiffDrive, ANonFiniteWheelSpeedShowsAsANonFiniteState) {
+TEST(DiffDrive, ANonFiniteCommandShowsAsANonFiniteState) {
   // the guard PhysicsEnv runs after every physics step: finite at rest, and it names the body
-  // once a NaN motor target has reached the engine
+  // once a NaN command has reached the engine
   Arena arena(default_world(3), 1);
   DiffDriveRobot robot(arena, burger(), {0.75, 0.75, 0.0});
   EXPECT_EQ(robot.non_finite_state(), "");
-  robot.set_wheel_speeds(std::nan(""), std::nan(""));
+  robot.drive(std::nan(""), std::nan(""));
   std::string bad;
-  for (int k = 0; k < 10 && bad.empty(); ++k) {
+  for (int k = 0; k < 40 && bad.empty(); ++k) {  // the command reaches the motors after the latency
     arena.step();
     bad = robot.non_finite_state();
   }

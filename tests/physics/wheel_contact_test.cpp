@@ -94,3 +94,18 @@ TEST(WheelContact, ASidewaysShoveIsStoppedByTheWheelsGrip) {
   EXPECT_NEAR(v.lateral, 0.0, 1e-9);
   EXPECT_NEAR(v.turn, 0.0, 1e-9);
 }
+
+TEST(WheelContact, TheTopSpeedIsWhereTheMotorsFallingTorqueMeetsTheDrag) {
+  // a DC motor: torque t_s (1 - w / w0). Against the caster's drag mu_c N_c alone (wheels
+  // rolling), 2 t_s (1 - w / w0) / r = mu_c N_c: by hand, t_s 0.1 N m, w0 10 rad/s, r 0.05 m,
+  // mu_c 0.02 give w = 10 (1 - mu_c N_c r / (2 t_s)) = 9.8774 rad/s
+  WheelGeometry g = round_robot();
+  g.max_torque = 0.1;
+  g.no_load_speed = 10.0;
+  g.caster_friction = 0.02;
+  WheelContact w(g);
+  const PlanarVelocity v = drive(w, 20, 20, 4000);  // asked for twice the no-load speed
+  const double top = 10.0 * (1.0 - 0.02 * w.caster_load() * 0.05 / (2 * 0.1));
+  EXPECT_NEAR(w.wheel_speed(0), top, 1e-6);
+  EXPECT_NEAR(v.forward, top * 0.05, 1e-6);
+}
