@@ -58,6 +58,10 @@ int validate(const ValidateOptions& o, const SignalStop& stop) {
               static_cast<long long>(r.robot_contact_events), r.robot_contact_seconds,
               static_cast<long long>(r.glide_contacts), static_cast<long long>(r.held), r.joint_step_seconds_mean,
               r.joint_step_seconds_max);
+  if (params.plan.noise.localization != Localization::truth)
+    std::printf("localization %s: %lld cells misread, %lld false arrivals (not counted as successes)\n",
+                std::string(enum_name(params.plan.noise.localization)).c_str(), static_cast<long long>(r.misread_cells),
+                static_cast<long long>(r.false_arrivals));
   std::printf("pose error: %.1f mm mean, %.1f mm max, %.2f deg mean, %.2f deg max; %.0f s simulated\n",
               1000 * r.position_error_mean, 1000 * r.position_error_max, r.heading_error_mean, r.heading_error_max,
               r.sim_seconds);

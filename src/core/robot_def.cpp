@@ -38,11 +38,13 @@ std::optional<FieldError> validate(const RobotDef& r) {
       {"motor.max_wheel_torque", r.max_wheel_torque, 0.0001, 1000.0}, {"chassis.offset", r.chassis_offset, 0.0, 1.0},
       {"motor.no_load_speed", r.no_load_speed, 0.0, 1000.0},
       {"motor.max_accel", r.max_accel, 0.01, 100.0},    {"motor.max_turn_accel", r.max_turn_accel, 0.01, 1000.0},
-      {"controller.rate", r.command_rate, 1.0, 1000.0}, {"controller.latency", r.command_latency, 0.0, 1.0}};
+      {"controller.rate", r.command_rate, 1.0, 1000.0}, {"controller.latency", r.command_latency, 0.0, 1.0},
+      {"encoder.ticks", r.encoder_ticks, 0.0, 1e7}};
   for (const Range& g : ranges)
     if (!std::isfinite(g.value) || g.value < g.lo || g.value > g.hi)
       return FieldError{g.field, "must be a finite number in [" + number_text(g.lo) + ", " + number_text(g.hi) + "] (got " +
                                      number_text(g.value) + ")"};
+  if (r.encoder_ticks != std::floor(r.encoder_ticks)) return FieldError{"encoder.ticks", "must be a whole number"};
   if (r.track <= r.wheel_width) return FieldError{"wheel.track", "must be wider than a wheel"};
   if (r.wheel_radius < r.clearance) return FieldError{"wheel.radius", "the wheels must reach the floor below the chassis"};
   if (r.caster_radius > r.chassis_length / 2.0) return FieldError{"caster.radius", "larger than half the chassis"};

@@ -41,6 +41,8 @@ struct RobotDef {
   // `command_latency` later
   double command_rate = 30.0;     // Hz
   double command_latency = 0.02;  // s
+  // the wheel encoders' counts per wheel revolution (0: they read the exact angle)
+  double encoder_ticks = 4096;
   std::string mesh;               // drawing only: an OBJ named relative to the model file (load_robot
                                   // resolves it; the built-in robot keeps the bare name)
 
@@ -62,10 +64,16 @@ enum class Localization { truth, odometry, encoders };
 
 // how a real robot differs from its model file; every draw is seeded per run and per robot
 struct RobotNoise {
-  double wheel_noise = 0.0;   // every wheel-speed command scaled by 1 + u, u uniform, this std
+  // each wheel's speed scaled by 1 + n(t), n a stationary Gauss-Markov (Ornstein-Uhlenbeck)
+  // process of this std and correlation time: a wheel runs a little fast or slow for a while
+  double wheel_noise = 0.0;
+  double wheel_noise_time = 1.0;  // s
   double wheel_slip = 0.0;    // each wheel's friction scaled by 1 + u per attempt, u uniform, this std
   double wheel_radius_error = 0.0;  // each wheel's true radius scaled by 1 + u per run, u uniform,
                                     // this std; controller and odometry assume the model's
+  double track_error = 0.0;   // the true track scaled by 1 + u per run, likewise
+  double gyro_noise = 0.0;    // rad/s: the gyro's white noise, std of one reading (every physics step)
+  double gyro_bias = 0.0;     // rad/s: the gyro's bias, drawn per run, this std
   double motor_torque = 0.0;  // N m, overrides the model's max_wheel_torque (0: the model's)
   double motor_speed = 0.0;   // m/s, overrides the model's max_speed (0: the model's)
   Localization localization = Localization::truth;

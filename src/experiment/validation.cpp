@@ -75,7 +75,11 @@ struct RecordingPolicy {
   int walk_states(int cells) const { return policy.walk_states(cells); }
 };
 
-bool noise_free(const RobotNoise& n) { return n.wheel_noise == 0.0 && n.wheel_slip == 0.0 && n.wheel_radius_error == 0.0; }
+// robots that draw nothing: every noise that draws is off
+bool noise_free(const RobotNoise& n) {
+  return n.wheel_noise == 0.0 && n.wheel_slip == 0.0 && n.wheel_radius_error == 0.0 && n.track_error == 0.0 &&
+         n.gyro_noise == 0.0 && n.gyro_bias == 0.0;
+}
 }  // namespace
 
 void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
@@ -179,7 +183,11 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   for (std::size_t k = 0; k < results.size(); ++k) {
     const DriveCache::Drive& r = *results[k].drive;
     report.drives += results[k].drove;
-    report.successes += r.robots.arrived;
+    // a success is an arrival on the goal itself, not one a drifting localization believes in
+    const bool false_arrival = r.stats.false_arrivals > 0;
+    report.successes += r.robots.arrived && !false_arrival;
+    report.false_arrivals += r.robots.arrived && false_arrival;
+    report.misread_cells += r.stats.misread_cells;
     steps += r.robots.length;
     grid_steps += results[k].grid.length;
     report.primitives += r.stats.primitives;

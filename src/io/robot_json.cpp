@@ -37,6 +37,7 @@ RobotDef parse_robot(std::string_view text, const std::string& source) {
     read_numbers(o.field("motor"), {{"max_speed", &r.max_speed}, {"max_turn_rate", &r.max_turn_rate},
                                     {"max_wheel_torque", &r.max_wheel_torque}, {"no_load_speed", &r.no_load_speed}, {"max_accel", &r.max_accel},
                                     {"max_turn_accel", &r.max_turn_accel}});
+  if (o.has("encoder")) read_numbers(o.field("encoder"), {{"ticks", &r.encoder_ticks}});
   if (o.has("controller"))
     read_numbers(o.field("controller"), {{"rate", &r.command_rate}, {"latency", &r.command_latency}});
   if (o.has("mesh")) r.mesh = string(o.field("mesh"));

@@ -26,6 +26,9 @@ std::string validation_json(const WorldDef& world, const ExperimentParams& param
   j["glide_contacts"] = r.glide_contacts;
   j["timeouts"] = r.timeouts;
   j["held_moves"] = r.held;
+  // localization: cells read wrong, and arrivals that were not
+  j["misread_cells"] = r.misread_cells;
+  j["false_arrivals"] = r.false_arrivals;
   j["joint_step_seconds"] = {{"mean", r.joint_step_seconds_mean}, {"max", r.joint_step_seconds_max}};
   // the share of primitives whose discretized outcome is the cell model's prediction
   j["transition_agreement"] = r.primitives > 0 ? static_cast<double>(r.agreements) / static_cast<double>(r.primitives) : 0.0;

@@ -26,6 +26,8 @@ struct ValidationReport {
   double robot_contact_seconds = 0.0;     // summed over touching pairs
   std::int64_t glide_contacts = 0;        // robots a gliding obstacle touched, once per glide
   std::int64_t held = 0;                  // moves the execution layer had no room for (the robot waited)
+  std::int64_t misread_cells = 0;         // steps whose believed cell was not the true one
+  std::int64_t false_arrivals = 0;        // rollouts that believed they arrived and had not (not successes)
   double joint_step_seconds_mean = 0.0, joint_step_seconds_max = 0.0;  // first start to last stop
   double position_error_mean = 0.0, position_error_max = 0.0;  // metres, at the end of primitives
   double heading_error_mean = 0.0, heading_error_max = 0.0;    // degrees

@@ -61,6 +61,10 @@ std::optional<FieldError> validate_fields(const ExperimentParams& p) {
   if (auto e = real_in("wheel_noise", noise.wheel_noise, 0.0, 0.5)) return e;
   if (auto e = real_in("wheel_slip", noise.wheel_slip, 0.0, 0.5)) return e;
   if (auto e = real_in("wheel_radius_error", noise.wheel_radius_error, 0.0, 0.2)) return e;
+  if (auto e = real_in("wheel_noise_time", noise.wheel_noise_time, 0.01, 1000.0)) return e;
+  if (auto e = real_in("track_error", noise.track_error, 0.0, 0.2)) return e;
+  if (auto e = real_in("gyro_noise", noise.gyro_noise, 0.0, 10.0)) return e;
+  if (auto e = real_in("gyro_bias", noise.gyro_bias, 0.0, 1.0)) return e;
   if (auto e = real_in("motor_torque", noise.motor_torque, 0.0, 1000.0)) return e;
   if (auto e = real_in("motor_speed", noise.motor_speed, 0.0, 1000.0)) return e;
   const LearnParams& l = p.learn;

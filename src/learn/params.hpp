@@ -167,9 +167,13 @@ std::string enum_choices() {
 // the robot-noise parameters (a part of visit_params; calibrate accepts only these)
 template <class Noise, class Visit>
 void visit_noise_params(Noise& n, Visit&& visit) {
-  visit("wheel_noise", n.wheel_noise, "physics: wheel speeds scaled by 1 + u, u uniform with this standard deviation");
+  visit("wheel_noise", n.wheel_noise, "physics: each wheel's speed scaled by 1 + n(t), n a Gauss-Markov process of this standard deviation");
+  visit("wheel_noise_time", n.wheel_noise_time, "physics: the wheel noise's correlation time, s");
   visit("wheel_slip", n.wheel_slip, "physics: each wheel's friction scaled by 1 + u per attempt, u uniform with this standard deviation");
   visit("wheel_radius_error", n.wheel_radius_error, "physics: each wheel's true radius scaled by 1 + u per run, u uniform with this standard deviation");
+  visit("track_error", n.track_error, "physics: the true track scaled by 1 + u per run, u uniform with this standard deviation");
+  visit("gyro_noise", n.gyro_noise, "physics: the gyro's white noise, rad/s (std of a reading)");
+  visit("gyro_bias", n.gyro_bias, "physics: the gyro's bias, rad/s (std, drawn per run)");
   visit("motor_torque", n.motor_torque, "physics: wheel motor torque limit, N m (0: the robot file's)");
   visit("motor_speed", n.motor_speed, "physics: top speed, m/s (0: the robot file's)");
   visit("localization", n.localization, "physics: truth (the engine's pose) | odometry (encoders + gyro) | encoders (wheel encoders alone)");

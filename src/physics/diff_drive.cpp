@@ -66,11 +66,19 @@ DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, in
       noise_(noise),
       noise_rng_(rng),
       odometry_(start) {
-  // a wheel built a little off its specification stays so for the run
+  // a robot built a little off its specification stays so for the run: its wheels' radii, its
+  // track, its gyro's bias; its wheels' speed errors start from their stationary spread
   double radius[2];
   for (double& r : radius)
     r = def.wheel_radius * (noise.wheel_radius_error > 0.0 ? 1.0 + uniform_spread(noise_rng_, noise.wheel_radius_error) : 1.0);
-  const WheelGeometry g = wheel_geometry(def, radius);
+  const double track = def.track * (noise.track_error > 0.0 ? 1.0 + uniform_spread(noise_rng_, noise.track_error) : 1.0);
+  if (noise.gyro_bias > 0.0) gyro_bias_ = noise.gyro_bias * unit_normal();
+  if (noise.wheel_noise > 0.0) {
+    drift_keep_ = std::exp(-kStep / noise.wheel_noise_time);
+    for (double& n : wheel_drift_) n = noise.wheel_noise * unit_normal();
+  }
+  WheelGeometry g = wheel_geometry(def, radius);
+  g.half_track = track / 2;
   contact_ = WheelContact(g);
   mass_ahead_ = g.axle_ahead;
   // the chassis box `offset` behind the axle and the two wheels beside it, in the frame of the
@@ -120,6 +128,7 @@ void DiffDriveRobot::actuate(double now, double dt) {
   const double c = std::cos(p.heading), s = std::sin(p.heading);
   PlanarVelocity body{c * v.x() + s * v.y(), -s * v.x() + c * v.y(), chassis_->getAngularVelocity().z()};
   body = contact_.solve(body, dt);
+  for (int side = 0; side < 2; ++side) wheel_angle_[side] += contact_.wheel_speed(side) * dt;
   chassis_->setLinearVelocity(v3(c * body.forward - s * body.lateral, s * body.forward + c * body.lateral, 0));
   chassis_->setAngularVelocity(v3(0, 0, body.turn));
 }
@@ -153,21 +162,49 @@ void DiffDriveRobot::stop_commands() {
 }
 
 void DiffDriveRobot::integrate_odometry(double dt) {
-  // encoders see the wheels turn; a slipping wheel turns without carrying the robot, which
+  // encoders count the wheels' turns; a slipping wheel turns without carrying the robot, which
   // is exactly the error dead reckoning cannot see
   double left = 0.0, right = 0.0;
-  wheel_speeds(left, right);
+  encoder_speeds(dt, left, right);
   const double v = def_.wheel_radius * (left + right) / 2;
-  // the controller's belief uses the model's radius: a wheel off its specification is an
-  // error odometry cannot see
+  // the controller's belief uses the model's radius and track: a robot off its specification
+  // is an error odometry cannot see
   // heading: from the gyro (the TurtleBot3's fusion) or from the encoders alone
   const double w = noise_.localization == Localization::encoders ? def_.wheel_radius * (right - left) / def_.track
-                                                                 : turn_rate();
+                                                                 : gyro_reading();
   // midpoint rule: move along the heading halfway through the step
   const double mid = odometry_.heading + w * dt / 2;
   odometry_.x += v * dt * std::cos(mid);
   odometry_.y += v * dt * std::sin(mid);
   odometry_.heading = wrap_angle(odometry_.heading + w * dt);
+}
+
+void DiffDriveRobot::encoder_speeds(double dt, double& left, double& right) {
+  double* out[2] = {&left, &right};
+  for (int side = 0; side < 2; ++side) {
+    if (def_.encoder_ticks <= 0.0) {
+      *out[side] = contact_.wheel_speed(side);
+      continue;
+    }
+    // whole counts: the speed a step sees is the counts it gained
+    constexpr double kTurn = 2.0 * 3.14159265358979323846;
+    const double count = std::floor(wheel_angle_[side] * def_.encoder_ticks / kTurn);
+    *out[side] = (count - counted_[side]) * kTurn / def_.encoder_ticks / dt;
+    counted_[side] = count;
+  }
+}
+
+double DiffDriveRobot::gyro_reading() {
+  const double noise = noise_.gyro_noise > 0.0 ? noise_.gyro_noise * unit_normal() : 0.0;
+  return turn_rate() + gyro_bias_ + noise;
+}
+
+double DiffDriveRobot::unit_normal() {
+  // four uniforms summed and scaled to unit variance: close to a normal draw, from the robot's
+  // own stream and without libm, so that every CPU draws the same bits
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k) sum += noise_rng_.uniform01();
+  return (sum - 2.0) * std::sqrt(3.0);
 }
 
 void DiffDriveRobot::rest() {
@@ -192,8 +229,11 @@ void DiffDriveRobot::command_wheels(double left, double right) {
     right *= limit / fastest;
   }
   if (noise_.wheel_noise > 0.0) {
-    left *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
-    right *= 1.0 + uniform_spread(noise_rng_, noise_.wheel_noise);
+    // the speed errors drift: one Gauss-Markov step each, keeping their stationary spread
+    const double fresh = noise_.wheel_noise * std::sqrt(1.0 - drift_keep_ * drift_keep_);
+    for (double& n : wheel_drift_) n = drift_keep_ * n + fresh * unit_normal();
+    left *= 1.0 + wheel_drift_[0];
+    right *= 1.0 + wheel_drift_[1];
   }
   contact_.set_targets(std::clamp(left, -limit, limit), std::clamp(right, -limit, limit));
 }

@@ -84,6 +84,9 @@ class DiffDriveRobot : private Actuator {
   void ramp(double dt);
   void command_wheels(double left, double right);
   void stop_commands();
+  double unit_normal();
+  double gyro_reading();
+  void encoder_speeds(double dt, double& left, double& right);
   btTransform body_frame(Pose at) const;
 
   Arena* arena_;
@@ -99,6 +102,13 @@ class DiffDriveRobot : private Actuator {
   Command ramped_;           // the motors' velocity set point, within the acceleration limits
   std::deque<std::pair<double, Command>> in_flight_;  // taken, not arrived: (arrival time, command)
   double next_take_ = 0.0;   // when the next command is taken
+  // the noise the robot carries (core/robot_def.hpp RobotNoise), drawn from noise_rng_
+  double wheel_drift_[2] = {0.0, 0.0};  // each wheel's Gauss-Markov speed error, now
+  double drift_keep_ = 0.0;             // how much of it one physics step keeps
+  double gyro_bias_ = 0.0;              // rad/s, for the run
+  // the encoders: each wheel's true angle and the count read at the last odometry step
+  double wheel_angle_[2] = {0.0, 0.0};
+  double counted_[2] = {0.0, 0.0};
   Pose odometry_;
   std::unique_ptr<btCompoundShape> chassis_shape_;
   std::unique_ptr<btCollisionShape> box_, wheel_shapes_[2];

@@ -223,12 +223,13 @@ void PhysicsEnv::read_cells(std::span<const std::uint8_t> active, std::span<cons
   std::vector<int> cells(n);
   std::vector<std::uint8_t> arrived(n, 0);
   for (int i = 0; i < n; ++i) {
-    cells[i] = active[i] ? discretize(robots_[i]->pose()) : cell(i);
+    // the cell a robot believes it is in: its localization's, the engine's own only for truth
+    cells[i] = active[i] ? discretize(robots_[i]->believed_pose()) : cell(i);
     if (!active[i]) continue;
     stats_.agreements += cells[i] == predicted[i];
     // a robot that ended in another cell than planned takes the nearest free slot there
     if (lattice_.cell_of(slots_[i].slot) != cells[i]) {
-      const Pose p = robots_[i]->pose();
+      const Pose p = robots_[i]->believed_pose();
       slots_[i].slot = free_slot(cells[i], i, &p);
     }
     AgentStep& o = out[i];
@@ -237,6 +238,10 @@ void PhysicsEnv::read_cells(std::span<const std::uint8_t> active, std::span<cons
     // last slot it reached, which may be in the goal cell)
     arrived[i] = cells[i] == shadow_.goal_of(i);
     o.arrived = arrived[i] != 0;
+    // where the robot really is: a localization that misreads it, or ends it off the goal
+    const int seen = discretize(robots_[i]->pose());
+    stats_.misread_cells += seen != cells[i];
+    stats_.false_arrivals += arrived[i] && seen != shadow_.goal_of(i);
     o.collided = hit[i] != 0;
     o.reward = o.collided ? model_->rewards.collision : o.arrived ? model_->rewards.goal : model_->rewards.step;
   }

@@ -32,6 +32,8 @@ struct PhysicsStats {
   double robot_contact_seconds = 0.0;     // summed over the pairs that touch
   std::int64_t glide_contacts = 0;  // a robot touched by a gliding obstacle, once per glide
   std::int64_t held = 0;            // moves the planner found no room for: the robot waited
+  std::int64_t misread_cells = 0;   // steps whose believed cell is not the true one (not truth)
+  std::int64_t false_arrivals = 0;  // robots that believed they reached the goal, and had not
   std::int64_t timeouts = 0;
   std::int64_t physics_steps = 0;
   std::int64_t agreements = 0;      // primitives whose discretized outcome is the cell model's

@@ -715,7 +715,8 @@ TEST_F(Cli, RunOnAMalformedModelNamesTheField) {
   const fs::path w = put("two.json", R"({"name": "two", "size": 2})");
   const fs::path model = put("m.json", R"({"format": "swarmnav transition model", "version": 1, "world": "two",
     "robot": "r", "size": 2, "goal": [1, 1], "samples": 1, "seed": 1,
-    "noise": {"wheel_noise": 0, "wheel_slip": 0, "wheel_radius_error": 0, "motor_torque": 0, "motor_speed": 0, "localization": "truth"},
+    "noise": {"wheel_noise": 0, "wheel_noise_time": 1, "wheel_slip": 0, "wheel_radius_error": 0, "track_error": 0,
+              "gyro_noise": 0, "gyro_bias": 0, "motor_torque": 0, "motor_speed": 0, "localization": "truth"},
     "pairs": [{"cell": [0, 0], "action": "up", "samples": 1, "outcomes": [{"cell": [0, 1], "probability": 0.5, "reward": -1}]}]})");
   expect_bad_input("run --world " + quoted(w.string()) + " --env model --model " + quoted(model.string()),
                    {"m.json", "pairs[0].outcomes", "sum to"});

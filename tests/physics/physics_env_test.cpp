@@ -189,7 +189,8 @@ TEST(PhysicsEnv, WheelNoiseIsSeededAndChangesTheMotion) {
     for (Action a : {Action::up, Action::right, Action::up}) step1(env, a);
     return env.pose(0);
   };
-  const Pose quiet = final_pose(0.0, 1), a = final_pose(0.3, 1), b = final_pose(0.3, 1), c = final_pose(0.3, 2);
+  // wheels 10 % fast or slow, drifting over about a second
+  const Pose quiet = final_pose(0.0, 1), a = final_pose(0.1, 1), b = final_pose(0.1, 1), c = final_pose(0.1, 2);
   EXPECT_EQ(a.x, b.x);  // same seed, same bits
   EXPECT_EQ(a.heading, b.heading);
   EXPECT_NE(a.x, quiet.x);  // the noise acts

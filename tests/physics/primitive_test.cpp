@@ -197,3 +197,41 @@ TEST(Primitive, TurningInPlaceBesideAWallNeverTouchesIt) {
   const Pose p = robot.pose();
   EXPECT_LT(std::hypot(p.x - 0.125, p.y - 1.125), 0.005);
 }
+
+TEST(DiffDrive, EncodersCountWholeTicksAndLoseNothingOverADrive) {
+  // 4096 counts a turn: each step's speed is the counts it gained, so the odometry's distance
+  // over a 0.5 m drive is the true one to within a count (0.05 mm on a 33 mm wheel) plus the
+  // midpoint rule's error on a straight line (none)
+  const RobotDef def = burger();
+  ASSERT_EQ(def.encoder_ticks, 4096);
+  Arena arena(default_world(3), 1);
+  DiffDriveRobot robot(arena, def, {0.25, 0.75, 0.0}, 0, RobotNoise{.localization = Localization::encoders});
+  MotionPrimitive m;
+  m.start({0.75, 0.75, 0.0}, arena.time());
+  for (int k = 0; k < 4000; ++k) {
+    arena.step();
+    robot.integrate_odometry(kStep);
+    if (m.update(robot, arena.time()) != PrimitiveStatus::running) break;
+  }
+  EXPECT_NEAR(robot.odometry().x - 0.25, robot.pose().x - 0.25, 2 * 3.14159265 * def.wheel_radius / 4096 + 1e-6);
+}
+
+TEST(DiffDrive, AGyroBiasTurnsTheOdometryOfARobotStandingStill) {
+  // gyro-fused odometry integrates the bias even at rest: after 10 s the heading is off by ten
+  // times the bias, a draw of the robot's own stream (the same seed, the same draw)
+  auto heading_after_rest = [](std::uint64_t seed) {
+    Arena arena(default_world(3), 1);
+    DiffDriveRobot robot(arena, burger(), {0.75, 0.75, 0.0}, 0,
+                         RobotNoise{.gyro_bias = 0.01, .localization = Localization::odometry}, Rng(seed));
+    for (int k = 0; k < 2000; ++k) {
+      arena.step();
+      robot.integrate_odometry(kStep);
+    }
+    return robot.odometry().heading;
+  };
+  const double a = heading_after_rest(1), b = heading_after_rest(1), c = heading_after_rest(2);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_GT(std::abs(a), 1e-4);  // 0.01 rad/s std over 10 s: about a tenth of a radian
+  EXPECT_LT(std::abs(a), 10 * 0.01 * 2 * std::sqrt(3.0));  // the draw's reach: 2 sqrt(3) std
+}
