@@ -25,6 +25,7 @@ namespace {
 struct CalibrateOptions {
   std::string world;
   int samples = 0;
+  CalibrationWalks walks;
   std::optional<std::string> seed, robot;
   std::vector<std::string> settings;
   std::string out;
@@ -74,7 +75,11 @@ int calibrate_command(const CalibrateOptions& o, const SignalStop& stop) {
 
   const auto t0 = std::chrono::steady_clock::now();
   TransitionFile file{world.name, robot.name, plan.seed, plan.noise,
-                      calibrate(world, o.world, robot, plan.noise, o.samples, plan.seed, o.threads, stop.flag())};
+                      calibrate(world, o.world, robot, plan.noise, o.samples, plan.seed, o.threads, stop.flag(), o.walks)};
+  if (o.walks.count > 0) {
+    file.walks = o.walks.count;
+    file.walk_length = o.walks.length;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stop.check();
   file_out.write(transition_json(file));
@@ -86,6 +91,8 @@ int calibrate_command(const CalibrateOptions& o, const SignalStop& stop) {
               world.name.c_str(), a.pairs, o.samples, a.pairs * o.samples, robot.name.c_str(),
               static_cast<unsigned long long>(plan.seed), std::string(enum_name(plan.noise.localization)).c_str(),
               plan.noise.wheel_noise, plan.noise.wheel_slip, plan.noise.wheel_radius_error);
+  if (o.walks.count > 0)
+    std::printf("and %d walks of up to %d steps from the start, on random actions\n", o.walks.count, o.walks.length);
   std::printf("deterministic pairs %.1f%%, mean agreement with the cell model %.2f%%, %.1f s on %d threads\n",
               100.0 * a.deterministic_fraction, 100.0 * a.mean_agreement, seconds, resolve_threads(o.threads));
   std::printf("model: %s\n", out.c_str());
@@ -100,6 +107,9 @@ void add_calibrate(CLI::App& app, Command& command) {
   cmd->add_option("--samples", o->samples, "executions per (cell, action) pair")
       ->required()
       ->check(CLI::Range(1, kMaxCalibrationSamples));
+  cmd->add_option("--walks", o->walks.count, "walks along the robot's own paths from the start, random actions (default 0)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--walk-length", o->walks.length, "steps of a walk at most (default 100)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "base seed (default 1)");
   cmd->add_option("--set", o->settings, "physics parameter name=value (wheel_noise, wheel_slip, motor_torque, ...)");
   cmd->add_option("--robot", o->robot, "robot model file (default: the built-in TurtleBot3 Burger)")->check(kPath);

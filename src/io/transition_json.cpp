@@ -94,7 +94,9 @@ PairModel read_outcomes(const Field& list, const Grid& grid, int samples) {
 }  // namespace
 
 bool operator==(const TransitionFile& a, const TransitionFile& b) {
-  if (a.world != b.world || a.robot != b.robot || a.seed != b.seed || noise_json(a.noise) != noise_json(b.noise)) return false;
+  if (a.world != b.world || a.robot != b.robot || a.seed != b.seed || noise_json(a.noise) != noise_json(b.noise) ||
+      a.walks != b.walks || a.walk_length != b.walk_length)
+    return false;
   const TransitionModel &m = a.model, &n = b.model;
   if (m.grid.n != n.grid.n || m.goal != n.goal || m.samples != n.samples || m.pairs.size() != n.pairs.size()) return false;
   for (std::size_t k = 0; k < m.pairs.size(); ++k) {
@@ -118,6 +120,10 @@ std::string transition_json(const TransitionFile& file) {
   head["seed"] = file.seed;
   head["noise"] = noise_json(file.noise);
   head["oracle"] = file.noise.localization == Localization::truth;  // the robots drove on the engine's pose
+  if (file.walks > 0) {  // a model sampled from rest only keeps its bytes
+    head["walks"] = file.walks;
+    head["walk_length"] = file.walk_length;
+  }
   // one line per pair keeps the file readable and diffable
   std::string pairs;
   for (int s = 0; s < m.grid.cell_count(); ++s) {
@@ -157,6 +163,10 @@ TransitionFile parse_transition_model(std::string_view text, const std::string& 
   file.model = empty_model(grid, goal, samples);
   file.seed = unsigned_integer(o.required("seed"));
   file.noise = read_noise(o.required("noise"));
+  if (o.has("walks")) {
+    file.walks = static_cast<int>(integer(o.field("walks"), 1, 100'000));
+    file.walk_length = static_cast<int>(integer(o.required("walk_length"), 1, 100'000));
+  }
   // optional (a file written by hand may leave it out), never contradicting the localization
   if (o.has("oracle") && boolean(o.field("oracle")) != (file.noise.localization == Localization::truth))
     o.field("oracle").fail("contradicts the noise's localization \"" + std::string(enum_name(file.noise.localization)) +

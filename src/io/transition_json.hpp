@@ -19,6 +19,7 @@ struct TransitionFile {
   std::uint64_t seed = 1;
   RobotNoise noise;
   TransitionModel model;
+  int walks = 0, walk_length = 0;  // the walks along the robot's paths that added samples
   friend bool operator==(const TransitionFile&, const TransitionFile&);
 };
 

@@ -73,6 +73,35 @@ TEST(Calibration, TheSameModelWhateverTheThreadCount) {
   EXPECT_EQ(transition_json(one), transition_json(three));
 }
 
+TEST(Calibration, WalksAddTheirStepsToThePairsTheyTookTheSameWhateverTheThreads) {
+  // noiseless robots on the ring: every walk step lands where the cell model says, so a pair's
+  // samples are its 2 from rest plus the walk steps that took it, and still one outcome
+  const WorldDef w = ring();
+  const GridModel g = GridModel::build(w);
+  const CalibrationWalks walks{3, 20};
+  const TransitionModel m = calibrate(w, "ring.json", burger(), {}, 2, 1, 1, nullptr, walks);
+  int walked = 0;
+  for (int s = 0; s < g.state_count(); ++s)
+    if (m.modelled(s))
+      for (Action a : kActions) {
+        walked += m.at(s, a).samples - 2;
+        EXPECT_EQ(m.at(s, a).outcomes.size(), 1u);
+      }
+  EXPECT_GT(walked, 3);        // at least a step a walk
+  EXPECT_LE(walked, 3 * 20);  // at most every step of every walk
+  // every walk's first step is from the start cell
+  int from_start = 0;
+  for (Action a : kActions) from_start += m.at(g.start, a).samples - 2;
+  EXPECT_GE(from_start, 3);
+  // with noise, so that the walks' draws matter: the same model on 1 and 2 threads
+  RobotNoise noise;
+  noise.wheel_noise = 0.1;
+  noise.localization = Localization::odometry;
+  const TransitionFile one{"ring", "b", 5, noise, calibrate(w, "ring.json", burger(), noise, 1, 5, 1, nullptr, walks)};
+  const TransitionFile two{"ring", "b", 5, noise, calibrate(w, "ring.json", burger(), noise, 1, 5, 2, nullptr, walks)};
+  EXPECT_EQ(transition_json(one), transition_json(two));
+}
+
 TEST(Calibration, RefusesWorldsTheCellStateCannotCarry) {
   const WorldDef moving = fixtures::thesis_world("case-2a");
   try {
