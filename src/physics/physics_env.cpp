@@ -222,10 +222,14 @@ void PhysicsEnv::read_cells(std::span<const std::uint8_t> active, std::span<cons
   const int n = agent_count();
   std::vector<int> cells(n);
   std::vector<std::uint8_t> arrived(n, 0);
+  const std::vector<std::uint8_t> open = open_cells();
   for (int i = 0; i < n; ++i) {
-    // the cell a robot believes it is in: its localization's, the engine's own only for truth
+    // the cell a robot believes it is in: its localization's, the engine's own only for truth.
+    // A drifting belief inside an obstacle is one the map rules out: the robot reads the cell
+    // it was in (docs/physics.md "Noise and localization")
     cells[i] = active[i] ? discretize(robots_[i]->believed_pose()) : cell(i);
     if (!active[i]) continue;
+    if (!open[cells[i]]) cells[i] = cell(i);
     stats_.agreements += cells[i] == predicted[i];
     // a robot that ended in another cell than planned takes the nearest free slot there
     if (lattice_.cell_of(slots_[i].slot) != cells[i]) {
