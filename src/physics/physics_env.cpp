@@ -10,11 +10,6 @@ namespace swarmnav::physics {
 
 namespace {
 constexpr double kGlideSeconds = 0.5;  // a moving obstacle's glide to its next cell
-// the room beyond its footprint radius a robot must have to turn beside a wall once it has
-// driven (a chassis still rocking from a stop reaches past its footprint); with less, it turns
-// there only where it stood still at the step's start. The TurtleBot3 on a 2 x 2 lattice of
-// 0.5 m cells has 12 mm (docs/physics.md "Decisions")
-constexpr double kTurnRoom = 0.01;
 
 Action cardinal(double heading) {
   constexpr double kQuarter = 3.14159265358979323846 / 2;
@@ -38,7 +33,7 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
       arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
       lattice_(slot_lattice(world, agents)),
       slots_(agents, SlotPose{-1, Action::right}),
-      planner_(lattice_, lattice_.slot_size() / 2 - robot.footprint_radius() >= kTurnRoom),
+      planner_(lattice_),  // turns beside walls allowed: the planar chassis does not rock (docs/physics.md "Decisions")
       executor_(lattice_, footprint_of(robot), primitive, agents) {
   contacts_.hit.assign(agents, 0);
   contacts_.touched.assign(agents, 0);
