@@ -58,6 +58,8 @@ void write_fixtures(const fs::path& dir) {
   // physical sense
   write_file(dir / "robot-wheel.json", R"({"name": "r", "wheel": {"radius": 1000}})");
   write_file(dir / "robot-tall.json", R"({"name": "r", "chassis": {"height": 1000}})");
+  write_file(dir / "robot-rate.json", R"({"name": "r", "controller": {"rate": 0}})");
+  write_file(dir / "robot-ticks.json", R"({"name": "r", "encoder": {"ticks": 4096.5}})");
   write_file(dir / "cell-1e30.json", R"({"name": "c", "size": 10, "cell_size": 1e30})");
   write_file(dir / "cell-1e300.json", R"({"name": "c", "size": 10, "cell_size": 1e300})");
   // data that hides or repeats
@@ -86,6 +88,10 @@ std::vector<Hostile> rows() {
       {"a rate given as text in a spec", "run " + W + " --spec alpha.json", "alpha.json: alpha: expected a number, got a string"},
       {"an unknown algorithm in a sweep", "sweep sweep.json", "sweep.json: algorithms.1[0]: unknown algorithm 'dqn' (known: q, sarsa, phe-q, phe-sarsa, q-swarm, sarsa-swarm, "
        "phe-q-swarm, phe-sarsa-swarm, ffq, foe-q, all)"},
+      {"a controller that never takes a command", "run " + W + " --env physics --robot robot-rate.json",
+       "robot-rate.json: controller.rate: must be a finite number in [1, 1000] (got 0)"},
+      {"half an encoder tick", "run " + W + " --env physics --robot robot-ticks.json",
+       "robot-ticks.json: encoder.ticks: must be a whole number"},
       {"a negative wheel radius", "run " + W + " --env physics --robot robot-neg.json",
        "robot-neg.json: wheel.radius: must be a finite number in [0.005, 0.5] (got -1)"},
       {"a robot mass beyond double", "run " + W + " --env physics --robot robot-big.json",
