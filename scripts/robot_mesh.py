@@ -109,24 +109,25 @@ def main():
     robot = json.load(open(sys.argv[1]))
     ch, wh, ca = robot["chassis"], robot["wheel"], robot["caster"]
     length, width, height, clearance = ch["length"], ch["width"], ch["height"], ch["clearance"]
+    x0 = -ch.get("offset", 0.0)  # the base's centre, behind the axle
     radius, wheel_width, track = wh["radius"], wh["width"], wh["track"]
     m = Mesh()
     top = clearance + height
     base_top = clearance + 0.45 * height
     # the base box, two plates on four posts, the lidar: all inside the modelled chassis box
-    m.quad_box("chassis", 0, 0, (clearance + base_top) / 2, length / 2, width / 2 - wheel_width, (base_top - clearance) / 2)
+    m.quad_box("chassis", x0, 0, (clearance + base_top) / 2, length / 2, width / 2, (base_top - clearance) / 2)
     lidar_h = 0.2 * height
     plate_z = [base_top + 0.3 * (top - lidar_h - base_top), top - lidar_h]
     for z in plate_z:
-        m.quad_box("plates", 0, 0, z - 0.0025, length / 2, width / 2 - wheel_width, 0.0025)
+        m.quad_box("plates", x0, 0, z - 0.0025, length / 2, width / 2, 0.0025)
     for sx in (-1, 1):
         for sy in (-1, 1):
-            m.quad_box("plates", sx * 0.4 * length, sy * 0.3 * width, (base_top + plate_z[-1]) / 2, 0.004, 0.004,
+            m.quad_box("plates", x0 + sx * 0.4 * length, sy * 0.3 * width, (base_top + plate_z[-1]) / 2, 0.004, 0.004,
                        (plate_z[-1] - base_top) / 2)
-    m.cylinder("lidar", 0, 0, top - lidar_h / 2, 0.25 * min(length, width), lidar_h / 2, "z")
+    m.cylinder("lidar", x0, 0, top - lidar_h / 2, 0.25 * min(length, width), lidar_h / 2, "z")
     for side in (1, -1):
         m.cylinder("wheels", 0, side * track / 2, radius, radius, wheel_width / 2, "y")
-    m.sphere("caster", -(length / 2 - ca["radius"]), 0, ca["radius"], ca["radius"])
+    m.sphere("caster", x0 - (length / 2 - ca["radius"]), 0, ca["radius"], ca["radius"])
     m.write(sys.argv[2], ["drawing mesh of %s, written by scripts/robot_mesh.py from %s" % (robot["name"], sys.argv[1]),
                           "frame: x forward, y left, z up, metres, origin on the floor under the axle centre"])
 

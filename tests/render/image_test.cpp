@@ -29,11 +29,11 @@ TEST(Mesh, TheShippedRobotMeshLoadsWithItsParts) {
   EXPECT_EQ(m.parts.size(), 5u);
   EXPECT_EQ(m.indices.size() % 3, 0u);
   EXPECT_EQ(m.normals.size(), m.positions.size());
-  // it stands on the floor and reaches the model's height (0.01 + 0.192 m)
+  // it stands on the floor and reaches the model's height (0.01 + 0.143 m)
   float low = 1, high = -1;
   for (const auto& p : m.positions) low = std::min(low, p[2]), high = std::max(high, p[2]);
   EXPECT_NEAR(low, 0.0, 1e-4);
-  EXPECT_NEAR(high, 0.202, 1e-4);
+  EXPECT_NEAR(high, 0.153, 1e-4);
   EXPECT_THROW(load_mesh("/nonexistent/robot.obj"), std::runtime_error);
 }
 
