@@ -173,8 +173,8 @@ std::vector<std::uint8_t> export_glb(const ArenaScene& scene, const Mesh* robot_
   SceneBuilder build(*ai, summary);
   for (const SceneBox& b : scene.boxes) build.add(b.name, box(b.name, {0, 0, 0}, b.half), b.colour,
                                                  translation(b.centre[0], b.centre[1], b.centre[2]));
-  // the footprint box: the chassis about the axle centre, its bottom at the clearance
-  const Vec3 chassis_centre{0, 0, robot.clearance + robot.chassis_height / 2};
+  // the footprint box: the chassis, its centre its offset behind the axle, its bottom at the clearance
+  const Vec3 chassis_centre{-robot.chassis_offset, 0, robot.clearance + robot.chassis_height / 2};
   const Vec3 chassis_half{robot.chassis_length / 2, robot.chassis_width / 2, robot.chassis_height / 2};
   for (const SceneRobot& r : scene.robots) {
     const std::string name = "robot-" + std::to_string(r.agent + 1);
