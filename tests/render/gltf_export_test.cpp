@@ -128,7 +128,8 @@ TEST(GltfExport, RobotsStandAtTheirLastPoseTurnedByTheHeading) {
   EXPECT_NEAR(t.c4, 0.0, 1e-6);
   EXPECT_NEAR(t.a1, 0.0, 1e-6);
   EXPECT_NEAR(t.b1, 1.0, 1e-6);
-  // the footprint box is the default robot's chassis, its bottom at the clearance
+  // the footprint box is the default robot's chassis, its bottom at the clearance, its centre
+  // the chassis' offset behind the axle (the node's origin)
   const RobotDef def;
   const aiMesh* m = back.scene->mMeshes[robot->mMeshes[0]];
   float zmin = 1e9f, zmax = -1e9f, xmax = -1e9f;
@@ -136,7 +137,7 @@ TEST(GltfExport, RobotsStandAtTheirLastPoseTurnedByTheHeading) {
     zmin = std::min(zmin, m->mVertices[v].z), zmax = std::max(zmax, m->mVertices[v].z), xmax = std::max(xmax, m->mVertices[v].x);
   EXPECT_NEAR(zmin, def.clearance, 1e-6);
   EXPECT_NEAR(zmax, def.clearance + def.chassis_height, 1e-6);
-  EXPECT_NEAR(xmax, def.chassis_length / 2, 1e-6);
+  EXPECT_NEAR(xmax, def.chassis_length / 2 - def.chassis_offset, 1e-6);
 }
 
 TEST(GltfExport, TrajectoriesAreLinesThroughThePosesInTheAgentsColour) {
