@@ -74,7 +74,7 @@ PlanarVelocity WheelContact::solve(PlanarVelocity v, double dt) {
   const double grip[2] = {g_.wheel_friction * friction_scale_[0] * wheel_load_ * dt,
                           g_.wheel_friction * friction_scale_[1] * wheel_load_ * dt};
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
-    double largest = 0.0;  // the largest impulse this sweep applied
+    double largest = 0.0;  // the largest impulse this sweep applied (a wheel's change times its inertia)
     const auto applied = [&largest](double p) {
       largest = std::max(largest, std::abs(p));
       return p;
@@ -93,7 +93,7 @@ PlanarVelocity WheelContact::solve(PlanarVelocity v, double dt) {
       double p = 0.0;
       if (needed >= e.lo * g_.max_torque * dt && needed <= e.hi * g_.max_torque * dt) {
         along[s] += applied(held);
-        applied(target_[s] - omega_[s]);
+        applied((target_[s] - omega_[s]) * j);  // the wheel's change, as an impulse
         omega_[s] = target_[s];
         p = held;
       } else {
@@ -107,7 +107,7 @@ PlanarVelocity WheelContact::solve(PlanarVelocity v, double dt) {
         omega_[s] = (j * start[s] + sign * g_.max_torque * dt - along[s] * r) / spun;
         // a servo stops at its target: the light wheel, free of its load, would spin past it
         omega_[s] = sign > 0.0 ? std::min(omega_[s], target_[s]) : std::max(omega_[s], target_[s]);
-        applied(omega_[s] - before);
+        applied((omega_[s] - before) * j);
         const double slip = v.forward - v.turn * y - omega_[s] * r;
         p = applied(accumulate(along[s], -slip / (inv_m + y * y * inv_i + r * r / spun), grip[s]));
         omega_[s] -= p * r / spun;
