@@ -59,6 +59,10 @@ int calibrate_command(const CalibrateOptions& o, const SignalStop& stop) {
   set.check();
   const RunPlan& plan = set.params.plan;
   check_calibration(world, o.world, o.samples);
+  // a pair's samples, from rest and from the walks' steps, must stay readable
+  if (static_cast<long long>(o.samples) + static_cast<long long>(o.walks.count) * o.walks.length > kMaxCalibrationSamples)
+    throw InputError("--walks", "", "--samples plus --walks times --walk-length must be at most " +
+                                        std::to_string(kMaxCalibrationSamples) + " (a pair's samples)");
   const std::string robot_source = plan.robot.empty() ? kEmbeddedRobotSource : plan.robot;
   const RobotDef robot = robot_for(plan.robot);
   check_cell_capacity(world, o.world, robot, robot_source, 1);

@@ -120,7 +120,7 @@ std::string transition_json(const TransitionFile& file) {
   head["seed"] = file.seed;
   head["noise"] = noise_json(file.noise);
   head["oracle"] = file.noise.localization == Localization::truth;  // the robots drove on the engine's pose
-  if (file.walks > 0) {  // a model sampled from rest only keeps its bytes
+  if (file.walks > 0) {  // only a model with walks says so
     head["walks"] = file.walks;
     head["walk_length"] = file.walk_length;
   }

@@ -18,6 +18,15 @@ btVector3 v3(double x, double y, double z) { return btVector3(btScalar(x), btSca
 // or a counted contact, never a grip
 constexpr double kChassisFriction = 0.02;
 
+// the wheels are never asked to go faster than the top speed allows, nor than the motors can
+// hold under load: a motor saturated at its no-load speed has no torque left, and two saturated
+// wheels turn alike (the path's curvature lost); kept below it by a twentieth
+constexpr double kMotorHeadroom = 0.95;
+double wheel_speed_limit(const RobotDef& def) {
+  const double top = def.max_speed / def.wheel_radius;
+  return def.no_load_speed > 0.0 ? std::min(top, kMotorHeadroom * def.no_load_speed) : top;
+}
+
 // u uniform on [-sqrt(3) s, sqrt(3) s]: standard deviation s
 double uniform_spread(Rng& rng, double s) { return std::sqrt(3.0) * s * (2.0 * rng.uniform01() - 1.0); }
 
@@ -62,7 +71,7 @@ double wrap_angle(double a) {
 DiffDriveRobot::DiffDriveRobot(Arena& arena, const RobotDef& def, Pose start, int index, const RobotNoise& noise, Rng rng)
     : arena_(&arena),
       def_(def),
-      max_wheel_speed_(def.max_speed / def.wheel_radius),
+      max_wheel_speed_(wheel_speed_limit(def)),
       noise_(noise),
       noise_rng_(rng),
       odometry_(start) {
@@ -134,13 +143,14 @@ void DiffDriveRobot::actuate(double now, double dt) {
 }
 
 void DiffDriveRobot::take_command(double now) {
-  // the controller's command is taken at the command rate (the first at once after a rest)
-  // and reaches the motors the latency later; between, the motors keep the last one
+  // the controller's command is taken at the command rate and reaches the motors the latency
+  // later; between, the motors keep the last one. The first command after a rest is taken in
+  // the step after it is given (drive() sets the clock), whatever the history
   constexpr double kSlack = 1e-9;  // the fixed step's rounding
+  if (awaiting_first_) return;     // nothing commanded since the rest: the motors stay still
   if (now + kSlack >= next_take_) {
     in_flight_.emplace_back(now + def_.command_latency, requested_);
-    next_take_ += 1.0 / def_.command_rate;
-    if (next_take_ <= now + kSlack) next_take_ = now + 1.0 / def_.command_rate;  // after a rest
+    next_take_ = std::max(next_take_, now) + 1.0 / def_.command_rate;
   }
   while (!in_flight_.empty() && in_flight_.front().first <= now + kSlack) {
     applied_ = in_flight_.front().second;
@@ -158,6 +168,7 @@ void DiffDriveRobot::ramp(double dt) {
 void DiffDriveRobot::stop_commands() {
   requested_ = applied_ = ramped_ = {};
   in_flight_.clear();
+  awaiting_first_ = true;
   contact_.stop();
 }
 
@@ -172,11 +183,21 @@ void DiffDriveRobot::integrate_odometry(double dt) {
   // heading: from the gyro (the TurtleBot3's fusion) or from the encoders alone
   const double w = noise_.localization == Localization::encoders ? def_.wheel_radius * (right - left) / def_.track
                                                                  : gyro_reading();
+  odometry_speed_ = v;
+  odometry_turn_ = w;
   // midpoint rule: move along the heading halfway through the step
   const double mid = odometry_.heading + w * dt / 2;
   odometry_.x += v * dt * std::cos(mid);
   odometry_.y += v * dt * std::sin(mid);
   odometry_.heading = wrap_angle(odometry_.heading + w * dt);
+}
+
+double DiffDriveRobot::believed_speed() const {
+  return noise_.localization == Localization::truth ? speed() : std::abs(odometry_speed_);
+}
+
+double DiffDriveRobot::believed_turn_rate() const {
+  return noise_.localization == Localization::truth ? turn_rate() : odometry_turn_;
 }
 
 void DiffDriveRobot::encoder_speeds(double dt, double& left, double& right) {
@@ -239,6 +260,10 @@ void DiffDriveRobot::command_wheels(double left, double right) {
 }
 
 void DiffDriveRobot::drive(double speed, double turn_rate) {
+  if (awaiting_first_) {
+    awaiting_first_ = false;
+    next_take_ = -1.0;  // taken at the next physics step
+  }
   requested_ = {std::clamp(speed, -def_.max_speed, def_.max_speed), std::clamp(turn_rate, -def_.max_turn_rate, def_.max_turn_rate)};
 }
 
@@ -306,9 +331,9 @@ std::string DiffDriveRobot::implausible_state(double lo, double hi, double top_s
 }
 
 double DiffDriveRobot::noisy_top_speed() const {
-  // a uniform draw of standard deviation s reaches s * sqrt(3)
-  const double root3 = std::sqrt(3.0);
-  return def_.max_speed * (1.0 + root3 * noise_.wheel_noise) * (1.0 + root3 * noise_.wheel_radius_error);
+  // the wheels' targets never exceed their limit, noise or not; a radius drawn uniformly with
+  // standard deviation s reaches s * sqrt(3) beyond the model's
+  return max_wheel_speed_ * def_.wheel_radius * (1.0 + std::sqrt(3.0) * noise_.wheel_radius_error);
 }
 
 void DiffDriveRobot::wheel_speeds(double& left, double& right) const {

@@ -45,6 +45,10 @@ class DiffDriveRobot : private Actuator {
   Pose believed_pose() const { return noise_.localization == Localization::truth ? pose() : odometry_; }
   // dead reckoning from the wheel encoders over one physics step of `dt` seconds
   void integrate_odometry(double dt);
+  // the speed and turn rate the controller sees: the engine's with truth, else the last
+  // odometry step's (encoder counts and the gyro, or the encoders alone)
+  double believed_speed() const;
+  double believed_turn_rate() const;
   Pose odometry() const { return odometry_; }
 
   Pose pose() const;
@@ -102,6 +106,7 @@ class DiffDriveRobot : private Actuator {
   Command ramped_;           // the motors' velocity set point, within the acceleration limits
   std::deque<std::pair<double, Command>> in_flight_;  // taken, not arrived: (arrival time, command)
   double next_take_ = 0.0;   // when the next command is taken
+  bool awaiting_first_ = true;  // no command since the last rest: none is taken
   // the noise the robot carries (core/robot_def.hpp RobotNoise), drawn from noise_rng_
   double wheel_drift_[2] = {0.0, 0.0};  // each wheel's Gauss-Markov speed error, now
   double drift_keep_ = 0.0;             // how much of it one physics step keeps
@@ -110,6 +115,7 @@ class DiffDriveRobot : private Actuator {
   double wheel_angle_[2] = {0.0, 0.0};
   double counted_[2] = {0.0, 0.0};
   Pose odometry_;
+  double odometry_speed_ = 0.0, odometry_turn_ = 0.0;  // the last odometry step's
   std::unique_ptr<btCompoundShape> chassis_shape_;
   std::unique_ptr<btCollisionShape> box_, wheel_shapes_[2];
   std::unique_ptr<btRigidBody> chassis_;

@@ -61,7 +61,7 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
       const double e = wrap_angle(want - p.heading);
       robot.drive(0, floored_command(params_.turn_gain, e, params_.min_turn_rate, params_.heading_tolerance,
                                      robot.def().max_turn_accel));
-      if (std::abs(e) < params_.heading_tolerance && std::abs(robot.turn_rate()) < 0.05)
+      if (std::abs(e) < params_.heading_tolerance && std::abs(robot.believed_turn_rate()) < 0.05)
         phase_ = distance > 4 * params_.position_tolerance ? Phase::drive : Phase::align;
       break;
     }
@@ -90,7 +90,7 @@ PrimitiveStatus MotionPrimitive::update(DiffDriveRobot& robot, double now) {
       // on its axle for a while without going anywhere)
       if (settle_started_ < 0.0) settle_started_ = now;
       robot.drive(0, 0);
-      still_steps_ = robot.speed() < params_.settle_speed && std::abs(robot.turn_rate()) < params_.settle_speed
+      still_steps_ = robot.believed_speed() < params_.settle_speed && std::abs(robot.believed_turn_rate()) < params_.settle_speed
                          ? still_steps_ + 1
                          : 0;
       if (still_steps_ >= 5 || now - settle_started_ > params_.settle_time) return PrimitiveStatus::arrived;

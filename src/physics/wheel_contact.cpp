@@ -7,8 +7,9 @@ namespace swarmnav::physics {
 
 namespace {
 constexpr double kGravity = 9.81;
-// Gauss–Seidel sweeps over the eight rows, until a sweep changes no impulse by more than
-// kSettled (N s; a millionth of a wheel's grip in one step) or kMaxSweeps have run
+// Gauss–Seidel sweeps over the rows, until a sweep changes no impulse (nor a wheel's speed
+// times its inertia) by more than kSettled (N s: a twenty-millionth of a Burger wheel's grip
+// over one step) or kMaxSweeps have run
 constexpr int kMaxSweeps = 16;
 constexpr double kSettled = 1e-9;
 
@@ -100,7 +101,9 @@ PlanarVelocity WheelContact::solve(PlanarVelocity v, double dt) {
         // full voltage the way it must push: the torque t_s (sign - w/w0) falls with the wheel's
         // speed at the step's end (implicit: the back-EMF damps a light wheel far faster than a
         // step), or is t_s where the current limit holds it (the wheel turning against it)
-        const double sign = needed > 0.0 ? 1.0 : -1.0;
+        // full forward when more is needed than the range's top, full reverse when less than its
+        // bottom (above the no-load speed the top itself brakes)
+        const double sign = needed > e.hi * g_.max_torque * dt ? 1.0 : -1.0;
         const double damping = g_.no_load_speed > 0.0 && sign * start[s] >= 0.0 ? g_.max_torque * dt / g_.no_load_speed : 0.0;
         const double spun = j + damping;  // the wheel's inertia with the motor's damping
         const double before = omega_[s];

@@ -1,7 +1,8 @@
 // WheelContact: the floor under a differential-drive robot, solved in the robot's own frame.
 // Two motors drive the wheels towards their commanded speeds within a DC motor's torque
 // envelope (the stall torque, falling linearly to zero at the no-load speed); each wheel
-// grips the floor along and across its rolling direction within Coulomb friction of its load;
+// grips the floor along and across its rolling direction, each within Coulomb friction of its
+// load (a square bound, as Bullet bounds its two friction rows, not a circle);
 // the ball caster slides with its own small friction. The rows are solved by sequential impulses
 // with accumulated clamping, as Bullet solves its joints and contacts (docs/physics.md "Robot").
 // No Bullet here: velocities in, velocities out.

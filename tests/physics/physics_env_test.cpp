@@ -156,7 +156,7 @@ TEST(PhysicsEnv, StoredHashOfASeededPoseTrace) {
       }
     }
   }
-  EXPECT_EQ(h, 0xe49583f3ae04db63ULL) << std::hex << "hash 0x" << h;
+  EXPECT_EQ(h, 0x2ac1b85be4afa70dULL) << std::hex << "hash 0x" << h;
 }
 
 TEST(PhysicsEnv, AThousandPrimitivesIntoTheWallsNeverTunnel) {

@@ -109,3 +109,22 @@ TEST(WheelContact, TheTopSpeedIsWhereTheMotorsFallingTorqueMeetsTheDrag) {
   EXPECT_NEAR(w.wheel_speed(0), top, 1e-6);
   EXPECT_NEAR(v.forward, top * 0.05, 1e-6);
 }
+
+TEST(WheelContact, ARobotPushedPastItsWheelsTopSpeedSlowsStraightToIt) {
+  // both wheels told 12 rad/s, beyond the 10 rad/s no-load speed, the body moving at 0.55 m/s
+  // (a rim speed of 11 rad/s: pushed): the motors brake it to the top speed of the test above,
+  // the two alike, so that it never turns (the envelope's top itself brakes past the no-load
+  // speed)
+  WheelGeometry g = round_robot();
+  g.max_torque = 0.1;
+  g.no_load_speed = 10.0;
+  g.caster_friction = 0.02;
+  WheelContact w(g);
+  PlanarVelocity v = drive(w, 12, 12, 1, {0.55, 0.0, 0.0});
+  EXPECT_LT(v.forward, 0.55);
+  EXPECT_NEAR(v.turn, 0.0, 1e-9);
+  v = drive(w, 12, 12, 4000, v);
+  const double top = 10.0 * (1.0 - 0.02 * w.caster_load() * 0.05 / (2 * 0.1));
+  EXPECT_NEAR(v.forward, top * 0.05, 1e-6);
+  EXPECT_NEAR(v.turn, 0.0, 1e-9);
+}
