@@ -57,9 +57,10 @@ struct RobotDef {
 
 std::optional<FieldError> validate(const RobotDef& robot);
 
-// where a robot's controller takes its pose from: the engine's true pose (an external tracker,
-// as in a motion-capture lab); odometry as the TurtleBot3 computes it (distance from the wheel
-// encoders, heading from the gyro); or the wheel encoders alone (classic dead reckoning)
+// where a robot's controller and the learner's cell read take its pose from: the engine's true
+// pose (an oracle, as an external tracker in a motion-capture lab); odometry as the TurtleBot3
+// computes it (distance from the wheel encoders, heading from the gyro); or the wheel encoders
+// alone (classic dead reckoning)
 enum class Localization { truth, odometry, encoders };
 
 // how a real robot differs from its model file; every draw is seeded per run and per robot
