@@ -33,7 +33,7 @@ PhysicsEnv::PhysicsEnv(const WorldDef& world, const GridModel& model, const Robo
       arena_(world, static_cast<unsigned>(splitmix64(seed ^ run))),
       lattice_(slot_lattice(world, agents)),
       slots_(agents, SlotPose{-1, Action::right}),
-      planner_(lattice_),  // turns beside walls allowed: the planar chassis does not rock (docs/physics.md "Decisions")
+      planner_(lattice_),
       executor_(lattice_, footprint_of(robot), primitive, agents) {
   contacts_.hit.assign(agents, 0);
   contacts_.touched.assign(agents, 0);

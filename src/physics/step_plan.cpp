@@ -37,8 +37,8 @@ int StepPlanner::straight_ahead(int slot, const SlotTask& task) const {
   return slot >= 0 && lattice_.cell_of(slot) == task.cell ? slot : -1;
 }
 
-StepPlanner::StepPlanner(const SlotLattice& lattice, bool wall_turns)
-    : lattice_(lattice), wall_turns_(wall_turns), horizon_(6 * lattice.per_cell + 10) {
+StepPlanner::StepPlanner(const SlotLattice& lattice)
+    : lattice_(lattice), horizon_(6 * lattice.per_cell + 10) {
   const std::size_t slots = static_cast<std::size_t>(lattice.count());
   const std::size_t ticks = static_cast<std::size_t>(horizon_) + 1;
   owner_.assign(ticks * slots, -1);
@@ -46,15 +46,6 @@ StepPlanner::StepPlanner(const SlotLattice& lattice, bool wall_turns)
   forever_owner_.assign(slots, -1);
   seen_.assign(ticks * slots * kHeadings, 0);
   parent_.assign(ticks * slots * kHeadings, -1);
-}
-
-bool StepPlanner::turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const {
-  if (wall_turns_ || tick == 0) return true;
-  for (Action d : kActions) {
-    const int next = lattice_.neighbour(slot, d);
-    if (next < 0 || !open[lattice_.cell_of(next)]) return false;
-  }
-  return true;
 }
 
 bool StepPlanner::taken(int slot, int tick, int robot) const {
@@ -96,7 +87,6 @@ bool StepPlanner::may_step(int robot, SlotPose from, SlotPose to, int tick, std:
   const int after = tick + 2;
   if (after <= horizon_ ? taken(to.slot, after, robot) : forever_from_[to.slot] <= after && forever_owner_[to.slot] != robot)
     return false;
-  if (to.heading != from.heading && !turn_allowed(from.slot, tick, open)) return false;
   // a slot another robot held the tick before is entered a tick later: its leaving is what the
   // executor waits for, never a moment of the plan
   return to.slot == from.slot || !taken(to.slot, tick, robot);

@@ -48,10 +48,7 @@ struct RobotPlan {
 // the lower robot index and to the first of forward, wait, turn left, turn right.
 class StepPlanner {
  public:
-  // `wall_turns`: whether a robot may turn on a slot beside a wall or an obstacle once it has
-  // driven (false where a slot leaves a robot that turns less room than its chassis rocks:
-  // it would touch them; turning where it stood still at the step's start is always allowed)
-  explicit StepPlanner(const SlotLattice& lattice, bool wall_turns = true);
+  explicit StepPlanner(const SlotLattice& lattice);
   std::vector<RobotPlan> plan(std::span<const std::uint8_t> open, std::span<const SlotPose> at,
                               std::span<const SlotTask> tasks);
   // the ticks a path may take: long enough for a detour around a full cell
@@ -69,7 +66,6 @@ class StepPlanner {
   bool goal(const SlotTask& task, SlotPose p, int tick, int robot) const;
   void reserve(int robot, const RobotPlan& plan);
 
-  bool turn_allowed(int slot, int tick, std::span<const std::uint8_t> open) const;
   std::size_t state_of(int tick, SlotPose p) const;  // a search state's index
   SlotPose pose_of_state(std::size_t state) const;
   // whether the robot may go from `from` at `tick` to `to` at tick + 1 (the plan's rules)
@@ -88,7 +84,6 @@ class StepPlanner {
                                               std::span<const SlotTask> tasks, int& held, std::vector<int> first = {});
 
   SlotLattice lattice_;
-  bool wall_turns_;
   int horizon_;
   std::vector<int> owner_;        // [tick * slots + slot]: the robot there, -1 for none
   std::vector<int> forever_from_;  // [slot]: the tick from which a robot holds it to the end
