@@ -25,6 +25,19 @@ WheelGeometry round_robot() {
   return g;
 }
 
+// the round robot on weak DC motors (0.1 N m stall torque, 10 rad/s no-load) with a dragging
+// caster (friction 0.02), and the top speed of its wheels worked out by hand: against the drag
+// mu_c N_c alone (wheels rolling), 2 t_s (1 - w / w0) / r = mu_c N_c, so
+// w = w0 (1 - mu_c N_c r / (2 t_s)) = 9.8774 rad/s
+WheelGeometry weak_motors() {
+  WheelGeometry g = round_robot();
+  g.max_torque = 0.1;
+  g.no_load_speed = 10.0;
+  g.caster_friction = 0.02;
+  return g;
+}
+double weak_top_speed(const WheelContact& w) { return 10.0 * (1.0 - 0.02 * w.caster_load() * 0.05 / (2 * 0.1)); }
+
 // `steps` physics steps from `from` with both wheels told `left`, `right` rad/s
 PlanarVelocity drive(WheelContact& w, double left, double right, int steps, PlanarVelocity from = {}) {
   w.set_targets(left, right);
@@ -96,16 +109,10 @@ TEST(WheelContact, ASidewaysShoveIsStoppedByTheWheelsGrip) {
 }
 
 TEST(WheelContact, TheTopSpeedIsWhereTheMotorsFallingTorqueMeetsTheDrag) {
-  // a DC motor: torque t_s (1 - w / w0). Against the caster's drag mu_c N_c alone (wheels
-  // rolling), 2 t_s (1 - w / w0) / r = mu_c N_c: by hand, t_s 0.1 N m, w0 10 rad/s, r 0.05 m,
-  // mu_c 0.02 give w = 10 (1 - mu_c N_c r / (2 t_s)) = 9.8774 rad/s
-  WheelGeometry g = round_robot();
-  g.max_torque = 0.1;
-  g.no_load_speed = 10.0;
-  g.caster_friction = 0.02;
-  WheelContact w(g);
-  const PlanarVelocity v = drive(w, 20, 20, 4000);  // asked for twice the no-load speed
-  const double top = 10.0 * (1.0 - 0.02 * w.caster_load() * 0.05 / (2 * 0.1));
+  // a DC motor: torque t_s (1 - w / w0), asked for twice its no-load speed
+  WheelContact w(weak_motors());
+  const PlanarVelocity v = drive(w, 20, 20, 4000);
+  const double top = weak_top_speed(w);
   EXPECT_NEAR(w.wheel_speed(0), top, 1e-6);
   EXPECT_NEAR(v.forward, top * 0.05, 1e-6);
 }
@@ -115,16 +122,11 @@ TEST(WheelContact, ARobotPushedPastItsWheelsTopSpeedSlowsStraightToIt) {
   // (a rim speed of 11 rad/s: pushed): the motors brake it to the top speed of the test above,
   // the two alike, so that it never turns (the envelope's top itself brakes past the no-load
   // speed)
-  WheelGeometry g = round_robot();
-  g.max_torque = 0.1;
-  g.no_load_speed = 10.0;
-  g.caster_friction = 0.02;
-  WheelContact w(g);
+  WheelContact w(weak_motors());
   PlanarVelocity v = drive(w, 12, 12, 1, {0.55, 0.0, 0.0});
   EXPECT_LT(v.forward, 0.55);
   EXPECT_NEAR(v.turn, 0.0, 1e-9);
   v = drive(w, 12, 12, 4000, v);
-  const double top = 10.0 * (1.0 - 0.02 * w.caster_load() * 0.05 / (2 * 0.1));
-  EXPECT_NEAR(v.forward, top * 0.05, 1e-6);
+  EXPECT_NEAR(v.forward, weak_top_speed(w) * 0.05, 1e-6);
   EXPECT_NEAR(v.turn, 0.0, 1e-9);
 }
