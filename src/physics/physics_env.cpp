@@ -116,13 +116,15 @@ void PhysicsEnv::step(std::span<const Action> actions, std::span<AgentStep> out)
   shadow_.predict_joint(actions, predicted);
   const std::vector<SlotTask> tasks = tasks_for(actions, predicted);
   // the plan (tasks => a path on the slot lattice for every robot)
-  std::vector<RobotPlan> plans = planner_.plan(open_cells(), slots_, tasks);
+  // (the cells robots may enter: the obstacles move only after the cells are read)
+  const std::vector<std::uint8_t> open = open_cells();
+  std::vector<RobotPlan> plans = planner_.plan(open, slots_, tasks);
   // the drive (paths => poses and contacts)
   std::vector<std::uint8_t> active(n, 0), hit(n, 0);
   for (int i = 0; i < n; ++i) active[i] = searching(i);
   drive(std::move(plans), tasks, hit);
   // the learner's state is the discretizer's reading of the real pose
-  read_cells(active, hit, predicted, out);
+  read_cells(open, active, hit, predicted, out);
   shadow_.advance_world();
   glide_obstacles();
   if (recording_)
@@ -212,12 +214,11 @@ void PhysicsEnv::end_move(int i, bool timed_out) {
   robots_[i]->rest();
 }
 
-void PhysicsEnv::read_cells(std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,
+void PhysicsEnv::read_cells(std::span<const std::uint8_t> open, std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,
                             std::span<const int> predicted, std::span<AgentStep> out) {
   const int n = agent_count();
   std::vector<int> cells(n);
   std::vector<std::uint8_t> arrived(n, 0);
-  const std::vector<std::uint8_t> open = open_cells();
   for (int i = 0; i < n; ++i) {
     // the cell a robot believes it is in: its localization's, the engine's own only for truth.
     // A drifting belief inside an obstacle is one the map rules out: the robot reads the cell

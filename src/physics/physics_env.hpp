@@ -93,7 +93,7 @@ class PhysicsEnv : public ShadowedEnv {
   std::vector<std::uint8_t> open_cells() const;
   void drive(std::vector<RobotPlan> plans, std::span<const SlotTask> tasks, std::span<std::uint8_t> hit);
   void end_move(int agent, bool timed_out);
-  void read_cells(std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,
+  void read_cells(std::span<const std::uint8_t> open, std::span<const std::uint8_t> active, std::span<const std::uint8_t> hit,
                   std::span<const int> predicted, std::span<AgentStep> out);
 
   Pose pose_of(SlotPose s) const;
