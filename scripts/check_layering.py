@@ -20,6 +20,12 @@ ALLOWED = {
     # the Python module: a front end beside cli (it never includes cli), pybind11 its own
     "python": ({"core", "learn", "io", "physics", "render", "experiment", "python"}, {"pybind11/"}),
 }
+# io headers a module may not include although it may use io: experiment takes the definitions the
+# door loaded (docs/architecture.md "Inputs at the door") and never reads a robot or model file
+FORBIDDEN = {
+    "experiment": {"io/robot_json.hpp", "io/robot_urdf.hpp", "io/urdf_check.hpp", "io/transition_json.hpp",
+                   "io/run_inputs.hpp"},
+}
 THIRD_PARTY = ("nlohmann/", "CLI/", "GL/", "assimp/", "btBullet", "Bullet", "LinearMath/", "Eigen/", "cairo", "png",
                "glpk", "benchmark/", "gtest/", "pybind11/", "mpi.h", "urdf", "tinyxml")
 MODULES = set(ALLOWED)
@@ -38,7 +44,7 @@ for path in sorted(root.rglob("*")):
         inc = m.group(1)
         head = inc.split("/")[0]
         if head in MODULES and "/" in inc:
-            if head not in own:
+            if head not in own or inc in FORBIDDEN.get(module, set()):
                 bad.append(f"{path}:{n}: {module} may not include {inc}")
         elif inc.startswith(THIRD_PARTY) and not inc.startswith(tuple(third)):
             bad.append(f"{path}:{n}: {module} may not include {inc}")

@@ -57,6 +57,7 @@ swarmnav_test(io_tests
   io/world_json_test.cpp
   io/spec_json_test.cpp
   io/transition_json_test.cpp
+  io/run_inputs_test.cpp
   io/curves_csv_test.cpp
   io/atomic_file_test.cpp
   io/output_dir_test.cpp
@@ -76,8 +77,10 @@ swarmnav_test(cli_tests
   cli/hostile_input_test.cpp
   cli/hostile_text_test.cpp
   cli/interrupt_test.cpp
+  cli/robot_drawing_test.cpp
   cli/robot_model_test.cpp
   cli/sweep_test.cpp)
+target_link_libraries(cli_tests PRIVATE swarmnav::cli)
 add_dependencies(cli_tests swarmnav)
 
 # the thesis worlds checked by an independent (Python) BFS and path count
@@ -98,6 +101,11 @@ endforeach()
 
 # the direction of dependence of docs/architecture.md "Modules and the direction of dependence" on every #include (header-only crossings too)
 add_test(NAME layering_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layering.py ${PROJECT_SOURCE_DIR}/src)
+# and it can fail: a tree with one violation of each kind is reported
+add_test(NAME layering_check_reports COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/layering)
+set_tests_properties(layering_check_reports PROPERTIES PASS_REGULAR_EXPRESSION
+  "core may not include physics/arena.hpp.*experiment may not include io/robot_json.hpp.*2 violation")
 
 # every relative link and cited heading of README.md, docs/*.md and bench/RESULTS.md resolves
 add_test(NAME link_check COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_links.py)

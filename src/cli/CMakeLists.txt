@@ -7,6 +7,7 @@ add_library(swarmnav_cli
   inputs.cpp
   interrupt.cpp
   render_command.cpp
+  robot_drawing.cpp
   report_command.cpp
   run_command.cpp
   sweep_command.cpp

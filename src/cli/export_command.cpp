@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/figures_output.hpp"
+#include "cli/robot_drawing.hpp"
 #include "experiment/figures.hpp"
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "cli/commands.hpp"
+#include "io/run_inputs.hpp"
 #include "io/world_json.hpp"
 
 namespace swarmnav::cli {
@@ -38,7 +39,7 @@ std::string output_path(const std::string& given, const std::string& fallback) {
   return path;
 }
 
-Inputs read_inputs(const InputOptions& o) {
+Inputs read_inputs(const InputOptions& o, bool with_robot) {
   Inputs in;
   LoadedWorld loaded = load_world_or_default(o.world);
   in.world = std::move(loaded.world);
@@ -49,6 +50,7 @@ Inputs read_inputs(const InputOptions& o) {
   for (const InputOptions::Flag& f : o.flags)
     if (f.value) in.set.apply_setting(f.param + "=" + *f.value, f.flag);
   in.set.check();
+  in.files = load_run_inputs(in.set.params.plan, in.world, in.source, with_robot);
   return in;
 }
 

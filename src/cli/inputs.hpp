@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/run_inputs.hpp"
 #include "core/world_def.hpp"
 #include "io/spec_json.hpp"
 
@@ -44,9 +45,11 @@ struct Inputs {
   WorldDef world;
   std::string source;  // the world file, or the embedded default
   ParamSet set;        // applied and checked
+  RunInputs files;     // the robot and transition model the parameters name
 };
 
-// everything read and checked before anything is written; throws InputError
-Inputs read_inputs(const InputOptions& o);
+// everything read and checked before anything is written (the robot also when `with_robot`, for
+// a command that drives robots whatever it trains on); throws InputError
+Inputs read_inputs(const InputOptions& o, bool with_robot = false);
 
 }  // namespace swarmnav::cli

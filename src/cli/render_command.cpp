@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/figures_output.hpp"
+#include "cli/robot_drawing.hpp"
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
 #include "io/pose_trace_csv.hpp"

@@ -63,7 +63,7 @@ int run(const RunOptions& o, const SignalStop& stop) {
   const WorldDef& world = in.world;
   const std::string& source = in.source;
   const ParamSet& set = in.set;
-  check_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every});
+  check_experiment(world, source, set.params, in.files, o.inputs.threads, RecordOptions{o.pheromone_every});
   const std::string dir = output_path(o.out, "results/" + world.name);
   OutputDir out(dir, "--out", OutputKind::run, kResultFiles, "summary.json");
   refuse_another_run(dir, "--out", world, source, set.params);
@@ -74,7 +74,8 @@ int run(const RunOptions& o, const SignalStop& stop) {
   // nothing is written and the folders the claims made go again
   ResultsDoc doc;
   try {
-    doc = run_experiment(world, source, set.params, o.inputs.threads, RecordOptions{o.pheromone_every, stop.flag()});
+    doc = run_experiment(world, source, set.params, in.files, o.inputs.threads,
+                         RecordOptions{o.pheromone_every, stop.flag()});
     stop.check();
   } catch (const Interrupted&) {
     return stop.report("nothing was written to " + dir + "; run the same command again to start over");

@@ -8,10 +8,10 @@
 #include "cli/figures_output.hpp"
 #include "cli/inputs.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/robot_drawing.hpp"
 #include "experiment/validation.hpp"
 #include "io/output_dir.hpp"
 #include "io/results.hpp"
-#include "io/robot_json.hpp"
 
 namespace swarmnav::cli {
 
@@ -26,18 +26,21 @@ struct ValidateOptions {
 };
 
 int validate(const ValidateOptions& o, const SignalStop& stop) {
-  const Inputs in = read_inputs(o.inputs);
+  const Inputs in = read_inputs(o.inputs, true);
   const std::string dir = output_path(o.out, "results/" + in.world.name + "-validation");
   const ExperimentParams& params = in.set.params;
-  check_validation(in.world, in.source, params, o.rollouts, o.inputs.threads);
+  check_validation(in.world, in.source, params, in.files, o.rollouts, o.inputs.threads);
+  // the drawing's meshes too are read before anything is written
+  const std::optional<RobotDrawing> drawing =
+      o.render ? std::optional<RobotDrawing>(robot_drawing(params.plan.robot)) : std::nullopt;
   OutputDir out(dir, "--out", OutputKind::run, kValidationFiles, "validation.json");
   refuse_another_run(dir, "--out", in.world, in.source, params);
   std::optional<OutputDir> renders;
   if (o.render) renders.emplace(dir + "/renders", "--out", OutputKind::renders);
   ValidationReport r;
   try {
-    r = validate_on_robots(in.world, in.source, params, o.rollouts, o.inputs.threads, stop.flag(), true, nullptr,
-                           o.record_scans);
+    r = validate_on_robots(in.world, in.source, params, in.files, o.rollouts, o.inputs.threads, stop.flag(), true,
+                           nullptr, o.record_scans);
     stop.check();
   } catch (const Interrupted&) {
     return stop.report("nothing was written to " + dir + "; run the same command again to start over");
@@ -47,7 +50,7 @@ int validate(const ValidateOptions& o, const SignalStop& stop) {
   std::vector<Figure> figures;
   if (renders) {
     const std::string title = in.world.name + " · " + r.algorithm + " driven by the robots (rollout 0)";
-    figures = validation_figures(in.world, r.poses, robot_drawing(params.plan.robot), title, {}, r.scan_trace);
+    figures = validation_figures(in.world, r.poses, *drawing, title, {}, r.scan_trace);
     write_figures(*renders, figures);
   }
   if (o.quiet) return kOk;

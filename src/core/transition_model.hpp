@@ -19,6 +19,9 @@ struct Outcome {
   double reward = 0.0;       // the mean reward r(s,a,s') of the samples that ended in s'
 };
 
+// the most executions a pair's outcomes may come from (what a model file holds readably)
+inline constexpr int kMaxCalibrationSamples = 100'000;
+
 // the measured outcomes of one (cell, action) pair
 struct PairModel {
   int samples = 0;                // how many executions the outcomes come from

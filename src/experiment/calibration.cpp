@@ -6,7 +6,6 @@
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
-#include "io/transition_json.hpp"
 #include "physics/physics_env.hpp"
 
 namespace swarmnav {

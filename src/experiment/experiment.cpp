@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 
 #include "core/grid_env.hpp"
 #include "core/model_env.hpp"
@@ -11,8 +12,6 @@
 #include "core/search_optimum.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
-#include "io/robot_json.hpp"
-#include "io/transition_json.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/foe_q.hpp"
 #include "learn/friend_q.hpp"
@@ -232,8 +231,19 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
   return in_flight * held + logs + text + fields;
 }
 
+const RobotDef& robot_of(const RunInputs& inputs) {
+  if (!inputs.robot) throw std::logic_error("the run's inputs hold no robot: the front end must load it");
+  return *inputs.robot;
+}
+
+const TransitionModel& transitions_of(const RunInputs& inputs) {
+  if (!inputs.transitions)
+    throw std::logic_error("the run's inputs hold no transition model: the front end must load it");
+  return *inputs.transitions;
+}
+
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                      int threads, const RecordOptions& record) {
+                      const RunInputs& inputs, int threads, const RecordOptions& record) {
   std::vector<const AlgorithmDef*> algos;
   if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
   if (world.own_goals() && static_cast<int>(world.agents.size()) != params.plan.agents)
@@ -264,13 +274,10 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
   if (params.plan.env == EnvKind::physics) {
     check_arena_size(world, world_source, params.plan.agents);
     // a robot too large for its slot is refused (docs/physics.md "Slots")
-    const std::string source = params.plan.robot.empty() ? kEmbeddedRobotSource : params.plan.robot;
-    const RobotDef robot = robot_for(params.plan.robot);
-    check_cell_capacity(world, world_source, robot, source, params.plan.agents);
+    check_cell_capacity(world, world_source, robot_of(inputs), inputs.robot_source, params.plan.agents);
   }
   if (params.plan.env == EnvKind::model) {
-    // the model file is read and checked against the world before anything runs
-    load_transition_model(params.plan.model, world, world_source);
+    transitions_of(inputs);  // read and checked against the world at the door
     if (world.agents_block && params.plan.agents > 1)
       throw InputError(world_source, "agents_block",
                        "a transition model has no blocking agents: run it with shared cells");
@@ -284,14 +291,12 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
 }
 
 ExperimentPlan::ExperimentPlan(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                               int threads, const RecordOptions& record)
-    : world_(world), world_source_(world_source), params_(params), record_(record) {
-  check_experiment(world, world_source, params, threads, record);
+                               const RunInputs& inputs, int threads, const RecordOptions& record)
+    : world_(world), world_source_(world_source), params_(params), record_(record), inputs_(inputs) {
+  check_experiment(world, world_source, params, inputs, threads, record);
   const RunPlan& plan = params.plan;
   resolve_algorithms(plan.algo, plan.agents, algos_);
   model_ = run_model(world, plan);
-  if (plan.env == EnvKind::physics) robot_ = robot_for(plan.robot);
-  if (plan.env == EnvKind::model) transitions_ = load_transition_model(plan.model, world, world_source).model;
   // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread
   for (const AlgorithmDef* a : algos_)
     serial_ = serial_ || (a->joint == JointLearner::foe_q && !solver_is_thread_safe());
@@ -312,8 +317,8 @@ void ExperimentPlan::run_unit(std::size_t k, std::span<RunLog> logs) const {
   RunLog& log = logs[unit.first];
   if (unit.count > 1) return run_in_lanes(model_, algo, params_, run, logs.subspan(unit.first, unit.count), record_);
   switch (params_.plan.env) {
-    case EnvKind::physics: log = run_on_physics(world_, model_, robot_, algo, params_, run, record_); break;
-    case EnvKind::model: log = run_on_model(model_, transitions_, algo, params_, run, record_); break;
+    case EnvKind::physics: log = run_on_physics(world_, model_, robot_of(inputs_), algo, params_, run, record_); break;
+    case EnvKind::model: log = run_on_model(model_, transitions_of(inputs_), algo, params_, run, record_); break;
     default: log = run_on_grid(model_, algo, params_, run, record_);
   }
 }
@@ -351,7 +356,8 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   throw_if_stopped(record_.stop);
   // the optimum of the calibrated model itself: V*(start) by stochastic Q-iteration
   if (plan.env == EnvKind::model)
-    doc.model_start_value = state_value(stochastic_q_iteration(transitions_, params_.learn.gamma), model_.start);
+    doc.model_start_value =
+        state_value(stochastic_q_iteration(transitions_of(inputs_), params_.learn.gamma), model_.start);
   // walks among moving obstacles are optimal when they meet the bound with the obstacles' cells free
   std::vector<int> optimal;
   for (const GoalOptimum& o : walks_move() ? doc.free_optima : doc.optima) optimal.push_back(o.length);
@@ -404,9 +410,9 @@ void check_cell_capacity(const WorldDef& world, const std::string& world_source,
 }
 
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                          int threads, const RecordOptions& record) {
+                          const RunInputs& inputs, int threads, const RecordOptions& record) {
   const auto t0 = Clock::now();
-  const ExperimentPlan plan(world, world_source, params, threads, record);
+  const ExperimentPlan plan(world, world_source, params, inputs, threads, record);
   // every unit writes only its own slot
   std::vector<RunLog> logs(plan.slots());
   const int used = plan.max_threads(threads);

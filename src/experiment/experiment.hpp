@@ -10,6 +10,7 @@
 
 #include "core/grid_model.hpp"
 #include "core/robot_def.hpp"
+#include "core/run_inputs.hpp"
 #include "core/stop.hpp"
 #include "core/transition_model.hpp"
 #include "core/world_def.hpp"
@@ -53,21 +54,27 @@ inline constexpr std::uint64_t kMaxExperimentBytes = 8ULL << 30;
 std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& params, int threads,
                               const RecordOptions& record);
 
-// what only the world and the parameters together can refuse (an unknown algorithm, a world
-// without room for the agents, more memory than kMaxExperimentBytes, a transition model that
-// is not for the world); throws InputError naming `world_source`, the model file or the parameter
+// the robot and the transition model of the run's inputs; std::logic_error when the door did not
+// load what the plan runs on (a bug of the front end, not bad input)
+const RobotDef& robot_of(const RunInputs& inputs);
+const TransitionModel& transitions_of(const RunInputs& inputs);
+
+// what only the world, the parameters and the run's inputs together can refuse (an unknown
+// algorithm, a world without room for the agents, a robot too large for its slot, a transition
+// model for a world with blocking agents, more memory than kMaxExperimentBytes); throws
+// InputError naming `world_source`, the robot file or the parameter
 void check_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                      int threads, const RecordOptions& record);
+                      const RunInputs& inputs, int threads, const RecordOptions& record);
 
 // an experiment cut into units, one run of one algorithm each (or a few, in lanes), so that
 // one pool can interleave the units of many experiments (a sweep); the world and the
 // parameters are the caller's and must outlive the plan and the ResultsDoc it assembles
-// (which points at them)
+// (which points at them); the plan keeps its own copy of the inputs
 class ExperimentPlan {
  public:
   // check_experiment first (InputError); `threads` only sizes the memory check
-  ExperimentPlan(const WorldDef& world, const std::string& world_source, const ExperimentParams& params, int threads,
-                 const RecordOptions& record = {});
+  ExperimentPlan(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
+                 const RunInputs& inputs, int threads, const RecordOptions& record = {});
 
   // the logs of all units: run r of algorithm a in slot a * runs + r
   std::size_t slots() const { return algos_.size() * static_cast<std::size_t>(params_.plan.runs); }
@@ -89,8 +96,7 @@ class ExperimentPlan {
   RecordOptions record_;
   std::vector<const AlgorithmDef*> algos_;
   GridModel model_;
-  RobotDef robot_;               // physics only
-  TransitionModel transitions_;  // model only
+  RunInputs inputs_;  // the plan's own copy
   bool serial_ = false;
   struct Unit {
     std::size_t first = 0, count = 1;  // its slots
@@ -108,6 +114,6 @@ void check_cell_capacity(const WorldDef& world, const std::string& world_source,
 
 // the whole experiment: every unit of its plan on `threads` threads, then assembled
 ResultsDoc run_experiment(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                          int threads, const RecordOptions& record = {});
+                          const RunInputs& inputs, int threads, const RecordOptions& record = {});
 
 }  // namespace swarmnav

@@ -44,15 +44,13 @@ std::vector<Figure> path_snapshots(const WorldDef& world, const std::string& res
                                    const FigureOptions& options = {});
 
 // a robot as the figures and the glTF export draw it: its model, and its drawing mesh (its
-// URDF visuals, or the mesh its model file names) when it can be found (the built-in robot's
-// bare names only in ./models)
+// URDF visuals, or the mesh its model file names) when it can be found (loaded at the door:
+// cli/robot_drawing.hpp)
 struct RobotDrawing {
   RobotDef def;
   std::optional<render::Mesh> mesh;
   std::string note;  // how the robots are drawn, for a printed line
 };
-// `file` empty: the built-in robot; throws InputError naming the file when its mesh is unreadable
-RobotDrawing robot_drawing(const std::string& file);
 
 // from a validation's pose trace (rollout 0): trajectories.png, the robots' real paths over
 // their cell paths, and view3d.png with the robot's drawing mesh (or footprint boxes)

@@ -21,20 +21,6 @@ namespace swarmnav {
 
 namespace fs = std::filesystem;
 
-bool has_twin(const SweepSpec& spec, const SweepJob& job) {
-  const WorldDef& w = spec.worlds[job.world];
-  return spec.twin_rollouts > 0 && job.study < 0 && job.variant < 0 && w.moving_obstacles.empty() && !w.goal_moves();
-}
-
-ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
-  ParamSet set = job.variant >= 0 ? spec.variants[job.variant].parameters : spec.parameters;
-  set.params.plan.agents = job.agents;
-  set.params.plan.algo = job.algo;
-  if (job.study >= 0)
-    set.apply_setting(spec.vary[job.study].parameter + "=" + spec.vary[job.study].values[job.value], "vary");
-  return set.params;
-}
-
 namespace {
 // a half-written job: a hidden name no job id can have (ids pass the file-name rule); the
 // second prefix is what earlier versions staged under
@@ -58,7 +44,7 @@ std::unique_ptr<OutputDir> claim_dir(const SweepSpec& spec, const std::vector<Sw
     // the worlds beside it, so that the directory is whole without the spec (the report draws them)
     std::vector<FileContent> worlds;
     for (std::size_t i = 0; i < spec.worlds.size(); ++i)
-      worlds.push_back({dir + "/worlds/" + spec.worlds[i].name + ".json", json_read::read_text(spec.world_paths[i])});
+      worlds.push_back({dir + "/worlds/" + spec.worlds[i].name + ".json", spec.world_texts[i]});
     fs::create_directories(fs::path(dir) / "worlds");
     write_files_atomic(worlds);
     write_file_atomic(record, spec.canonical);
@@ -81,7 +67,7 @@ struct PendingJob {
   PendingJob(const SweepSpec& spec, const SweepJob& job, int threads, const StopFlag* stop)
       : def(job),
         params(job_params(spec, job)),
-        plan(spec.worlds[job.world], spec.world_files[job.world], params, threads, {0, stop}),
+        plan(spec.worlds[job.world], spec.world_files[job.world], params, job_inputs(spec, job), threads, {0, stop}),
         logs(plan.slots()),
         left(plan.units()) {}
   SweepJob def;
@@ -122,8 +108,9 @@ bool write_job(const SweepSpec& spec, PendingJob& job, const fs::path& root, int
     // the physical twin: the first runs' final policies (the same seeds) driven by robots
     if (has_twin(spec, job.def)) {
       const WorldDef& world = spec.worlds[job.def.world];
-      const ValidationReport twin = validate_on_robots(world, spec.world_files[job.def.world], job.params,
-                                                       spec.twin_rollouts, 1, stop, true, drives);
+      const ValidationReport twin =
+          validate_on_robots(world, spec.world_files[job.def.world], job.params, job_inputs(spec, job.def),
+                             spec.twin_rollouts, 1, stop, true, drives);
       write_validation(staging.string(), world, job.params, twin);
     }
   } catch (const Interrupted&) {
@@ -143,11 +130,12 @@ void check_sweep(const SweepSpec& spec, int at_once) {
   std::vector<std::uint64_t> bytes;
   for (const SweepJob& job : sweep_jobs(spec)) {
     // with fewer jobs than threads a job's runs share the pool: checked at that many threads
-    check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), std::max(1, at_once),
-                     {});
+    const RunInputs& inputs = job_inputs(spec, job);
+    check_experiment(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), inputs,
+                     std::max(1, at_once), {});
     if (has_twin(spec, job))
-      check_validation(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), spec.twin_rollouts,
-                       1);
+      check_validation(spec.worlds[job.world], spec.world_files[job.world], job_params(spec, job), inputs,
+                       spec.twin_rollouts, 1);
     bytes.push_back(estimated_bytes(spec.worlds[job.world], job_params(spec, job), 1, {}));
   }
   // the jobs that run at once hold their memory together: the largest of them must fit too

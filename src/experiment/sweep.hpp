@@ -19,11 +19,6 @@
 
 namespace swarmnav {
 
-// whether a job also drives its policies with robots (SweepSpec::twin_rollouts)
-bool has_twin(const SweepSpec& spec, const SweepJob& job);
-// the parameters of one job: the spec's, its agent count and algorithm, its value
-ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job);
-
 struct SweepProgress {
   int done = 0, total = 0, skipped = 0;  // skipped: finished by an earlier start
   std::string last;                      // the job that just finished

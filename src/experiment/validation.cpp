@@ -13,8 +13,6 @@
 #include "experiment/experiment.hpp"
 #include "experiment/parallel.hpp"
 #include "io/input_error.hpp"
-#include "io/robot_json.hpp"
-#include "io/transition_json.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/trainer.hpp"
 #include "physics/physics_env.hpp"
@@ -84,7 +82,7 @@ bool noise_free(const RobotNoise& n) {
 }  // namespace
 
 void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                      int rollouts, int threads) {
+                      const RunInputs& inputs, int rollouts, int threads) {
   std::vector<const AlgorithmDef*> algos;
   if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
   if (algos.size() != 1 || algos[0]->joint != JointLearner::none)
@@ -92,12 +90,12 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
   ExperimentParams physical = params;
   physical.plan.env = EnvKind::physics;
   physical.plan.runs = rollouts;
-  check_experiment(world, world_source, physical, threads, {});
+  check_experiment(world, world_source, physical, inputs, threads, {});
   // training on a calibrated model: its file is checked as `run --env model` checks it
   if (params.plan.env == EnvKind::model) {
     ExperimentParams trained = params;
     trained.plan.runs = rollouts;
-    check_experiment(world, world_source, trained, threads, {});
+    check_experiment(world, world_source, trained, inputs, threads, {});
   }
 }
 
@@ -111,13 +109,13 @@ std::string trained_on(EnvKind env) {
 }
 
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
-                                    const ExperimentParams& params, int rollouts, int threads, const StopFlag* stop,
-                                    bool reuse_drives, DriveCache* drives, bool record_scans) {
-  check_validation(world, world_source, params, rollouts, threads);
+                                    const ExperimentParams& params, const RunInputs& inputs, int rollouts, int threads,
+                                    const StopFlag* stop, bool reuse_drives, DriveCache* drives, bool record_scans) {
+  check_validation(world, world_source, params, inputs, rollouts, threads);
   std::vector<const AlgorithmDef*> algos;
   resolve_algorithms(params.plan.algo, params.plan.agents, algos);
   const GridModel model = run_model(world, params.plan);
-  const RobotDef robot = robot_for(params.plan.robot);
+  const RobotDef& robot = robot_of(inputs);
   const AlgorithmDef& algo = *algos[0];
   const RunPlan& plan = params.plan;
   DriveCache own;
@@ -128,8 +126,6 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
   // unless its policy makes every decision of a drive already done (a converged case's
   // policies often agree along their path: 480 rollouts of the thesis sweep are 333 drives)
   std::vector<Rollout> results(static_cast<std::size_t>(rollouts));
-  std::optional<TransitionModel> transitions;
-  if (plan.env == EnvKind::model) transitions = load_transition_model(plan.model, world, world_source).model;
   parallel_for(results.size(), threads, [&](std::size_t k) {
     const auto run = static_cast<std::uint64_t>(k);
     Rollout& r = results[k];
@@ -165,7 +161,7 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     switch (plan.env) {
       case EnvKind::grid: train_on(grid); break;
       case EnvKind::model: {
-        ModelEnv env(model, *transitions, plan.agents, plan.seed, run);
+        ModelEnv env(model, transitions_of(inputs), plan.agents, plan.seed, run);
         train_on(env);
         break;
       }

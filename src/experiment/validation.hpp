@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/run_inputs.hpp"
 #include "core/stop.hpp"
 #include "core/world_def.hpp"
 #include "io/validation.hpp"
@@ -18,9 +19,10 @@ namespace swarmnav {
 
 // what validate trains on, in words ("the cell model", "the calibrated transition model", "the robots")
 std::string trained_on(EnvKind env);
-// plan.algo must name one independent learner, and the robot must fit its slot: InputError
+// plan.algo must name one independent learner, and the robot (inputs.robot, which the door loads
+// whatever plan.env is) must fit its slot: InputError
 void check_validation(const WorldDef& world, const std::string& world_source, const ExperimentParams& params,
-                      int rollouts, int threads);
+                      const RunInputs& inputs, int rollouts, int threads);
 
 // the drives made so far in one world with one agent count, robot, seed and step cap: a
 // rollout whose greedy policy makes every decision of one of them (agent, cell read, action,
@@ -46,7 +48,7 @@ class DriveCache {
 // world and agent count, which differ only in the learner). With `record_scans` every lidar
 // scan is kept (report.scan_trace) and no drive is reused: each rollout's sensor noise is its own
 ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
-                                    const ExperimentParams& params, int rollouts, int threads,
+                                    const ExperimentParams& params, const RunInputs& inputs, int rollouts, int threads,
                                     const StopFlag* stop = nullptr, bool reuse_drives = true,
                                     DriveCache* drives = nullptr, bool record_scans = false);
 

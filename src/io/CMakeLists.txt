@@ -20,6 +20,7 @@ add_library(swarmnav_io
   results.cpp
   robot_json.cpp
   robot_urdf.cpp
+  run_inputs.cpp
   urdf_check.cpp
   spec_json.cpp
   sweep_json.cpp

@@ -4,11 +4,13 @@
 #include <cctype>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 
 #include "core/field_error.hpp"
 #include "core/file_name.hpp"
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "io/run_inputs.hpp"
 #include "io/world_json.hpp"
 #include "learn/algorithm.hpp"
 
@@ -123,7 +125,8 @@ void read_worlds(Object& o, SweepSpec& spec, const std::string& base_dir) {
     const std::string path = (std::filesystem::path(base_dir) / file).lexically_normal().string();
     spec.world_files.push_back(file);
     world_paths.push_back(path);
-    spec.worlds.push_back(load_world(path));
+    spec.world_texts.push_back(json_read::read_text(path));
+    spec.worlds.push_back(parse_world(spec.world_texts.back(), path));
     for (std::size_t j = 0; j < i; ++j)
       if (spec.worlds[j].name == spec.worlds[i].name) worlds.at(i).fail("a second world named " + spec.worlds[i].name);
   }
@@ -183,6 +186,27 @@ void read_vary(Object& o, SweepSpec& spec, const std::string& source) {
   vary.finish();
 }
 
+// a job's key in SweepSpec::inputs: its world, the robot file when it drives robots (training on
+// them, or the twin), the model file when it trains on one
+SweepSpec::InputsKey inputs_key(const SweepSpec& spec, const SweepJob& job) {
+  const RunPlan plan = job_params(spec, job).plan;
+  SweepSpec::InputsKey key{job.world, std::nullopt, std::nullopt};
+  if (plan.env == EnvKind::physics || has_twin(spec, job)) std::get<1>(key) = plan.robot;
+  if (plan.env == EnvKind::model) std::get<2>(key) = plan.model;
+  return key;
+}
+
+// every job ⇒ SweepSpec::inputs, each robot and model read and checked once per world
+void load_job_inputs(SweepSpec& spec) {
+  for (const SweepJob& job : sweep_jobs(spec)) {
+    const SweepSpec::InputsKey key = inputs_key(spec, job);
+    if (spec.inputs.contains(key)) continue;
+    const std::size_t w = static_cast<std::size_t>(job.world);
+    spec.inputs.emplace(key, load_run_inputs(job_params(spec, job).plan, spec.worlds[w], spec.world_files[w],
+                                             std::get<1>(key).has_value()));
+  }
+}
+
 // the spec as parsed ⇒ its canonical record: every parameter of the base set and each world's
 // text hashed, so that an edited world file is a different sweep too
 std::string canonical_record(const SweepSpec& spec) {
@@ -201,7 +225,7 @@ std::string canonical_record(const SweepSpec& spec) {
   // and each world's text, so that an edited world file is a different sweep too
   for (std::size_t i = 0; i < spec.worlds.size(); ++i) {
     std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
-    for (unsigned char c : json_read::read_text(spec.world_paths[i])) h = (h ^ c) * 0x100000001b3ULL;
+    for (unsigned char c : spec.world_texts[i]) h = (h ^ c) * 0x100000001b3ULL;
     canonical["world_hashes"].push_back(h);
   }
   return canonical.dump(2) + "\n";
@@ -234,6 +258,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   o.finish();
   spec.parameters.check();
   refuse_bad_job_ids(spec, source);
+  load_job_inputs(spec);
   spec.canonical = canonical_record(spec);
   return spec;
 }
@@ -252,6 +277,27 @@ std::vector<SweepSpec::Study> recorded_studies(const std::string& dir) {
     out.push_back(std::move(s));
   }
   return out;
+}
+
+bool has_twin(const SweepSpec& spec, const SweepJob& job) {
+  const WorldDef& w = spec.worlds[job.world];
+  return spec.twin_rollouts > 0 && job.study < 0 && job.variant < 0 && w.moving_obstacles.empty() && !w.goal_moves();
+}
+
+ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job) {
+  ParamSet set = job.variant >= 0 ? spec.variants[job.variant].parameters : spec.parameters;
+  set.params.plan.agents = job.agents;
+  set.params.plan.algo = job.algo;
+  if (job.study >= 0)
+    set.apply_setting(spec.vary[job.study].parameter + "=" + spec.vary[job.study].values[job.value], "vary");
+  return set.params;
+}
+
+const RunInputs& job_inputs(const SweepSpec& spec, const SweepJob& job) {
+  const auto at = spec.inputs.find(inputs_key(spec, job));
+  if (at == spec.inputs.end())
+    throw std::logic_error("job " + job.id + " of a sweep spec whose inputs were not loaded");
+  return at->second;
 }
 
 SweepSpec load_sweep(const std::string& path) {

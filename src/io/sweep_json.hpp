@@ -9,14 +9,17 @@
 //   "variants":   optional, {"name": {"parameters": {...}, "worlds": [names]}, ...}: every job
 //                 again under each named set of parameters over the base ones (on the worlds
 //                 named, or all), its id <job>+<name>; the report gives each its own verdicts
-// Errors name the file and the field; worlds are read and checked when the spec is.
+// Errors name the file and the field; worlds, and the robots and transition models the jobs'
+// parameters name, are read and checked when the spec is (the sweep runs on definitions only).
 #pragma once
 
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "core/run_inputs.hpp"
 #include "core/world_def.hpp"
 #include "io/spec_json.hpp"
 
@@ -28,6 +31,7 @@ struct SweepSpec {
   std::vector<std::string> world_files;  // as the spec names them
   std::vector<std::string> world_paths;  // resolved against the spec's folder
   std::vector<WorldDef> worlds;
+  std::vector<std::string> world_texts;  // each world file as read: recorded beside the results
   std::vector<int> agents;
   std::map<int, std::vector<std::string>> algorithms;  // agent count -> names
   ParamSet parameters;
@@ -46,6 +50,10 @@ struct SweepSpec {
   // parameters also drives the final policies of its first `twin_rollouts` runs with robots
   int twin_rollouts = 0;
   std::string canonical;  // the spec as the sweep records it: a changed spec differs
+  // the jobs' robots and transition models (job_inputs), by world and the files a job's plan reads
+  // (no robot file: a job on the cell model without the twin; no model file: not on a model)
+  using InputsKey = std::tuple<int, std::optional<std::string>, std::optional<std::string>>;
+  std::map<InputsKey, RunInputs> inputs;
 };
 
 // one job of a sweep: a world, an agent count and an algorithm entry, at the base parameters,
@@ -61,6 +69,12 @@ struct SweepJob {
 };
 
 std::vector<SweepJob> sweep_jobs(const SweepSpec& spec);
+// whether a job also drives its policies with robots (SweepSpec::twin_rollouts)
+bool has_twin(const SweepSpec& spec, const SweepJob& job);
+// the parameters of one job: the spec's, its agent count and algorithm, its value
+ExperimentParams job_params(const SweepSpec& spec, const SweepJob& job);
+// the robot and transition model a job runs on, loaded with the spec
+const RunInputs& job_inputs(const SweepSpec& spec, const SweepJob& job);
 // the longest job id (the staging prefix and the report's "snapshot-" and ".png" fit beside it)
 inline constexpr std::size_t kMaxJobIdBytes = 200;
 

@@ -23,8 +23,6 @@ struct TransitionFile {
   friend bool operator==(const TransitionFile&, const TransitionFile&);
 };
 
-inline constexpr int kMaxCalibrationSamples = 100'000;  // executions per pair
-
 std::string transition_json(const TransitionFile& file);
 // written atomically (a temporary beside it, renamed into place)
 void write_transition_model(const std::string& path, const TransitionFile& file);

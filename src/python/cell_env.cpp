@@ -4,7 +4,7 @@
 
 #include "experiment/experiment.hpp"
 #include "io/input_error.hpp"
-#include "io/robot_json.hpp"
+#include "io/run_inputs.hpp"
 #include "io/spec_json.hpp"
 #include "io/world_json.hpp"
 #include "physics/physics_env.hpp"
@@ -32,8 +32,9 @@ EnvInputs read_env_inputs(const CellEnvDef& def) {
   set.check();
   if (set.params.plan.env == EnvKind::model) throw InputError("env", "", "must be grid or physics (got model)");
   // what `swarmnav run` refuses for a world and its agents (room, own goals, robot size)
-  check_experiment(loaded.world, loaded.source, set.params, 1, {});
-  return {std::move(loaded.world), std::move(loaded.source), set.params};
+  RunInputs files = load_run_inputs(set.params.plan, loaded.world, loaded.source);
+  check_experiment(loaded.world, loaded.source, set.params, files, 1, {});
+  return {std::move(loaded.world), std::move(loaded.source), set.params, std::move(files)};
 }
 
 CellEnv::CellEnv(const CellEnvDef& def) : in_(read_env_inputs(def)) {
@@ -41,7 +42,6 @@ CellEnv::CellEnv(const CellEnvDef& def) : in_(read_env_inputs(def)) {
   observer_ = Observer(in_.params.learn.observation, model_);
   previous_.assign(static_cast<std::size_t>(def.agents), kNoPreviousAction);
   physical_ = in_.params.plan.env == EnvKind::physics;
-  if (physical_) robot_ = robot_for(in_.params.plan.robot);
   outcome_.resize(def.agents);
   actions_.resize(def.agents);
   was_searching_.resize(def.agents);
@@ -60,7 +60,7 @@ decltype(auto) CellEnv::with_env(F&& f) const {
 void CellEnv::rebuild(std::uint64_t seed) {
   // run 0 of `seed`: the streams `swarmnav run --seed` gives its first run
   if (physical_)
-    physics_ = std::make_unique<physics::PhysicsEnv>(in_.world, model_, robot_, agents(), seed, 0,
+    physics_ = std::make_unique<physics::PhysicsEnv>(in_.world, model_, robot_of(in_.files), agents(), seed, 0,
                                                      physics::PrimitiveParams{}, in_.params.plan.noise);
   else
     grid_ = std::make_unique<GridEnv>(model_, agents(), seed, 0);

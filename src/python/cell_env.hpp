@@ -17,6 +17,7 @@
 #include "core/grid_env.hpp"
 #include "core/grid_model.hpp"
 #include "core/robot_def.hpp"
+#include "core/run_inputs.hpp"
 #include "core/world_def.hpp"
 #include "learn/observation.hpp"
 #include "learn/params.hpp"
@@ -46,6 +47,7 @@ struct EnvInputs {
   WorldDef world;
   std::string source;
   ExperimentParams params;
+  RunInputs files;  // the robot, for an env on the robots
 };
 EnvInputs read_env_inputs(const CellEnvDef& def);
 
@@ -93,7 +95,6 @@ class CellEnv {
 
   EnvInputs in_;
   GridModel model_;
-  RobotDef robot_;
   bool physical_ = false;
   std::unique_ptr<GridEnv> grid_;
   std::unique_ptr<physics::PhysicsEnv> physics_;

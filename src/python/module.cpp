@@ -16,6 +16,7 @@
 #include "experiment/experiment.hpp"
 #include "io/input_error.hpp"
 #include "io/results.hpp"
+#include "io/run_inputs.hpp"
 #include "io/spec_json.hpp"
 #include "io/world_json.hpp"
 #include "python/cell_env.hpp"
@@ -68,14 +69,15 @@ py::tuple run_experiment_py(const std::string& world_file, const std::vector<std
   ParamSet set;
   for (const std::string& s : settings) set.apply_setting(s, "run");
   set.check();
-  check_experiment(in.world, in.source, set.params, threads, {});
+  const RunInputs files = load_run_inputs(set.params.plan, in.world, in.source);
+  check_experiment(in.world, in.source, set.params, files, threads, {});
   StopFlag stop{false};
   ResultsDoc doc;
   std::exception_ptr failure;
   std::atomic<bool> done{false};
   std::thread worker([&] {
     try {
-      doc = run_experiment(in.world, in.source, set.params, threads, RecordOptions{0, &stop});
+      doc = run_experiment(in.world, in.source, set.params, files, threads, RecordOptions{0, &stop});
     } catch (...) {
       failure = std::current_exception();
     }

@@ -124,17 +124,14 @@ TEST(ModelRun, ADeterministicModelTrainsExactlyAsTheGrid) {
   // greedy path is the BFS optimum (18 on I(a))
   const WorldDef w = fixtures::thesis_world("case-1a");
   const GridModel g = GridModel::build(w);
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmnav-case-1a-exact.json").string();
-  write_transition_model(path, TransitionFile{w.name, "exact", 1, {}, deterministic_model(g, g.goal_cells.front())});
   ExperimentParams p;
   p.plan.algo = "q";
   p.plan.runs = 8;
   p.plan.attempts = 2500;
-  const ResultsDoc grid = run_experiment(w, "case-1a", p, 2);
+  const ResultsDoc grid = run_experiment(w, "case-1a", p, {}, 2);
   p.plan.env = EnvKind::model;
-  p.plan.model = path;
-  const ResultsDoc model = run_experiment(w, "case-1a", p, 2);
-  std::filesystem::remove(path);
+  const RunInputs exact{{}, "", deterministic_model(g, g.goal_cells.front())};
+  const ResultsDoc model = run_experiment(w, "case-1a", p, exact, 2);
   EXPECT_EQ(optimal_makespans(g, 1).front().length, 18);
   EXPECT_EQ(model.algorithms[0].summary.greedy_length_mean, 18.0);
   EXPECT_EQ(model.algorithms[0].summary.greedy_length_mean, grid.algorithms[0].summary.greedy_length_mean);
@@ -146,23 +143,4 @@ TEST(ModelRun, ADeterministicModelTrainsExactlyAsTheGrid) {
   ASSERT_TRUE(model.model_start_value.has_value());
   EXPECT_NEAR(*model.model_start_value, v, 1e-9);
   EXPECT_FALSE(grid.model_start_value.has_value());
-}
-
-TEST(ModelRun, AModelOfAnotherWorldIsRefusedBeforeTheRun) {
-  const WorldDef w = fixtures::thesis_world("case-1a");
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmnav-ring-model.json").string();
-  const GridModel ring_model = GridModel::build(ring());
-  write_transition_model(path, TransitionFile{"ring", "exact", 1, {}, deterministic_model(ring_model, 8)});
-  ExperimentParams p;
-  p.plan.algo = "q";
-  p.plan.env = EnvKind::model;
-  p.plan.model = path;
-  try {
-    check_experiment(w, "case-1a.json", p, 1, {});
-    ADD_FAILURE() << "a 3×3 model was accepted for a 10×10 world";
-  } catch (const InputError& e) {
-    EXPECT_THAT(std::string(e.what()), StartsWith(path));
-    EXPECT_THAT(e.what(), ::testing::HasSubstr(": size: the model is for a 3×3 grid"));
-  }
-  std::filesystem::remove(path);
 }

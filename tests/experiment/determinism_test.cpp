@@ -26,7 +26,7 @@ TEST(Determinism, StoredHashOfAMovingObstacleRun) {
   p.plan.runs = 3;
   p.plan.attempts = 150;
   p.plan.seed = 2026;
-  const ResultsDoc doc = run_experiment(fixtures::thesis_world("case-2b"), "case-2b", p, 2);
+  const ResultsDoc doc = run_experiment(fixtures::thesis_world("case-2b"), "case-2b", p, {}, 2);
   const std::uint64_t h = fnv1a(curves_csv(doc) + agent_curves_csv(doc) + evaluation_csv(doc));
   EXPECT_EQ(h, 0x3535232665131f52ULL) << std::hex << "hash 0x" << h;
 }

@@ -23,9 +23,9 @@ TEST(Experiment, ResultsDoNotDependOnTheThreadCount) {
   // 20 runs: in lanes one unit of 20 on one thread, 16 + 4 on two, 8 + 8 + 4 on five
   const WorldDef w = fixtures::thesis_world("case-2b");
   const ExperimentParams p = small(20, 200);
-  const ResultsDoc one = run_experiment(w, "case-2b", p, 1);
-  const ResultsDoc two = run_experiment(w, "case-2b", p, 2);
-  const ResultsDoc five = run_experiment(w, "case-2b", p, 5);
+  const ResultsDoc one = run_experiment(w, "case-2b", p, {}, 1);
+  const ResultsDoc two = run_experiment(w, "case-2b", p, {}, 2);
+  const ResultsDoc five = run_experiment(w, "case-2b", p, {}, 5);
   EXPECT_EQ(curves_csv(one), curves_csv(two));
   EXPECT_EQ(summary_json(one), summary_json(two));
   EXPECT_EQ(curves_csv(one), curves_csv(five));
@@ -43,7 +43,7 @@ TEST(Experiment, RunsInLanesGiveTheBytesOfRunsOneByOne) {
     RecordOptions on, off;
     on.pheromone_every = off.pheromone_every = 50;
     off.lanes = false;
-    const ResultsDoc lanes = run_experiment(w, world, p, 2, on), single = run_experiment(w, world, p, 2, off);
+    const ResultsDoc lanes = run_experiment(w, world, p, {}, 2, on), single = run_experiment(w, world, p, {}, 2, off);
     EXPECT_EQ(curves_csv(lanes), curves_csv(single)) << world;
     EXPECT_EQ(summary_json(lanes), summary_json(single)) << world;
     EXPECT_EQ(agent_curves_csv(lanes), agent_curves_csv(single)) << world;
@@ -74,7 +74,7 @@ TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {
   ExperimentParams p = small(4, 30);
   p.plan.agents = 2;
   p.plan.algo = "foe-q";
-  const ResultsDoc one = run_experiment(w, "case-1a", p, 1), three = run_experiment(w, "case-1a", p, 3);
+  const ResultsDoc one = run_experiment(w, "case-1a", p, {}, 1), three = run_experiment(w, "case-1a", p, {}, 3);
   EXPECT_EQ(curves_csv(one), curves_csv(three));
   EXPECT_EQ(summary_json(one), summary_json(three));
 }
@@ -82,15 +82,15 @@ TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {
 TEST(Experiment, DifferentSeedsGiveDifferentCurves) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   ExperimentParams p = small();
-  const std::string a = curves_csv(run_experiment(w, "w", p, 2));
+  const std::string a = curves_csv(run_experiment(w, "w", p, {}, 2));
   p.plan.seed = 2;
-  EXPECT_NE(a, curves_csv(run_experiment(w, "w", p, 2)));
+  EXPECT_NE(a, curves_csv(run_experiment(w, "w", p, {}, 2)));
 }
 
 TEST(Experiment, AgentStepsAreSummedOverRuns) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   const ExperimentParams p = small(3, 50);
-  const ResultsDoc doc = run_experiment(w, "w", p, 2);
+  const ResultsDoc doc = run_experiment(w, "w", p, {}, 2);
   const GridModel m = GridModel::build(w);
   std::int64_t expected = 0;
   for (int run = 0; run < 3; ++run) expected += run_on_grid(m, *find_algorithm("q"), p, run).agent_steps;
@@ -101,7 +101,7 @@ TEST(Experiment, AgentStepsAreSummedOverRuns) {
 TEST(Experiment, UnknownAlgorithmIsBadInput) {
   ExperimentParams p = small();
   p.plan.algo = "q,nosuch";
-  EXPECT_THROW(run_experiment(fixtures::thesis_world("case-1a"), "w", p, 1), InputError);
+  EXPECT_THROW(run_experiment(fixtures::thesis_world("case-1a"), "w", p, {}, 1), InputError);
 }
 
 TEST(Parallel, EveryJobRunsOnceAndErrorsSurface) {

@@ -9,6 +9,8 @@
 #include "../core/test_worlds.hpp"
 #include "experiment/experiment.hpp"
 #include "io/input_error.hpp"
+#include "io/robot_json.hpp"
+#include "render/robot_mesh.hpp"
 
 using namespace swarmnav;
 namespace fs = std::filesystem;
@@ -30,7 +32,7 @@ TEST(Figures, ARunDirectoryGivesSnapshotsCurvesAndPheromoneMaps) {
   const fs::path dir = fs::temp_directory_path() / "swarmnav-figures-test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  write_results(dir.string(), run_experiment(w, "case-1b", p, 1, RecordOptions{50}));
+  write_results(dir.string(), run_experiment(w, "case-1b", p, {}, 1, RecordOptions{50}));
   const FigureOptions small{256};
   const std::vector<Figure> a = run_figures(w, dir.string(), small);
   EXPECT_EQ(names_of(a),
@@ -66,8 +68,8 @@ TEST(Figures, AValidationTraceGivesTrajectoriesAndTheThreeDView) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   const PoseTrace trace = {
       {0, 0, 0, 0.0, 0.25, 0.25, 0.0}, {0, 0, 1, 3.0, 0.75, 0.25, 0.0}, {0, 0, 2, 6.0, 0.75, 0.75, 1.57}};
-  const RobotDrawing robot = robot_drawing(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json");
-  ASSERT_TRUE(robot.mesh.has_value());
+  const RobotDef burger = load_robot(std::string(SWARMNAV_MODELS_DIR) + "/turtlebot3-burger.json");
+  const RobotDrawing robot{burger, render::visuals_mesh(burger.visuals), ""};
   const std::vector<Figure> f = validation_figures(w, trace, robot, "t", FigureOptions{200});
   EXPECT_EQ(names_of(f), (std::vector<std::string>{"trajectories.png", "view3d.png"}));
   EXPECT_EQ(f[1].png, validation_figures(w, trace, robot, "t", FigureOptions{200})[1].png);

@@ -14,7 +14,7 @@ TEST(Hybrid, EveryAlgorithmReachesTheOptimumOnCaseOneA) {
   for (int agents : {1, 2, 4}) {
     ExperimentParams p;
     p.plan.agents = agents;
-    const ResultsDoc doc = run_experiment(w, "case-1a", p, 0);
+    const ResultsDoc doc = run_experiment(w, "case-1a", p, {}, 0);
     EXPECT_EQ(doc.algorithms.size(), agents == 1 ? 4u : 8u);
     for (const AlgorithmResult& a : doc.algorithms)
       EXPECT_GE(a.summary.optimal_fraction, 0.9) << a.summary.name << " with " << agents << " agents";
@@ -24,7 +24,7 @@ TEST(Hybrid, EveryAlgorithmReachesTheOptimumOnCaseOneA) {
 TEST(Hybrid, SwarmNeedsTwoAgents) {
   ExperimentParams p;
   p.plan.algo = "q-swarm";
-  EXPECT_THROW(check_experiment(fixtures::thesis_world("case-1a"), "w", p, 1, {}), InputError);
+  EXPECT_THROW(check_experiment(fixtures::thesis_world("case-1a"), "w", p, {}, 1, {}), InputError);
   p.plan.algo = "all";
   std::vector<const AlgorithmDef*> algos;
   ASSERT_FALSE(resolve_algorithms("all", 1, algos).has_value());
@@ -79,7 +79,7 @@ TEST(Hybrid, ResultsDoNotDependOnTheThreadCount) {
   p.plan.agents = 2;
   p.plan.runs = 4;
   p.plan.attempts = 200;
-  const ResultsDoc one = run_experiment(w, "w", p, 1), two = run_experiment(w, "w", p, 2);
+  const ResultsDoc one = run_experiment(w, "w", p, {}, 1), two = run_experiment(w, "w", p, {}, 2);
   EXPECT_EQ(curves_csv(one), curves_csv(two));
   EXPECT_EQ(agent_curves_csv(one), agent_curves_csv(two));
   EXPECT_EQ(summary_json(one), summary_json(two));
@@ -96,7 +96,7 @@ TEST(Hybrid, EveryThesisCaseRunsEveryAlgorithmForOneTwoAndFourAgents) {
       p.plan.runs = 2;
       p.plan.attempts = 30;
       p.plan.max_steps = 400;
-      const ResultsDoc doc = run_experiment(w, name, p, 0);
+      const ResultsDoc doc = run_experiment(w, name, p, {}, 0);
       ASSERT_EQ(doc.algorithms.size(), agents == 1 ? 4u : 8u) << name;
       for (const AlgorithmResult& a : doc.algorithms) {
         EXPECT_EQ(a.curve.size(), 30u) << name << " " << a.summary.name;
@@ -113,8 +113,8 @@ TEST(Hybrid, PheromoneFieldsAreRecordedOnRequestWithoutChangingResults) {
   ExperimentParams p;
   p.plan.runs = 2;
   p.plan.attempts = 300;
-  const ResultsDoc plain = run_experiment(w, "w", p, 2);
-  const ResultsDoc recorded = run_experiment(w, "w", p, 2, RecordOptions{100});
+  const ResultsDoc plain = run_experiment(w, "w", p, {}, 2);
+  const ResultsDoc recorded = run_experiment(w, "w", p, {}, 2, RecordOptions{100});
   EXPECT_EQ(curves_csv(plain), curves_csv(recorded));
   const Grid g = w.grid();
   for (const AlgorithmResult& a : recorded.algorithms) {

@@ -4,6 +4,7 @@
 
 #include "core/grid_model.hpp"
 #include "core/transition_model.hpp"
+#include "io/robot_json.hpp"
 #include "io/transition_json.hpp"
 #include "io/world_json.hpp"
 
@@ -22,6 +23,12 @@ ExperimentParams q_learning(int agents) {
   return p;
 }
 
+// what the door loads for validate: the built-in robot
+const RunInputs& burger() {
+  static const RunInputs inputs{robot_for(""), kEmbeddedRobotSource, {}};
+  return inputs;
+}
+
 void expect_same_report(const WorldDef& w, const ExperimentParams& p, const ValidationReport& a,
                         const ValidationReport& b) {
   EXPECT_EQ(validation_json(w, p, a), validation_json(w, p, b));
@@ -33,14 +40,14 @@ TEST(Validation, AnEarlierDriveRepeatedIsTakenNotDrivenAndTheReportIsTheSame) {
   const WorldDef w = ring();
   for (int agents : {1, 2}) {
     const ExperimentParams p = q_learning(agents);
-    const ValidationReport reused = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, true);
-    const ValidationReport driven = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, false);
+    const ValidationReport reused = validate_on_robots(w, "ring.json", p, burger(), 4, 1, nullptr, true);
+    const ValidationReport driven = validate_on_robots(w, "ring.json", p, burger(), 4, 1, nullptr, false);
     EXPECT_EQ(driven.drives, 4);
     EXPECT_LE(reused.drives, 3) << agents << " agents: four policies over two routes, none repeated";
     EXPECT_GE(reused.drives, 1);
     expect_same_report(w, p, reused, driven);
     // and with two threads (a rollout may then find an earlier one still driving)
-    expect_same_report(w, p, validate_on_robots(w, "ring.json", p, 4, 2, nullptr, true), driven);
+    expect_same_report(w, p, validate_on_robots(w, "ring.json", p, burger(), 4, 2, nullptr, true), driven);
   }
 }
 
@@ -48,7 +55,7 @@ TEST(Validation, RobotsWithNoiseAreDrivenEveryTime) {
   const WorldDef w = ring();
   ExperimentParams p = q_learning(1);
   p.plan.noise.wheel_noise = 0.01;  // draws from each run's own stream: no drive repeats another
-  const ValidationReport r = validate_on_robots(w, "ring.json", p, 4, 1, nullptr, true);
+  const ValidationReport r = validate_on_robots(w, "ring.json", p, burger(), 4, 1, nullptr, true);
   EXPECT_EQ(r.drives, 4);
 }
 
@@ -58,22 +65,22 @@ TEST(Validation, ACacheSharedByTwoLearnersReusesTheFirstOnesDrivesWithTheSameRep
   const ExperimentParams q = q_learning(1);
   ExperimentParams sarsa = q;
   sarsa.plan.algo = "sarsa";
-  const ValidationReport alone = validate_on_robots(w, "ring.json", sarsa, 4, 1, nullptr, false);
+  const ValidationReport alone = validate_on_robots(w, "ring.json", sarsa, burger(), 4, 1, nullptr, false);
   DriveCache shared;
-  const ValidationReport first = validate_on_robots(w, "ring.json", q, 4, 2, nullptr, true, &shared);
-  const ValidationReport second = validate_on_robots(w, "ring.json", sarsa, 4, 2, nullptr, true, &shared);
+  const ValidationReport first = validate_on_robots(w, "ring.json", q, burger(), 4, 2, nullptr, true, &shared);
+  const ValidationReport second = validate_on_robots(w, "ring.json", sarsa, burger(), 4, 2, nullptr, true, &shared);
   EXPECT_GE(first.drives, 1);
   EXPECT_EQ(second.drives, 0) << "every route SARSA takes, Q drove first";
   expect_same_report(w, sarsa, second, alone);
-  expect_same_report(w, q, first, validate_on_robots(w, "ring.json", q, 4, 1, nullptr, false));
+  expect_same_report(w, q, first, validate_on_robots(w, "ring.json", q, burger(), 4, 1, nullptr, false));
 }
 
 TEST(Validation, FourRobotsSharingTheFloorGiveTheSameBytesOnOneAndTwoThreads) {
   // the execution layer plans and drives deterministically: the same poses to the bit
   const WorldDef w = ring();
   const ExperimentParams p = q_learning(4);
-  const ValidationReport one = validate_on_robots(w, "ring.json", p, 3, 1, nullptr, false);
-  expect_same_report(w, p, one, validate_on_robots(w, "ring.json", p, 3, 2, nullptr, false));
+  const ValidationReport one = validate_on_robots(w, "ring.json", p, burger(), 3, 1, nullptr, false);
+  expect_same_report(w, p, one, validate_on_robots(w, "ring.json", p, burger(), 3, 2, nullptr, false));
   EXPECT_EQ(one.robot_contact_events, 0);
   EXPECT_EQ(one.collisions, 0);
 }
@@ -89,19 +96,18 @@ TEST(Validation, EnvModelTrainsOnTheCalibratedModel) {
   file.robot = "turtlebot3-burger";
   file.model = deterministic_model(m, m.goal_cells[0]);
   file.model.at(m.start, Action::right).outcomes = {{m.start, 1.0, -100.0}};
-  const std::string path = ::testing::TempDir() + "ring-right-bumps.json";
-  write_transition_model(path, file);
   const auto first_moves_right = [](const ValidationReport& r) {
     int right = 0;
     for (const PoseRow& p : r.poses) right += p.step == 1 && p.x > p.y + 0.1;
     return right;
   };
   ExperimentParams p = q_learning(1);
-  const ValidationReport grid = validate_on_robots(w, "ring.json", p, 6, 1, nullptr, false);
+  const ValidationReport grid = validate_on_robots(w, "ring.json", p, burger(), 6, 1, nullptr, false);
   EXPECT_GT(first_moves_right(grid), 0);
   p.plan.env = EnvKind::model;
-  p.plan.model = path;
-  const ValidationReport model = validate_on_robots(w, "ring.json", p, 6, 1, nullptr, false);
+  RunInputs calibrated = burger();
+  calibrated.transitions = file.model;
+  const ValidationReport model = validate_on_robots(w, "ring.json", p, calibrated, 6, 1, nullptr, false);
   EXPECT_EQ(model.rollouts, 6);
   EXPECT_EQ(first_moves_right(model), 0);
 }

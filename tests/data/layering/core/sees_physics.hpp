@@ -1,0 +1,2 @@
+// a layering violation the check must report: core seeing physics
+#include "physics/arena.hpp"
