@@ -70,5 +70,4 @@ RobotDrawing robot_drawing(const std::string& file) {
   return r;
 }
 
-
 }  // namespace swarmnav::cli

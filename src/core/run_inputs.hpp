@@ -12,8 +12,8 @@
 namespace swarmnav {
 
 struct RunInputs {
-  std::optional<RobotDef> robot;  // runs on the robots and the twin: the named model, or the built-in one
-  std::string robot_source;       // the robot's file, or the built-in robot's name, for messages
+  std::optional<RobotDef> robot;               // runs on the robots and the twin: the named model, or the built-in one
+  std::string robot_source;                    // the robot's file, or the built-in robot's name, for messages
   std::optional<TransitionModel> transitions;  // env model: the calibrated model, checked against the world
 };
 

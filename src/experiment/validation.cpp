@@ -108,23 +108,27 @@ std::string trained_on(EnvKind env) {
   return "";
 }
 
-ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
-                                    const ExperimentParams& params, const RunInputs& inputs, int rollouts, int threads,
-                                    const StopFlag* stop, bool reuse_drives, DriveCache* drives, bool record_scans) {
-  check_validation(world, world_source, params, inputs, rollouts, threads);
-  std::vector<const AlgorithmDef*> algos;
-  resolve_algorithms(params.plan.algo, params.plan.agents, algos);
-  const GridModel model = run_model(world, params.plan);
-  const RobotDef& robot = robot_of(inputs);
-  const AlgorithmDef& algo = *algos[0];
-  const RunPlan& plan = params.plan;
-  DriveCache own;
-  DriveCache& cache = drives ? *drives : own;
-  const bool reuse = reuse_drives && noise_free(plan.noise) && !record_scans;
+namespace {
+// what every rollout shares: the world, its model, the robot, what they train on, and the drives
+struct RolloutSetup {
+  const WorldDef& world;
+  const GridModel& model;
+  const RobotDef& robot;
+  const TransitionModel* transitions;  // env model only
+  const AlgorithmDef& algo;
+  const ExperimentParams& params;
+  const StopFlag* stop;
+  bool reuse;  // drives may be taken from `cache` (robots without noise, no scans kept)
+  DriveCache& cache;
+  bool record_scans;
+};
 
-  // each rollout: train on the cell model (run k), then drive the greedy policy with robots,
-  // unless its policy makes every decision of a drive already done (a converged case's
-  // policies often agree along their path: 480 rollouts of the thesis sweep are 333 drives)
+// each rollout k ⇒ its policy trained on plan.env (run k's seed), driven by the robots, unless it
+// makes every decision of a drive already done (converged policies often agree along their
+// path), on `threads` threads
+std::vector<Rollout> train_and_drive(const RolloutSetup& set, int rollouts, int threads) {
+  const GridModel& model = set.model;
+  const RunPlan& plan = set.params.plan;
   std::vector<Rollout> results(static_cast<std::size_t>(rollouts));
   parallel_for(results.size(), threads, [&](std::size_t k) {
     const auto run = static_cast<std::uint64_t>(k);
@@ -133,11 +137,11 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     // (`grid` gives the cell model's makespan of the same policy)
     const auto drive_policy = [&](const auto& trainer, GridEnv& grid) {
       r.grid = greedy_makespan(grid, trainer.tables(), model.goal_cells.front(), plan.max_steps, trainer.observer());
-      if (reuse && (r.drive = cache.find(trainer.tables()))) return;
-      physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
+      if (set.reuse && (r.drive = set.cache.find(trainer.tables()))) return;
+      physics::PhysicsEnv env(set.world, model, set.robot, plan.agents, plan.seed, run, {}, plan.noise);
       env.record_trace(true);
-      env.record_scans(record_scans);
-      env.set_stop(stop);
+      env.record_scans(set.record_scans);
+      env.set_stop(set.stop);
       auto drive = std::make_shared<DriveCache::Drive>();
       drive->robots =
           greedy_walk(env, RecordingPolicy{TablePolicy{trainer.tables(), trainer.observer()}, &drive->decisions},
@@ -148,33 +152,38 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
       drive->scans = env.scans();
       r.drive = drive;
       r.drove = true;
-      if (reuse) cache.add(std::move(drive));
+      if (set.reuse) set.cache.add(std::move(drive));
     };
     // training on the environment the plan names
     GridEnv grid(model, plan.agents, plan.seed, run);
     const auto train_on = [&](auto& env) {
-      Trainer<std::remove_reference_t<decltype(env)>> trainer(algo, params.learn, plan.agents, model, plan.seed, run);
+      Trainer<std::remove_reference_t<decltype(env)>> trainer(set.algo, set.params.learn, plan.agents, model, plan.seed,
+                                                              run);
       RunLog log;
-      trainer.train(env, plan.attempts, plan.max_steps, log, 0, stop);
+      trainer.train(env, plan.attempts, plan.max_steps, log, 0, set.stop);
       drive_policy(trainer, grid);
     };
     switch (plan.env) {
       case EnvKind::grid: train_on(grid); break;
       case EnvKind::model: {
-        ModelEnv env(model, transitions_of(inputs), plan.agents, plan.seed, run);
+        ModelEnv env(model, *set.transitions, plan.agents, plan.seed, run);
         train_on(env);
         break;
       }
       case EnvKind::physics: {
-        physics::PhysicsEnv env(world, model, robot, plan.agents, plan.seed, run, {}, plan.noise);
-        env.set_stop(stop);
+        physics::PhysicsEnv env(set.world, model, set.robot, plan.agents, plan.seed, run, {}, plan.noise);
+        env.set_stop(set.stop);
         train_on(env);
         break;
       }
     }
   });
+  return results;
+}
 
-  // gathered in rollout order: the same bytes whatever the thread count
+// the rollouts ⇒ the report, gathered in rollout order: the same bytes whatever the thread count
+ValidationReport gather_report(std::span<const Rollout> results, const AlgorithmDef& algo, const RobotDef& robot) {
+  const int rollouts = static_cast<int>(results.size());
   ValidationReport report;
   report.algorithm = std::string(algo.name);
   report.rollouts = rollouts;
@@ -230,6 +239,31 @@ ValidationReport validate_on_robots(const WorldDef& world, const std::string& wo
     report.heading_error_mean = heading / static_cast<double>(report.primitives) * 180.0 / M_PI;
   }
   return report;
+}
+}  // namespace
+
+ValidationReport validate_on_robots(const WorldDef& world, const std::string& world_source,
+                                    const ExperimentParams& params, const RunInputs& inputs, int rollouts, int threads,
+                                    const StopFlag* stop, bool reuse_drives, DriveCache* drives, bool record_scans) {
+  check_validation(world, world_source, params, inputs, rollouts, threads);
+  std::vector<const AlgorithmDef*> algos;
+  resolve_algorithms(params.plan.algo, params.plan.agents, algos);
+  const GridModel model = run_model(world, params.plan);
+  const RobotDef& robot = robot_of(inputs);
+  const AlgorithmDef& algo = *algos[0];
+  DriveCache own;
+  const RolloutSetup set{world,
+                         model,
+                         robot,
+                         params.plan.env == EnvKind::model ? &transitions_of(inputs) : nullptr,
+                         algo,
+                         params,
+                         stop,
+                         reuse_drives && noise_free(params.plan.noise) && !record_scans,
+                         drives ? *drives : own,
+                         record_scans};
+  const std::vector<Rollout> results = train_and_drive(set, rollouts, threads);
+  return gather_report(results, algo, robot);
 }
 
 }  // namespace swarmnav
