@@ -20,15 +20,9 @@ const json& only_algorithm(const Field& f, std::string& name) {
   name = f.value.begin().key();
   return f.value.begin().value();
 }
-}  // namespace
 
-JobSummary read_job_summary(const std::string& dir) {
-  JobSummary j;
-  j.id = fs::path(dir).filename().string();
-  const std::string summary_path = dir + "/summary.json", timing_path = dir + "/timing.json";
-  // json_read's Object names a missing key by its path (the files hold more keys than read here)
-  const json summary = parse(read_text(summary_path), summary_path);
-  Object top(Field{summary, "", summary_path});
+// summary.json's top level ⇒ the job's world, variant, agent count, start spread and optima
+void read_run(Object& top, JobSummary& j) {
   j.world = string(Object(top.required("world")).required("name"));
   if (const std::size_t plus = j.id.rfind('+'); plus != std::string::npos) j.variant = j.id.substr(plus + 1);
   Object parameters(top.required("parameters"));
@@ -37,22 +31,27 @@ JobSummary read_job_summary(const std::string& dir) {
   j.optimal_length = number(top.required("optimal_length"));
   if (top.has("search_optimum") && top.field("search_optimum").value.contains("expected"))
     j.search_optimum = number(Object(top.field("search_optimum")).required("expected"));
-  const Field algos = top.required("algorithms");
-  Object a(Field{only_algorithm(algos, j.algorithm), "algorithms." + j.algorithm, summary_path});
+}
+
+// the algorithm's "intervals" ⇒ its [lo, hi] per figure (a null figure has none)
+void read_intervals(Object& a, const std::string& source, JobSummary& j) {
+  const Field intervals = a.field("intervals");
+  if (!intervals.value.is_object()) intervals.fail("expected an object");
+  for (const auto& item : intervals.value.items()) {
+    if (item.value().is_null()) continue;
+    const Field pair{item.value(), intervals.path + "." + item.key(), source};
+    if (array(pair).size() != 2) pair.fail("expected [lo, hi]");
+    j.intervals[item.key()] = {number(pair.at(0)), number(pair.at(1))};
+  }
+}
+
+// the one algorithm's entry ⇒ its figures: greedy and converged lengths, intervals, settling, cohesion
+void read_algorithm(Object& a, const std::string& source, JobSummary& j) {
   j.greedy_length_mean = number(a.required("greedy_length_mean"));
   j.optimal_fraction = number(a.required("optimal_fraction"));
   j.converged_length = number(a.required("converged_length"));
   if (a.has("greedy_success")) j.greedy_success = number(a.field("greedy_success"));
-  if (a.has("intervals")) {
-    const Field intervals = a.field("intervals");
-    if (!intervals.value.is_object()) intervals.fail("expected an object");
-    for (const auto& item : intervals.value.items()) {
-      if (item.value().is_null()) continue;
-      const Field pair{item.value(), intervals.path + "." + item.key(), summary_path};
-      if (array(pair).size() != 2) pair.fail("expected [lo, hi]");
-      j.intervals[item.key()] = {number(pair.at(0)), number(pair.at(1))};
-    }
-  }
+  if (a.has("intervals")) read_intervals(a, source, j);
   if (a.has("greedy_length") && !a.field("greedy_length").value.is_null())
     j.greedy_length = number(a.field("greedy_length"));
   // against the reference optimum; a summary from before it (no attempts_to_plateau) measured
@@ -66,44 +65,69 @@ JobSummary read_job_summary(const std::string& dir) {
   }
   const Field cohesion = a.required("cohesion");
   if (!cohesion.value.is_null()) j.cohesion = number(cohesion);
-  // a goal band: the per-goal evaluation beside the optima, in the same order
+}
+
+// optimal_lengths and the algorithm's greedy_by_goal ⇒ one result per goal cell, in their order
+void read_goal_band(Object& top, Object& a, JobSummary& j) {
   const Field optima = top.required("optimal_lengths");
-  if (a.has("greedy_by_goal")) {
-    const Field by_goal = a.field("greedy_by_goal");
-    if (array(by_goal).size() != array(optima).size()) by_goal.fail("expected one entry per optimal_lengths entry");
-    for (std::size_t g = 0; g < by_goal.value.size(); ++g) {
-      Object o(optima.at(g)), e(by_goal.at(g));
-      GoalResult r;
-      const Field cell = o.required("goal");
-      if (array(cell).size() != 2) cell.fail("expected [x, y]");
-      r.x = static_cast<int>(integer(cell.at(0), 0, 1 << 20));
-      r.y = static_cast<int>(integer(cell.at(1), 0, 1 << 20));
-      r.optimal = static_cast<int>(integer(o.required("length"), 0, 1 << 30));
-      r.greedy_length_mean = number(e.required("greedy_length_mean"));
-      r.optimal_fraction = number(e.required("optimal_fraction"));
-      j.goals.push_back(r);
-    }
+  if (!a.has("greedy_by_goal")) return;
+  const Field by_goal = a.field("greedy_by_goal");
+  if (array(by_goal).size() != array(optima).size()) by_goal.fail("expected one entry per optimal_lengths entry");
+  for (std::size_t g = 0; g < by_goal.value.size(); ++g) {
+    Object o(optima.at(g)), e(by_goal.at(g));
+    GoalResult r;
+    const Field cell = o.required("goal");
+    if (array(cell).size() != 2) cell.fail("expected [x, y]");
+    r.x = static_cast<int>(integer(cell.at(0), 0, 1 << 20));
+    r.y = static_cast<int>(integer(cell.at(1), 0, 1 << 20));
+    r.optimal = static_cast<int>(integer(o.required("length"), 0, 1 << 30));
+    r.greedy_length_mean = number(e.required("greedy_length_mean"));
+    r.optimal_fraction = number(e.required("optimal_fraction"));
+    j.goals.push_back(r);
   }
-  const std::string twin_path = dir + "/validation.json";
-  if (fs::exists(twin_path)) {
-    const json twin = parse(read_text(twin_path), twin_path);
-    Object t(Field{twin, "", twin_path});
-    TwinResult r;
-    r.rollouts = static_cast<int>(integer(t.required("rollouts"), 1, 1 << 30));
-    r.success_rate = number(t.required("success_rate"));
-    r.steps_mean = number(t.required("steps_mean"));
-    r.grid_steps_mean = number(t.required("grid_steps_mean"));
-    r.collisions_per_rollout = number(t.required("collisions")) / r.rollouts;
-    r.transition_agreement = number(t.required("transition_agreement"));
-    if (t.has("robot_contacts")) r.robot_contacts = integer(t.field("robot_contacts"), 0, std::int64_t{1} << 62);
-    r.timeouts = integer(t.required("timeouts"), 0, std::int64_t{1} << 62);
-    j.twin = r;
-  }
+}
+
+// validation.json, when the job drove robots ⇒ the twin's rates and counts
+std::optional<TwinResult> read_twin(const std::string& twin_path) {
+  if (!fs::exists(twin_path)) return std::nullopt;
+  const json twin = parse(read_text(twin_path), twin_path);
+  Object t(Field{twin, "", twin_path});
+  TwinResult r;
+  r.rollouts = static_cast<int>(integer(t.required("rollouts"), 1, 1 << 30));
+  r.success_rate = number(t.required("success_rate"));
+  r.steps_mean = number(t.required("steps_mean"));
+  r.grid_steps_mean = number(t.required("grid_steps_mean"));
+  r.collisions_per_rollout = number(t.required("collisions")) / r.rollouts;
+  r.transition_agreement = number(t.required("transition_agreement"));
+  if (t.has("robot_contacts")) r.robot_contacts = integer(t.field("robot_contacts"), 0, std::int64_t{1} << 62);
+  r.timeouts = integer(t.required("timeouts"), 0, std::int64_t{1} << 62);
+  return r;
+}
+
+// timing.json ⇒ the one algorithm's seconds per run
+double read_seconds_per_run(const std::string& timing_path) {
   const json timing = parse(read_text(timing_path), timing_path);
   std::string timed;
   const Field timed_algos = Object(Field{timing, "", timing_path}).required("algorithms");
-  j.seconds_per_run = number(Object(Field{only_algorithm(timed_algos, timed), "algorithms." + timed, timing_path})
-                                 .required("seconds_per_run"));
+  return number(Object(Field{only_algorithm(timed_algos, timed), "algorithms." + timed, timing_path})
+                    .required("seconds_per_run"));
+}
+}  // namespace
+
+JobSummary read_job_summary(const std::string& dir) {
+  JobSummary j;
+  j.id = fs::path(dir).filename().string();
+  const std::string summary_path = dir + "/summary.json";
+  // json_read's Object names a missing key by its path (the files hold more keys than read here)
+  const json summary = parse(read_text(summary_path), summary_path);
+  Object top(Field{summary, "", summary_path});
+  read_run(top, j);
+  const Field algos = top.required("algorithms");
+  Object a(Field{only_algorithm(algos, j.algorithm), "algorithms." + j.algorithm, summary_path});
+  read_algorithm(a, summary_path, j);
+  read_goal_band(top, a, j);
+  j.twin = read_twin(dir + "/validation.json");
+  j.seconds_per_run = read_seconds_per_run(dir + "/timing.json");
   return j;
 }
 

@@ -109,20 +109,22 @@ std::string paths_csv(const ResultsDoc& doc) {
   return out;
 }
 
-std::string summary_json(const ResultsDoc& doc) {
-  const WorldDef& w = *doc.world;
-  const Grid grid = w.grid();
-  ordered j;
-  j["swarmnav_version"] = SWARMNAV_VERSION;
-  j["world"] = {{"name", w.name},
-                {"source", doc.world_source},
-                {"size", w.size},
-                {"fixed_obstacles", w.obstacles.size()},
-                {"moving_obstacles", w.moving_obstacles.size()},
-                {"goal_moves", w.goal.motion == GoalMotion::fixed         ? "fixed"
-                               : w.goal.motion == GoalMotion::per_attempt ? "per_attempt"
-                                                                          : "per_step"},
-                {"agents_block", w.agents_block}};
+namespace {
+// the world ⇒ its record: name, file, size, obstacles and how its goal moves
+ordered world_json(const WorldDef& w, const std::string& source) {
+  return {{"name", w.name},
+          {"source", source},
+          {"size", w.size},
+          {"fixed_obstacles", w.obstacles.size()},
+          {"moving_obstacles", w.moving_obstacles.size()},
+          {"goal_moves", w.goal.motion == GoalMotion::fixed         ? "fixed"
+                         : w.goal.motion == GoalMotion::per_attempt ? "per_attempt"
+                                                                    : "per_step"},
+          {"agents_block", w.agents_block}};
+}
+
+// the optima per goal ⇒ optimal_length, optimal_lengths, and the bound among moving obstacles
+void add_optima(ordered& j, const ResultsDoc& doc, const Grid& grid) {
   j["optimal_length"] = rounded(mean_length(doc.optima));
   ordered per_goal = ordered::array();
   for (const GoalOptimum& o : doc.optima)
@@ -131,6 +133,11 @@ std::string summary_json(const ResultsDoc& doc) {
   j["optimal_lengths"] = per_goal;
   // moving obstacles: the lower bound of walks among them (their cells free; docs/semantics.md §4)
   if (!doc.free_optima.empty()) j["optimal_length_movers_free"] = rounded(mean_length(doc.free_optima));
+}
+
+// a moving goal, a transition model ⇒ search_optimum and model, each only where the run has it
+void add_goal_search_and_model(ordered& j, const ResultsDoc& doc) {
+  const WorldDef& w = *doc.world;
   // a goal that moves: what a searcher that does not observe it can do (fixed goals keep their bytes)
   if (w.goal_moves() && !w.own_goals()) j["search_optimum"] = search_optimum_json(GridModel::build(w), doc.search);
   // only runs on a transition model have it: other summaries keep their bytes
@@ -138,59 +145,83 @@ std::string summary_json(const ResultsDoc& doc) {
     j["model"] = {{"file", doc.params->plan.model},
                   {"start_value", rounded(*doc.model_start_value)},
                   {"gamma", rounded(doc.params->learn.gamma)}};
-  j["parameters"] = params_to_json(*doc.params);
+}
+
+// one algorithm's summary ⇒ its figures, each rounded, null where there is none
+ordered algorithm_figures(const AlgorithmSummary& s) {
+  ordered per_agent = ordered::array();
+  for (double v : s.agent_converged_lengths) per_agent.push_back(rounded(v));
+  return {{"greedy_length_mean", rounded(s.greedy_length_mean)},
+          {"optimal_fraction", rounded(s.optimal_fraction)},
+          {"greedy_success", rounded(s.greedy_success)},
+          {"greedy_length", s.greedy_length ? rounded(*s.greedy_length) : ordered(nullptr)},
+          {"converged_length", rounded(s.converged_length)},
+          {"attempts_to_converge", s.attempts_to_converge ? rounded(*s.attempts_to_converge) : ordered(nullptr)},
+          {"converge_censored", rounded(s.converge_censored)},
+          {"reference_length", s.reference_length ? rounded(*s.reference_length) : ordered(nullptr)},
+          {"attempts_to_plateau", s.attempts_to_plateau ? ordered(*s.attempts_to_plateau) : ordered(nullptr)},
+          {"first_attempt_mean", rounded(s.first_attempt_mean)},
+          {"agent_steps", s.agent_steps},
+          {"q_abs_max", rounded(s.q_abs_max)},
+          {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)},
+          {"agent_converged_lengths", per_agent},
+          {"intervals", intervals_json(s.intervals)}};
+}
+
+// what the twin counted, and whether the robots drove on the engine's pose ⇒ the twin's record
+ordered twin_json(const TwinCounts& t, bool oracle) {
+  return {{"primitives", t.primitives},
+          {"collisions", t.collisions},
+          {"robot_contacts", t.robot_contacts},
+          {"robot_contact_seconds", rounded(t.robot_contact_seconds)},
+          {"glide_contacts", t.glide_contacts},
+          {"timeouts", t.timeouts},
+          {"held_moves", t.held},
+          {"transition_agreement", t.primitives > 0
+                                       ? rounded(static_cast<double>(t.agreements) / static_cast<double>(t.primitives))
+                                       : ordered(nullptr)},
+          // the robots drove on the engine's own pose, which no real robot has
+          {"oracle", oracle}};
+}
+
+// a goal band's evaluation ⇒ greedy_by_goal, in the order of optimal_lengths, and greedy_loops
+void add_goal_band(ordered& entry, const AlgorithmSummary& s, const ResultsDoc& doc, const Grid& grid) {
+  ordered by_goal = ordered::array();
+  for (std::size_t g = 0; g < s.per_goal.size() && g < doc.optima.size(); ++g)
+    by_goal.push_back({{"goal", cell_json(grid, doc.optima[g].goal)},
+                       {"greedy_length_mean", rounded(s.per_goal[g].length_mean)},
+                       {"optimal_fraction", rounded(s.per_goal[g].optimal_fraction)}});
+  entry["greedy_by_goal"] = by_goal;
+  if (s.loops > 0)
+    entry["greedy_loops"] = {
+        {"walks", s.loops}, {"in_band", rounded(s.loops_in_band)}, {"mean_length", rounded(s.loop_length)}};
+}
+
+// the algorithms' results ⇒ one entry per algorithm name, with the twin and the goal band where
+// the run has them
+ordered algorithms_json(const ResultsDoc& doc, const Grid& grid) {
   ordered algos = ordered::object();
   for (const AlgorithmResult& a : doc.algorithms) {
     const AlgorithmSummary& s = a.summary;
-    ordered per_agent = ordered::array();
-    for (double v : s.agent_converged_lengths) per_agent.push_back(rounded(v));
-    algos[s.name] = {
-        {"greedy_length_mean", rounded(s.greedy_length_mean)},
-        {"optimal_fraction", rounded(s.optimal_fraction)},
-        {"greedy_success", rounded(s.greedy_success)},
-        {"greedy_length", s.greedy_length ? rounded(*s.greedy_length) : ordered(nullptr)},
-        {"converged_length", rounded(s.converged_length)},
-        {"attempts_to_converge", s.attempts_to_converge ? rounded(*s.attempts_to_converge) : ordered(nullptr)},
-        {"converge_censored", rounded(s.converge_censored)},
-        {"reference_length", s.reference_length ? rounded(*s.reference_length) : ordered(nullptr)},
-        {"attempts_to_plateau", s.attempts_to_plateau ? ordered(*s.attempts_to_plateau) : ordered(nullptr)},
-        {"first_attempt_mean", rounded(s.first_attempt_mean)},
-        {"agent_steps", s.agent_steps},
-        {"q_abs_max", rounded(s.q_abs_max)},
-        {"cohesion", s.cohesion ? rounded(*s.cohesion) : ordered(nullptr)},
-        {"agent_converged_lengths", per_agent},
-        {"intervals", intervals_json(s.intervals)}};
+    algos[s.name] = algorithm_figures(s);
     // runs on the robots: what the twin counted (the grid's summaries keep their bytes)
-    if (s.twin) {
-      const TwinCounts& t = *s.twin;
-      algos[s.name]["twin"] = {{"primitives", t.primitives},
-                               {"collisions", t.collisions},
-                               {"robot_contacts", t.robot_contacts},
-                               {"robot_contact_seconds", rounded(t.robot_contact_seconds)},
-                               {"glide_contacts", t.glide_contacts},
-                               {"timeouts", t.timeouts},
-                               {"held_moves", t.held},
-                               {"transition_agreement", t.primitives > 0 ? rounded(static_cast<double>(t.agreements) /
-                                                                                   static_cast<double>(t.primitives))
-                                                                         : ordered(nullptr)},
-                               // the robots drove on the engine's own pose, which no real robot has
-                               {"oracle", doc.params->plan.noise.localization == Localization::truth}};
-    }
-    // a goal band: the evaluation per goal cell, in the order of optimal_lengths (a fixed
-    // goal's summary keeps its bytes)
-    if (s.per_goal.size() > 1) {
-      ordered by_goal = ordered::array();
-      for (std::size_t g = 0; g < s.per_goal.size() && g < doc.optima.size(); ++g)
-        by_goal.push_back({{"goal", cell_json(grid, doc.optima[g].goal)},
-                           {"greedy_length_mean", rounded(s.per_goal[g].length_mean)},
-                           {"optimal_fraction", rounded(s.per_goal[g].optimal_fraction)}});
-      algos[s.name]["greedy_by_goal"] = by_goal;
-      if (s.loops > 0)
-        algos[s.name]["greedy_loops"] = {
-            {"walks", s.loops}, {"in_band", rounded(s.loops_in_band)}, {"mean_length", rounded(s.loop_length)}};
-    }
+    if (s.twin) algos[s.name]["twin"] = twin_json(*s.twin, doc.params->plan.noise.localization == Localization::truth);
+    // a goal band: the evaluation per goal cell (a fixed goal's summary keeps its bytes)
+    if (s.per_goal.size() > 1) add_goal_band(algos[s.name], s, doc, grid);
   }
-  j["algorithms"] = algos;
+  return algos;
+}
+}  // namespace
+
+std::string summary_json(const ResultsDoc& doc) {
+  const Grid grid = doc.world->grid();
+  ordered j;
+  j["swarmnav_version"] = SWARMNAV_VERSION;
+  j["world"] = world_json(*doc.world, doc.world_source);
+  add_optima(j, doc, grid);
+  add_goal_search_and_model(j, doc);
+  j["parameters"] = params_to_json(*doc.params);
+  j["algorithms"] = algorithms_json(doc, grid);
   return j.dump(2) + "\n";
 }
 

@@ -107,15 +107,15 @@ py::tuple run_experiment_py(const std::string& world_file, const std::vector<std
   return py::make_tuple(summary_json(doc), curves, agent_curves);
 }
 
-}  // namespace
-
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "swarmnav's C++ core: cell-world envs, the vector env, the experiment runner";
-  // bad input is the caller's error (ValueError), a NaN in a table the run's (RuntimeError)
+// bad input ⇒ ValueError (the caller's error), a NaN in a table ⇒ RuntimeError (the run's)
+void bind_errors(py::module_& m) {
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<NumericalError>(m, "NumericalError", PyExc_RuntimeError);
+}
 
-  py::class_<CellEnv>(m, "CellEnv")
+// CellEnv ⇒ its constructor, reset and step (the GIL released while it steps)
+void bind_cell_env_stepping(py::class_<CellEnv>& cell_env) {
+  cell_env
       .def(py::init([](const std::string& world, int agents, const std::string& env, int max_steps,
                        const std::vector<std::string>& settings) {
              return std::make_unique<CellEnv>(CellEnvDef{world, agents, env, max_steps, settings});
@@ -128,12 +128,15 @@ PYBIND11_MODULE(_core, m) {
             e.reset(seed);
           },
           py::arg("seed") = py::none())
-      .def("step",
-           [](CellEnv& e, const std::vector<int>& actions) {
-             const py::gil_scoped_release unlocked;  // a physical step runs Bullet for a while
-             e.step(actions);
-           })
-      .def("cell", &CellEnv::cell)
+      .def("step", [](CellEnv& e, const std::vector<int>& actions) {
+        const py::gil_scoped_release unlocked;  // a physical step runs Bullet for a while
+        e.step(actions);
+      });
+}
+
+// CellEnv ⇒ what it shows: its cells, observations, outcomes, state, and a rendered image
+void bind_cell_env_readouts(py::class_<CellEnv>& cell_env) {
+  cell_env.def("cell", &CellEnv::cell)
       .def("observation", &CellEnv::observation)
       .def_property_readonly("states", &CellEnv::states)
       .def("searching", &CellEnv::searching)
@@ -158,7 +161,17 @@ PYBIND11_MODULE(_core, m) {
             return a;
           },
           py::arg("size") = 512);
+}
 
+// the module ⇒ CellEnv, the cell-world env of one world on the grid or the robots
+void bind_cell_env(py::module_& m) {
+  py::class_<CellEnv> cell_env(m, "CellEnv");
+  bind_cell_env_stepping(cell_env);
+  bind_cell_env_readouts(cell_env);
+}
+
+// the module ⇒ VectorEnv, num_envs grid envs stepped at once over NumPy arrays
+void bind_vector_env(py::module_& m) {
   py::class_<PyVectorEnv>(m, "VectorEnv")
       .def(py::init<const std::string&, int, int, std::uint64_t>(), py::arg("world"), py::arg("num_envs"),
            py::arg("max_steps"), py::arg("seed"))
@@ -188,7 +201,20 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.env.size(); })
       .def_property_readonly("max_steps", [](const PyVectorEnv& v) { return v.env.max_steps(); })
       .def_property_readonly("side", [](const PyVectorEnv& v) { return v.model.grid.n; });
+}
 
+// the module ⇒ run, one experiment as `swarmnav run` makes it
+void bind_runs(py::module_& m) {
   m.def("run", &run_experiment_py, py::arg("world"), py::arg("settings"), py::arg("threads"),
         "one experiment as `swarmnav run` makes it: (summary.json text, curves, agent curves)");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "swarmnav's C++ core: cell-world envs, the vector env, the experiment runner";
+  bind_errors(m);
+  bind_cell_env(m);
+  bind_vector_env(m);
+  bind_runs(m);
 }

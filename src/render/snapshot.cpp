@@ -81,13 +81,9 @@ SnapshotLayout snapshot_layout(const WorldDef& world, int size) {
   return l;
 }
 
-DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
-  DrawList list;
-  list.width = list.height = def.size;
-  list.background = palette::background;
-  const SnapshotLayout l = snapshot_layout(world, def.size);
-  const int n = world.size;
-  // regions first (grey), then what stands on them
+namespace {
+// the world ⇒ its cells filled: regions first (grey), then what stands on them, then starts and goals
+void draw_cells(DrawList& list, const SnapshotLayout& l, const WorldDef& world) {
   for (const MovingObstacleDef& m : world.moving_obstacles)
     for (Cell c : m.region) list.rects.push_back(l.cell_rect(c, palette::region));
   for (Cell c : world.goal.band) list.rects.push_back(l.cell_rect(c, palette::region));
@@ -105,16 +101,23 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
     list.rects.push_back(l.cell_rect(world.start, palette::start));
     if (!world.goal_moves()) list.rects.push_back(l.cell_rect(world.goal.cell, palette::goal));
   }
-  // grid lines over the fills, one pixel wide
+}
+
+// the layout ⇒ grid lines over the fills, one pixel wide
+void draw_grid_lines(DrawList& list, const SnapshotLayout& l, int n) {
   for (int k = 0; k <= n; ++k) {
     const double x = l.left + k * l.cell, y = l.top + k * l.cell;
     list.rects.push_back({x - 0.5, l.top, x + 0.5, l.top + n * l.cell, palette::grid_line});
     list.rects.push_back({l.left, y - 0.5, l.left + n * l.cell, y + 0.5, palette::grid_line});
   }
-  // paths through cell centres; agents sharing cells are offset a little so each shows
+}
+
+// the agents' cell paths ⇒ lines through cell centres, each from a disc at its start; agents
+// sharing cells are offset a little so each shows
+void draw_cell_paths(DrawList& list, const SnapshotLayout& l, const std::vector<AgentPath>& paths) {
   const double spread = l.cell * 0.12;
-  const double agents = static_cast<double>(def.paths.size());
-  for (const AgentPath& p : def.paths) {
+  const double agents = static_cast<double>(paths.size());
+  for (const AgentPath& p : paths) {
     const double off = agents > 1 ? (p.agent - 0.5 * (agents - 1)) * spread / (agents - 1) : 0.0;
     DrawLine line{{}, palette::agent(p.agent), std::max(3.0, l.cell * 0.1)};
     for (Cell c : p.cells) {
@@ -126,31 +129,40 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
       list.lines.push_back(std::move(line));
     }
   }
-  // the robots' real trajectories, thin, over the cell paths
+}
+
+// the rollout's pose samples ⇒ each robot's real trajectory, thin, in a darker shade of the
+// agent's colour so that it shows over its cell path (not yet drawn)
+std::map<int, DrawLine> robot_traces(const SnapshotLayout& l, const WorldDef& world, const SnapshotDef& def) {
   std::map<int, DrawLine> traces;
   for (const PoseSample& s : def.trace) {
     if (s.rollout != def.rollout) continue;
-    // a darker shade of the agent's colour, so the real path shows over its cell path
     const Rgb c = palette::agent(s.agent);
     const Rgb shade{static_cast<std::uint8_t>(c.r / 2), static_cast<std::uint8_t>(c.g / 2),
                     static_cast<std::uint8_t>(c.b / 2)};
     DrawLine& t = traces.try_emplace(s.agent, DrawLine{{}, shade, std::max(1.5, l.cell * 0.025)}).first->second;
     t.points.push_back(l.metres(s.x, s.y, world.cell_size));
   }
-  const std::optional<Rgb> trace_colour =
-      traces.empty() ? std::nullopt : std::optional<Rgb>(traces.begin()->second.colour);
-  const std::optional<Rgb> scan_colour = draw_scans(list, l, world, def);
+  return traces;
+}
+
+// the robots' trajectories ⇒ drawn, each ending in the robot's last pose as a ring: its colour
+// around white
+void draw_traces(DrawList& list, const SnapshotLayout& l, std::map<int, DrawLine>& traces) {
   for (auto& [agent, t] : traces) {
-    // the robot's last pose as a ring: its colour around white
     if (!t.points.empty()) {
       list.discs.push_back({t.points.back(), l.cell * 0.16, palette::agent(agent)});
       list.discs.push_back({t.points.back(), l.cell * 0.09, palette::background});
     }
     list.lines.push_back(std::move(t));
   }
-  // title and legend
+}
+
+// the title, and what was drawn ⇒ the title above the grid and a legend of it below
+void draw_title_and_legend(DrawList& list, const SnapshotLayout& l, const WorldDef& world, const SnapshotDef& def,
+                           std::optional<Rgb> trace_colour, std::optional<Rgb> scan_colour) {
   list.texts.push_back({{def.size / 2.0, kTitleBand - 24}, def.title, 26.0, {0, 0, 0}, Align::centre});
-  double x = l.left, y = l.top + n * l.cell + 36;
+  double x = l.left, y = l.top + world.size * l.cell + 36;
   legend_entry(list, x, y, l.left, palette::start, "start", false);
   legend_entry(list, x, y, l.left, palette::goal, "goal", false);
   if (!world.obstacles.empty()) legend_entry(list, x, y, l.left, palette::obstacle, "obstacle", false);
@@ -164,6 +176,24 @@ DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
     legend_entry(list, x, y, l.left, palette::belief, "believed path", true);
     legend_entry(list, x, y, l.left, *scan_colour, "lidar returns", false);
   }
+}
+}  // namespace
+
+DrawList snapshot_draw_list(const WorldDef& world, const SnapshotDef& def) {
+  DrawList list;
+  list.width = list.height = def.size;
+  list.background = palette::background;
+  const SnapshotLayout l = snapshot_layout(world, def.size);
+  draw_cells(list, l, world);
+  draw_grid_lines(list, l, world.size);
+  draw_cell_paths(list, l, def.paths);
+  // the traces are drawn over the scans, and the legend names their colours
+  std::map<int, DrawLine> traces = robot_traces(l, world, def);
+  const std::optional<Rgb> trace_colour =
+      traces.empty() ? std::nullopt : std::optional<Rgb>(traces.begin()->second.colour);
+  const std::optional<Rgb> scan_colour = draw_scans(list, l, world, def);
+  draw_traces(list, l, traces);
+  draw_title_and_legend(list, l, world, def, trace_colour, scan_colour);
   return list;
 }
 
