@@ -13,6 +13,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # (urdfdom's own XML parser) for the project's pass over the file before it
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+# Highway: the lane trainer's one SIMD kernel, compiled per target and dispatched at run time
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)

@@ -10,7 +10,7 @@ import sys
 # module -> the project modules and third-party include prefixes it may use
 ALLOWED = {
     "core": ({"core"}, set()),
-    "learn": ({"core", "learn"}, {"glpk.h"}),
+    "learn": ({"core", "learn"}, {"glpk.h", "hwy/"}),
     "io": ({"core", "learn", "io"}, {"nlohmann/", "urdf_parser/", "tinyxml.h"}),
     "physics": ({"core", "physics"}, {"btBulletDynamicsCommon", "BulletDynamics/", "BulletCollision/", "LinearMath/", "Eigen/"}),
     "render": ({"core", "render"}, {"GL/", "assimp/", "cairo", "png", "Eigen/"}),
@@ -27,7 +27,7 @@ FORBIDDEN = {
                    "io/run_inputs.hpp"},
 }
 THIRD_PARTY = ("nlohmann/", "CLI/", "GL/", "assimp/", "btBullet", "Bullet", "LinearMath/", "Eigen/", "cairo", "png",
-               "glpk", "benchmark/", "gtest/", "pybind11/", "mpi.h", "urdf", "tinyxml")
+               "glpk", "hwy/", "benchmark/", "gtest/", "pybind11/", "mpi.h", "urdf", "tinyxml")
 MODULES = set(ALLOWED)
 
 root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent / "src")

@@ -27,17 +27,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// the runs of one algorithm in lanes go in as few units as keep every thread busy, each a
-// whole number of lane loads: a lane that ends its run takes the next of its unit, and only
-// the unit's end leaves lanes idle, so the fewer ends the better (100 runs in units of 16
-// kept 81-94 % of the lanes busy, in one unit 95-97 %, measured on the thesis's cases)
-std::size_t lane_unit_runs(int runs, int threads) {
-  const std::size_t per_thread =
-      (static_cast<std::size_t>(runs) + static_cast<std::size_t>(threads) - 1) / static_cast<std::size_t>(threads);
-  const std::size_t loads = (per_thread + kLaneWidth - 1) / kLaneWidth;
-  return std::max<std::size_t>(loads, 1) * kLaneWidth;
-}
-
 // one joint learner's table: every joint state's 16 joint actions (8 B each)
 std::uint64_t joint_table_bytes(const Observer& observer) {
   const auto cells = static_cast<std::uint64_t>(observer.cells());
@@ -47,7 +36,8 @@ std::uint64_t joint_table_bytes(const Observer& observer) {
 bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params,
               const RecordOptions& record) {
   return record.lanes && params.plan.env == EnvKind::grid &&
-         lane_trainer_supports(model, algo, params.learn, params.plan.agents);
+         lane_trainer_supports(model, algo, params.learn, params.plan.agents) &&
+         (record.simd != SimdTarget::best || resolve_simd_target(SimdTarget::best) != SimdTarget::portable);
 }
 }  // namespace
 
@@ -135,7 +125,7 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
   for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
   std::vector<LaneRun> trained =
       train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps,
-                     record.stop, record.pheromone_every, plan.evaluate_every);
+                     record.stop, record.pheromone_every, plan.evaluate_every, record.simd);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     // a fresh env of the walks' own streams, as run_on_grid's final evaluation has
     GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(runs[r]), GridEnv::Streams::evaluation);

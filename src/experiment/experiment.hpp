@@ -18,6 +18,7 @@
 #include "io/results.hpp"
 #include "learn/algorithm.hpp"
 #include "learn/evaluate.hpp"
+#include "learn/lane_trainer.hpp"
 #include "learn/params.hpp"
 #include "learn/run_log.hpp"
 
@@ -30,6 +31,9 @@ struct RecordOptions {
                                    // between primitives on the robots)
   bool lanes = true;               // cell-model runs LaneTrainer takes run eight at a time in SIMD
                                    // lanes (the same bytes as one at a time: false, for tests)
+  // the lanes' instruction set (the same bytes on each): at `best`, a CPU with no SIMD target
+  // (the portable one only) trains one run at a time instead
+  SimdTarget simd = SimdTarget::best;
 };
 
 // the cell model a run plays on: the world's, with the run's start setting (start_spread)

@@ -11,5 +11,5 @@ add_library(swarmnav_learn
   pheromone.cpp
   swarm.cpp
   params.cpp)
-target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE glpk::glpk swarmnav_warnings)
+target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE glpk::glpk PkgConfig::HWY swarmnav_warnings)
 add_library(swarmnav::learn ALIAS swarmnav_learn)

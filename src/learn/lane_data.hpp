@@ -1,5 +1,5 @@
 // the lane trainer's model (constant, shared by the lanes) and data (per lane, changing), and
-// its step kernel: internal to lane_trainer.cpp and lane_step.cpp
+// its step kernel, compiled once per SIMD target: internal to lane_trainer.cpp and lane_step.cpp
 #pragma once
 
 #include <cstdint>
@@ -29,16 +29,16 @@ struct LaneModel {
   // on a grid of at most 128 cells, the same two tables as bits in a register: bit cell * 4 + a
   // set where the move leads to cell + delta[a] (else a wall, a fixed obstacle, off the region)
   bool bit_boards = false;
-  std::int64_t delta[8] = {};  // up, down, left, right: +n, -n, -1, +1
-  std::int64_t agent_board[8] = {};
-  std::int64_t mover_board[kMaxMovers][8] = {};
+  alignas(64) std::int64_t delta[8] = {};  // up, down, left, right: +n, -n, -1, +1
+  alignas(64) std::int64_t agent_board[8] = {};
+  alignas(64) std::int64_t mover_board[kMaxMovers][8] = {};
   std::int64_t n = 10;  // the grid's side
-  // Phe-*: PheromoneField's layout as level indices (the deposits and cap further down)
+  // Phe-*: what PheromoneField says of its levels (PheromoneField::LaneView), as the kernel reads it
   bool pheromone = false;
-  std::int64_t level_origin = 0, level_row = 0;  // cell (x, y)'s level: origin + y row + x
-  std::vector<std::int64_t> hood_packed;         // per (cell, action): N_a's kHood level indices, 12 bits
-                                                 // each, and |N_a| in the bits above
-  double scale_of_count[8] = {};                 // 1 / (|N_a| Phi_max) by |N_a|
+  std::vector<std::int64_t> level_of_cell;    // each cell's index into the levels
+  std::vector<std::int64_t> hood_packed;      // per (cell, action): N_a's kHood level indices, 12 bits
+                                              // each, and |N_a| in the bits above
+  alignas(64) double scale_of_count[8] = {};  // 1 / (|N_a| Phi_max) by |N_a|
   // *-Swarm scored by its attempt: E <- d E + r every step
   bool score_attempts = false;
   double score_discount = 1.0;
@@ -46,47 +46,56 @@ struct LaneModel {
   float cap = 0.0f;                 // Phe-*: Phi_max
 };
 
-// every lane's env and learners, lane l of each vector belonging to the run in lane l
-struct alignas(64) LaneData {
-  // per agent: its cell, the state and action of its pending update, whether it searches,
-  // its steps this attempt (the cap until it arrives), SARSA's next action, its table's offset
-  I64 cell[kMaxAgents], state[kMaxAgents], action[kMaxAgents], searching[kMaxAgents];
-  I64 length[kMaxAgents], next[kMaxAgents], table[kMaxAgents];
+// every lane's env and learners, lane l of each array belonging to the run in lane l
+struct LaneData {
+  // per agent: its cell, the state and action of its pending update, whether it searches (-1
+  // or 0), its steps this attempt (the cap until it arrives), SARSA's next action, its table's offset
+  Lanes<std::int64_t> cell[kMaxAgents], state[kMaxAgents], action[kMaxAgents], searching[kMaxAgents];
+  Lanes<std::int64_t> length[kMaxAgents], next[kMaxAgents], table[kMaxAgents];
   RngLanes agent_rng[kMaxAgents];
-  I64 mover[kMaxMovers];
+  Lanes<std::int64_t> mover[kMaxMovers];
   RngLanes mover_rng[kMaxMovers];
-  I64 goal, steps, live, agent_steps, cohesion_steps;
-  F64 epsilon, cohesion_sum;
+  Lanes<std::int64_t> goal, steps, live, agent_steps, cohesion_steps;  // live: -1 or 0
+  Lanes<double> epsilon, cohesion_sum;
   // Phe-*: each agent's LoopFreePath (its start, and its exits' offset into path_exit),
   // every lane's field and the address of its levels, xi, arrivals so far
   std::int64_t start[kMaxAgents] = {};
-  I64 path_base[kMaxAgents];
+  Lanes<std::int64_t> path_base[kMaxAgents];
   std::int64_t* path_exit = nullptr;
   PheromoneField* field[kLanes] = {};
-  I64 levels, arrivals;
-  F64 xi;
-  F64 score[kMaxAgents];  // *-Swarm: each agent's score of the attempt
-  // a Q value that went non-finite: where (the kernel returns at once, before storing it)
+  Lanes<std::int64_t> levels, arrivals;
+  Lanes<double> xi;
+  Lanes<double> score[kMaxAgents];  // *-Swarm: each agent's score of the attempt
+  // a Q value that went non-finite: where (the kernel returns at once, before storing it); of
+  // several in one step, the lowest agent's, then the lowest lane's, whatever the target
   int bad_lane = -1, bad_agent = 0;
   std::int64_t bad_state = 0, bad_action = 0;
   double bad_value = 0.0;
 };
 
 // steps every live lane until one or more lanes end an attempt (or a Q value goes
-// non-finite); returns the mask of the lanes that ended. `q`: every lane's tables
-[[gnu::target(SWARMNAV_LANES_ISA)]] unsigned step_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q);
+// non-finite); returns the mask of the lanes that ended. `q`: every lane's tables. Every
+// target's kernel steps the lanes alike, so the lanes end their attempts at the same calls.
+using StepKernel = unsigned (*)(const LaneModel& m, LaneData& d, double* q);
+// the kernel compiled for a Highway target (one of its HWY_* bits), or, for 0 or a target this
+// CPU cannot run, the best this CPU runs among those compiled (the portable one at worst)
+StepKernel step_kernel(std::int64_t target);
+// the Highway targets compiled that this CPU runs, best first
+std::int64_t kernel_targets();
 
 // the rare draws Lemire's method rejects, redone lane by lane with Rng from the state the
 // kernel left (which it did not advance on those lanes)
 // (choice: the epsilon-greedy choice from row index `row` into q; mover: among the candidate
 // cells whose bits `open` holds)
-void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const I64& row, I64& action);
-void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[4], const I64& open);
+void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const Lanes<std::int64_t>& row,
+                 Lanes<std::int64_t>& action);
+void redo_mover(LaneData& d, int mover, unsigned lanes, const Lanes<std::int64_t> (&candidates)[4],
+                const Lanes<std::int64_t>& open);
 
 // Phe-*: on arrival phi_n along agent's loop-free path home (from its start by the exits to
 // `cell`, where it arrived), lane by lane with PheromoneField::deposit; and every live lane's
 // field steps (its levels move: `levels` follows)
-void lay_home(LaneData& d, int agent, unsigned lanes, const I64& cell, double nest);
+void lay_home(LaneData& d, int agent, unsigned lanes, const Lanes<std::int64_t>& cell, double nest);
 void step_fields(LaneData& d, unsigned lanes);
 
 }  // namespace swarmnav::lanes

@@ -1,64 +1,84 @@
-// the lane trainer's step, eight runs per instruction: GridEnv::step and Trainer's update
+// the lane trainer's step, a chunk of runs per instruction: GridEnv::step and Trainer's update
 // written once more over lanes, without a branch on any lane's data (a lane's condition is a
-// mask). Each block names the scalar code it mirrors; tests hold the two to the same bytes.
-#include <array>
+// mask), compiled by Highway for every SIMD target and chosen at run time (step_kernel). Each
+// phase carries the name of the scalar code it mirrors; tests hold the two to the same bytes on
+// every target.
+//
+// The portable target is Highway's baseline: EMU128 (two lanes of plain C++), or HWY_SCALAR (one)
+// where Highway finds EMU128 broken (GCC before 12.3). Not compiled: SSSE3 (SSE4's two lanes serve the same CPUs
+// better), AVX3_DL (AVX3's code, with nothing the kernel uses), and the scalable targets (SVE, RVV), whose vectors
+// cannot be held in the arrays the kernel keeps a step's values in.
+#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_AVX3_DL | HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128 | HWY_RVV)
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "learn/lane_step.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
 
 #include "core/action_mask.hpp"
 #include "core/grid_model.hpp"
 #include "learn/lane_data.hpp"
+#include "learn/lane_ops-inl.hpp"
 
-namespace swarmnav::lanes {
-
+HWY_BEFORE_NAMESPACE();
+namespace swarmnav::lanes::HWY_NAMESPACE {
 namespace {
 
-// r[a] of each lane: one of a row's four values, chosen without a load
-SWARMNAV_LANES F64 value_of_action(const F64 (&r)[4], I64 a) {
-  return select(a == 0, r[0], select(a == 1, r[1], select(a == 2, r[2], r[3])));
+// r[a] of each lane: one of four values (a row's, or the candidate cells of the four moves),
+// chosen without a load
+template <class V>
+HWY_INLINE V value_of_action(const V (&r)[4], I64 a) {
+  return select(eq(a, splat(std::int64_t{0})), r[0],
+                select(eq(a, splat(std::int64_t{1})), r[1], select(eq(a, splat(std::int64_t{2})), r[2], r[3])));
 }
 
-// select_action (epsilon-greedy, random ties) on the lanes of `on`, from the row r = q[row + a]
-// (loaded by the caller, who uses it again): the action goes to `action` and the stream
-// advances on those lanes; the rest keep theirs
-SWARMNAV_LANES void choose(LaneData& d, int agent, const F64 (&r)[4], const double* q, I64 row, I64 on, I64& action) {
+// Trainer's select_action (epsilon-greedy, random ties) on the lanes of `on`, from the row
+// r = q[row + a] (loaded by the caller, who uses it again): the action goes to `action` and the
+// stream advances on those lanes; the rest keep theirs
+HWY_INLINE void select_action(LaneData& d, int agent, std::size_t c, const F64 (&r)[4], const double* q, I64 row,
+                              I64 on, Lanes<std::int64_t>& action) {
   RngLanes& rng = d.agent_rng[agent];
-  U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
+  U64 s[4] = {load(rng.s[0], c), load(rng.s[1], c), load(rng.s[2], c), load(rng.s[3], c)};
   const U64 first = next(s);  // the epsilon draw
   const U64 once[4] = {s[0], s[1], s[2], s[3]};
   const U64 second = next(s);  // the action or tie draw, kept only where one was needed
-  const I64 explore = uniform01(first) < d.epsilon;
-  const F64 r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3];
-  F64 best = r0;  // max_value
-  best = r1 > best ? r1 : best;
-  best = r2 > best ? r2 : best;
-  best = r3 > best ? r3 : best;
-  const I64 t0 = r0 == best, t1 = r1 == best, t2 = r2 == best, t3 = r3 == best;
-  const I64 ties = (t0 & 1) | (t1 & 2) | (t2 & 4) | (t3 & 8);
+  const I64 explore = lt(uniform01(first), load(d.epsilon, c));
+  F64 best = r[0];  // max_value
+  best = select(gt(r[1], best), r[1], best);
+  best = select(gt(r[2], best), r[2], best);
+  best = select(gt(r[3], best), r[3], best);
+  const I64 t0 = eq(r[0], best), t1 = eq(r[1], best), t2 = eq(r[2], best), t3 = eq(r[3], best);
+  const I64 ties = hn::Or(hn::Or(hn::And(t0, splat(std::int64_t{1})), hn::And(t1, splat(std::int64_t{2}))),
+                          hn::Or(hn::And(t2, splat(std::int64_t{4})), hn::And(t3, splat(std::int64_t{8}))));
   const I64 count = to_int(t0) + to_int(t1) + to_int(t2) + to_int(t3);
   // exploring: below(4); greedy: the only tie, or below(count) among several
-  const I64 drawn = explore | (count > 1);
+  const I64 drawn = hn::Or(explore, gt(count, splat(std::int64_t{1})));
   const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
-  const I64 greedy = member(ties, select(drawn, k.value, I64{}));
-  const I64 commit = on & ~(drawn & k.reject);
-  action = select(commit, select(explore, k.value, greedy), action);
-  for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, select(drawn, s[w], once[w]), rng.s[w]);
-  if (const unsigned redo = bits(on & drawn & k.reject)) [[unlikely]]
-    redo_choice(d, agent, redo, q, row, action);
+  const I64 greedy = member(ties, select(drawn, k.value, none()));
+  const I64 commit = and_not(hn::And(drawn, k.reject), on);
+  store(select(commit, select(explore, k.value, greedy), load(action, c)), action, c);
+  for (int w = 0; w < 4; ++w) store(select(commit, select(drawn, s[w], once[w]), load(rng.s[w], c)), rng.s[w], c);
+  if (const unsigned redo = bits(hn::And(hn::And(on, drawn), k.reject), c)) [[unlikely]] {
+    Lanes<std::int64_t> rows;
+    store(row, rows, c);
+    redo_choice(d, agent, redo, q, rows, action);
+  }
 }
 
 // the four bits of `cell` in a board of bit cell * 4 + a (a cell's four never straddle a word)
-SWARMNAV_LANES I64 board_bits(const std::int64_t (&board)[8], I64 cell) {
-  const __m512i word = _mm512_permutexvar_epi64(reinterpret_cast<__m512i>(cell >> 4), _mm512_loadu_si512(board));
-  return reinterpret_cast<I64>(reinterpret_cast<U64>(word) >> reinterpret_cast<U64>((cell & 15) * 4)) & 15;
+HWY_INLINE I64 board_bits(const std::int64_t (&board)[8], I64 cell) {
+  const U64 word = hn::BitCast(du, lookup8(board, hn::ShiftRight<4>(cell)));
+  const I64 by = hn::ShiftLeft<2>(hn::And(cell, splat(std::int64_t{15})));
+  return hn::And(hn::BitCast(di, shift_right(word, by)), splat(std::int64_t{15}));
 }
-SWARMNAV_LANES I64 delta_of(const LaneModel& m, I64 a) {
-  return reinterpret_cast<I64>(_mm512_permutexvar_epi64(reinterpret_cast<__m512i>(a), _mm512_loadu_si512(m.delta)));
-}
+HWY_INLINE I64 delta_of(const LaneModel& m, I64 a) { return lookup8(m.delta, a); }
 
 // GridModel::next[cell * 4 + a] (kNoCell for a wall or a fixed obstacle)
-SWARMNAV_LANES I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
-  if (!m.bit_boards) return gather(m.next.data(), cell * 4 + a);
-  const I64 open = (board_bits(m.agent_board, cell) >> a) & 1;
-  return select(open != 0, cell + delta_of(m, a), splat(std::int64_t{kNoCell}));
+HWY_INLINE I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
+  if (!m.bit_boards) return gather(m.next.data(), hn::ShiftLeft<2>(cell) + a);
+  const I64 open = hn::And(hn::BitCast(di, shift_right(hn::BitCast(du, board_bits(m.agent_board, cell)), a)),
+                           splat(std::int64_t{1}));
+  return select(ne(open, none()), cell + delta_of(m, a), splat(std::int64_t{kNoCell}));
 }
 
 // GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
@@ -69,52 +89,66 @@ SWARMNAV_LANES I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
 // many, every loop unrolled at compile time (a loop of two or three turns nested in the
 // candidates' costs more in branches than its work); 0: the model's counts
 template <int kMovers, int kAgents>
-SWARMNAV_LANES void move_obstacles_of(const LaneModel& m, LaneData& d) {
+HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
-  const I64 sentinel = splat(static_cast<std::int64_t>(m.cells));
+  const I64 sentinel = splat(static_cast<std::int64_t>(m.cells)), goal = load(d.goal, c), live = load(d.live, c);
+  I64 cell[kMaxAgents], searching[kMaxAgents], mover[kMaxMovers];
+  for (int i = 0; i < agents; ++i) {
+    cell[i] = load(d.cell[i], c);
+    searching[i] = load(d.searching[i], c);
+  }
+  for (int o = 0; o < movers; ++o) mover[o] = load(d.mover[o], c);
   for (int j = 0; j < movers; ++j) {
-    const I64 from = d.mover[j];
-    const I64 moves = (from + static_cast<std::int64_t>(j) * m.cells) * 4;
-    I64 c[4], open = I64{};
-    const I64 region = m.bit_boards ? board_bits(m.mover_board[j], from) : I64{};
+    const I64 from = mover[j];
+    const I64 moves = hn::ShiftLeft<2>(from + splat(static_cast<std::int64_t>(j) * m.cells));
+    I64 candidate[4], open = none();
+    const I64 region = m.bit_boards ? board_bits(m.mover_board[j], from) : none();
 #pragma GCC unroll 4
     for (int a = 0; a < 4; ++a) {
-      c[a] = m.bit_boards ? select(((region >> a) & 1) != 0, from + m.delta[a], sentinel)
-                          : gather(m.mover_next.data(), moves + a);
-      I64 free = (c[a] != sentinel) & (c[a] != d.goal);
-      for (int i = 0; i < agents; ++i) free &= ~(d.searching[i] & (c[a] == d.cell[i]));
+      const I64 bit = splat(std::int64_t{1} << a);
+      candidate[a] = m.bit_boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
+                                  : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
+      I64 free = and_not(eq(candidate[a], goal), ne(candidate[a], sentinel));
+      for (int i = 0; i < agents; ++i) free = and_not(hn::And(searching[i], eq(candidate[a], cell[i])), free);
       for (int o = 0; o < movers; ++o)
-        if (o != j && o != j - 1) free &= c[a] != d.mover[o];
-      if (j > 0) free &= c[a] != d.mover[j - 1];
-      open |= free & (1 << a);
+        if (o != j && o != j - 1) free = hn::And(free, ne(candidate[a], mover[o]));
+      if (j > 0) free = hn::And(free, ne(candidate[a], mover[j - 1]));
+      open = hn::Or(open, hn::And(free, bit));
     }
     // nibble `open` of a table of the bit counts of 0..15
     const I64 count =
-        reinterpret_cast<I64>(splat(std::int64_t{0x4332322132212110}) >> reinterpret_cast<U64>(open * 4)) & 15;
-    const I64 on = d.live & (count > 0);
+        hn::And(hn::BitCast(di, shift_right(hn::Set(du, std::uint64_t{0x4332322132212110}), hn::ShiftLeft<2>(open))),
+                splat(std::int64_t{15}));
+    const I64 on = hn::And(live, gt(count, none()));
     RngLanes& rng = d.mover_rng[j];
-    U64 s[4] = {rng.s[0], rng.s[1], rng.s[2], rng.s[3]};
+    U64 s[4] = {load(rng.s[0], c), load(rng.s[1], c), load(rng.s[2], c), load(rng.s[3], c)};
     const Below k = below(next(s), count);
     const I64 a = member(open, k.value);
-    const I64 to =
-        m.bit_boards ? from + delta_of(m, a) : select(a == 0, c[0], select(a == 1, c[1], select(a == 2, c[2], c[3])));
-    const I64 commit = on & ~k.reject;
-    d.mover[j] = select(commit, to, from);
-    for (int w = 0; w < 4; ++w) rng.s[w] = select(commit, s[w], rng.s[w]);
-    if (const unsigned redo = bits(on & k.reject)) [[unlikely]]
-      redo_mover(d, j, redo, c, open);
+    const I64 to = m.bit_boards ? from + delta_of(m, a) : value_of_action(candidate, a);
+    const I64 commit = and_not(k.reject, on);
+    mover[j] = select(commit, to, from);
+    for (int w = 0; w < 4; ++w) store(select(commit, s[w], load(rng.s[w], c)), rng.s[w], c);
+    if (const unsigned redo = bits(hn::And(on, k.reject), c)) [[unlikely]] {
+      store(mover[j], d.mover[j], c);
+      Lanes<std::int64_t> candidates[4], opens;
+      for (int b = 0; b < 4; ++b) store(candidate[b], candidates[b], c);
+      store(open, opens, c);
+      redo_mover(d, j, redo, candidates, opens);
+      mover[j] = load(d.mover[j], c);
+    }
   }
+  for (int o = 0; o < movers; ++o) store(mover[o], d.mover[o], c);
 }
-SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
+HWY_INLINE void move_obstacles(const LaneModel& m, LaneData& d, std::size_t c) {
   // the thesis's worlds: two or three obstacles moving, one, two or four agents
   switch (m.movers * 16 + m.agents) {
-    case 2 * 16 + 1: return move_obstacles_of<2, 1>(m, d);
-    case 2 * 16 + 2: return move_obstacles_of<2, 2>(m, d);
-    case 2 * 16 + 4: return move_obstacles_of<2, 4>(m, d);
-    case 3 * 16 + 1: return move_obstacles_of<3, 1>(m, d);
-    case 3 * 16 + 2: return move_obstacles_of<3, 2>(m, d);
-    case 3 * 16 + 4: return move_obstacles_of<3, 4>(m, d);
-    default: return move_obstacles_of<0, 0>(m, d);
+    case 2 * 16 + 1: return move_obstacles_of<2, 1>(m, d, c);
+    case 2 * 16 + 2: return move_obstacles_of<2, 2>(m, d, c);
+    case 2 * 16 + 4: return move_obstacles_of<2, 4>(m, d, c);
+    case 3 * 16 + 1: return move_obstacles_of<3, 1>(m, d, c);
+    case 3 * 16 + 2: return move_obstacles_of<3, 2>(m, d, c);
+    case 3 * 16 + 4: return move_obstacles_of<3, 4>(m, d, c);
+    default: return move_obstacles_of<0, 0>(m, d, c);
   }
 }
 
@@ -123,79 +157,68 @@ SWARMNAV_LANES void move_obstacles(const LaneModel& m, LaneData& d) {
 struct Xy {
   I64 x, y;
 };
-SWARMNAV_LANES Xy cell_xy(const LaneModel& m, I64 cell) {
-  const I64 y = __builtin_convertvector((to_double(cell) + 0.5) * (1.0 / static_cast<double>(m.n)), I64);
-  return {cell - y * m.n, y};
+HWY_INLINE Xy cell_xy(const LaneModel& m, I64 cell) {
+  const I64 y = hn::ConvertTo(di, (to_double(cell) + splat(0.5)) * splat(1.0 / static_cast<double>(m.n)));
+  return {cell - mul_small(y, splat(m.n)), y};
 }
 
 // CohesionMeter::add: the mean pairwise Manhattan distance of the searching agents, on the
 // lanes where two or more search (kAgents > 0: that many agents, the loops unrolled at
 // compile time; 0: the model's count)
 template <int kAgents>
-SWARMNAV_LANES void measure_cohesion_of(const LaneModel& m, LaneData& d) {
+HWY_INLINE void measure_cohesion_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int n = kAgents > 0 ? kAgents : m.agents;
-  I64 x[kMaxAgents], y[kMaxAgents], searching = I64{}, distance = I64{};
+  I64 x[kMaxAgents], y[kMaxAgents], on[kMaxAgents], searching = none(), distance = none();
   for (int i = 0; i < n; ++i) {
-    const Xy at = cell_xy(m, d.cell[i]);
+    const Xy at = cell_xy(m, load(d.cell[i], c));
     x[i] = at.x;
     y[i] = at.y;
-    searching += to_int(d.searching[i]);
+    on[i] = load(d.searching[i], c);
+    searching = searching + to_int(on[i]);
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      distance += d.searching[i] & d.searching[j] & (magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
-  const I64 counted = d.live & (searching >= 2);
-  const F64 pairs = to_double(searching * (searching - 1) / 2);
-  d.cohesion_sum = select(counted, d.cohesion_sum + to_double(distance) / pairs, d.cohesion_sum);
-  d.cohesion_steps += to_int(counted);
+      distance = distance + hn::And(hn::And(on[i], on[j]), magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
+  const I64 counted = hn::And(load(d.live, c), ge(searching, splat(std::int64_t{2})));
+  // searching (searching - 1) / 2 pairs, exact in doubles
+  const F64 pairs = to_double(searching) * (to_double(searching) - splat(1.0)) * splat(0.5);
+  const F64 sum = load(d.cohesion_sum, c);
+  store(select(counted, sum + to_double(distance) / pairs, sum), d.cohesion_sum, c);
+  store(load(d.cohesion_steps, c) + to_int(counted), d.cohesion_steps, c);
 }
-SWARMNAV_LANES void measure_cohesion(const LaneModel& m, LaneData& d) {
+HWY_INLINE void measure_cohesion(const LaneModel& m, LaneData& d, std::size_t c) {
   switch (m.agents) {
-    case 2: return measure_cohesion_of<2>(m, d);
-    case 4: return measure_cohesion_of<4>(m, d);
-    default: return measure_cohesion_of<0>(m, d);
+    case 2: return measure_cohesion_of<2>(m, d, c);
+    case 4: return measure_cohesion_of<4>(m, d, c);
+    default: return measure_cohesion_of<0>(m, d, c);
   }
 }
 
-// pheromone levels at byte addresses, one per lane (each lane's field is an array of its own)
-SWARMNAV_LANES F32 gather_at(I64 address) {
-  alignas(64) std::int64_t at[kLanes];
-  __builtin_memcpy(at, &address, sizeof at);
-  F32 v;
-  for (int l = 0; l < kLanes; ++l) v[l] = *reinterpret_cast<const float*>(at[l]);
-  return v;
-}
-SWARMNAV_LANES void scatter_at(I64 mask, I64 address, F32 v) {
-  alignas(64) std::int64_t at[kLanes];
-  __builtin_memcpy(at, &address, sizeof at);
-  const unsigned lanes = bits(mask);
-  for (int l = 0; l < kLanes; ++l)
-    if (lanes >> l & 1u) *reinterpret_cast<float*>(at[l]) = v[l];
-}
-
 // PheromoneField::belief(cell, action): the float sum of the levels of N_a, times its scale
-SWARMNAV_LANES F64 belief(const LaneModel& m, const LaneData& d, I64 cell, I64 action) {
-  const I64 k = cell * 4 + action;
-  const I64 hood = gather(m.hood_packed.data(), k);  // one gather for the five indices
-  F32 sum = F32{};
-  for (int j = 0; j < PheromoneField::kHood; ++j)
-    sum += gather_at(d.levels + ((hood >> (kHoodBits * j)) & ((1 << kHoodBits) - 1)) * 4);
+HWY_INLINE F64 belief(const LaneModel& m, I64 levels, I64 cell, I64 action) {
+  const I64 hood = gather(m.hood_packed.data(), hn::ShiftLeft<2>(cell) + action);  // one load for five indices
+  F32 sum = hn::Zero(df32);
+  for (int j = 0; j < PheromoneField::kHood; ++j) {
+    const I64 index = hn::And(hn::ShiftRightSame(hood, kHoodBits * j), splat(std::int64_t{(1 << kHoodBits) - 1}));
+    sum = sum + gather_levels(levels + hn::ShiftLeft<2>(index));
+  }
   // the scale by |N_a|, the packed word's top bits, from a register
-  const __m512i count = reinterpret_cast<__m512i>(hood >> (kHoodBits * PheromoneField::kHood));
-  const F64 scale = reinterpret_cast<F64>(_mm512_permutexvar_pd(count, _mm512_loadu_pd(m.scale_of_count)));
-  return __builtin_convertvector(sum, F64) * scale;
+  const F64 scale = lookup8(m.scale_of_count, hn::ShiftRightSame(hood, kHoodBits * PheromoneField::kHood));
+  return hn::PromoteTo(df, sum) * scale;
 }
 
-// Trainer's bootstrap value of s' = `cell` from its row r: Q(s', a') [+ xi B(s', a')] for
+// Trainer::bootstrap: the value of s' = `cell` from its row r: Q(s', a') [+ xi B(s', a')] for
 // SARSA's next action, max over a' of the same for Q-learning
-SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const F64 (&r)[4], I64 cell, I64 next) {
+HWY_INLINE F64 bootstrap(const LaneModel& m, const LaneData& d, std::size_t c, const F64 (&r)[4], I64 cell, I64 next) {
+  const I64 levels = m.pheromone ? load(d.levels, c) : none();
+  const F64 xi = m.pheromone ? load(d.xi, c) : hn::Zero(df);
   if (m.sarsa)
-    return m.pheromone ? value_of_action(r, next) + d.xi * belief(m, d, cell, next) : value_of_action(r, next);
-  F64 best = F64{};
+    return m.pheromone ? value_of_action(r, next) + xi * belief(m, levels, cell, next) : value_of_action(r, next);
+  F64 best = hn::Zero(df);
   for (int a = 0; a < 4; ++a) {
     F64 v = r[a];
-    if (m.pheromone) v = v + d.xi * belief(m, d, cell, splat(static_cast<std::int64_t>(a)));
-    best = a == 0 ? v : (v > best ? v : best);
+    if (m.pheromone) v = v + xi * belief(m, levels, cell, splat(static_cast<std::int64_t>(a)));
+    best = a == 0 ? v : select(gt(v, best), v, best);
   }
   return best;
 }
@@ -203,109 +226,169 @@ SWARMNAV_LANES F64 bootstrap(const LaneModel& m, const LaneData& d, const F64 (&
 // Trainer::lay_trail: phi_s on the cell entered (+0 on a refused move), the cell onto the
 // agent's loop-free path (LoopFreePath::enter: the exit from the cell it left), on arrival
 // phi_n along the path home
-SWARMNAV_LANES void lay_trail(const LaneModel& m, LaneData& d, int i, I64 on, I64 left, I64 cell, I64 entered,
-                              I64 arrived) {
+HWY_INLINE void lay_trail(const LaneModel& m, LaneData& d, std::size_t c, int i, I64 on, I64 left, I64 cell,
+                          I64 entered, I64 arrived) {
   // PheromoneField::deposit: aggregation capped at saturation
-  const Xy xy = cell_xy(m, cell);
-  const I64 at = d.levels + (m.level_origin + xy.y * m.level_row + xy.x) * 4;
-  const F32 level = gather_at(at) + __builtin_convertvector(select(entered, splat(m.search), F64{}), F32);
-  const F32 cap = F32{} + m.cap;
-  scatter_at(on, at, level > cap ? cap : level);
-  scatter(d.path_exit, on, d.path_base[i] + left, cell);
-  if (const unsigned home = bits(on & arrived)) lay_home(d, i, home, cell, m.nest);
+  const I64 at = load(d.levels, c) + hn::ShiftLeft<2>(gather(m.level_of_cell.data(), cell));
+  const F32 deposit = hn::DemoteTo(df32, select(entered, splat(m.search), hn::Zero(df)));
+  const F32 level = gather_levels(at) + deposit, cap = hn::Set(df32, m.cap);
+  scatter_levels(on, at, hn::IfThenElse(level > cap, cap, level));
+  scatter(d.path_exit, on, load(d.path_base[i], c) + left, cell);
+  if (const unsigned home = bits(hn::And(on, arrived), c)) {
+    Lanes<std::int64_t> cells;
+    store(cell, cells, c);
+    lay_home(d, i, home, cells, m.nest);
+  }
 }
 
-}  // namespace
-
-unsigned step_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q) {
+// one step of the lanes of chunk c, as GridEnv::step and Trainer::run_attempt make it: returns
+// the chunk's lanes that ended an attempt; a Q value gone non-finite is recorded in `d` (unless
+// one of a lower agent, or of the same agent in a lower lane, was recorded this step) and the
+// chunk returns before storing its updates
+HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::size_t c) {
   const int n = m.agents;
-  const I64 max_steps = splat(static_cast<std::int64_t>(m.max_steps));
-  for (;;) {
-    const I64 live = d.live;
-    I64 was[kMaxAgents], cell[kMaxAgents], arrived[kMaxAgents];
-    F64 reward[kMaxAgents];
-    // Q(s, a) of each agent's pending update, loaded now, off the step's chain of loads
-    // (only its own update writes an agent's table): Q-learning chooses a from the row of s
-    // before the step, SARSA chose it with its last update
-    F64 old[kMaxAgents];
-    for (int i = 0; i < n; ++i) {
-      const I64 row = d.table[i] + d.state[i] * 4;
-      if (m.sarsa) {
-        old[i] = gather(q, row + d.action[i]);
-        continue;
-      }
-      F64 r[4];
-      load_rows(q, row, r);
-      choose(d, i, r, q, row, live & d.searching[i], d.action[i]);
-      old[i] = value_of_action(r, d.action[i]);
+  const I64 live = load(d.live, c);
+  I64 was[kMaxAgents], cell[kMaxAgents], arrived[kMaxAgents], state[kMaxAgents], action[kMaxAgents];
+  I64 table[kMaxAgents];
+  F64 reward[kMaxAgents];
+  for (int i = 0; i < n; ++i) {
+    state[i] = load(d.state[i], c);
+    table[i] = load(d.table[i], c);
+  }
+  // select_action: Q(s, a) of each agent's pending update, loaded now, off the step's chain of
+  // loads (only its own update writes an agent's table): Q-learning chooses a from the row of s
+  // before the step, SARSA chose it with its last update
+  F64 old[kMaxAgents];
+  for (int i = 0; i < n; ++i) {
+    const I64 row = table[i] + hn::ShiftLeft<2>(state[i]);
+    if (m.sarsa) {
+      action[i] = load(d.action[i], c);
+      old[i] = gather(q, row + action[i]);
+      continue;
     }
-    d.steps = select(live, d.steps + 1, d.steps);
-    // GridEnv::step with shared cells: every searching agent moves against the obstacles as
-    // the step found them; a refused move stays and costs a collision; the goal ends its search
-    for (int i = 0; i < n; ++i) {
-      const I64 on = live & d.searching[i], from = d.cell[i];
-      const I64 to = next_cell(m, from, d.action[i]);
-      I64 refused = to < 0;
-      for (int j = 0; j < m.movers; ++j) refused |= to == d.mover[j];
-      cell[i] = select(refused, from, to);
-      arrived[i] = on & (to == d.goal);
-      reward[i] =
-          select(arrived[i], splat(m.goal_reward), select(refused, splat(m.collision_reward), splat(m.step_reward)));
-      was[i] = on;
-      d.cell[i] = select(on, cell[i], from);
-      d.searching[i] &= ~arrived[i];
-      d.length[i] = select(arrived[i], d.steps, d.length[i]);
-      d.arrivals += to_int(arrived[i]);
-    }
-    if (m.movers > 0) move_obstacles(m, d);
-    if (n > 1) measure_cohesion(m, d);
-    // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
-    // boot 0 at the goal, else the bootstrap value of s'
-    // (in phases over all agents, each phase's loads independent of one another, so that the
-    // CPU overlaps them: agent by agent, each update's chain of loads would wait on the last)
-    F64 r[kMaxAgents][4], updated[kMaxAgents];
-    for (int i = 0; i < n; ++i) load_rows(q, d.table[i] + cell[i] * 4, r[i]);
-    if (m.sarsa)
-      for (int i = 0; i < n; ++i) {
-        d.next[i] = I64{};  // an agent that arrived takes Action::up, as in Trainer
-        choose(d, i, r[i], q, d.table[i] + cell[i] * 4, was[i] & ~arrived[i], d.next[i]);
-      }
-    for (int i = 0; i < n; ++i) {
-      const F64 boot = select(arrived[i], F64{}, bootstrap(m, d, r[i], cell[i], d.next[i]));
-      updated[i] = old[i] + m.alpha * (reward[i] + m.gamma * boot - old[i]);
-    }
-    for (int i = 0; i < n; ++i)
-      if (const unsigned bad = bits(was[i] & ~finite(updated[i]))) [[unlikely]] {
-        const int l = __builtin_ctz(bad);
+    F64 r[4];
+    load_rows(q, row, r);
+    select_action(d, i, c, r, q, row, hn::And(live, load(d.searching[i], c)), d.action[i]);
+    action[i] = load(d.action[i], c);
+    old[i] = value_of_action(r, action[i]);
+  }
+  const I64 steps = select(live, load(d.steps, c) + splat(std::int64_t{1}), load(d.steps, c));
+  store(steps, d.steps, c);
+  // GridEnv::step with shared cells (move_agents): every searching agent moves against the
+  // obstacles as the step found them; a refused move stays and costs a collision; the goal ends
+  // its search
+  const I64 goal = load(d.goal, c);
+  I64 arrivals = load(d.arrivals, c);
+  for (int i = 0; i < n; ++i) {
+    const I64 searching = load(d.searching[i], c);
+    const I64 on = hn::And(live, searching), from = load(d.cell[i], c);
+    const I64 to = next_cell(m, from, action[i]);
+    I64 refused = lt(to, none());
+    for (int j = 0; j < m.movers; ++j) refused = hn::Or(refused, eq(to, load(d.mover[j], c)));
+    cell[i] = select(refused, from, to);
+    arrived[i] = hn::And(on, eq(to, goal));
+    reward[i] =
+        select(arrived[i], splat(m.goal_reward), select(refused, splat(m.collision_reward), splat(m.step_reward)));
+    was[i] = on;
+    store(select(on, cell[i], from), d.cell[i], c);
+    store(and_not(arrived[i], searching), d.searching[i], c);
+    store(select(arrived[i], steps, load(d.length[i], c)), d.length[i], c);
+    arrivals = arrivals + to_int(arrived[i]);
+  }
+  store(arrivals, d.arrivals, c);
+  if (m.movers > 0) move_obstacles(m, d, c);
+  if (n > 1) measure_cohesion(m, d, c);
+  // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
+  // boot 0 at the goal, else the bootstrap value of s'
+  // (in phases over all agents, each phase's loads independent of one another, so that the
+  // CPU overlaps them: agent by agent, each update's chain of loads would wait on the last)
+  F64 r[kMaxAgents][4], updated[kMaxAgents];
+  I64 next[kMaxAgents];
+  for (int i = 0; i < n; ++i) load_rows(q, table[i] + hn::ShiftLeft<2>(cell[i]), r[i]);
+  for (int i = 0; i < n; ++i) {
+    next[i] = none();
+    if (!m.sarsa) continue;
+    store(none(), d.next[i], c);  // an agent that arrived takes Action::up, as in Trainer
+    select_action(d, i, c, r[i], q, table[i] + hn::ShiftLeft<2>(cell[i]), and_not(arrived[i], was[i]), d.next[i]);
+    next[i] = load(d.next[i], c);
+  }
+  for (int i = 0; i < n; ++i) {
+    const F64 boot = select(arrived[i], hn::Zero(df), bootstrap(m, d, c, r[i], cell[i], next[i]));
+    updated[i] = old[i] + splat(m.alpha) * (reward[i] + splat(m.gamma) * boot - old[i]);
+  }
+  for (int i = 0; i < n; ++i)
+    if (const unsigned bad = bits(and_not(finite(updated[i]), was[i]), c)) [[unlikely]] {
+      const int l = __builtin_ctz(bad);
+      if (d.bad_lane < 0 || i < d.bad_agent) {
+        alignas(64) double values[kLanes];
+        hn::Store(updated[i], df, values);
         d.bad_lane = l;
         d.bad_agent = i;
         d.bad_state = d.state[i][l];
         d.bad_action = d.action[i][l];
-        d.bad_value = updated[i][l];
-        return 0;
+        d.bad_value = values[static_cast<std::size_t>(l) - c];
       }
-    I64 entered[kMaxAgents], left[kMaxAgents];
-    for (int i = 0; i < n; ++i) {
-      const I64 on = was[i];
-      left[i] = d.state[i];
-      scatter(q, on, d.table[i] + d.state[i] * 4 + d.action[i], updated[i]);
-      if (m.sarsa) d.action[i] = select(on, d.next[i], d.action[i]);
-      if (m.score_attempts) d.score[i] = select(on, d.score[i] * m.score_discount + reward[i], d.score[i]);
-      entered[i] = cell[i] != d.state[i];
-      d.state[i] = select(on, cell[i], d.state[i]);
-      d.agent_steps += to_int(on);
+      return 0;
     }
-    // every agent learnt against the field as the step found it; now they all deposit, then
-    // the field evaporates and diffuses
-    if (m.pheromone) {
-      for (int i = 0; i < n; ++i) lay_trail(m, d, i, was[i], left[i], cell[i], entered[i], arrived[i]);
-      step_fields(d, bits(live));
+  // the updates stored, the agents' states and actions move on
+  I64 entered[kMaxAgents];
+  for (int i = 0; i < n; ++i) {
+    const I64 on = was[i];
+    scatter(q, on, table[i] + hn::ShiftLeft<2>(state[i]) + action[i], updated[i]);
+    if (m.sarsa) store(select(on, next[i], action[i]), d.action[i], c);
+    if (m.score_attempts) {
+      const F64 score = load(d.score[i], c);
+      store(select(on, score * splat(m.score_discount) + reward[i], score), d.score[i], c);
     }
-    // an attempt ends when every agent has arrived or at the cap
-    I64 searching = I64{};
-    for (int i = 0; i < n; ++i) searching |= d.searching[i];
-    if (const unsigned ended = bits(live & ((searching == 0) | (d.steps >= max_steps)))) return ended;
+    entered[i] = ne(cell[i], state[i]);
+    store(select(on, cell[i], state[i]), d.state[i], c);
+    store(load(d.agent_steps, c) + to_int(on), d.agent_steps, c);
+  }
+  // every agent learnt against the field as the step found it; now they all deposit, then
+  // the field evaporates and diffuses (PheromoneField::step)
+  if (m.pheromone) {
+    for (int i = 0; i < n; ++i) lay_trail(m, d, c, i, was[i], state[i], cell[i], entered[i], arrived[i]);
+    step_fields(d, bits(live, c));
+  }
+  // an attempt ends when every agent has arrived or at the cap
+  I64 searching = none();
+  for (int i = 0; i < n; ++i) searching = hn::Or(searching, load(d.searching[i], c));
+  return bits(hn::And(live, hn::Or(eq(searching, none()), ge(steps, splat(static_cast<std::int64_t>(m.max_steps))))),
+              c);
+}
+
+}  // namespace
+
+// every chunk one step at a time, in lockstep, until a lane ends an attempt: the lanes end
+// their attempts at the same calls on every target (and a non-finite value is the same one)
+unsigned step_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q) {
+  for (;;) {
+    unsigned ended = 0;
+    for (std::size_t c = 0; c < kLanes; c += kChunk)
+      if (any(load(d.live, c))) ended |= step_chunk(m, d, q, c);
+    if (d.bad_lane >= 0) return 0;
+    if (ended != 0) return ended;
   }
 }
 
+}  // namespace swarmnav::lanes::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace swarmnav::lanes {
+
+HWY_EXPORT(step_until_an_attempt_ends);
+
+std::int64_t kernel_targets() { return hwy::SupportedTargets() & HWY_TARGETS; }
+
+StepKernel step_kernel(std::int64_t target) {
+  // a chooser of our own over Highway's table, not its process-wide one: the target is the
+  // caller's (ChosenTarget::Update adds the portable fallback)
+  hwy::ChosenTarget chosen;
+  const std::int64_t here = kernel_targets();
+  chosen.Update((target & here) != 0 ? target : here);
+  return HWY_DISPATCH_TABLE(step_until_an_attempt_ends)[chosen.GetIndex()];
+}
+
 }  // namespace swarmnav::lanes
+#endif  // HWY_ONCE

@@ -1,5 +1,7 @@
 #include "learn/lane_trainer.hpp"
 
+#include <hwy/targets.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -23,8 +25,59 @@ namespace swarmnav {
 using lanes::kLanes;
 static_assert(kLaneWidth == kLanes);
 
-bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
-                           bool cpu) {
+namespace {
+// each target by its name and Highway's bit
+struct TargetName {
+  SimdTarget target;
+  std::string_view name;
+  std::int64_t bit;
+};
+constexpr TargetName kTargets[] = {{SimdTarget::avx512, "avx512", HWY_AVX3},
+                                   {SimdTarget::avx2, "avx2", HWY_AVX2},
+                                   {SimdTarget::sse4, "sse4", HWY_SSE4},
+                                   {SimdTarget::portable, "portable", HWY_BASELINE_SCALAR}};
+std::int64_t highway_bit(SimdTarget t) {
+  for (const TargetName& n : kTargets)
+    if (n.target == t) return n.bit;
+  return 0;  // best
+}
+}  // namespace
+
+std::string_view simd_target_name(SimdTarget t) {
+  for (const TargetName& n : kTargets)
+    if (n.target == t) return n.name;
+  return "best";
+}
+
+std::optional<SimdTarget> parse_simd_target(std::string_view name) {
+  if (name == "best") return SimdTarget::best;
+  for (const TargetName& n : kTargets)
+    if (n.name == name) return n.target;
+  return std::nullopt;
+}
+
+std::vector<SimdTarget> simd_targets_here() {
+  std::vector<SimdTarget> here;
+  for (const TargetName& n : kTargets)
+    if ((lanes::kernel_targets() & n.bit) != 0) here.push_back(n.target);
+  return here;
+}
+
+SimdTarget resolve_simd_target(SimdTarget t) {
+  const std::vector<SimdTarget> here = simd_targets_here();
+  for (SimdTarget h : here)
+    if (h == t) return t;
+  return here.front();
+}
+
+std::size_t lane_unit_runs(int runs, int threads) {
+  const std::size_t per_thread =
+      (static_cast<std::size_t>(runs) + static_cast<std::size_t>(threads) - 1) / static_cast<std::size_t>(threads);
+  const std::size_t loads = (per_thread + kLaneWidth - 1) / kLaneWidth;
+  return std::max<std::size_t>(loads, 1) * kLaneWidth;
+}
+
+bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents) {
   if (algo.joint != JointLearner::none) return false;
   // the lanes learn the thesis's one-step methods on the cell: memory, the goal and traces are Trainer's
   if (params.observation != Observation::cell || params.trace_decay != 0.0) return false;
@@ -41,15 +94,13 @@ bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, con
   if (algo.pheromone && (model.grid.n + 4) * (model.grid.n + 4) >= (1 << lanes::kHoodBits)) return false;
   if (model.agents_block || model.own_goals() || model.goal_motion == GoalMotion::per_step) return false;
   if (agents < 1 || agents > lanes::kMaxAgents || model.mover_starts.size() > lanes::kMaxMovers) return false;
-  if (!cpu) return true;
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-         __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+  return true;
 }
 
 namespace lanes {
 
-void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const I64& row, I64& action) {
+void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const Lanes<std::int64_t>& row,
+                 Lanes<std::int64_t>& action) {
   for (; lanes != 0; lanes &= lanes - 1) {
     const int l = __builtin_ctz(lanes);
     Rng rng = Rng::resumed(d.agent_rng[agent].lane(l));
@@ -59,7 +110,8 @@ void redo_choice(LaneData& d, int agent, unsigned lanes, const double* q, const 
   }
 }
 
-void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[4], const I64& open) {
+void redo_mover(LaneData& d, int mover, unsigned lanes, const Lanes<std::int64_t> (&candidates)[4],
+                const Lanes<std::int64_t>& open) {
   for (; lanes != 0; lanes &= lanes - 1) {
     const int l = __builtin_ctz(lanes);
     Rng rng = Rng::resumed(d.mover_rng[mover].lane(l));
@@ -69,7 +121,7 @@ void redo_mover(LaneData& d, int mover, unsigned lanes, const I64 (&candidates)[
   }
 }
 
-void lay_home(LaneData& d, int agent, unsigned lanes, const I64& cell, double nest) {
+void lay_home(LaneData& d, int agent, unsigned lanes, const Lanes<std::int64_t>& cell, double nest) {
   for (; lanes != 0; lanes &= lanes - 1) {
     const int l = __builtin_ctz(lanes);
     PheromoneField& field = *d.field[l];
@@ -92,8 +144,10 @@ namespace {
 class LaneDriver {
  public:
   LaneDriver(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
-             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every)
-      : grid_(model),
+             std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every,
+             SimdTarget target)
+      : kernel_(step_kernel(highway_bit(target))),
+        grid_(model),
         algo_(algo),
         params_(params),
         seed_(seed),
@@ -144,7 +198,7 @@ class LaneDriver {
     for (int l = 0; l < kLanes; ++l) take_run(l);
     LaneData& d = *data_;
     while (any_live()) {
-      const unsigned ended = step_until_an_attempt_ends(model_, d, q_.data());
+      const unsigned ended = kernel_(model_, d, q_.data());
       if (d.bad_lane >= 0) throw NumericalError(failure());
       for (unsigned e = ended; e != 0; e &= e - 1) end_attempt(__builtin_ctz(e));
     }
@@ -152,32 +206,25 @@ class LaneDriver {
   }
 
  private:
-  // the layout of a PheromoneField (every lane's is the same), and the paths' arrays
+  // what the kernel reads of a PheromoneField (every lane's alike): each cell's level index,
+  // and N_a packed, its indices and their count (a missing cell's index is 0, a present one's
+  // never), whose scale the kernel takes from scale_of_count; and the paths' arrays
   void set_up_fields() {
     LaneModel& m = model_;
     const PheromoneField field(grid_.grid, grid_.fixed_blocked, params_.pheromone);
     m.pheromone = true;
-    // a cell's level index is linear in its column and row (PheromoneField's padded rows)
-    m.level_origin = field.level_index(0);
-    m.level_row = field.level_row();
     for (int c = 0; c < m.cells; ++c) {
-      const Cell at = grid_.grid.cell(c);
-      if (field.level_index(c) != m.level_origin + at.y * m.level_row + at.x)
-        throw std::logic_error("LaneTrainer: PheromoneField's layout is not the padded rows it expects");
-    }
-    // N_a packed: its indices, and their count (the indices of missing cells are 0, a present
-    // one never is), whose scale the kernel takes from scale_of_count
-    const std::vector<int>& hoods = field.hoods();
-    const std::vector<double>& scales = field.hood_scales();
-    for (std::size_t k = 0; k < scales.size(); ++k) {
-      std::int64_t packed = 0, count = 0;
-      for (int j = 0; j < PheromoneField::kHood; ++j) {
-        const int index = hoods[k * PheromoneField::kHood + static_cast<std::size_t>(j)];
-        packed |= std::int64_t{index} << (kHoodBits * j);
-        count += index != 0;
+      m.level_of_cell.push_back(field.level_index(c));
+      for (Action a : kActions) {
+        std::int64_t packed = 0, count = 0;
+        for (int j = 0; j < PheromoneField::kHood; ++j) {
+          const int index = field.hood(c, a)[static_cast<std::size_t>(j)];
+          packed |= std::int64_t{index} << (kHoodBits * j);
+          count += index != 0;
+        }
+        m.hood_packed.push_back(packed | count << (kHoodBits * PheromoneField::kHood));
+        m.scale_of_count[count] = field.hood_scale(c, a);
       }
-      m.hood_packed.push_back(packed | count << (kHoodBits * PheromoneField::kHood));
-      m.scale_of_count[count] = scales[k];
     }
     m.search = params_.pheromone.search;
     m.nest = params_.pheromone.nest;
@@ -377,6 +424,7 @@ class LaneDriver {
     return m;
   }
 
+  StepKernel kernel_;  // step_until_an_attempt_ends on the chosen target
   const GridModel& grid_;
   const AlgorithmDef& algo_;
   const LearnParams& params_;
@@ -408,8 +456,10 @@ class LaneDriver {
 
 std::vector<LaneRun> train_in_lanes(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params,
                                     int agents, std::uint64_t seed, std::span<const int> runs, int attempts,
-                                    int max_steps, const StopFlag* stop, int field_every, int evaluate_every) {
-  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every, evaluate_every);
+                                    int max_steps, const StopFlag* stop, int field_every, int evaluate_every,
+                                    SimdTarget target) {
+  lanes::LaneDriver driver(model, algo, params, agents, seed, attempts, max_steps, stop, field_every, evaluate_every,
+                           target);
   return driver.train(runs);
 }
 

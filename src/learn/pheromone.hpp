@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,15 +60,17 @@ class PheromoneField {
   std::vector<float> levels() const;  // one per cell, row-major from the bottom row
   const Grid& grid() const { return grid_; }
 
-  // for LaneTrainer, which reads and deposits from SIMD lanes as belief() and deposit() do:
-  // the levels (another array after every step()), a cell's index into them, N_a as kHood
-  // indices per (cell, action) and its scale, and the cap
+  // for LaneTrainer, which reads and deposits from SIMD lanes as belief() and deposit() do: the
+  // levels (another array after every step()), each cell's index into them, and N_a of each
+  // (cell, action) as kHood indices (a missing cell's is 0, which holds no pheromone) and its scale
   static constexpr int kHood = 5;
   float* level_data() { return level_.data(); }
   int level_index(int cell) const { return padded(cell); }
-  int level_row() const { return width_; }  // level_index(x, y + 1) - level_index(x, y)
-  const std::vector<int>& hoods() const { return hood_; }
-  const std::vector<double>& hood_scales() const { return hood_scale_; }
+  std::span<const int, kHood> hood(int cell, Action a) const {
+    return std::span<const int, kHood>(
+        &hood_[static_cast<std::size_t>(cell * kActionCount + static_cast<int>(a)) * kHood], kHood);
+  }
+  double hood_scale(int cell, Action a) const { return hood_scale_[cell * kActionCount + static_cast<int>(a)]; }
   float cap() const { return max_; }
 
  private:

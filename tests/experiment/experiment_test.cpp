@@ -63,8 +63,9 @@ TEST(Experiment, TheMemoryEstimateCountsWhatALaneUnitHolds) {
   RecordOptions off;
   off.lanes = false;
   EXPECT_EQ(estimated_bytes(w, p, 2, off), 2u * 13600 + 2160000);
-  if (!lane_trainer_supports(GridModel::build(w), *find_algorithm("sarsa"), p.learn, 1)) GTEST_SKIP() << "no AVX-512";
-  EXPECT_EQ(estimated_bytes(w, p, 2, {}), 2u * (8 * 13600 + 56 * 3200) + 2160000);
+  RecordOptions in_lanes;
+  in_lanes.simd = SimdTarget::portable;  // a named target: in lanes on any CPU
+  EXPECT_EQ(estimated_bytes(w, p, 2, in_lanes), 2u * (8 * 13600 + 56 * 3200) + 2160000);
 }
 
 TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {

@@ -56,21 +56,22 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
         << what << ", agent " << i;
 }
 
-// every run of `runs` trained in lanes against the same run trained by Trainer
-void expect_lanes_match(const GridModel& m, const char* algo, const LearnParams& p, int agents,
+// every run of `runs` trained in lanes on `target` against the same run trained by Trainer
+void expect_lanes_match(SimdTarget target, const GridModel& m, const char* algo, const LearnParams& p, int agents,
                         const std::vector<int>& runs, int attempts, int max_steps, const std::string& what) {
   const AlgorithmDef& def = *find_algorithm(algo);
   const std::vector<LaneRun> lanes =
-      train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery);
+      train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery, target);
   ASSERT_EQ(lanes.size(), runs.size()) << what;
   for (std::size_t r = 0; r < runs.size(); ++r)
     expect_same(lanes[r], scalar_run(m, def, p, agents, runs[r], attempts, max_steps),
                 what + " " + algo + ", " + std::to_string(agents) + " agents, run " + std::to_string(runs[r]));
 }
 
-bool cpu_has_lanes() {
-  const GridModel m = GridModel::build(fixtures::thesis_world("case-1a"));
-  return lane_trainer_supports(m, *find_algorithm("q"), {}, 1, true);
+// each lane test runs once per SIMD target this CPU has (on an AVX-512 machine: all of them)
+class LaneTrainerOn : public ::testing::TestWithParam<SimdTarget> {};
+std::string target_name(const ::testing::TestParamInfo<SimdTarget>& info) {
+  return std::string(simd_target_name(info.param));
 }
 
 }  // namespace
@@ -79,27 +80,26 @@ TEST(LaneTrainer, TakesTheConfigurationsItImplementsOnly) {
   const GridModel fixed = GridModel::build(fixtures::thesis_world("case-1a"));
   const GridModel movers = GridModel::build(fixtures::thesis_world("case-4b"));
   LearnParams p;
-  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1, false));
-  EXPECT_TRUE(lane_trainer_supports(movers, *find_algorithm("sarsa"), p, 4, false));
-  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
-  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 2, false));
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 4, false));  // slower in lanes
-  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q-swarm"), p, 2, false));
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("ffq"), p, 2, false));
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 9, false));
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1));
+  EXPECT_TRUE(lane_trainer_supports(movers, *find_algorithm("sarsa"), p, 4));
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1));
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 2));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-q"), p, 4));  // slower in lanes
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("q-swarm"), p, 2));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("ffq"), p, 2));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 9));
   p.alpha_schedule = AlphaSchedule::visits;
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1, false));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("q"), p, 1));
   p = {};
   p.phe_alpha_schedule = AlphaSchedule::visits;
-  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("sarsa"), p, 1, false));
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1, false));
+  EXPECT_TRUE(lane_trainer_supports(fixed, *find_algorithm("sarsa"), p, 1));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("phe-sarsa"), p, 1));
   p = {};
   p.exploration = Exploration::boltzmann;
-  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("sarsa"), p, 1, false));
+  EXPECT_FALSE(lane_trainer_supports(fixed, *find_algorithm("sarsa"), p, 1));
 }
 
-TEST(LaneTrainer, EveryRunIsTrainersRunByteForByte) {
-  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+TEST_P(LaneTrainerOn, EveryRunIsTrainersRunByteForByte) {
   // every kind of case (fixed goal, goal per attempt, moving obstacles), both targets with
   // and without pheromone, 1, 2 and 4 agents; 11 runs, so that lanes take a second run and
   // some lanes idle at the end (run 0 records its field); a short cap so that attempts both
@@ -115,21 +115,20 @@ TEST(LaneTrainer, EveryRunIsTrainersRunByteForByte) {
       for (int agents : {1, 2, 4}) {
         const AlgorithmDef& algo = *find_algorithm(name);
         if (agents < algo.min_agents) continue;
-        expect_lanes_match(m, name, {}, agents, runs, 120, 400, world);
+        expect_lanes_match(GetParam(), m, name, {}, agents, runs, 120, 400, world);
       }
   }
 }
 
-TEST(LaneTrainer, FewerRunsThanLanesLeaveTheRestIdle) {
-  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+TEST_P(LaneTrainerOn, FewerRunsThanLanesLeaveTheRestIdle) {
   // three runs: five lanes never take one (their gathers must still read valid memory)
   const GridModel m = GridModel::build(fixtures::thesis_world("case-4a"));
   const std::vector<int> runs = {0, 1, 2};
-  for (const char* name : {"sarsa", "phe-sarsa"}) expect_lanes_match(m, name, {}, 2, runs, 60, 300, "case-4a");
+  for (const char* name : {"sarsa", "phe-sarsa"})
+    expect_lanes_match(GetParam(), m, name, {}, 2, runs, 60, 300, "case-4a");
 }
 
-TEST(LaneTrainer, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
-  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+TEST_P(LaneTrainerOn, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
   // the swarm's other settings: E of the attempt just made, R1 and R2 per Q entry
   const GridModel m = GridModel::build(fixtures::thesis_world("case-3b"));
   LearnParams p;
@@ -137,25 +136,37 @@ TEST(LaneTrainer, SwarmScoredByItsAttemptsAndDrawnPerEntry) {
   p.swarm.draw = SwarmDraw::per_entry;
   p.swarm.every = 3;
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  for (const char* name : {"q-swarm", "sarsa-swarm"}) expect_lanes_match(m, name, p, 2, runs, 80, 300, "case-3b");
+  for (const char* name : {"q-swarm", "sarsa-swarm"})
+    expect_lanes_match(GetParam(), m, name, p, 2, runs, 80, 300, "case-3b");
 }
 
-TEST(LaneTrainer, GridsTooLargeForTheBitBoardsUseTheTables) {
-  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+TEST_P(LaneTrainerOn, GridsTooLargeForTheBitBoardsUseTheTables) {
   // case IV(b) on a 12 x 12 grid: 144 cells, 576 moves, more than a register's 512 bits
   WorldDef w = fixtures::thesis_world("case-4b");
   w.size = 12;
   const GridModel m = GridModel::build(w);
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-  for (const char* name : {"q", "phe-sarsa"}) expect_lanes_match(m, name, {}, 2, runs, 60, 400, "case-4b 12 x 12");
+  for (const char* name : {"q", "phe-sarsa"})
+    expect_lanes_match(GetParam(), m, name, {}, 2, runs, 60, 400, "case-4b 12 x 12");
 }
 
-TEST(LaneTrainer, SpreadStartsAreTrainersToo) {
-  if (!cpu_has_lanes()) GTEST_SKIP() << "this CPU has no AVX-512: the lane trainer does not run here";
+TEST_P(LaneTrainerOn, SpreadStartsAreTrainersToo) {
   // start_spread: each agent of a lane on its own start cell
   GridModel m = GridModel::build(fixtures::thesis_world("case-3a"));
   m.spread_starts = true;
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7, 8};
   for (const char* name : {"sarsa", "phe-sarsa", "q-swarm"})
-    expect_lanes_match(m, name, {}, 4, runs, 60, 300, "case-3a spread");
+    expect_lanes_match(GetParam(), m, name, {}, 4, runs, 60, 300, "case-3a spread");
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryTarget, LaneTrainerOn, ::testing::ValuesIn(simd_targets_here()), target_name);
+
+TEST(LaneTrainer, EveryTargetThisCpuRunsIsTested) {
+  // the portable target always; on x86-64, SSE4 wherever the lanes are worth taking
+  const std::vector<SimdTarget> here = simd_targets_here();
+  ASSERT_FALSE(here.empty());
+  EXPECT_EQ(here.back(), SimdTarget::portable);
+  EXPECT_EQ(resolve_simd_target(SimdTarget::best), here.front());
+  for (SimdTarget t : here) EXPECT_EQ(parse_simd_target(simd_target_name(t)), t);
+  EXPECT_EQ(parse_simd_target("avx"), std::nullopt);
 }
