@@ -5,6 +5,7 @@ add_library(swarmnav_cli
   export_command.cpp
   figures_output.cpp
   inputs.cpp
+  lane_option.cpp
   interrupt.cpp
   render_command.cpp
   robot_drawing.cpp

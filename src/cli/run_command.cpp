@@ -10,6 +10,7 @@
 #include "cli/figures_output.hpp"
 #include "cli/inputs.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/lane_option.hpp"
 #include "experiment/experiment.hpp"
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 struct RunOptions {
   InputOptions inputs;
-  std::string out;
+  std::string out, simd;
   int pheromone_every = 0;
   bool quiet = false;
   bool help_params = false;
@@ -63,7 +64,9 @@ int run(const RunOptions& o, const SignalStop& stop) {
   const WorldDef& world = in.world;
   const std::string& source = in.source;
   const ParamSet& set = in.set;
-  check_experiment(world, source, set.params, in.files, o.inputs.threads, RecordOptions{o.pheromone_every});
+  const LaneOptions lanes = lane_options(o.simd);
+  check_experiment(world, source, set.params, in.files, o.inputs.threads,
+                   RecordOptions{o.pheromone_every, nullptr, lanes});
   const std::string dir = output_path(o.out, "results/" + world.name);
   OutputDir out(dir, "--out", OutputKind::run, kResultFiles, "summary.json");
   refuse_another_run(dir, "--out", world, source, set.params);
@@ -75,7 +78,7 @@ int run(const RunOptions& o, const SignalStop& stop) {
   ResultsDoc doc;
   try {
     doc = run_experiment(world, source, set.params, in.files, o.inputs.threads,
-                         RecordOptions{o.pheromone_every, stop.flag()});
+                         RecordOptions{o.pheromone_every, stop.flag(), lanes});
     stop.check();
   } catch (const Interrupted&) {
     return stop.report("nothing was written to " + dir + "; run the same command again to start over");
@@ -102,6 +105,7 @@ void add_run(CLI::App& app, Command& command) {
   cmd->add_option("--pheromone-every", o->pheromone_every,
                   "Phe-*: write run 0's pheromone field after every k-th attempt to pheromone.csv")
       ->check(CLI::Range(0, 10'000'000));
+  add_simd_option(cmd, o->simd);
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->add_flag("--render", o->render, "also draw the path snapshots, curves and pheromone maps into <out>/renders");
   cmd->add_flag("--help-params", o->help_params, "list every parameter with its default and exit");

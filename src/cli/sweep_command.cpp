@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/lane_option.hpp"
 #include "cli/sweep_progress.hpp"
 #include "experiment/parallel.hpp"
 #include "experiment/sweep.hpp"
@@ -24,7 +25,7 @@ int sweep(const SweepCliOptions& o, const SignalStop& stop) {
   const SweepSpec spec = load_sweep(o.spec);
   const std::string dir = output_path(o.out, "results/" + spec.name);
   auto bar = std::make_shared<ProgressBar>();
-  SweepOptions options{o.threads, stop.flag(), nullptr};
+  SweepOptions options{o.threads, lane_options(o.simd), stop.flag(), nullptr};
   if (!o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };
   const auto t0 = std::chrono::steady_clock::now();
   const SweepOutcome r = run_sweep(spec, dir, "--out", options);
@@ -46,6 +47,7 @@ void add_sweep(CLI::App& app, Command& command) {
   cmd->add_option("spec", o->spec, "sweep spec (JSON), e.g. experiments/thesis.json")->check(kPath)->required();
   cmd->add_option("--out", o->out, "output directory (default results/<sweep name>)")->check(kPath);
   cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
+  add_simd_option(cmd, o->simd);
   cmd->add_flag("--quiet", o->quiet, "print nothing on success (no progress either)");
   cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return sweep(*o, stop); }; });
 }

@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/lane_option.hpp"
 #include "cli/sweep_progress.hpp"
 #include "core/numerical_error.hpp"
 #include "experiment/parallel.hpp"
@@ -31,7 +32,7 @@ int sweep_over_ranks(const SweepCliOptions& o, const SignalStop& stop) {
     const SweepSpec spec = load_sweep(o.spec);
     const std::string dir = output_path(o.out, "results/" + spec.name);
     auto bar = std::make_shared<ProgressBar>();
-    SweepOptions options{o.threads, stop.flag(), nullptr};
+    SweepOptions options{o.threads, lane_options(o.simd), stop.flag(), nullptr};
     if (lead && !o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };
     const auto t0 = std::chrono::steady_clock::now();
     const mpi::MpiSweepOutcome r = mpi::run_sweep_mpi(session, spec, dir, "--out", options);

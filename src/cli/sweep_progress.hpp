@@ -11,7 +11,7 @@
 namespace swarmnav::cli {
 
 struct SweepCliOptions {
-  std::string spec, out;
+  std::string spec, out, simd;
   int threads = 0;
   bool quiet = false;
 };

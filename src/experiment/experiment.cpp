@@ -35,9 +35,10 @@ std::uint64_t joint_table_bytes(const Observer& observer) {
 
 bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const ExperimentParams& params,
               const RecordOptions& record) {
-  return record.lanes && params.plan.env == EnvKind::grid &&
+  const LaneOptions& lanes = record.lanes;
+  return lanes.on && params.plan.env == EnvKind::grid &&
          lane_trainer_supports(model, algo, params.learn, params.plan.agents) &&
-         (record.simd != SimdTarget::best || resolve_simd_target(SimdTarget::best) != SimdTarget::portable);
+         (lanes.target != SimdTarget::best || resolve_simd_target(SimdTarget::best) != SimdTarget::portable);
 }
 }  // namespace
 
@@ -125,7 +126,7 @@ void run_in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experi
   for (std::size_t r = 0; r < runs.size(); ++r) runs[r] = first + static_cast<int>(r);
   std::vector<LaneRun> trained =
       train_in_lanes(model, algo, params.learn, plan.agents, plan.seed, runs, plan.attempts, plan.max_steps,
-                     record.stop, record.pheromone_every, plan.evaluate_every, record.simd);
+                     record.stop, record.pheromone_every, plan.evaluate_every, record.lanes.target);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     // a fresh env of the walks' own streams, as run_on_grid's final evaluation has
     GridEnv env(model, plan.agents, plan.seed, static_cast<std::uint64_t>(runs[r]), GridEnv::Streams::evaluation);

@@ -24,16 +24,20 @@
 
 namespace swarmnav {
 
+// whether cell-model runs LaneTrainer takes run eight at a time in SIMD lanes, and on which
+// instruction set: the same bytes every way (docs/algorithms.md "Eight runs in SIMD lanes").
+// At `best`, a CPU with no SIMD target (the portable one only) trains one run at a time
+struct LaneOptions {
+  bool on = true;
+  SimdTarget target = SimdTarget::best;
+};
+
 // what to record beyond the curves, and when to give up (results do not depend on either)
 struct RecordOptions {
   int pheromone_every = 0;         // Phe-* algorithms: run 0's field after every k-th attempt (0: never)
   const StopFlag* stop = nullptr;  // set: the runs unwind with Interrupted (between attempts, or
                                    // between primitives on the robots)
-  bool lanes = true;               // cell-model runs LaneTrainer takes run eight at a time in SIMD
-                                   // lanes (the same bytes as one at a time: false, for tests)
-  // the lanes' instruction set (the same bytes on each): at `best`, a CPU with no SIMD target
-  // (the portable one only) trains one run at a time instead
-  SimdTarget simd = SimdTarget::best;
+  LaneOptions lanes{};
 };
 
 // the cell model a run plays on: the world's, with the run's start setting (start_spread)

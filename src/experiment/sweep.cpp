@@ -64,10 +64,11 @@ using Clock = std::chrono::steady_clock;
 // many are still to run (the worker that finishes the last one writes the job); `threads`
 // the job's share of the pool, which sizes its units in lanes (ExperimentPlan)
 struct PendingJob {
-  PendingJob(const SweepSpec& spec, const SweepJob& job, int threads, const StopFlag* stop)
+  PendingJob(const SweepSpec& spec, const SweepJob& job, int threads, const StopFlag* stop, const LaneOptions& lanes)
       : def(job),
         params(job_params(spec, job)),
-        plan(spec.worlds[job.world], spec.world_files[job.world], params, job_inputs(spec, job), threads, {0, stop}),
+        plan(spec.worlds[job.world], spec.world_files[job.world], params, job_inputs(spec, job), threads,
+             {0, stop, lanes}),
         logs(plan.slots()),
         left(plan.units()) {}
   SweepJob def;
@@ -189,8 +190,8 @@ DriveCache* SweepDrives::of(const SweepJob& job) {
 }
 
 bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads,
-                   const StopFlag* stop, SweepDrives* drives) {
-  PendingJob pending(spec, job, threads, stop);
+                   const StopFlag* stop, SweepDrives* drives, const LaneOptions& lanes) {
+  PendingJob pending(spec, job, threads, stop, lanes);
   const int used = pending.plan.max_threads(threads);
   std::atomic<bool> last{false};
   parallel_for(pending.plan.units(), used, [&](std::size_t k) {
@@ -215,7 +216,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir, const std:
   // with fewer jobs, each job's are split over the threads
   const int share = state.todo.size() >= static_cast<std::size_t>(threads) ? 1 : threads;
   for (std::size_t k : state.todo) {
-    pending.push_back(std::make_unique<PendingJob>(spec, state.jobs[k], share, options.stop));
+    pending.push_back(std::make_unique<PendingJob>(spec, state.jobs[k], share, options.stop, options.lanes));
     threads = std::min(threads, pending.back()->plan.max_threads(threads));
     for (std::size_t u = 0; u < pending.back()->plan.units(); ++u) units.emplace_back(pending.size() - 1, u);
   }

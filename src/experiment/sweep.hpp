@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/stop.hpp"
+#include "experiment/experiment.hpp"
 #include "experiment/validation.hpp"
 #include "io/output_dir.hpp"
 #include "io/sweep_json.hpp"
@@ -26,6 +27,7 @@ struct SweepProgress {
 
 struct SweepOptions {
   int threads = 0;                                     // 0: every core
+  LaneOptions lanes{};                                 // the runs in SIMD lanes (the same bytes every way)
   const StopFlag* stop = nullptr;                      // set: running jobs are abandoned, no new one starts
   std::function<void(const SweepProgress&)> progress;  // after every job, from a worker
 };
@@ -67,7 +69,7 @@ class SweepDrives {
 // renamed); false when `stop` abandoned it (nothing written). The MPI sweep's unit of work
 // (`drives`: the twin's drives of the jobs run before, or null)
 bool run_sweep_job(const SweepSpec& spec, const SweepJob& job, const std::string& dir, int threads,
-                   const StopFlag* stop, SweepDrives* drives = nullptr);
+                   const StopFlag* stop, SweepDrives* drives = nullptr, const LaneOptions& lanes = {});
 
 // refuses a DIR that holds a different sweep (InputError naming `dir_flag`), records the spec
 // in DIR/sweep.json, then runs every job not yet finished

@@ -49,9 +49,9 @@ struct LaneModel {
 // every lane's env and learners, lane l of each array belonging to the run in lane l
 struct LaneData {
   // per agent: its cell, the state and action of its pending update, whether it searches (-1
-  // or 0), its steps this attempt (the cap until it arrives), SARSA's next action, its table's offset
+  // or 0), its steps this attempt (the cap until it arrives), its table's offset
   Lanes<std::int64_t> cell[kMaxAgents], state[kMaxAgents], action[kMaxAgents], searching[kMaxAgents];
-  Lanes<std::int64_t> length[kMaxAgents], next[kMaxAgents], table[kMaxAgents];
+  Lanes<std::int64_t> length[kMaxAgents], table[kMaxAgents];
   RngLanes agent_rng[kMaxAgents];
   Lanes<std::int64_t> mover[kMaxMovers];
   RngLanes mover_rng[kMaxMovers];

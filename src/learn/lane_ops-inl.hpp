@@ -52,38 +52,46 @@ HWY_INLINE I64 splat(std::int64_t v) { return hn::Set(di, v); }
 HWY_INLINE F64 splat(double v) { return hn::Set(df, v); }
 HWY_INLINE I64 none() { return hn::Zero(di); }
 
-// comparisons as lane masks
-HWY_INLINE I64 eq(I64 a, I64 b) { return hn::VecFromMask(di, a == b); }
-HWY_INLINE I64 ne(I64 a, I64 b) { return hn::Not(eq(a, b)); }
-HWY_INLINE I64 lt(I64 a, I64 b) { return hn::VecFromMask(di, a < b); }
-HWY_INLINE I64 gt(I64 a, I64 b) { return hn::VecFromMask(di, a > b); }
-HWY_INLINE I64 ge(I64 a, I64 b) { return hn::Not(lt(a, b)); }
-HWY_INLINE I64 lt(F64 a, F64 b) { return hn::BitCast(di, hn::VecFromMask(df, a < b)); }
-HWY_INLINE I64 gt(F64 a, F64 b) { return hn::BitCast(di, hn::VecFromMask(df, a > b)); }
-HWY_INLINE I64 eq(F64 a, F64 b) { return hn::BitCast(di, hn::VecFromMask(df, a == b)); }
-HWY_INLINE I64 eq(U64 a, U64 b) { return hn::BitCast(di, hn::VecFromMask(du, a == b)); }
-HWY_INLINE I64 and_not(I64 mask, I64 v) { return hn::AndNot(mask, v); }  // ~mask & v
+// a condition per lane: a Highway mask (AVX-512's k registers), turned into a vector of -1 or 0
+// only where it is stored (LaneData's searching and live) or counted (to_int)
+using M = hn::Mask<DI>;
+HWY_INLINE M mask_of(I64 v) { return hn::MaskFromVec(v); }
+HWY_INLINE I64 vector_of(M m) { return hn::VecFromMask(di, m); }
+HWY_INLINE M no_lanes() { return hn::FirstN(di, 0); }
 
-HWY_INLINE I64 select(I64 mask, I64 a, I64 b) { return hn::IfThenElse(hn::MaskFromVec(mask), a, b); }
-HWY_INLINE F64 select(I64 mask, F64 a, F64 b) {
-  return hn::IfThenElse(hn::MaskFromVec(hn::BitCast(df, mask)), a, b);
-}
-HWY_INLINE U64 select(I64 mask, U64 a, U64 b) {
-  return hn::IfThenElse(hn::MaskFromVec(hn::BitCast(du, mask)), a, b);
-}
+HWY_INLINE M eq(I64 a, I64 b) { return a == b; }
+HWY_INLINE M ne(I64 a, I64 b) { return a != b; }
+HWY_INLINE M lt(I64 a, I64 b) { return a < b; }
+HWY_INLINE M gt(I64 a, I64 b) { return a > b; }
+HWY_INLINE M ge(I64 a, I64 b) { return hn::Not(a < b); }
+HWY_INLINE M lt(F64 a, F64 b) { return hn::RebindMask(di, a < b); }
+HWY_INLINE M gt(F64 a, F64 b) { return hn::RebindMask(di, a > b); }
+HWY_INLINE M eq(F64 a, F64 b) { return hn::RebindMask(di, a == b); }
+HWY_INLINE M eq(U64 a, U64 b) { return hn::RebindMask(di, a == b); }
+HWY_INLINE M both(M a, M b) { return hn::And(a, b); }
+HWY_INLINE M either(M a, M b) { return hn::Or(a, b); }
+HWY_INLINE M and_not(M not_this, M of) { return hn::AndNot(not_this, of); }  // ~not_this & of
+
+HWY_INLINE I64 select(M m, I64 a, I64 b) { return hn::IfThenElse(m, a, b); }
+HWY_INLINE F64 select(M m, F64 a, F64 b) { return hn::IfThenElse(hn::RebindMask(df, m), a, b); }
+HWY_INLINE U64 select(M m, U64 a, U64 b) { return hn::IfThenElse(hn::RebindMask(du, m), a, b); }
 
 // the lanes of a mask as bits of the eight (chunk c's lane k is bit c + k)
-HWY_INLINE unsigned bits(I64 mask, std::size_t c) {
+HWY_INLINE unsigned bits(M m, std::size_t c) {
+#if HWY_TARGET == HWY_AVX3
+  return static_cast<unsigned>(m.raw) << c;
+#else
   std::uint8_t b[8] = {};
-  hn::StoreMaskBits(di, hn::MaskFromVec(mask), b);
+  hn::StoreMaskBits(di, m, b);
   return static_cast<unsigned>(b[0] & ((1u << kChunk) - 1)) << c;
+#endif
 }
-HWY_INLINE bool any(I64 mask) { return !hn::AllFalse(di, hn::MaskFromVec(mask)); }
+HWY_INLINE bool any(M m) { return !hn::AllFalse(di, m); }
 
-HWY_INLINE I64 to_int(I64 mask) { return hn::And(mask, splat(std::int64_t{1})); }  // -1 -> 1
+HWY_INLINE I64 to_int(M m) { return hn::IfThenElseZero(m, splat(std::int64_t{1})); }
 HWY_INLINE F64 to_double(I64 v) { return hn::ConvertTo(df, v); }
 HWY_INLINE I64 magnitude(I64 v) { return select(lt(v, none()), hn::Neg(v), v); }
-HWY_INLINE I64 finite(F64 v) { return eq(v - v, hn::Zero(df)); }  // inf - inf and NaN are NaN
+HWY_INLINE M finite(F64 v) { return eq(v - v, hn::Zero(df)); }  // inf - inf and NaN are NaN
 // a b for 0 <= a, b < 2^32 (cells, counts, the grid's side): one 32 x 32 -> 64 multiply
 HWY_INLINE I64 mul_small(I64 a, I64 b) {
 #if HWY_TARGET == HWY_SCALAR
@@ -110,7 +118,7 @@ HWY_INLINE I64 gather(const std::int64_t* base, I64 index) { return load_at(di, 
 // writes only the lanes of `mask` (indices of different lanes never collide: each lane owns
 // its tables)
 template <class T, class D>
-HWY_INLINE void store_at(D d, T* base, I64 mask, I64 index, hn::Vec<D> v) {
+HWY_INLINE void store_at(D d, T* base, M mask, I64 index, hn::Vec<D> v) {
   alignas(64) std::int64_t at[kLanes];
   alignas(64) T value[kLanes];
   hn::Store(index, di, at);
@@ -119,8 +127,8 @@ HWY_INLINE void store_at(D d, T* base, I64 mask, I64 index, hn::Vec<D> v) {
   for (std::size_t l = 0; l < kChunk; ++l)
     if (lanes >> l & 1u) base[at[l]] = value[l];
 }
-HWY_INLINE void scatter(double* base, I64 mask, I64 index, F64 v) { store_at(df, base, mask, index, v); }
-HWY_INLINE void scatter(std::int64_t* base, I64 mask, I64 index, I64 v) { store_at(di, base, mask, index, v); }
+HWY_INLINE void scatter(double* base, M mask, I64 index, F64 v) { store_at(df, base, mask, index, v); }
+HWY_INLINE void scatter(std::int64_t* base, M mask, I64 index, I64 v) { store_at(di, base, mask, index, v); }
 
 // pheromone levels at byte addresses, one per lane (each lane's field is an array of its own)
 HWY_INLINE F32 gather_levels(I64 address) {
@@ -130,7 +138,7 @@ HWY_INLINE F32 gather_levels(I64 address) {
   for (std::size_t l = 0; l < kChunk; ++l) out[l] = *reinterpret_cast<const float*>(at[l]);
   return hn::Load(df32, out);
 }
-HWY_INLINE void scatter_levels(I64 mask, I64 address, F32 v) {
+HWY_INLINE void scatter_levels(M mask, I64 address, F32 v) {
   alignas(64) std::int64_t at[kLanes];
   alignas(64) float value[kLanes];
   hn::Store(address, di, at);
@@ -194,8 +202,8 @@ HWY_INLINE void load_rows(const double* q, I64 row, F64 (&r)[4]) {
 // the k-th action of a 4-bit mask (mask_member), from the 64 answers packed two bits each
 HWY_INLINE I64 member(I64 mask, I64 k) {
   const I64 at = hn::ShiftLeft<2>(mask) + hn::And(k, splat(std::int64_t{3}));
-  const I64 word = select(lt(at, splat(std::int64_t{32})), splat(detail::kMaskMemberBits[0]),
-                          splat(detail::kMaskMemberBits[1]));
+  const I64 word =
+      select(lt(at, splat(std::int64_t{32})), splat(detail::kMaskMemberBits[0]), splat(detail::kMaskMemberBits[1]));
   const I64 by = hn::ShiftLeft<1>(hn::And(at, splat(std::int64_t{31})));
   return hn::And(hn::BitCast(di, shift_right(hn::BitCast(du, word), by)), splat(std::int64_t{3}));
 }
@@ -222,12 +230,13 @@ HWY_INLINE F64 uniform01(U64 x) { return to_double(hn::BitCast(di, hn::ShiftRigh
 // whose draw Lemire's method rejects (n = 3 and a low word of 0, once in 2^32 draws), which
 // the caller redoes with Rng itself
 struct Below {
-  I64 value, reject;
+  I64 value;
+  M reject;
 };
 HWY_INLINE Below below(U64 x, I64 n) {
   const U64 m = hn::BitCast(du, mul_small(hn::BitCast(di, hn::ShiftRight<32>(x)), n));
-  const I64 low_zero = eq(hn::And(m, hn::Set(du, std::uint64_t{0xffffffffu})), hn::Zero(du));
-  return {hn::BitCast(di, hn::ShiftRight<32>(m)), hn::And(eq(n, splat(std::int64_t{3})), low_zero)};
+  const M low_zero = eq(hn::And(m, hn::Set(du, std::uint64_t{0xffffffffu})), hn::Zero(du));
+  return {hn::BitCast(di, hn::ShiftRight<32>(m)), both(eq(n, splat(std::int64_t{3})), low_zero)};
 }
 
 }  // namespace swarmnav::lanes::HWY_NAMESPACE

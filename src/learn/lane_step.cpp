@@ -32,37 +32,47 @@ HWY_INLINE V value_of_action(const V (&r)[4], I64 a) {
                 select(eq(a, splat(std::int64_t{1})), r[1], select(eq(a, splat(std::int64_t{2})), r[2], r[3])));
 }
 
+// max_value of each lane's row
+HWY_INLINE F64 max_value(const F64 (&r)[4]) {
+  F64 best = r[0];
+  best = select(gt(r[1], best), r[1], best);
+  best = select(gt(r[2], best), r[2], best);
+  return select(gt(r[3], best), r[3], best);
+}
+
 // Trainer's select_action (epsilon-greedy, random ties) on the lanes of `on`, from the row
-// r = q[row + a] (loaded by the caller, who uses it again): the action goes to `action` and the
-// stream advances on those lanes; the rest keep theirs
-HWY_INLINE void select_action(LaneData& d, int agent, std::size_t c, const F64 (&r)[4], const double* q, I64 row,
-                              I64 on, Lanes<std::int64_t>& action) {
+// r = q[row + a] (loaded by the caller, who uses it again): returns the action, which is `action`
+// on the other lanes; the stream advances on those lanes only. (Returned, not stored and loaded
+// again: a load of a masked store's bytes waits for the store to retire.)
+HWY_INLINE I64 select_action(LaneData& d, int agent, std::size_t c, const F64 (&r)[4], const double* q, I64 row, M on,
+                             I64 action) {
   RngLanes& rng = d.agent_rng[agent];
   U64 s[4] = {load(rng.s[0], c), load(rng.s[1], c), load(rng.s[2], c), load(rng.s[3], c)};
   const U64 first = next(s);  // the epsilon draw
   const U64 once[4] = {s[0], s[1], s[2], s[3]};
   const U64 second = next(s);  // the action or tie draw, kept only where one was needed
-  const I64 explore = lt(uniform01(first), load(d.epsilon, c));
-  F64 best = r[0];  // max_value
-  best = select(gt(r[1], best), r[1], best);
-  best = select(gt(r[2], best), r[2], best);
-  best = select(gt(r[3], best), r[3], best);
-  const I64 t0 = eq(r[0], best), t1 = eq(r[1], best), t2 = eq(r[2], best), t3 = eq(r[3], best);
-  const I64 ties = hn::Or(hn::Or(hn::And(t0, splat(std::int64_t{1})), hn::And(t1, splat(std::int64_t{2}))),
-                          hn::Or(hn::And(t2, splat(std::int64_t{4})), hn::And(t3, splat(std::int64_t{8}))));
+  const M explore = lt(uniform01(first), load(d.epsilon, c));
+  const F64 best = max_value(r);
+  const M t0 = eq(r[0], best), t1 = eq(r[1], best), t2 = eq(r[2], best), t3 = eq(r[3], best);
+  const I64 ties =
+      hn::Or(hn::Or(hn::IfThenElseZero(t0, splat(std::int64_t{1})), hn::IfThenElseZero(t1, splat(std::int64_t{2}))),
+             hn::Or(hn::IfThenElseZero(t2, splat(std::int64_t{4})), hn::IfThenElseZero(t3, splat(std::int64_t{8}))));
   const I64 count = to_int(t0) + to_int(t1) + to_int(t2) + to_int(t3);
   // exploring: below(4); greedy: the only tie, or below(count) among several
-  const I64 drawn = hn::Or(explore, gt(count, splat(std::int64_t{1})));
+  const M drawn = either(explore, gt(count, splat(std::int64_t{1})));
   const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
   const I64 greedy = member(ties, select(drawn, k.value, none()));
-  const I64 commit = and_not(hn::And(drawn, k.reject), on);
-  store(select(commit, select(explore, k.value, greedy), load(action, c)), action, c);
+  const M commit = and_not(both(drawn, k.reject), on);
+  const I64 chosen = select(commit, select(explore, k.value, greedy), action);
   for (int w = 0; w < 4; ++w) store(select(commit, select(drawn, s[w], once[w]), load(rng.s[w], c)), rng.s[w], c);
-  if (const unsigned redo = bits(hn::And(hn::And(on, drawn), k.reject), c)) [[unlikely]] {
-    Lanes<std::int64_t> rows;
+  if (const unsigned redo = bits(both(both(on, drawn), k.reject), c)) [[unlikely]] {
+    Lanes<std::int64_t> rows, actions;
     store(row, rows, c);
-    redo_choice(d, agent, redo, q, rows, action);
+    store(chosen, actions, c);
+    redo_choice(d, agent, redo, q, rows, actions);
+    return load(actions, c);
   }
+  return chosen;
 }
 
 // the four bits of `cell` in a board of bit cell * 4 + a (a cell's four never straddle a word)
@@ -91,11 +101,13 @@ HWY_INLINE I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
 template <int kMovers, int kAgents>
 HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
-  const I64 sentinel = splat(static_cast<std::int64_t>(m.cells)), goal = load(d.goal, c), live = load(d.live, c);
-  I64 cell[kMaxAgents], searching[kMaxAgents], mover[kMaxMovers];
+  const I64 sentinel = splat(static_cast<std::int64_t>(m.cells)), goal = load(d.goal, c);
+  const M live = mask_of(load(d.live, c));
+  I64 cell[kMaxAgents], mover[kMaxMovers];
+  M searching[kMaxAgents];
   for (int i = 0; i < agents; ++i) {
     cell[i] = load(d.cell[i], c);
-    searching[i] = load(d.searching[i], c);
+    searching[i] = mask_of(load(d.searching[i], c));
   }
   for (int o = 0; o < movers; ++o) mover[o] = load(d.mover[o], c);
   for (int j = 0; j < movers; ++j) {
@@ -108,27 +120,27 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
       const I64 bit = splat(std::int64_t{1} << a);
       candidate[a] = m.bit_boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
                                   : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
-      I64 free = and_not(eq(candidate[a], goal), ne(candidate[a], sentinel));
-      for (int i = 0; i < agents; ++i) free = and_not(hn::And(searching[i], eq(candidate[a], cell[i])), free);
+      M free = and_not(eq(candidate[a], goal), ne(candidate[a], sentinel));
+      for (int i = 0; i < agents; ++i) free = and_not(both(searching[i], eq(candidate[a], cell[i])), free);
       for (int o = 0; o < movers; ++o)
-        if (o != j && o != j - 1) free = hn::And(free, ne(candidate[a], mover[o]));
-      if (j > 0) free = hn::And(free, ne(candidate[a], mover[j - 1]));
-      open = hn::Or(open, hn::And(free, bit));
+        if (o != j && o != j - 1) free = both(free, ne(candidate[a], mover[o]));
+      if (j > 0) free = both(free, ne(candidate[a], mover[j - 1]));
+      open = hn::Or(open, hn::IfThenElseZero(free, bit));
     }
     // nibble `open` of a table of the bit counts of 0..15
     const I64 count =
         hn::And(hn::BitCast(di, shift_right(hn::Set(du, std::uint64_t{0x4332322132212110}), hn::ShiftLeft<2>(open))),
                 splat(std::int64_t{15}));
-    const I64 on = hn::And(live, gt(count, none()));
+    const M on = both(live, gt(count, none()));
     RngLanes& rng = d.mover_rng[j];
     U64 s[4] = {load(rng.s[0], c), load(rng.s[1], c), load(rng.s[2], c), load(rng.s[3], c)};
     const Below k = below(next(s), count);
     const I64 a = member(open, k.value);
     const I64 to = m.bit_boards ? from + delta_of(m, a) : value_of_action(candidate, a);
-    const I64 commit = and_not(k.reject, on);
+    const M commit = and_not(k.reject, on);
     mover[j] = select(commit, to, from);
     for (int w = 0; w < 4; ++w) store(select(commit, s[w], load(rng.s[w], c)), rng.s[w], c);
-    if (const unsigned redo = bits(hn::And(on, k.reject), c)) [[unlikely]] {
+    if (const unsigned redo = bits(both(on, k.reject), c)) [[unlikely]] {
       store(mover[j], d.mover[j], c);
       Lanes<std::int64_t> candidates[4], opens;
       for (int b = 0; b < 4; ++b) store(candidate[b], candidates[b], c);
@@ -168,18 +180,19 @@ HWY_INLINE Xy cell_xy(const LaneModel& m, I64 cell) {
 template <int kAgents>
 HWY_INLINE void measure_cohesion_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int n = kAgents > 0 ? kAgents : m.agents;
-  I64 x[kMaxAgents], y[kMaxAgents], on[kMaxAgents], searching = none(), distance = none();
+  I64 x[kMaxAgents], y[kMaxAgents], searching = none(), distance = none();
+  M on[kMaxAgents];
   for (int i = 0; i < n; ++i) {
     const Xy at = cell_xy(m, load(d.cell[i], c));
     x[i] = at.x;
     y[i] = at.y;
-    on[i] = load(d.searching[i], c);
+    on[i] = mask_of(load(d.searching[i], c));
     searching = searching + to_int(on[i]);
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      distance = distance + hn::And(hn::And(on[i], on[j]), magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
-  const I64 counted = hn::And(load(d.live, c), ge(searching, splat(std::int64_t{2})));
+      distance = distance + hn::IfThenElseZero(both(on[i], on[j]), magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
+  const M counted = both(mask_of(load(d.live, c)), ge(searching, splat(std::int64_t{2})));
   // searching (searching - 1) / 2 pairs, exact in doubles
   const F64 pairs = to_double(searching) * (to_double(searching) - splat(1.0)) * splat(0.5);
   const F64 sum = load(d.cohesion_sum, c);
@@ -210,31 +223,27 @@ HWY_INLINE F64 belief(const LaneModel& m, I64 levels, I64 cell, I64 action) {
 // Trainer::bootstrap: the value of s' = `cell` from its row r: Q(s', a') [+ xi B(s', a')] for
 // SARSA's next action, max over a' of the same for Q-learning
 HWY_INLINE F64 bootstrap(const LaneModel& m, const LaneData& d, std::size_t c, const F64 (&r)[4], I64 cell, I64 next) {
-  const I64 levels = m.pheromone ? load(d.levels, c) : none();
-  const F64 xi = m.pheromone ? load(d.xi, c) : hn::Zero(df);
-  if (m.sarsa)
-    return m.pheromone ? value_of_action(r, next) + xi * belief(m, levels, cell, next) : value_of_action(r, next);
-  F64 best = hn::Zero(df);
-  for (int a = 0; a < 4; ++a) {
-    F64 v = r[a];
-    if (m.pheromone) v = v + xi * belief(m, levels, cell, splat(static_cast<std::int64_t>(a)));
-    best = a == 0 ? v : select(gt(v, best), v, best);
-  }
-  return best;
+  if (!m.pheromone) return m.sarsa ? value_of_action(r, next) : max_value(r);
+  const I64 levels = load(d.levels, c);
+  const F64 xi = load(d.xi, c);
+  if (m.sarsa) return value_of_action(r, next) + xi * belief(m, levels, cell, next);
+  F64 v[4];
+  for (int a = 0; a < 4; ++a) v[a] = r[a] + xi * belief(m, levels, cell, splat(static_cast<std::int64_t>(a)));
+  return max_value(v);
 }
 
 // Trainer::lay_trail: phi_s on the cell entered (+0 on a refused move), the cell onto the
 // agent's loop-free path (LoopFreePath::enter: the exit from the cell it left), on arrival
 // phi_n along the path home
-HWY_INLINE void lay_trail(const LaneModel& m, LaneData& d, std::size_t c, int i, I64 on, I64 left, I64 cell,
-                          I64 entered, I64 arrived) {
+HWY_INLINE void lay_trail(const LaneModel& m, LaneData& d, std::size_t c, int i, M on, I64 left, I64 cell, M entered,
+                          M arrived) {
   // PheromoneField::deposit: aggregation capped at saturation
   const I64 at = load(d.levels, c) + hn::ShiftLeft<2>(gather(m.level_of_cell.data(), cell));
   const F32 deposit = hn::DemoteTo(df32, select(entered, splat(m.search), hn::Zero(df)));
   const F32 level = gather_levels(at) + deposit, cap = hn::Set(df32, m.cap);
   scatter_levels(on, at, hn::IfThenElse(level > cap, cap, level));
   scatter(d.path_exit, on, load(d.path_base[i], c) + left, cell);
-  if (const unsigned home = bits(hn::And(on, arrived), c)) {
+  if (const unsigned home = bits(both(on, arrived), c)) {
     Lanes<std::int64_t> cells;
     store(cell, cells, c);
     lay_home(d, i, home, cells, m.nest);
@@ -243,13 +252,15 @@ HWY_INLINE void lay_trail(const LaneModel& m, LaneData& d, std::size_t c, int i,
 
 // one step of the lanes of chunk c, as GridEnv::step and Trainer::run_attempt make it: returns
 // the chunk's lanes that ended an attempt; a Q value gone non-finite is recorded in `d` (unless
-// one of a lower agent, or of the same agent in a lower lane, was recorded this step) and the
-// chunk returns before storing its updates
+// one of a lower agent was recorded this step) and the chunk returns before storing its updates.
+// kAgents > 0: that many agents, every loop over them unrolled at compile time, so that a step's
+// values stay in registers; 0: the model's count
+template <int kAgents>
 HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::size_t c) {
-  const int n = m.agents;
-  const I64 live = load(d.live, c);
-  I64 was[kMaxAgents], cell[kMaxAgents], arrived[kMaxAgents], state[kMaxAgents], action[kMaxAgents];
-  I64 table[kMaxAgents];
+  const int n = kAgents > 0 ? kAgents : m.agents;
+  const M live = mask_of(load(d.live, c));
+  I64 cell[kMaxAgents], state[kMaxAgents], action[kMaxAgents], table[kMaxAgents];
+  M was[kMaxAgents], arrived[kMaxAgents];
   F64 reward[kMaxAgents];
   for (int i = 0; i < n; ++i) {
     state[i] = load(d.state[i], c);
@@ -268,8 +279,8 @@ HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::
     }
     F64 r[4];
     load_rows(q, row, r);
-    select_action(d, i, c, r, q, row, hn::And(live, load(d.searching[i], c)), d.action[i]);
-    action[i] = load(d.action[i], c);
+    action[i] = select_action(d, i, c, r, q, row, both(live, mask_of(load(d.searching[i], c))), load(d.action[i], c));
+    store(action[i], d.action[i], c);
     old[i] = value_of_action(r, action[i]);
   }
   const I64 steps = select(live, load(d.steps, c) + splat(std::int64_t{1}), load(d.steps, c));
@@ -280,18 +291,19 @@ HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::
   const I64 goal = load(d.goal, c);
   I64 arrivals = load(d.arrivals, c);
   for (int i = 0; i < n; ++i) {
-    const I64 searching = load(d.searching[i], c);
-    const I64 on = hn::And(live, searching), from = load(d.cell[i], c);
+    const M searching = mask_of(load(d.searching[i], c));
+    const M on = both(live, searching);
+    const I64 from = load(d.cell[i], c);
     const I64 to = next_cell(m, from, action[i]);
-    I64 refused = lt(to, none());
-    for (int j = 0; j < m.movers; ++j) refused = hn::Or(refused, eq(to, load(d.mover[j], c)));
+    M refused = lt(to, none());
+    for (int j = 0; j < m.movers; ++j) refused = either(refused, eq(to, load(d.mover[j], c)));
     cell[i] = select(refused, from, to);
-    arrived[i] = hn::And(on, eq(to, goal));
+    arrived[i] = both(on, eq(to, goal));
     reward[i] =
         select(arrived[i], splat(m.goal_reward), select(refused, splat(m.collision_reward), splat(m.step_reward)));
     was[i] = on;
     store(select(on, cell[i], from), d.cell[i], c);
-    store(and_not(arrived[i], searching), d.searching[i], c);
+    store(vector_of(and_not(arrived[i], searching)), d.searching[i], c);
     store(select(arrived[i], steps, load(d.length[i], c)), d.length[i], c);
     arrivals = arrivals + to_int(arrived[i]);
   }
@@ -306,11 +318,10 @@ HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::
   I64 next[kMaxAgents];
   for (int i = 0; i < n; ++i) load_rows(q, table[i] + hn::ShiftLeft<2>(cell[i]), r[i]);
   for (int i = 0; i < n; ++i) {
-    next[i] = none();
+    next[i] = none();  // an agent that arrived takes Action::up, as in Trainer
     if (!m.sarsa) continue;
-    store(none(), d.next[i], c);  // an agent that arrived takes Action::up, as in Trainer
-    select_action(d, i, c, r[i], q, table[i] + hn::ShiftLeft<2>(cell[i]), and_not(arrived[i], was[i]), d.next[i]);
-    next[i] = load(d.next[i], c);
+    next[i] =
+        select_action(d, i, c, r[i], q, table[i] + hn::ShiftLeft<2>(cell[i]), and_not(arrived[i], was[i]), none());
   }
   for (int i = 0; i < n; ++i) {
     const F64 boot = select(arrived[i], hn::Zero(df), bootstrap(m, d, c, r[i], cell[i], next[i]));
@@ -331,9 +342,10 @@ HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::
       return 0;
     }
   // the updates stored, the agents' states and actions move on
-  I64 entered[kMaxAgents];
+  M entered[kMaxAgents];
+  I64 agent_steps = load(d.agent_steps, c);
   for (int i = 0; i < n; ++i) {
-    const I64 on = was[i];
+    const M on = was[i];
     scatter(q, on, table[i] + hn::ShiftLeft<2>(state[i]) + action[i], updated[i]);
     if (m.sarsa) store(select(on, next[i], action[i]), d.action[i], c);
     if (m.score_attempts) {
@@ -342,8 +354,9 @@ HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::
     }
     entered[i] = ne(cell[i], state[i]);
     store(select(on, cell[i], state[i]), d.state[i], c);
-    store(load(d.agent_steps, c) + to_int(on), d.agent_steps, c);
+    agent_steps = agent_steps + to_int(on);
   }
+  store(agent_steps, d.agent_steps, c);
   // every agent learnt against the field as the step found it; now they all deposit, then
   // the field evaporates and diffuses (PheromoneField::step)
   if (m.pheromone) {
@@ -353,21 +366,31 @@ HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::
   // an attempt ends when every agent has arrived or at the cap
   I64 searching = none();
   for (int i = 0; i < n; ++i) searching = hn::Or(searching, load(d.searching[i], c));
-  return bits(hn::And(live, hn::Or(eq(searching, none()), ge(steps, splat(static_cast<std::int64_t>(m.max_steps))))),
-              c);
+  return bits(both(live, either(eq(searching, none()), ge(steps, splat(static_cast<std::int64_t>(m.max_steps))))), c);
+}
+
+// every chunk one step at a time, in lockstep, until a lane ends an attempt: the lanes end
+// their attempts at the same calls on every target (and a non-finite value is the same one)
+template <int kAgents>
+unsigned step_chunks_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q) {
+  for (;;) {
+    unsigned ended = 0;
+    for (std::size_t c = 0; c < kLanes; c += kChunk)
+      if (any(mask_of(load(d.live, c)))) ended |= step_chunk<kAgents>(m, d, q, c);
+    if (d.bad_lane >= 0) return 0;
+    if (ended != 0) return ended;
+  }
 }
 
 }  // namespace
 
-// every chunk one step at a time, in lockstep, until a lane ends an attempt: the lanes end
-// their attempts at the same calls on every target (and a non-finite value is the same one)
 unsigned step_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q) {
-  for (;;) {
-    unsigned ended = 0;
-    for (std::size_t c = 0; c < kLanes; c += kChunk)
-      if (any(load(d.live, c))) ended |= step_chunk(m, d, q, c);
-    if (d.bad_lane >= 0) return 0;
-    if (ended != 0) return ended;
+  // the thesis's agent counts, and any other
+  switch (m.agents) {
+    case 1: return step_chunks_until_an_attempt_ends<1>(m, d, q);
+    case 2: return step_chunks_until_an_attempt_ends<2>(m, d, q);
+    case 4: return step_chunks_until_an_attempt_ends<4>(m, d, q);
+    default: return step_chunks_until_an_attempt_ends<0>(m, d, q);
   }
 }
 

@@ -367,11 +367,8 @@ class LaneDriver {
       rngs.push_back(Rng::resumed(d.agent_rng[i].lane(l)));
       scores[i].value = d.score[i][l];
     }
-    if (params_.swarm.score == SwarmScore::greedy)
-      greedy_scores(scratch(), tables, Observer{}, score_walks_, static_cast<int>(d.goal[l]), params_.swarm.d, scores);
-    std::vector<double> values(n);
-    for (int i = 0; i < n; ++i) values[i] = scores[i].value;
-    swarms_[l]->exchange(tables, values, rngs);
+    swarm_exchange(*swarms_[l], params_.swarm, scratch(), std::span<QTable>(tables), Observer{}, score_walks_,
+                   static_cast<int>(d.goal[l]), std::span<Score>(scores), std::span<Rng>(rngs));
     for (int i = 0; i < n; ++i) {
       std::copy_n(tables[i].q.begin(), table_size_, q_.begin() + static_cast<std::ptrdiff_t>(table_offset(l, i)));
       d.agent_rng[i].set_lane(l, rngs[i].state());
@@ -413,15 +410,13 @@ class LaneDriver {
     }
   }
 
-  // Trainer's message for a Q value gone non-finite
+  // Trainer's message for a Q value gone non-finite (the lanes' state is the cell: no context)
   std::string failure() const {
     const LaneData& d = *data_;
     const int l = d.bad_lane;
-    std::string m(algo_.name);
-    m += ", agent " + std::to_string(d.bad_agent) + ", attempt " + std::to_string(attempt_[l]) + ", step ";
-    m += std::to_string(d.steps[l]) + ": Q(" + to_string(grid_.grid.cell(static_cast<int>(d.bad_state))) + ", ";
-    m += std::string(action_name(static_cast<Action>(d.bad_action))) + ") became " + number_text(d.bad_value);
-    return m;
+    return q_value_failure(algo_.name, {d.bad_agent, attempt_[l], static_cast<int>(d.steps[l])},
+                           grid_.grid.cell(static_cast<int>(d.bad_state)), 0, static_cast<Action>(d.bad_action),
+                           d.bad_value);
   }
 
   StepKernel kernel_;  // step_until_an_attempt_ends on the chosen target

@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/grid_env.hpp"
@@ -52,6 +53,21 @@ inline ScoreWalks score_walks(const GridModel& model, int agents, int max_steps)
   return {model.goal_cells, std::min(max_steps, 2 * longest)};
 }
 
+// where a Q value went non-finite, for NumericalError, the scalar trainer's and the lanes' alike:
+// "<algorithm>, agent i, attempt k, step t: Q(cell[ in context c], action) became v"
+struct FailurePoint {
+  int agent = 0, attempt = 0, step = 0;
+};
+inline std::string q_value_failure(std::string_view algo, FailurePoint at, Cell cell, int context, Action action,
+                                   double value) {
+  std::string m(algo);
+  m += ", agent " + std::to_string(at.agent) + ", attempt " + std::to_string(at.attempt) + ", step ";
+  m += std::to_string(at.step) + ": Q(" + to_string(cell);
+  if (context > 0) m += " in context " + std::to_string(context);
+  m += ", " + std::string(action_name(action)) + ") became " + number_text(value);
+  return m;
+}
+
 // the swarm exchange's SwarmScore::greedy: every agent's score E of its greedy walks from the
 // start, obstacles frozen, towards `goal` (the goal of the attempt just made) or, over a band,
 // the mean of its scores over every band cell
@@ -81,6 +97,19 @@ void greedy_scores(Env& env, std::span<const QTable> tables, const Observer& obs
     for (int i = 0; i < n; ++i) total[i] += walk[i].value;
   }
   for (int i = 0; i < n; ++i) scores[i].value = total[i] / static_cast<double>(goals.size());
+}
+
+// *-Swarm's exchange (thesis eqs. 5.1-5.3), the scalar trainer's and the lanes' alike: every
+// agent scored (`scores` holds its attempt's E, replaced by its greedy walks' under
+// SwarmScore::greedy), then Swarm::exchange with R1 and R2 from each agent's stream
+template <StepEnv Env>
+void swarm_exchange(Swarm& swarm, const SwarmParams& params, Env& env, std::span<QTable> tables,
+                    const Observer& observer, const ScoreWalks& walks, int goal, std::span<Score> scores,
+                    std::span<Rng> rngs) {
+  if (params.score == SwarmScore::greedy) greedy_scores(env, tables, observer, walks, goal, params.d, scores);
+  std::vector<double> values(scores.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = scores[i].value;
+  swarm.exchange(tables, values, rngs);
 }
 
 template <StepEnv Env>
@@ -303,12 +332,8 @@ class Trainer {
   // where a Q value went non-finite, for NumericalError
   std::string q_failure(const Env& env, int agent, int attempt, int entry, double value) const {
     const int state = entry / kActionCount, cells = env.model().state_count();
-    std::string m(algo_.name);
-    m += ", agent " + std::to_string(agent) + ", attempt " + std::to_string(attempt) + ", step ";
-    m += std::to_string(env.steps()) + ": Q(" + to_string(env.model().grid.cell(state % cells));
-    if (state >= cells) m += " in context " + std::to_string(state / cells);
-    m += ", " + std::string(action_name(static_cast<Action>(entry % kActionCount))) + ") became " + number_text(value);
-    return m;
+    return q_value_failure(algo_.name, {agent, attempt, env.steps()}, env.model().grid.cell(state % cells),
+                           state / cells, static_cast<Action>(entry % kActionCount), value);
   }
 
   // phi_s on the cell entered; on arrival phi_n along the loop-free path home, at once.
@@ -323,13 +348,11 @@ class Trainer {
 
   // scores every agent (its attempt, or a greedy rollout of its table) and exchanges
   void exchange(Env& env, int max_steps) {
-    if (params_.swarm.score == SwarmScore::greedy) {
-      if (!score_walks_) score_walks_ = score_walks(env.model(), static_cast<int>(tables_.size()), max_steps);
-      greedy_scores(env, tables_, observer_, *score_walks_, env.goal(), params_.swarm.d, score_);
-    }
-    std::vector<double> scores(score_.size());
-    for (std::size_t i = 0; i < scores.size(); ++i) scores[i] = score_[i].value;
-    swarm_->exchange(tables_, scores, rngs_);
+    const bool greedy = params_.swarm.score == SwarmScore::greedy;
+    if (greedy && !score_walks_) score_walks_ = score_walks(env.model(), static_cast<int>(tables_.size()), max_steps);
+    const ScoreWalks none;  // scored by the attempt: no walks
+    swarm_exchange(*swarm_, params_.swarm, env, tables_, observer_, greedy ? *score_walks_ : none, env.goal(), score_,
+                   rngs_);
   }
 
   AlgorithmDef algo_;

@@ -90,7 +90,8 @@ MpiSweepOutcome work(const SweepSpec& spec, const std::vector<SweepJob>& jobs, c
     int job = kNone;
     MPI_Recv(&job, 1, MPI_INT, 0, kJobTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (job == kNone) break;
-    finished = run_sweep_job(spec, jobs[job], dir, options.threads, options.stop, &drives) ? job : kAbandoned;
+    finished =
+        run_sweep_job(spec, jobs[job], dir, options.threads, options.stop, &drives, options.lanes) ? job : kAbandoned;
     outcome.sweep.ran += finished >= 0;
   }
   outcome.sweep.stopped = options.stop && options.stop->load();
@@ -132,7 +133,8 @@ MpiSweepOutcome lead(const Session& session, const SweepSpec& spec, const SweepS
   try {
     SweepDrives drives(spec, state.jobs);
     for (int job; (job = dispenser.take()) != kNone;)
-      if (run_sweep_job(spec, state.jobs[job], dir, options.threads, options.stop, &drives)) finished(0, job);
+      if (run_sweep_job(spec, state.jobs[job], dir, options.threads, options.stop, &drives, options.lanes))
+        finished(0, job);
   } catch (...) {
     failure = std::current_exception();
     dispenser.close();

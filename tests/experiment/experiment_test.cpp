@@ -42,7 +42,7 @@ TEST(Experiment, RunsInLanesGiveTheBytesOfRunsOneByOne) {
     p.plan.max_steps = 600;
     RecordOptions on, off;
     on.pheromone_every = off.pheromone_every = 50;
-    off.lanes = false;
+    off.lanes.on = false;
     const ResultsDoc lanes = run_experiment(w, world, p, {}, 2, on), single = run_experiment(w, world, p, {}, 2, off);
     EXPECT_EQ(curves_csv(lanes), curves_csv(single)) << world;
     EXPECT_EQ(summary_json(lanes), summary_json(single)) << world;
@@ -61,10 +61,10 @@ TEST(Experiment, TheMemoryEstimateCountsWhatALaneUnitHolds) {
   ExperimentParams p = small(100, 2500);
   p.plan.algo = "sarsa";
   RecordOptions off;
-  off.lanes = false;
+  off.lanes.on = false;
   EXPECT_EQ(estimated_bytes(w, p, 2, off), 2u * 13600 + 2160000);
   RecordOptions in_lanes;
-  in_lanes.simd = SimdTarget::portable;  // a named target: in lanes on any CPU
+  in_lanes.lanes.target = SimdTarget::portable;  // a named target: in lanes on any CPU
   EXPECT_EQ(estimated_bytes(w, p, 2, in_lanes), 2u * (8 * 13600 + 56 * 3200) + 2160000);
 }
 
