@@ -1,5 +1,6 @@
 // agent-steps per second per core of the tabular learners on thesis case I(a), of eight runs
-// on case IV(b) one at a time (Trainer) against eight side by side in lanes (LaneTrainer), and
+// on case IV(b) one at a time (Trainer) against eight side by side in lanes (LaneTrainer) on
+// each SIMD target, and
 // of a run on case III(a)'s moving goal as the thesis learns it and as it learns the search
 //   build/bench/learn_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -39,20 +40,27 @@ void train_run(benchmark::State& state, const char* algo_name, const char* world
 }
 
 // eight runs of `attempts` attempts on IV(b) (moving obstacles, attempts to the cap) per
-// iteration, one at a time or in lanes: the same agent-steps, so the rates compare directly
-void eight_runs(benchmark::State& state, const char* algo_name, bool lanes) {
+// iteration, one at a time (Trainer) or in lanes on one SIMD target: the same agent-steps, so
+// the rates compare directly. Arg 2 is the path: 0 one at a time, 1 + the index in kPaths lanes
+constexpr SimdTarget kPaths[] = {SimdTarget::avx512, SimdTarget::avx2, SimdTarget::sse4, SimdTarget::portable};
+void eight_runs(benchmark::State& state, const char* algo_name) {
   const WorldDef world = load_world(std::string(SWARMNAV_WORLDS_DIR) + "/case-4b.json");
   const GridModel model = GridModel::build(world);
   const AlgorithmDef& algo = *find_algorithm(algo_name);
   const int agents = static_cast<int>(state.range(0));
   const int attempts = static_cast<int>(state.range(1));
+  const bool lanes = state.range(2) > 0;
+  const SimdTarget target = lanes ? kPaths[state.range(2) - 1] : SimdTarget::best;
   const LearnParams params;
-  if (lanes && !lane_trainer_supports(model, algo, params, agents)) return state.SkipWithError("no lanes here");
+  if (lanes && !lane_trainer_supports(model, algo, params, agents)) return state.SkipWithError("not in lanes");
+  if (lanes && resolve_simd_target(target) != target) return state.SkipWithError("not on this CPU");
+  state.SetLabel(lanes ? std::string(simd_target_name(target)) : "Trainer");
   const std::vector<int> runs = {0, 1, 2, 3, 4, 5, 6, 7};
   std::int64_t steps = 0;
   for (auto _ : state) {
     if (lanes) {
-      for (const LaneRun& r : train_in_lanes(model, algo, params, agents, 1, runs, attempts, 5000))
+      for (const LaneRun& r :
+           train_in_lanes(model, algo, params, agents, 1, runs, attempts, 5000, nullptr, 0, 0, target))
         steps += r.log.agent_steps;
       continue;
     }
@@ -128,15 +136,15 @@ SWARMNAV_BENCH(BM_SarsaSwarm, "sarsa-swarm", 2);
 SWARMNAV_BENCH(BM_PheQSwarm, "phe-q-swarm", 2);
 SWARMNAV_BENCH(BM_PheSarsaSwarm, "phe-sarsa-swarm", 2);
 
-#define SWARMNAV_LANE_BENCH(fn, algo, min_agents)                                                                    \
-  void fn##_OneAtATime(benchmark::State& s) { eight_runs(s, algo, false); }                                          \
-  void fn##_InLanes(benchmark::State& s) { eight_runs(s, algo, true); }                                              \
-  BENCHMARK(fn##_OneAtATime)                                                                                         \
-      ->ArgsProduct({min_agents == 1 ? std::vector<std::int64_t>{1, 2, 4} : std::vector<std::int64_t>{2, 4}, {300}}) \
-      ->Unit(benchmark::kMillisecond);                                                                               \
-  BENCHMARK(fn##_InLanes)                                                                                            \
-      ->ArgsProduct({min_agents == 1 ? std::vector<std::int64_t>{1, 2, 4} : std::vector<std::int64_t>{2, 4}, {300}}) \
+// eight runs one at a time and in lanes on each target, with args: agents, attempts, path
+#define SWARMNAV_LANE_BENCH(fn, algo, min_agents)                                                            \
+  void fn(benchmark::State& s) { eight_runs(s, algo); }                                                      \
+  BENCHMARK(fn)                                                                                              \
+      ->ArgsProduct({min_agents == 1 ? std::vector<std::int64_t>{1, 2, 4} : std::vector<std::int64_t>{2, 4}, \
+                     {300},                                                                                  \
+                     {0, 1, 2, 3, 4}})                                                                       \
       ->Unit(benchmark::kMillisecond)
+SWARMNAV_LANE_BENCH(BM_EightQ, "q", 1);
 SWARMNAV_LANE_BENCH(BM_EightSarsa, "sarsa", 1);
 SWARMNAV_LANE_BENCH(BM_EightPheSarsa, "phe-sarsa", 1);
 SWARMNAV_LANE_BENCH(BM_EightSarsaSwarm, "sarsa-swarm", 2);

@@ -80,6 +80,7 @@ class GridEnv {
     return to == kNoCell || (occupancy_[to] & kObstacle) ? kNoCell : to;
   }
   void start_attempt();
+  void move_agents_shared(std::span<const Action> actions, std::span<AgentStep> out);
   void move_agents_blocking(std::span<const Action> actions, std::span<AgentStep> out);
   void move_obstacles();
   void move_goal();
@@ -122,33 +123,37 @@ inline void GridEnv::advance_world() {
   if (model_->goal_motion == GoalMotion::per_step && !goal_pinned_) move_goal();
 }
 
-inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
+// shared cells: every agent moves against the obstacles as they were at the step's start
+inline void GridEnv::move_agents_shared(std::span<const Action> actions, std::span<AgentStep> out) {
   const GridModel& m = *model_;
-  ++steps_;
-  if (m.agents_block) {
-    move_agents_blocking(actions, out);
-  } else {
-    // shared cells: every agent moves against the obstacles as they were at the step's start
-    for (int i = 0; i < agent_count(); ++i) {
-      if (!searching_[i]) continue;
-      AgentStep& o = out[i];
-      o.arrived = false;
-      const int from = cells_[i];
-      const int to = target(from, actions[i]);
-      // a refused move stays where it was and costs a collision: its cell and reward are picked
-      // without a further branch (the wall-or-obstacle test in target() stays a branch: bench/RESULTS.md "What
-      // mattered")
-      const bool refused = to == kNoCell;
-      const int now = select_without_branch(refused, from, to);
-      const double reward[2] = {m.rewards.step, m.rewards.collision};
-      --occupancy_[from];
-      ++occupancy_[now];
-      cells_[i] = o.cell = now;
-      o.reward = reward[refused];
-      o.collided = refused;
-      if (to == goal_of_[i]) arrive(i, o);
-    }
+  for (int i = 0; i < agent_count(); ++i) {
+    if (!searching_[i]) continue;
+    AgentStep& o = out[i];
+    o.arrived = false;
+    const int from = cells_[i];
+    const int to = target(from, actions[i]);
+    // a refused move stays where it was and costs a collision: its cell and reward are picked
+    // without a further branch (the wall-or-obstacle test in target() stays a branch: bench/RESULTS.md "What
+    // mattered")
+    const bool refused = to == kNoCell;
+    const int now = select_without_branch(refused, from, to);
+    const double reward[2] = {m.rewards.step, m.rewards.collision};
+    --occupancy_[from];
+    ++occupancy_[now];
+    cells_[i] = o.cell = now;
+    o.reward = reward[refused];
+    o.collided = refused;
+    if (to == goal_of_[i]) arrive(i, o);
   }
+}
+
+// the agents move (docs/semantics.md §9), then the obstacles and the goal
+inline void GridEnv::step(std::span<const Action> actions, std::span<AgentStep> out) {
+  ++steps_;
+  if (model_->agents_block)
+    move_agents_blocking(actions, out);
+  else
+    move_agents_shared(actions, out);
   advance_world();
 }
 

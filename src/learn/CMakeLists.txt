@@ -13,3 +13,5 @@ add_library(swarmnav_learn
   params.cpp)
 target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE glpk::glpk PkgConfig::HWY swarmnav_warnings)
 add_library(swarmnav::learn ALIAS swarmnav_learn)
+# the lanes' kernel: GCC would turn its loops over the agents' lane arrays into memmove calls
+set_source_files_properties(lane_step.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-loop-distribute-patterns")

@@ -90,7 +90,11 @@ HWY_INLINE bool any(M m) { return !hn::AllFalse(di, m); }
 
 HWY_INLINE I64 to_int(M m) { return hn::IfThenElseZero(m, splat(std::int64_t{1})); }
 HWY_INLINE F64 to_double(I64 v) { return hn::ConvertTo(df, v); }
+#if HWY_TARGET == HWY_SCALAR
 HWY_INLINE I64 magnitude(I64 v) { return select(lt(v, none()), hn::Neg(v), v); }
+#else
+HWY_INLINE I64 magnitude(I64 v) { return hn::Abs(v); }
+#endif
 HWY_INLINE M finite(F64 v) { return eq(v - v, hn::Zero(df)); }  // inf - inf and NaN are NaN
 // a b for 0 <= a, b < 2^32 (cells, counts, the grid's side): one 32 x 32 -> 64 multiply
 HWY_INLINE I64 mul_small(I64 a, I64 b) {

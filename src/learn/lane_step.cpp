@@ -91,6 +91,11 @@ HWY_INLINE I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
   return select(ne(open, none()), cell + delta_of(m, a), splat(std::int64_t{kNoCell}));
 }
 
+// arrays of one value per agent: as many as kAgents (so that, the phases inlined and every
+// index a constant, the compiler keeps them in registers), or room for any count
+template <int kAgents>
+inline constexpr int kRoom = kAgents > 0 ? kAgents : kMaxAgents;
+
 // GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
 // (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays.
 // Each obstacle waits on where the one before it went: that comparison comes last, and the
@@ -103,11 +108,11 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
   const I64 sentinel = splat(static_cast<std::int64_t>(m.cells)), goal = load(d.goal, c);
   const M live = mask_of(load(d.live, c));
-  I64 cell[kMaxAgents], mover[kMaxMovers];
-  M searching[kMaxAgents];
+  I64 cell[kRoom<kAgents>], mover[kMovers > 0 ? kMovers : kMaxMovers];
+  I64 searching_v[kRoom<kAgents>];
   for (int i = 0; i < agents; ++i) {
     cell[i] = load(d.cell[i], c);
-    searching[i] = mask_of(load(d.searching[i], c));
+    searching_v[i] = load(d.searching[i], c);
   }
   for (int o = 0; o < movers; ++o) mover[o] = load(d.mover[o], c);
   for (int j = 0; j < movers; ++j) {
@@ -120,12 +125,15 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
       const I64 bit = splat(std::int64_t{1} << a);
       candidate[a] = m.bit_boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
                                   : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
-      M free = and_not(eq(candidate[a], goal), ne(candidate[a], sentinel));
-      for (int i = 0; i < agents; ++i) free = and_not(both(searching[i], eq(candidate[a], cell[i])), free);
+      // the blocking tests as vectors of -1 or 0, OR-ed in vector registers (mask registers
+      // would queue the many logic operations on one port)
+      I64 blocked = hn::Or(vector_of(eq(candidate[a], goal)), vector_of(eq(candidate[a], sentinel)));
+      for (int i = 0; i < agents; ++i)
+        blocked = hn::Or(blocked, hn::And(searching_v[i], vector_of(eq(candidate[a], cell[i]))));
       for (int o = 0; o < movers; ++o)
-        if (o != j && o != j - 1) free = both(free, ne(candidate[a], mover[o]));
-      if (j > 0) free = both(free, ne(candidate[a], mover[j - 1]));
-      open = hn::Or(open, hn::IfThenElseZero(free, bit));
+        if (o != j && o != j - 1) blocked = hn::Or(blocked, vector_of(eq(candidate[a], mover[o])));
+      if (j > 0) blocked = hn::Or(blocked, vector_of(eq(candidate[a], mover[j - 1])));
+      open = hn::Or(open, hn::AndNot(blocked, bit));
     }
     // nibble `open` of a table of the bit counts of 0..15
     const I64 count =
@@ -180,18 +188,18 @@ HWY_INLINE Xy cell_xy(const LaneModel& m, I64 cell) {
 template <int kAgents>
 HWY_INLINE void measure_cohesion_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int n = kAgents > 0 ? kAgents : m.agents;
-  I64 x[kMaxAgents], y[kMaxAgents], searching = none(), distance = none();
-  M on[kMaxAgents];
+  // (the searching flags as vectors of -1 or 0: the pairs' tests stay off the mask registers)
+  I64 x[kRoom<kAgents>], y[kRoom<kAgents>], on[kRoom<kAgents>], searching = none(), distance = none();
   for (int i = 0; i < n; ++i) {
     const Xy at = cell_xy(m, load(d.cell[i], c));
     x[i] = at.x;
     y[i] = at.y;
-    on[i] = mask_of(load(d.searching[i], c));
-    searching = searching + to_int(on[i]);
+    on[i] = load(d.searching[i], c);
+    searching = searching - on[i];
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      distance = distance + hn::IfThenElseZero(both(on[i], on[j]), magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
+      distance = distance + hn::And(hn::And(on[i], on[j]), magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
   const M counted = both(mask_of(load(d.live, c)), ge(searching, splat(std::int64_t{2})));
   // searching (searching - 1) / 2 pairs, exact in doubles
   const F64 pairs = to_double(searching) * (to_double(searching) - splat(1.0)) * splat(0.5);
@@ -250,122 +258,151 @@ HWY_INLINE void lay_trail(const LaneModel& m, LaneData& d, std::size_t c, int i,
   }
 }
 
-// one step of the lanes of chunk c, as GridEnv::step and Trainer::run_attempt make it: returns
-// the chunk's lanes that ended an attempt; a Q value gone non-finite is recorded in `d` (unless
-// one of a lower agent was recorded this step) and the chunk returns before storing its updates.
-// kAgents > 0: that many agents, every loop over them unrolled at compile time, so that a step's
-// values stay in registers; 0: the model's count
+// one step's values of chunk c's agents, passed from phase to phase
 template <int kAgents>
-HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::size_t c) {
+struct AgentsStep {
+  static constexpr int n = kRoom<kAgents>;
+  I64 state[n], table[n], action[n], cell[n], next[n];
+  // searching before the step, arrived in it: -1 or 0 in vector registers (kept across the
+  // phases, as masks they would outnumber the mask registers)
+  I64 was[n], arrived[n];
+  F64 old[n], reward[n], updated[n];
+};
+
+// Trainer::select_action before the step: Q(s, a) of each agent's pending update, loaded now,
+// off the step's chain of loads (only its own update writes an agent's table): Q-learning
+// chooses a from the row of s, SARSA chose it with its last update
+template <int kAgents>
+HWY_INLINE void select_actions(const LaneModel& m, LaneData& d, const double* q, std::size_t c, M live,
+                               AgentsStep<kAgents>& a) {
   const int n = kAgents > 0 ? kAgents : m.agents;
-  const M live = mask_of(load(d.live, c));
-  I64 cell[kMaxAgents], state[kMaxAgents], action[kMaxAgents], table[kMaxAgents];
-  M was[kMaxAgents], arrived[kMaxAgents];
-  F64 reward[kMaxAgents];
   for (int i = 0; i < n; ++i) {
-    state[i] = load(d.state[i], c);
-    table[i] = load(d.table[i], c);
-  }
-  // select_action: Q(s, a) of each agent's pending update, loaded now, off the step's chain of
-  // loads (only its own update writes an agent's table): Q-learning chooses a from the row of s
-  // before the step, SARSA chose it with its last update
-  F64 old[kMaxAgents];
-  for (int i = 0; i < n; ++i) {
-    const I64 row = table[i] + hn::ShiftLeft<2>(state[i]);
+    a.state[i] = load(d.state[i], c);
+    a.table[i] = load(d.table[i], c);
+    const I64 row = a.table[i] + hn::ShiftLeft<2>(a.state[i]);
     if (m.sarsa) {
-      action[i] = load(d.action[i], c);
-      old[i] = gather(q, row + action[i]);
+      a.action[i] = load(d.action[i], c);
+      a.old[i] = gather(q, row + a.action[i]);
       continue;
     }
     F64 r[4];
     load_rows(q, row, r);
-    action[i] = select_action(d, i, c, r, q, row, both(live, mask_of(load(d.searching[i], c))), load(d.action[i], c));
-    store(action[i], d.action[i], c);
-    old[i] = value_of_action(r, action[i]);
+    a.action[i] = select_action(d, i, c, r, q, row, both(live, mask_of(load(d.searching[i], c))), load(d.action[i], c));
+    store(a.action[i], d.action[i], c);
+    a.old[i] = value_of_action(r, a.action[i]);
   }
-  const I64 steps = select(live, load(d.steps, c) + splat(std::int64_t{1}), load(d.steps, c));
-  store(steps, d.steps, c);
-  // GridEnv::step with shared cells (move_agents): every searching agent moves against the
-  // obstacles as the step found them; a refused move stays and costs a collision; the goal ends
-  // its search
+}
+
+// GridEnv::move_agents_shared: every searching agent moves against the obstacles as the step
+// found them; a refused move stays and costs a collision; the goal ends its search
+template <int kAgents>
+HWY_INLINE void move_agents_shared(const LaneModel& m, LaneData& d, std::size_t c, M live, I64 steps,
+                                   AgentsStep<kAgents>& a) {
+  const int n = kAgents > 0 ? kAgents : m.agents;
   const I64 goal = load(d.goal, c);
   I64 arrivals = load(d.arrivals, c);
   for (int i = 0; i < n; ++i) {
     const M searching = mask_of(load(d.searching[i], c));
     const M on = both(live, searching);
     const I64 from = load(d.cell[i], c);
-    const I64 to = next_cell(m, from, action[i]);
+    const I64 to = next_cell(m, from, a.action[i]);
     M refused = lt(to, none());
     for (int j = 0; j < m.movers; ++j) refused = either(refused, eq(to, load(d.mover[j], c)));
-    cell[i] = select(refused, from, to);
-    arrived[i] = both(on, eq(to, goal));
-    reward[i] =
-        select(arrived[i], splat(m.goal_reward), select(refused, splat(m.collision_reward), splat(m.step_reward)));
-    was[i] = on;
-    store(select(on, cell[i], from), d.cell[i], c);
-    store(vector_of(and_not(arrived[i], searching)), d.searching[i], c);
-    store(select(arrived[i], steps, load(d.length[i], c)), d.length[i], c);
-    arrivals = arrivals + to_int(arrived[i]);
+    a.cell[i] = select(refused, from, to);
+    const M arrived = both(on, eq(to, goal));
+    a.arrived[i] = vector_of(arrived);
+    a.reward[i] =
+        select(arrived, splat(m.goal_reward), select(refused, splat(m.collision_reward), splat(m.step_reward)));
+    a.was[i] = vector_of(on);
+    store(select(on, a.cell[i], from), d.cell[i], c);
+    store(vector_of(and_not(arrived, searching)), d.searching[i], c);
+    store(select(arrived, steps, load(d.length[i], c)), d.length[i], c);
+    arrivals = arrivals + to_int(arrived);
   }
   store(arrivals, d.arrivals, c);
-  if (m.movers > 0) move_obstacles(m, d, c);
-  if (n > 1) measure_cohesion(m, d, c);
-  // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
-  // boot 0 at the goal, else the bootstrap value of s'
-  // (in phases over all agents, each phase's loads independent of one another, so that the
-  // CPU overlaps them: agent by agent, each update's chain of loads would wait on the last)
-  F64 r[kMaxAgents][4], updated[kMaxAgents];
-  I64 next[kMaxAgents];
-  for (int i = 0; i < n; ++i) load_rows(q, table[i] + hn::ShiftLeft<2>(cell[i]), r[i]);
+}
+
+// Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),
+// boot 0 at the goal, else the bootstrap value of s' (SARSA choosing its next action first);
+// false, with the failure recorded in `d` (unless one of a lower agent was recorded this step),
+// when a value is not finite: nothing is stored then. (In phases over all agents, each phase's
+// loads independent of one another, so that the CPU overlaps them: agent by agent, each
+// update's chain of loads would wait on the last.)
+template <int kAgents>
+HWY_INLINE bool update_tables(const LaneModel& m, LaneData& d, std::size_t c, double* q, AgentsStep<kAgents>& a) {
+  const int n = kAgents > 0 ? kAgents : m.agents;
+  F64 r[kRoom<kAgents>][4];
+  for (int i = 0; i < n; ++i) load_rows(q, a.table[i] + hn::ShiftLeft<2>(a.cell[i]), r[i]);
   for (int i = 0; i < n; ++i) {
-    next[i] = none();  // an agent that arrived takes Action::up, as in Trainer
-    if (!m.sarsa) continue;
-    next[i] =
-        select_action(d, i, c, r[i], q, table[i] + hn::ShiftLeft<2>(cell[i]), and_not(arrived[i], was[i]), none());
+    a.next[i] = none();  // an agent that arrived takes Action::up, as in Trainer
+    if (m.sarsa)
+      a.next[i] = select_action(d, i, c, r[i], q, a.table[i] + hn::ShiftLeft<2>(a.cell[i]),
+                                mask_of(hn::AndNot(a.arrived[i], a.was[i])), none());
   }
   for (int i = 0; i < n; ++i) {
-    const F64 boot = select(arrived[i], hn::Zero(df), bootstrap(m, d, c, r[i], cell[i], next[i]));
-    updated[i] = old[i] + splat(m.alpha) * (reward[i] + splat(m.gamma) * boot - old[i]);
+    const F64 boot = select(mask_of(a.arrived[i]), hn::Zero(df), bootstrap(m, d, c, r[i], a.cell[i], a.next[i]));
+    a.updated[i] = a.old[i] + splat(m.alpha) * (a.reward[i] + splat(m.gamma) * boot - a.old[i]);
   }
   for (int i = 0; i < n; ++i)
-    if (const unsigned bad = bits(and_not(finite(updated[i]), was[i]), c)) [[unlikely]] {
+    if (const unsigned bad = bits(and_not(finite(a.updated[i]), mask_of(a.was[i])), c)) [[unlikely]] {
       const int l = __builtin_ctz(bad);
       if (d.bad_lane < 0 || i < d.bad_agent) {
         alignas(64) double values[kLanes];
-        hn::Store(updated[i], df, values);
+        hn::Store(a.updated[i], df, values);
         d.bad_lane = l;
         d.bad_agent = i;
         d.bad_state = d.state[i][l];
         d.bad_action = d.action[i][l];
         d.bad_value = values[static_cast<std::size_t>(l) - c];
       }
-      return 0;
+      return false;
     }
   // the updates stored, the agents' states and actions move on
-  M entered[kMaxAgents];
   I64 agent_steps = load(d.agent_steps, c);
   for (int i = 0; i < n; ++i) {
-    const M on = was[i];
-    scatter(q, on, table[i] + hn::ShiftLeft<2>(state[i]) + action[i], updated[i]);
-    if (m.sarsa) store(select(on, next[i], action[i]), d.action[i], c);
+    const M on = mask_of(a.was[i]);
+    scatter(q, on, a.table[i] + hn::ShiftLeft<2>(a.state[i]) + a.action[i], a.updated[i]);
+    if (m.sarsa) store(select(on, a.next[i], a.action[i]), d.action[i], c);
     if (m.score_attempts) {
       const F64 score = load(d.score[i], c);
-      store(select(on, score * splat(m.score_discount) + reward[i], score), d.score[i], c);
+      store(select(on, score * splat(m.score_discount) + a.reward[i], score), d.score[i], c);
     }
-    entered[i] = ne(cell[i], state[i]);
-    store(select(on, cell[i], state[i]), d.state[i], c);
+    store(select(on, a.cell[i], a.state[i]), d.state[i], c);
     agent_steps = agent_steps + to_int(on);
   }
   store(agent_steps, d.agent_steps, c);
-  // every agent learnt against the field as the step found it; now they all deposit, then
-  // the field evaporates and diffuses (PheromoneField::step)
-  if (m.pheromone) {
-    for (int i = 0; i < n; ++i) lay_trail(m, d, c, i, was[i], state[i], cell[i], entered[i], arrived[i]);
-    step_fields(d, bits(live, c));
-  }
+  return true;
+}
+
+// Trainer's lay_trail of every agent that searched (it learnt against the field as the step
+// found it), then the field evaporates and diffuses (PheromoneField::step)
+template <int kAgents>
+HWY_INLINE void lay_trails(const LaneModel& m, LaneData& d, std::size_t c, M live, const AgentsStep<kAgents>& a) {
+  const int n = kAgents > 0 ? kAgents : m.agents;
+  for (int i = 0; i < n; ++i)
+    lay_trail(m, d, c, i, mask_of(a.was[i]), a.state[i], a.cell[i], ne(a.cell[i], a.state[i]), mask_of(a.arrived[i]));
+  step_fields(d, bits(live, c));
+}
+
+// one step of the lanes of chunk c, as GridEnv::step and Trainer::run_attempt make it: returns
+// the chunk's lanes that ended an attempt (0 when a Q value went non-finite: update_tables).
+// kAgents > 0: that many agents, every loop over them unrolled at compile time, so that a step's
+// values stay in registers; 0: the model's count
+template <int kAgents>
+HWY_INLINE unsigned step_chunk(const LaneModel& m, LaneData& d, double* q, std::size_t c) {
+  const M live = mask_of(load(d.live, c));
+  AgentsStep<kAgents> a;
+  select_actions<kAgents>(m, d, q, c, live, a);  // ⇒ a.state, a.table, a.action, a.old
+  const I64 steps = select(live, load(d.steps, c) + splat(std::int64_t{1}), load(d.steps, c));
+  store(steps, d.steps, c);
+  move_agents_shared<kAgents>(m, d, c, live, steps, a);    // ⇒ a.cell, a.was, a.arrived, a.reward
+  if (m.movers > 0) move_obstacles(m, d, c);               // d.mover
+  if (m.agents > 1) measure_cohesion(m, d, c);             // d.cohesion_*
+  if (!update_tables<kAgents>(m, d, c, q, a)) return 0;    // q, d.state, d.action, d.score
+  if (m.pheromone) lay_trails<kAgents>(m, d, c, live, a);  // the fields
   // an attempt ends when every agent has arrived or at the cap
   I64 searching = none();
-  for (int i = 0; i < n; ++i) searching = hn::Or(searching, load(d.searching[i], c));
+  for (int i = 0; i < (kAgents > 0 ? kAgents : m.agents); ++i) searching = hn::Or(searching, load(d.searching[i], c));
   return bits(both(live, either(eq(searching, none()), ge(steps, splat(static_cast<std::int64_t>(m.max_steps))))), c);
 }
 
@@ -385,11 +422,11 @@ unsigned step_chunks_until_an_attempt_ends(const LaneModel& m, LaneData& d, doub
 }  // namespace
 
 unsigned step_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q) {
-  // the thesis's agent counts, and any other
+  // the thesis's agent counts unrolled where that is faster, and any other
   switch (m.agents) {
     case 1: return step_chunks_until_an_attempt_ends<1>(m, d, q);
     case 2: return step_chunks_until_an_attempt_ends<2>(m, d, q);
-    case 4: return step_chunks_until_an_attempt_ends<4>(m, d, q);
+    case 4: return step_chunks_until_an_attempt_ends<0>(m, d, q);  // unrolled, four agents spill
     default: return step_chunks_until_an_attempt_ends<0>(m, d, q);
   }
 }
