@@ -26,7 +26,7 @@ namespace swarmnav {
 
 // whether cell-model runs LaneTrainer takes run eight at a time in SIMD lanes, and on which
 // instruction set: the same bytes every way (docs/algorithms.md "Eight runs in SIMD lanes").
-// At `best`, a CPU with no SIMD target (the portable one only) trains one run at a time
+// At `best`, only where they pay off (lanes_pay_off); a target named, always
 struct LaneOptions {
   bool on = true;
   SimdTarget target = SimdTarget::best;

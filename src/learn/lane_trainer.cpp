@@ -70,6 +70,14 @@ SimdTarget resolve_simd_target(SimdTarget t) {
   return here.front();
 }
 
+bool lanes_pay_off(SimdTarget target, int agents) {
+  switch (resolve_simd_target(target)) {
+    case SimdTarget::avx512: return true;
+    case SimdTarget::avx2: return agents <= 2;
+    default: return false;
+  }
+}
+
 std::size_t lane_unit_runs(int runs, int threads) {
   const std::size_t per_thread =
       (static_cast<std::size_t>(runs) + static_cast<std::size_t>(threads) - 1) / static_cast<std::size_t>(threads);

@@ -35,6 +35,11 @@ std::vector<SimdTarget> simd_targets_here();
 // the target `t` runs on here: `best` resolved, a target this CPU lacks replaced by the best it has
 SimdTarget resolve_simd_target(SimdTarget t);
 
+// whether lanes on `target` beat one run at a time with `agents` agents (bench/RESULTS.md
+// "Lanes on every target"): AVX-512 always; AVX2 with one or two agents (with four, the lanes'
+// loads by lane outweigh four lanes a vector); SSE4's two lanes and the portable target never
+bool lanes_pay_off(SimdTarget target, int agents);
+
 // the runs of one algorithm in lanes go in as few units as keep `threads` busy, each a whole
 // number of lane loads: a lane that ends its run takes the next of its unit, and only the
 // unit's end leaves lanes idle, so the fewer ends the better

@@ -236,22 +236,22 @@ class Trainer {
     Flag* was_searching = was_searching_.data();
     Score* score = score_.data();
     std::int64_t steps_taken = 0, arrivals = 0;
-    // the attempt's phases, named as the lanes' kernel names its own (lane_step.cpp)
-    const auto start_attempt = [&] {
-      env.reset();
-      for (int i = 0; i < n; ++i) {
-        cell[i] = env.cell(i);
-        state[i] = plain ? cell[i] : observer_.state(cell[i], env.goal_of(i), kNoPreviousAction);
-        lengths[i] = max_steps;
-        score[i] = {};
-        if (traced) traces_[i].clear();
-        if constexpr (phe) paths_[i].restart(cell[i]);
-        // SARSA chooses its first action before the first step (thesis Algorithm 3.5)
-        if constexpr (target == TdTarget::sarsa) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
-      }
-    };
-    // Q-learning chooses each searching agent's action from the row of its state
-    const auto select_actions = [&] {
+    env.reset();
+    for (int i = 0; i < n; ++i) {
+      cell[i] = env.cell(i);
+      state[i] = plain ? cell[i] : observer_.state(cell[i], env.goal_of(i), kNoPreviousAction);
+      lengths[i] = max_steps;
+      score[i] = {};
+      if (traced) traces_[i].clear();
+      if constexpr (phe) paths_[i].restart(cell[i]);
+      // SARSA chooses its first action before the first step (thesis Algorithm 3.5)
+      if constexpr (target == TdTarget::sarsa) action[i] = select_action(tables[i].row(state[i]), x, rngs[i]);
+    }
+    // the step's phases, named as the lanes' kernel names its own (lane_step.cpp), written in one
+    // loop (the same phases as lambdas measured 5-10 % slower: GCC no longer kept the locals in
+    // registers across them)
+    while (env.searching_count() > 0 && env.steps() < max_steps) {
+      // select_actions: Q-learning chooses each searching agent's action from the row of its state
       for (int i = 0; i < n; ++i) {
         was_searching[i] = env.searching(i);
         if constexpr (target == TdTarget::q_max)
@@ -262,9 +262,9 @@ class Trainer {
             if (traced && row[static_cast<int>(action[i])] < max_value(row)) traces_[i].clear();
           }
       }
-    };
-    // every agent that searched learns from its step (SARSA choosing its next action first)
-    const auto update_tables = [&] {
+      env.step(action_, out_);             // move_agents_shared (or _blocking), move_obstacles
+      if (cohesion_) cohesion_->add(env);  // measure_cohesion
+      // update_tables: every agent that searched learns from its step (SARSA choosing its next action first)
       for (int i = 0; i < n; ++i) {
         if (!was_searching[i]) continue;
         ++steps_taken;
@@ -297,21 +297,14 @@ class Trainer {
         cell[i] = o.cell;
         state[i] = next_state;
       }
-    };
-    // every agent learnt against the field as the step found it; now they all deposit, then
-    // the field evaporates and diffuses (so no agent sees another's trail of the same step)
-    const auto lay_trails = [&] {
-      for (int i = 0; i < n; ++i)
-        if (was_searching[i]) lay_trail(i, out[i]);
-      field_->step();
-    };
-    start_attempt();
-    while (env.searching_count() > 0 && env.steps() < max_steps) {
-      select_actions();
-      env.step(action_, out_);
-      if (cohesion_) cohesion_->add(env);
-      update_tables();
-      if constexpr (phe) lay_trails();
+      // lay_trails: every agent learnt against the field as the step found it; now they all
+      // deposit, then the field evaporates and diffuses (so no agent sees another's trail of the
+      // same step)
+      if constexpr (phe) {
+        for (int i = 0; i < n; ++i)
+          if (was_searching[i]) lay_trail(i, out[i]);
+        field_->step();
+      }
     }
     agent_steps += steps_taken;
     arrivals_ += arrivals;

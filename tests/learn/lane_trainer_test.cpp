@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <numeric>
 
@@ -162,11 +163,32 @@ TEST_P(LaneTrainerOn, SpreadStartsAreTrainersToo) {
 INSTANTIATE_TEST_SUITE_P(EveryTarget, LaneTrainerOn, ::testing::ValuesIn(simd_targets_here()), target_name);
 
 TEST(LaneTrainer, EveryTargetThisCpuRunsIsTested) {
-  // the portable target always; on x86-64, SSE4 wherever the lanes are worth taking
+  // the portable target always, last; `best` is the first
   const std::vector<SimdTarget> here = simd_targets_here();
   ASSERT_FALSE(here.empty());
   EXPECT_EQ(here.back(), SimdTarget::portable);
   EXPECT_EQ(resolve_simd_target(SimdTarget::best), here.front());
   for (SimdTarget t : here) EXPECT_EQ(parse_simd_target(simd_target_name(t)), t);
   EXPECT_EQ(parse_simd_target("avx"), std::nullopt);
+}
+
+TEST(LaneTrainer, LanesAreTakenWhereTheyPayOff) {
+  // the measured choice (bench/RESULTS.md "Lanes on every target"), for a CPU that has the target
+  const std::vector<SimdTarget> here = simd_targets_here();
+  const auto has = [&](SimdTarget t) { return std::find(here.begin(), here.end(), t) != here.end(); };
+  if (has(SimdTarget::avx512)) {
+    for (int agents : {1, 2, 4, 8}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx512, agents)) << agents;
+  }
+  if (has(SimdTarget::avx2)) {
+    EXPECT_TRUE(lanes_pay_off(SimdTarget::avx2, 2));
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::avx2, 4));
+  }
+  for (int agents : {1, 4}) {
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::sse4, agents));
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::portable, agents));
+  }
+  // lane units: whole loads of eight, as few as keep the threads busy
+  EXPECT_EQ(lane_unit_runs(100, 2), 56u);
+  EXPECT_EQ(lane_unit_runs(100, 1), 104u);
+  EXPECT_EQ(lane_unit_runs(3, 4), 8u);
 }
