@@ -26,6 +26,9 @@ swarmnav_test(learn_tests
   learn/friend_q_test.cpp
   learn/lane_trainer_test.cpp
   learn/foe_q_test.cpp
+  learn/bimatrix_nash_test.cpp
+  learn/nash_q_test.cpp
+  learn/wolf_phc_test.cpp
   learn/loop_free_path_test.cpp
   learn/matrix_game_test.cpp
   learn/pheromone_test.cpp

@@ -18,7 +18,9 @@
 #include "learn/lane_trainer.hpp"
 #include "learn/matrix_game.hpp"
 #include "learn/metrics.hpp"
+#include "learn/nash_q.hpp"
 #include "learn/trainer.hpp"
+#include "learn/wolf_phc.hpp"
 #include "physics/physics_env.hpp"
 
 namespace swarmnav {
@@ -26,6 +28,11 @@ namespace swarmnav {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// whether a learner keeps tables over joint states and joint actions
+bool is_joint(const AlgorithmDef& a) {
+  return a.learner == Learner::friend_q || a.learner == Learner::foe_q || a.learner == Learner::nash_q;
+}
 
 // one joint learner's table: every joint state's 16 joint actions (8 B each)
 std::uint64_t joint_table_bytes(const Observer& observer) {
@@ -63,7 +70,7 @@ void train_and_evaluate(Env& env, Env* probe, Env& final_env, const GridModel& m
       log.evaluation.push_back(evaluation_point(walked));
     };
   };
-  if (algo.joint == JointLearner::foe_q) {
+  if (algo.learner == Learner::foe_q) {
     FoeQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
     // Foe-Q's walks end with agent 0's arrival, the obstacles frozen (FoeQTrainer::evaluate)
     const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan&) {
@@ -72,10 +79,24 @@ void train_and_evaluate(Env& env, Env* probe, Env& final_env, const GridModel& m
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
     evaluate(final_env, log, walks);
     release_solver_thread_state();  // the worker thread may end with this job
-  } else if (algo.joint == JointLearner::friend_q) {
+  } else if (algo.learner == Learner::friend_q) {
     FriendQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
     const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
       evaluate_policy(e, trainer.policy(), plan.max_steps, into, p);
+    };
+    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
+    evaluate(final_env, log, walks);
+  } else if (algo.learner == Learner::nash_q) {
+    NashQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
+    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
+      evaluate_policy(e, trainer.policy(), plan.max_steps, into, p);
+    };
+    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
+    evaluate(final_env, log, walks);
+  } else if (algo.learner == Learner::wolf_phc) {
+    WolfPhcTrainer<Env> trainer(params.learn, plan.agents, model, plan.seed, run_index);
+    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
+      greedy_evaluation(e, trainer.policy_tables(), plan.max_steps, into, trainer.observer(), p);
     };
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
     evaluate(final_env, log, walks);
@@ -196,8 +217,8 @@ std::uint64_t estimated_bytes(const WorldDef& world, const ExperimentParams& par
   // and a path index (4 B) per cell; the env's and field's arrays
   const std::uint64_t traces = params.learn.trace_decay > 0.0 ? 12 : 0;
   std::uint64_t per_job = agents * (states * kActionCount * (8 + 4 + 16 + traces) + cells * 4) + cells * 20;
-  for (const AlgorithmDef* a : algos)  // joint learners: a table over joint states and actions
-    if (a->joint != JointLearner::none) per_job = std::max(per_job, joint_table_bytes(observer) * 2);
+  for (const AlgorithmDef* a : algos)  // joint learners: two tables over joint states and actions
+    if (is_joint(*a)) per_job = std::max(per_job, joint_table_bytes(observer) * 2);
   const std::uint64_t jobs = algos.size() * runs;
   const int workers = resolve_threads(threads);
   const std::uint64_t in_flight = std::min<std::uint64_t>(jobs, static_cast<std::uint64_t>(workers));
@@ -244,9 +265,10 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
   if (run_model(world, params.plan).start_cells(params.plan.agents).empty())
     throw InputError(world_source, "agents_block",
                      "no room for " + std::to_string(params.plan.agents) + " agents, one per free cell");
-  // the joint learners implement epsilon-greedy with a constant alpha only: refuse the rest
+  // the learners of trainers of their own implement epsilon-greedy with a constant alpha only:
+  // refuse the rest
   for (const AlgorithmDef* a : algos) {
-    if (a->joint == JointLearner::none) continue;
+    if (a->learner == Learner::table) continue;
     if (params.learn.exploration != Exploration::epsilon_greedy)
       throw InputError("parameters", "exploration", std::string(a->name) + " supports epsilon_greedy only");
     if (params.learn.alpha_schedule != AlphaSchedule::constant)
@@ -254,6 +276,7 @@ void check_experiment(const WorldDef& world, const std::string& world_source, co
     if (params.learn.trace_decay != 0.0)
       throw InputError("parameters", "trace_decay",
                        std::string(a->name) + " learns one step at a time: trace_decay must be 0");
+    if (!is_joint(*a)) continue;
     const Observer observer(params.learn.observation, GridModel::build(world));
     if (joint_table_bytes(observer) > kMaxExperimentBytes / 2)
       throw InputError("parameters", "observation",
@@ -289,8 +312,7 @@ ExperimentPlan::ExperimentPlan(const WorldDef& world, const std::string& world_s
   resolve_algorithms(plan.algo, plan.agents, algos_);
   model_ = run_model(world, plan);
   // GLPK without thread-local state cannot solve in parallel: Foe-Q runs then on one thread
-  for (const AlgorithmDef* a : algos_)
-    serial_ = serial_ || (a->joint == JointLearner::foe_q && !solver_is_thread_safe());
+  for (const AlgorithmDef* a : algos_) serial_ = serial_ || (a->learner == Learner::foe_q && !solver_is_thread_safe());
   // the units: one run each, or the runs of an algorithm that lanes take in lane_unit_runs groups
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
   for (std::size_t a = 0; a < algos_.size(); ++a) {

@@ -85,8 +85,9 @@ void check_validation(const WorldDef& world, const std::string& world_source, co
                       const RunInputs& inputs, int rollouts, int threads) {
   std::vector<const AlgorithmDef*> algos;
   if (auto e = resolve_algorithms(params.plan.algo, params.plan.agents, algos)) throw InputError("parameters", *e);
-  if (algos.size() != 1 || algos[0]->joint != JointLearner::none)
-    throw InputError("--algo", "algo", "validate takes one independent learner (not all, ffq or foe-q)");
+  if (algos.size() != 1 || algos[0]->learner != Learner::table)
+    throw InputError("--algo", "algo",
+                     "validate takes one table learner (not all, ffq, foe-q, minimax-q, nash-q or wolf-phc)");
   ExperimentParams physical = params;
   physical.plan.env = EnvKind::physics;
   physical.plan.runs = rollouts;

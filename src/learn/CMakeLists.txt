@@ -1,6 +1,7 @@
 # learn: Q tables, exploration, TD targets, the algorithm registry, Trainer<Env>, metrics
 add_library(swarmnav_learn
   algorithm.cpp
+  bimatrix_nash.cpp
   foe_q.cpp
   friend_q.cpp
   lane_step.cpp

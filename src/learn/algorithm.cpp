@@ -6,7 +6,7 @@ namespace swarmnav {
 
 namespace {
 using T = TdTarget;
-constexpr std::array<AlgorithmDef, 10> kAlgorithms{{
+constexpr std::array<AlgorithmDef, 13> kAlgorithms{{
     {"q", "Q-learning", T::q_max, false, false, 1},
     {"sarsa", "SARSA", T::sarsa, false, false, 1},
     {"phe-q", "Phe-Q", T::q_max, true, false, 1},
@@ -15,8 +15,12 @@ constexpr std::array<AlgorithmDef, 10> kAlgorithms{{
     {"sarsa-swarm", "SARSA-Swarm", T::sarsa, false, true, 2},
     {"phe-q-swarm", "Phe-Q-Swarm", T::q_max, true, true, 2},
     {"phe-sarsa-swarm", "Phe-SARSA-Swarm", T::sarsa, true, true, 2},
-    {"ffq", "Friend-Q", T::q_max, false, false, 2, 2, JointLearner::friend_q},
-    {"foe-q", "Foe-Q", T::q_max, false, false, 2, 2, JointLearner::foe_q},
+    {"ffq", "Friend-Q", T::q_max, false, false, 2, 2, Learner::friend_q},
+    {"foe-q", "Foe-Q", T::q_max, false, false, 2, 2, Learner::foe_q},
+    // Foe-Q for two agents is Littman's Minimax-Q (thesis eq. 4.2): the same learner by its name
+    {"minimax-q", "Minimax-Q", T::q_max, false, false, 2, 2, Learner::foe_q},
+    {"nash-q", "Nash-Q", T::q_max, false, false, 2, 2, Learner::nash_q},
+    {"wolf-phc", "WoLF-PHC", T::q_max, false, false, 1, 1 << 30, Learner::wolf_phc},
 }};
 
 std::string known_names() {
@@ -38,7 +42,7 @@ std::optional<FieldError> resolve_algorithms(std::string_view spec, int agents, 
   out.clear();
   if (spec == "all") {
     for (const auto& a : kAlgorithms)
-      if (a.joint == JointLearner::none && agents >= a.min_agents && agents <= a.max_agents) out.push_back(&a);
+      if (a.learner == Learner::table && agents >= a.min_agents && agents <= a.max_agents) out.push_back(&a);
     return std::nullopt;
   }
   while (!spec.empty()) {

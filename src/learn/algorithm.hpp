@@ -1,6 +1,7 @@
 // the algorithm registry: an algorithm is a TD target composed with two optional mechanisms,
-// the pheromone belief (Phe-*) and the swarm exchange (*-Swarm); joint-action learners
-// (Friend-Q, Foe-Q) are registered beside them and run by name only
+// the pheromone belief (Phe-*) and the swarm exchange (*-Swarm); the learners of trainers of
+// their own (Friend-Q, Foe-Q alias Minimax-Q, Nash-Q, WoLF-PHC) are registered beside them and
+// run by name only
 #pragma once
 
 #include <optional>
@@ -18,7 +19,8 @@ enum class TdTarget {
   sarsa,  // r + gamma Q(s', a'), a' taken next    (SARSA, thesis 3.24)
 };
 
-enum class JointLearner { none, friend_q, foe_q };
+// who trains it: Trainer (the table learners, the thesis's chapter 5), or a trainer of its own
+enum class Learner { table, friend_q, foe_q, nash_q, wolf_phc };
 
 struct AlgorithmDef {
   std::string_view name;
@@ -28,7 +30,7 @@ struct AlgorithmDef {
   bool swarm = false;      // the PSO exchange of Q tables between agents
   int min_agents = 1;
   int max_agents = 1 << 30;
-  JointLearner joint = JointLearner::none;  // not part of "all"
+  Learner learner = Learner::table;  // any other: not part of "all"
 };
 
 // every registered algorithm, in the order tables list them

@@ -86,7 +86,7 @@ std::size_t lane_unit_runs(int runs, int threads) {
 }
 
 bool lane_trainer_supports(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents) {
-  if (algo.joint != JointLearner::none) return false;
+  if (algo.learner != Learner::table) return false;
   // the lanes learn the thesis's one-step methods on the cell: memory, the goal and traces are Trainer's
   if (params.observation != Observation::cell || params.trace_decay != 0.0) return false;
   // Phe-Q's four beliefs per agent step are 24 loads by lane: with one or two agents the

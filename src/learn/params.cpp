@@ -94,6 +94,11 @@ std::optional<FieldError> validate_fields(const ExperimentParams& p) {
   if (auto e = real_in("swarm_c1", w.c1, 0.0, 100.0)) return e;
   if (auto e = real_in("swarm_c2", w.c2, 0.0, 100.0)) return e;
   if (auto e = real_in("swarm_d", w.d, 0.0, 1.0)) return e;
+  if (auto e = real_in("wolf_delta_win", l.wolf.delta_win, 0.0, 1.0)) return e;
+  if (auto e = real_in("wolf_delta_lose", l.wolf.delta_lose, 0.0, 1.0)) return e;
+  if (!(l.wolf.delta_win > 0.0 && l.wolf.delta_win < l.wolf.delta_lose))
+    return FieldError{"wolf_delta_win", "must be > 0 and below wolf_delta_lose (got " + number_text(l.wolf.delta_win) +
+                                            " and " + number_text(l.wolf.delta_lose) + ")"};
   return std::nullopt;
 }
 

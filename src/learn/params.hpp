@@ -36,6 +36,13 @@ struct Schedule {
   double at(int attempt) const;
 };
 
+// WoLF-PHC's policy steps (Bowling & Veloso 2002): slow while winning, fast while losing
+// (docs/algorithms.md "WoLF-PHC")
+struct WolfParams {
+  double delta_win = 0.01;
+  double delta_lose = 0.04;
+};
+
 struct LearnParams {
   double alpha = 0.1;
   AlphaSchedule alpha_schedule = AlphaSchedule::constant;
@@ -54,6 +61,7 @@ struct LearnParams {
   AlphaSchedule phe_alpha_schedule = AlphaSchedule::constant;
   // Q-Swarm / SARSA-Swarm
   SwarmParams swarm;
+  WolfParams wolf;
 };
 
 struct RunPlan {
@@ -250,6 +258,8 @@ void visit_params(Params& p, Visit&& visit) {
   visit("swarm_d", p.learn.swarm.d, "d of the score E = sum r_k d^(N-k)");
   visit("swarm_score", p.learn.swarm.score, "greedy (a greedy rollout) | attempt (the exploring attempt)");
   visit("swarm_draw", p.learn.swarm.draw, "R1, R2: per_exchange | per_entry");
+  visit("wolf_delta_win", p.learn.wolf.delta_win, "WoLF-PHC: the policy step while winning (delta_w)");
+  visit("wolf_delta_lose", p.learn.wolf.delta_lose, "WoLF-PHC: the policy step while losing (delta_l > delta_w)");
 }
 
 }  // namespace swarmnav

@@ -100,7 +100,7 @@ std::vector<Hostile> rows() {
        "alpha.json: alpha: expected a number, got a string"},
       {"an unknown algorithm in a sweep", "sweep sweep.json",
        "sweep.json: algorithms.1[0]: unknown algorithm 'dqn' (known: q, sarsa, phe-q, phe-sarsa, q-swarm, sarsa-swarm, "
-       "phe-q-swarm, phe-sarsa-swarm, ffq, foe-q, all)"},
+       "phe-q-swarm, phe-sarsa-swarm, ffq, foe-q, minimax-q, nash-q, wolf-phc, all)"},
       {"a controller that never takes a command", "run " + W + " --env physics --robot robot-rate.json",
        "robot-rate.json: controller.rate: must be a finite number in [1, 1000] (got 0)"},
       {"half an encoder tick", "run " + W + " --env physics --robot robot-ticks.json",
@@ -134,7 +134,7 @@ std::vector<Hostile> rows() {
        "--set: phe_evaporation: must be a finite number in [0, 1] (got 2)"},
       {"an unknown algorithm", "run " + W + " --algo dqn",
        "--algo: algo: unknown algorithm 'dqn' (known: q, sarsa, phe-q, phe-sarsa, q-swarm, sarsa-swarm, phe-q-swarm, "
-       "phe-sarsa-swarm, ffq, foe-q, all)"},
+       "phe-sarsa-swarm, ffq, foe-q, minimax-q, nash-q, wolf-phc, all)"},
       {"an unknown env", "run " + W + " --env gym", "--env: env: expected grid | physics | model, got 'gym'"},
       {"an --out that is a file", "run " + W + " --out a-file", "--out: 'a-file' exists and is not a directory"},
       {"an --out that cannot be made", "run " + W + " --out /proc/swarmnav-out",

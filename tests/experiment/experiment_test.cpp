@@ -80,6 +80,50 @@ TEST(Experiment, FoeQResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(summary_json(one), summary_json(three));
 }
 
+TEST(Experiment, NashQAndWolfPhcResultsDoNotDependOnTheThreadCount) {
+  // Nash-Q with two agents, WoLF-PHC with one, two and four: the same bytes on 1 and 2 threads
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  for (const auto& [algo, agents] : {std::pair{"nash-q", 2}, {"wolf-phc", 1}, {"wolf-phc", 2}, {"wolf-phc", 4}}) {
+    ExperimentParams p = small(4, 40);
+    p.plan.agents = agents;
+    p.plan.algo = algo;
+    const ResultsDoc one = run_experiment(w, "case-1a", p, {}, 1), two = run_experiment(w, "case-1a", p, {}, 2);
+    EXPECT_EQ(curves_csv(one), curves_csv(two)) << algo << ", " << agents << " agents";
+    EXPECT_EQ(summary_json(one), summary_json(two)) << algo << ", " << agents << " agents";
+  }
+}
+
+TEST(Experiment, MinimaxQIsFoeQByItsName) {
+  // one implementation: the same curves but for the name
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  ExperimentParams p = small(3, 30);
+  p.plan.agents = 2;
+  p.plan.algo = "foe-q";
+  std::string foe = curves_csv(run_experiment(w, "case-1a", p, {}, 1));
+  p.plan.algo = "minimax-q";
+  const std::string minimax = curves_csv(run_experiment(w, "case-1a", p, {}, 1));
+  for (std::size_t at = foe.find("foe-q"); at != std::string::npos; at = foe.find("foe-q", at))
+    foe.replace(at, 5, "minimax-q");
+  EXPECT_EQ(foe, minimax);
+  EXPECT_NE(minimax.find("minimax-q"), std::string::npos);
+}
+
+TEST(Experiment, TheNewLearnersRefuseAgentCountsTheyDoNotFit) {
+  const WorldDef w = fixtures::thesis_world("case-1a");
+  ExperimentParams p = small(2, 10);
+  for (const char* algo : {"nash-q", "minimax-q"}) {
+    p.plan.algo = algo;
+    p.plan.agents = 1;
+    EXPECT_THROW(check_experiment(w, "w", p, {}, 1, {}), InputError) << algo;
+    p.plan.agents = 4;
+    EXPECT_THROW(check_experiment(w, "w", p, {}, 1, {}), InputError) << algo;
+  }
+  p.plan.algo = "wolf-phc";
+  p.plan.agents = 1;
+  p.learn.exploration = Exploration::boltzmann;
+  EXPECT_THROW(check_experiment(w, "w", p, {}, 1, {}), InputError);
+}
+
 TEST(Experiment, DifferentSeedsGiveDifferentCurves) {
   const WorldDef w = fixtures::thesis_world("case-1a");
   ExperimentParams p = small();
