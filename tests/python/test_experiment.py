@@ -41,3 +41,17 @@ def test_unknown_algorithms_and_parameters_are_value_errors():
         swarmnav.run(world_file("case-1a"), algo="nope", runs=1, attempts=5)
     with pytest.raises(ValueError, match="no_such_parameter"):
         swarmnav.run(world_file("case-1a"), runs=1, attempts=5, no_such_parameter=1)
+
+
+def test_the_chapter_four_learners_run_as_the_cli_runs_them(tmp_path):
+    # Nash-Q, WoLF-PHC and Minimax-Q by name, as `swarmnav run` gives them; Nash-Q with one agent refused
+    world = world_file("corridor-headon")
+    names = "nash-q,wolf-phc,minimax-q"
+    result = swarmnav.run(world, algo=names, agents=2, runs=2, attempts=30, max_steps=60, seed=3)
+    out = tmp_path / "cli"
+    cli("run", "--world", world, "--algo", names, "--agents", "2", "--runs", "2", "--attempts", "30",
+        "--max-steps", "60", "--seed", "3", "--out", str(out), "--quiet")
+    assert result["summary"] == json.loads((out / "summary.json").read_text())
+    assert sorted(result["curves"]) == ["minimax-q", "nash-q", "wolf-phc"]
+    with pytest.raises(ValueError, match="nash-q needs exactly 2 agents"):
+        swarmnav.run(world_file("case-1a"), algo="nash-q", agents=1, runs=1, attempts=5)
