@@ -79,20 +79,22 @@ void train_and_evaluate(Env& env, Env* probe, Env& final_env, const GridModel& m
     trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
     evaluate(final_env, log, walks);
     release_solver_thread_state();  // the worker thread may end with this job
-  } else if (algo.learner == Learner::friend_q) {
-    FriendQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
-    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
-      evaluate_policy(e, trainer.policy(), plan.max_steps, into, p);
+  } else if (algo.learner == Learner::friend_q || algo.learner == Learner::nash_q) {
+    // the joint learners whose greedy walks play their policy()
+    const auto train_joint = [&](auto& trainer) {
+      const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
+        evaluate_policy(e, trainer.policy(), plan.max_steps, into, p);
+      };
+      trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
+      evaluate(final_env, log, walks);
     };
-    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
-    evaluate(final_env, log, walks);
-  } else if (algo.learner == Learner::nash_q) {
-    NashQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
-    const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {
-      evaluate_policy(e, trainer.policy(), plan.max_steps, into, p);
-    };
-    trainer.train(env, plan.attempts, plan.max_steps, log, record.stop, curve(evaluate));
-    evaluate(final_env, log, walks);
+    if (algo.learner == Learner::friend_q) {
+      FriendQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
+      train_joint(trainer);
+    } else {
+      NashQTrainer<Env> trainer(params.learn, model, plan.seed, run_index);
+      train_joint(trainer);
+    }
   } else if (algo.learner == Learner::wolf_phc) {
     WolfPhcTrainer<Env> trainer(params.learn, plan.agents, model, plan.seed, run_index);
     const auto evaluate = [&](Env& e, RunLog& into, const EvaluationPlan& p) {

@@ -7,8 +7,8 @@
 namespace swarmnav {
 
 namespace {
-constexpr double kPivotFloor = 1e-12;   // below it a support's system is singular: no equilibrium on it
-constexpr double kSlack = 1e-9;         // the tolerance of the sign and best-response tests
+constexpr double kPivotFloor = 1e-12;  // below it a support's system is singular: no equilibrium on it
+constexpr double kSlack = 1e-9;        // the tolerance of the sign and best-response tests
 constexpr int kMax = kMaxGameActions;
 
 // the strategy over `support` (bits of `n` actions) that makes the other player, whose payoffs

@@ -49,6 +49,10 @@ class StageGames {
 // a draw from a mixed strategy; ties of the greedy pick go to the lowest action
 Action sample(const double* p, Rng& rng);
 Action most_likely(const double* p);
+// with probability epsilon a uniform action, else a draw from p (the joint learners' exploration)
+inline Action explore_or_sample(const double* p, double epsilon, Rng& rng) {
+  return rng.uniform01() < epsilon ? static_cast<Action>(rng.below(kActionCount)) : sample(p, rng);
+}
 
 template <StepEnv Env>
 class FoeQTrainer {
@@ -75,8 +79,7 @@ class FoeQTrainer {
       const auto& game = games_.at(s, !adversary);
       for (int i = 0; i < 2; ++i) {
         const double* p = i == 0 ? game.pi : game.sigma;
-        actions[i] =
-            rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount)) : sample(p, rngs_[i]);
+        actions[i] = explore_or_sample(p, x.epsilon, rngs_[i]);
       }
       if (!adversary) actions[1] = Action::up;  // an adversary on the goal has left the grid
       env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
@@ -88,10 +91,8 @@ class FoeQTrainer {
         lengths[0] = env.steps();
       else
         target += params_.gamma * games_.at(seen.now(env), !env.searching(1)).value;
-      double& q = table_.row(s)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])];
-      const double updated = q + params_.alpha * (target - q);
-      require_finite(updated, [&] { return joint_failure("Foe-Q", 0, index, env.steps(), updated); });
-      q = updated;
+      joint_update(table_.row(s)[static_cast<int>(actions[0]) * kActionCount + static_cast<int>(actions[1])], target,
+                   params_.alpha, "Foe-Q", 0, index, env.steps());
       games_.touch(s);
     }
     return env.searching(0) ? max_steps : env.steps();
@@ -101,7 +102,7 @@ class FoeQTrainer {
   template <class After = NoHook>
   void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr, After after = {}) {
     run_attempts(*this, env, 2, attempts, max_steps, log, stop, after);
-    for (double v : table_.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
+    log.q_abs_max = std::max(log.q_abs_max, joint_q_abs_max(std::span<const JointTable>(&table_, 1)));
   }
 
   // evaluation: both play their most likely action; the walk ends when agent 0 arrives

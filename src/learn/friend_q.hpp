@@ -31,6 +31,13 @@ inline std::string joint_failure(const char* algo, int agent, int attempt, int s
          std::to_string(step) + ": a joint Q value became " + number_text(value);
 }
 
+// one joint TD update, Q += alpha (target - Q), checked before it is stored
+inline void joint_update(double& q, double target, double alpha, const char* algo, int agent, int attempt, int step) {
+  const double updated = q + alpha * (target - q);
+  require_finite(updated, [&] { return joint_failure(algo, agent, attempt, step, updated); });
+  q = updated;
+}
+
 // one agent's table over joint states (Observer::joint_state) and joint actions:
 // [s * 16 + a0 * 4 + a1]
 struct JointTable {
@@ -70,6 +77,31 @@ struct JointMask {
   }
 };
 
+// after a joint step from a state where `searching` searched: the joint action played (an agent
+// that had arrived takes no part: its action is recorded as up), the next joint state (the
+// memory told what was played), and who is gone now
+struct JointStepped {
+  int action;
+  int next;
+  JointMask after;
+};
+template <class Env>
+JointStepped joint_stepped(const Env& env, const bool searching[2], const Action actions[2], JointObservation& seen) {
+  const Action played[2] = {searching[0] ? actions[0] : Action::up, searching[1] ? actions[1] : Action::up};
+  const int cells[2] = {env.cell(0), env.cell(1)};
+  seen.took(played);
+  return {static_cast<int>(played[0]) * kActionCount + static_cast<int>(played[1]), seen.state(env, cells),
+          JointMask{{!env.searching(0), !env.searching(1)}}};
+}
+
+// the largest |Q| of joint tables, for the run's log
+inline double joint_q_abs_max(std::span<const JointTable> tables) {
+  double m = 0.0;
+  for (const JointTable& t : tables)
+    for (double v : t.q) m = std::max(m, std::abs(v));
+  return m;
+}
+
 // the best allowed joint action of a row (ties: lowest index, or at random with `rng`)
 int best_joint(const double* row, Rng* rng, JointMask mask = {});
 double max_joint(const double* row, JointMask mask = {});
@@ -105,13 +137,7 @@ class FriendQTrainer {
                          : static_cast<Action>(i == 0 ? joint / kActionCount : joint % kActionCount);
       }
       env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
-      // an agent that has arrived takes no part: its action is recorded as up
-      const Action played[2] = {searching[0] ? actions[0] : Action::up, searching[1] ? actions[1] : Action::up};
-      const int a = static_cast<int>(played[0]) * kActionCount + static_cast<int>(played[1]);
-      const int cells[2] = {env.cell(0), env.cell(1)};
-      seen.took(played);
-      const int next = seen.state(env, cells);
-      const JointMask after{{!env.searching(0), !env.searching(1)}};
+      const JointStepped step = joint_stepped(env, searching, actions, seen);
       for (int i = 0; i < 2; ++i) {
         if (!searching[i]) continue;
         ++agent_steps;
@@ -119,13 +145,10 @@ class FriendQTrainer {
         if (out[i].arrived)
           lengths[i] = env.steps();
         else
-          target += params_.gamma * max_joint(tables_[i].row(next), after);
-        double& q = tables_[i].row(s)[a];
-        const double updated = q + params_.alpha * (target - q);
-        require_finite(updated, [&] { return joint_failure("Friend-Q", i, index, env.steps(), updated); });
-        q = updated;
+          target += params_.gamma * max_joint(tables_[i].row(step.next), step.after);
+        joint_update(tables_[i].row(s)[step.action], target, params_.alpha, "Friend-Q", i, index, env.steps());
       }
-      s = next;
+      s = step.next;
     }
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
@@ -134,8 +157,7 @@ class FriendQTrainer {
   template <class After = NoHook>
   void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr, After after = {}) {
     run_attempts(*this, env, 2, attempts, max_steps, log, stop, after);
-    for (const JointTable& t : tables_)
-      for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
+    log.q_abs_max = std::max(log.q_abs_max, joint_q_abs_max(tables_));
   }
 
   // the greedy joint policy for evaluation: ties to the lowest joint action (the memory starts

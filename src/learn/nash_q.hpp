@@ -92,20 +92,14 @@ class NashQTrainer {
       for (int i = 0; i < 2; ++i) {
         if (!searching[i]) continue;
         const double* p = i == 0 ? eq.row.data() : eq.column.data();
-        actions[i] =
-            rngs_[i].uniform01() < x.epsilon ? static_cast<Action>(rngs_[i].below(kActionCount)) : sample(p, rngs_[i]);
+        actions[i] = explore_or_sample(p, x.epsilon, rngs_[i]);
       }
       env.step(std::span<const Action>(actions, 2), std::span<AgentStep>(out, 2));
-      const Action played[2] = {searching[0] ? actions[0] : Action::up, searching[1] ? actions[1] : Action::up};
-      const int a = static_cast<int>(played[0]) * kActionCount + static_cast<int>(played[1]);
-      const int cells[2] = {env.cell(0), env.cell(1)};
-      seen.took(played);
-      const int next = seen.state(env, cells);
-      const JointMask after{{!env.searching(0), !env.searching(1)}};
+      const JointStepped step = joint_stepped(env, searching, actions, seen);
       // both tables learn from the same step, against the same equilibrium of s'
       double target[2] = {out[0].reward, out[1].reward};
       if (env.searching_count() > 0) {
-        const BimatrixEquilibrium& future = stages_.at(next, after);
+        const BimatrixEquilibrium& future = stages_.at(step.next, step.after);
         target[0] += params_.gamma * future.row_value;
         target[1] += params_.gamma * future.column_value;
       }
@@ -116,13 +110,10 @@ class NashQTrainer {
           lengths[i] = env.steps();
           target[i] = out[i].reward;  // no future for an agent on the goal
         }
-        double& q = tables_[i].row(s)[a];
-        const double updated = q + params_.alpha * (target[i] - q);
-        require_finite(updated, [&] { return joint_failure("Nash-Q", i, index, env.steps(), updated); });
-        q = updated;
+        joint_update(tables_[i].row(s)[step.action], target[i], params_.alpha, "Nash-Q", i, index, env.steps());
       }
       stages_.touch(s);
-      s = next;
+      s = step.next;
     }
     return env.searching_count() == 0 ? env.steps() : max_steps;
   }
@@ -131,8 +122,7 @@ class NashQTrainer {
   template <class After = NoHook>
   void train(Env& env, int attempts, int max_steps, RunLog& log, const StopFlag* stop = nullptr, After after = {}) {
     run_attempts(*this, env, 2, attempts, max_steps, log, stop, after);
-    for (const JointTable& t : tables_)
-      for (double v : t.q) log.q_abs_max = std::max(log.q_abs_max, std::abs(v));
+    log.q_abs_max = std::max(log.q_abs_max, joint_q_abs_max(tables_));
   }
 
   // the greedy joint policy for evaluation: each agent its equilibrium strategy's most likely
