@@ -36,9 +36,9 @@ std::map<JointState, std::array<double, 2>> nash_value_iteration(const GridModel
     for (int c1 = 0; c1 < m.state_count(); ++c1)
       for (int g = 0; g < 3; ++g) {  // both search, agent 0 gone, agent 1 gone
         const JointState s{{g == 1 ? goal : c0, g == 2 ? goal : c1}, {g == 1, g == 2}};
-        if (m.fixed_blocked[static_cast<std::size_t>(s.cell[0])] || m.fixed_blocked[static_cast<std::size_t>(s.cell[1])] || (!s.gone[0] && s.cell[0] == goal) ||
-            (!s.gone[1] && s.cell[1] == goal) || (!s.gone[0] && !s.gone[1] && s.cell[0] == s.cell[1]) ||
-            v.contains(s))
+        if (m.fixed_blocked[static_cast<std::size_t>(s.cell[0])] ||
+            m.fixed_blocked[static_cast<std::size_t>(s.cell[1])] || (!s.gone[0] && s.cell[0] == goal) ||
+            (!s.gone[1] && s.cell[1] == goal) || (!s.gone[0] && !s.gone[1] && s.cell[0] == s.cell[1]) || v.contains(s))
           continue;
         v[s] = {0.0, 0.0};
         states.push_back(s);
