@@ -80,7 +80,7 @@ using StepKernel = unsigned (*)(const LaneModel& m, LaneData& d, double* q);
 // the kernel compiled for a Highway target (one of its HWY_* bits), or, for 0 or a target this
 // CPU cannot run, the best this CPU runs among those compiled (the portable one at worst)
 StepKernel step_kernel(std::int64_t target);
-// the Highway targets compiled that this CPU runs, best first
+// the Highway targets compiled that this CPU runs (HWY_* bits)
 std::int64_t kernel_targets();
 
 // the rare draws Lemire's method rejects, redone lane by lane with Rng from the state the
