@@ -40,6 +40,7 @@ set(SWARMNAV_WORLDS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/worlds)
 
 add_subdirectory(src/core)
 add_subdirectory(src/learn)
+add_subdirectory(src/tune)
 add_subdirectory(src/physics)
 add_subdirectory(src/render)
 add_subdirectory(src/io)

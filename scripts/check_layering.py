@@ -11,14 +11,15 @@ import sys
 ALLOWED = {
     "core": ({"core"}, set()),
     "learn": ({"core", "learn"}, {"glpk.h", "hwy/"}),
-    "io": ({"core", "learn", "io"}, {"nlohmann/", "urdf_parser/", "tinyxml.h"}),
+    "tune": ({"core", "tune"}, set()),
+    "io": ({"core", "learn", "tune", "io"}, {"nlohmann/", "urdf_parser/", "tinyxml.h"}),
     "physics": ({"core", "physics"}, {"btBulletDynamicsCommon", "BulletDynamics/", "BulletCollision/", "LinearMath/", "Eigen/"}),
     "render": ({"core", "render"}, {"GL/", "assimp/", "cairo", "png", "Eigen/"}),
-    "experiment": ({"core", "learn", "io", "physics", "render", "experiment"}, set()),
-    "cli": ({"core", "learn", "io", "physics", "render", "experiment", "mpi", "cli"}, {"CLI/", "nlohmann/"}),
-    "mpi": ({"core", "learn", "io", "experiment", "mpi"}, {"mpi.h"}),
+    "experiment": ({"core", "learn", "tune", "io", "physics", "render", "experiment"}, set()),
+    "cli": ({"core", "learn", "tune", "io", "physics", "render", "experiment", "mpi", "cli"}, {"CLI/", "nlohmann/"}),
+    "mpi": ({"core", "learn", "tune", "io", "experiment", "mpi"}, {"mpi.h"}),
     # the Python module: a front end beside cli (it never includes cli), pybind11 its own
-    "python": ({"core", "learn", "io", "physics", "render", "experiment", "python"}, {"pybind11/"}),
+    "python": ({"core", "learn", "tune", "io", "physics", "render", "experiment", "python"}, {"pybind11/"}),
 }
 # io headers a module may not include although it may use io: experiment takes the definitions the
 # door loaded (docs/architecture.md "Inputs at the door") and never reads a robot or model file

@@ -38,6 +38,9 @@ swarmnav_test(learn_tests
   learn/traces_test.cpp
   learn/params_test.cpp
   learn/trainer_test.cpp)
+swarmnav_test(tune_tests
+  tune/tuning_test.cpp)
+target_link_libraries(tune_tests PRIVATE swarmnav::tune)
 swarmnav_test(physics_tests
   physics/execution_test.cpp
   physics/lidar_test.cpp
@@ -82,7 +85,8 @@ swarmnav_test(cli_tests
   cli/interrupt_test.cpp
   cli/robot_drawing_test.cpp
   cli/robot_model_test.cpp
-  cli/sweep_test.cpp)
+  cli/sweep_test.cpp
+  cli/tune_test.cpp)
 target_link_libraries(cli_tests PRIVATE swarmnav::cli)
 add_dependencies(cli_tests swarmnav)
 

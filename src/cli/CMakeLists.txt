@@ -13,6 +13,7 @@ add_library(swarmnav_cli
   run_command.cpp
   sweep_command.cpp
   sweep_progress.cpp
+  tune_command.cpp
   validate_command.cpp
   world_commands.cpp)
 target_link_libraries(swarmnav_cli PUBLIC swarmnav::experiment swarmnav::io CLI11::CLI11 PRIVATE swarmnav_warnings)

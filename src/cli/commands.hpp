@@ -36,5 +36,6 @@ void add_export(CLI::App& app, Command& command);
 void add_render(CLI::App& app, Command& command);
 void add_sweep(CLI::App& app, Command& command);
 void add_report(CLI::App& app, Command& command);
+void add_tune(CLI::App& app, Command& command);
 
 }  // namespace swarmnav::cli

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   cli::add_render(app, command);
   cli::add_sweep(app, command);
   cli::add_report(app, command);
+  cli::add_tune(app, command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

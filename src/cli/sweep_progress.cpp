@@ -16,7 +16,11 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
-ProgressBar::ProgressBar() : terminal_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+ProgressBar::ProgressBar(std::string command, std::string units)
+    : command_(std::move(command)),
+      units_(std::move(units)),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()) {}
 
 void ProgressBar::operator()(const SweepProgress& p) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -26,12 +30,13 @@ void ProgressBar::operator()(const SweepProgress& p) {
   if (terminal_) {
     constexpr int kWidth = 30;
     const int filled = p.total ? kWidth * p.done / p.total : kWidth;
-    std::fprintf(stderr, "\r[%s%s] %d/%d jobs  %.2f/s  ETA %s  %-40.40s", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), p.done, p.total, rate, eta.c_str(), p.last.c_str());
+    std::fprintf(stderr, "\r[%s%s] %d/%d %s  %.2f/s  ETA %s  %-40.40s", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), p.done, p.total, units_.c_str(), rate, eta.c_str(),
+                 p.last.c_str());
     if (p.done == p.total) std::fprintf(stderr, "\n");
   } else {
-    std::fprintf(stderr, "sweep: %d/%d jobs, %.2f jobs/s, ETA %s (%s)\n", p.done, p.total, rate, eta.c_str(),
-                 p.last.c_str());
+    std::fprintf(stderr, "%s: %d/%d %s, %.2f %s/s, ETA %s (%s)\n", command_.c_str(), p.done, p.total, units_.c_str(),
+                 rate, units_.c_str(), eta.c_str(), p.last.c_str());
   }
   std::fflush(stderr);
 }

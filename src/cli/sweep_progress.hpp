@@ -1,5 +1,5 @@
-// what `swarmnav sweep` shows while it runs and when it ends, shared by the thread-pool and
-// the MPI front ends
+// what `swarmnav sweep` and `swarmnav tune` show while they run and when they end, shared by
+// the thread-pool and the MPI front ends
 #pragma once
 
 #include <chrono>
@@ -19,13 +19,15 @@ struct SweepCliOptions {
 // 1m05s, 2h03m
 std::string clock_text(double seconds);
 
-// one line per finished job on a pipe or file; a bar redrawn in place on a terminal
+// one line per finished job (of `command`: "sweep: 3/60 jobs, ...") on a pipe or file; a bar
+// redrawn in place on a terminal
 class ProgressBar {
  public:
-  ProgressBar();
+  explicit ProgressBar(std::string command = "sweep", std::string units = "jobs");
   void operator()(const SweepProgress& p);
 
  private:
+  std::string command_, units_;
   bool terminal_;
   std::chrono::steady_clock::time_point start_;
 };

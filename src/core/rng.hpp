@@ -94,6 +94,8 @@ constexpr std::uint64_t evaluation_obstacle(int j) { return 0x8000'0000ULL + sta
 constexpr std::uint64_t lidar(int i) {
   return 0x9000'0000ULL + static_cast<std::uint64_t>(i);
 }  // robot i's range noise
+// the optimisers of a tuning, one stream each (run 0 of the tuning's seed)
+constexpr std::uint64_t tuner(int k) { return 0xA000'0000ULL + static_cast<std::uint64_t>(k); }
 }  // namespace stream
 
 // the generator of one stream of one run: splitmix64 of (seed, run, stream)

@@ -356,6 +356,13 @@ std::optional<double> ExperimentPlan::reference_length(const ResultsDoc& doc) co
   return doc.search ? std::optional<double>(doc.search->expected) : std::nullopt;
 }
 
+Yardstick ExperimentPlan::yardstick() const {
+  ResultsDoc doc;
+  doc.optima = optimal_makespans(model_, params_.plan.agents);
+  doc.search = search_optimum_of(model_, params_.plan.agents);
+  return {reference_length(doc), params_.plan.evaluate_every, params_.plan.attempts};
+}
+
 ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, double wall_seconds) const {
   const RunPlan& plan = params_.plan;
   const std::size_t runs = static_cast<std::size_t>(plan.runs);
@@ -376,7 +383,7 @@ ResultsDoc ExperimentPlan::assemble(std::vector<RunLog> logs, int threads, doubl
   // walks among moving obstacles are optimal when they meet the bound with the obstacles' cells free
   std::vector<int> optimal;
   for (const GoalOptimum& o : walks_move() ? doc.free_optima : doc.optima) optimal.push_back(o.length);
-  const Yardstick yardstick{reference_length(doc), plan.evaluate_every, plan.attempts};
+  const Yardstick yardstick{reference_length(doc), plan.evaluate_every, plan.attempts};  // as yardstick()
   for (std::size_t a = 0; a < algos_.size(); ++a) {
     throw_if_stopped(record_.stop);
     const std::span<const RunLog> mine(&logs[a * runs], runs);

@@ -92,6 +92,8 @@ class ExperimentPlan {
   void run_unit(std::size_t k, std::span<RunLog> logs) const;
   // at most this many threads may run units at once: Foe-Q's GLPK may not solve in parallel
   int max_threads(int threads) const { return serial_ ? 1 : resolve_threads(threads); }
+  // what attempts_to_converge measures the plan's runs against (docs/semantics.md §7)
+  Yardstick yardstick() const;
   // the ResultsDoc of every unit's log, in unit order
   ResultsDoc assemble(std::vector<RunLog> logs, int threads, double wall_seconds) const;
 

@@ -25,10 +25,11 @@ add_library(swarmnav_io
   spec_json.cpp
   sweep_json.cpp
   transition_json.cpp
+  tune_json.cpp
   validation.cpp
   world_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_world.cpp)
-target_link_libraries(swarmnav_io PUBLIC swarmnav::learn nlohmann_json::nlohmann_json PRIVATE PkgConfig::URDFDOM
+target_link_libraries(swarmnav_io PUBLIC swarmnav::learn swarmnav::tune nlohmann_json::nlohmann_json PRIVATE PkgConfig::URDFDOM
   PkgConfig::TINYXML swarmnav_warnings)
 target_compile_definitions(swarmnav_io PRIVATE SWARMNAV_VERSION="${PROJECT_VERSION}")
 add_library(swarmnav::io ALIAS swarmnav_io)

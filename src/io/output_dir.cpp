@@ -27,6 +27,7 @@ std::string_view kind_name(OutputKind kind) {
     case OutputKind::run: return "run";
     case OutputKind::sweep: return "sweep";
     case OutputKind::renders: return "renders";
+    case OutputKind::tune: return "tune";
   }
   return "?";
 }

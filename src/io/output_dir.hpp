@@ -12,7 +12,7 @@ namespace swarmnav {
 // what is written in a folder, recorded in its marker file (.swarmnav): a folder of one kind is
 // never written by a command of another
 // (a run's folder takes its validation too: validate writes beside its own run's results)
-enum class OutputKind { run, sweep, renders };
+enum class OutputKind { run, sweep, renders, tune };
 
 // An output folder, claimed for the object's lifetime. The claim
 // - creates the folder and its parents, or accepts an existing folder that is empty, carries

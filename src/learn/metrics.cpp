@@ -118,7 +118,7 @@ SummaryIntervals intervals_of(std::span<const RunLog> runs, std::span<const int>
     f[0].den.push_back(1.0);
     double arrived = 0.0, arrived_length = 0.0, optimal_pairs = 0.0, length = 0.0;
     for (std::size_t g = 0; g < r.greedy.size(); ++g) {
-      const bool in = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
+      const bool in = greedy_walk_arrived(r, g);
       const std::size_t cell = g / static_cast<std::size_t>(r.rollouts);
       arrived += in;
       arrived_length += in ? r.greedy[g] : 0.0;
@@ -174,7 +174,7 @@ AlgorithmSummary summarize(std::string name, std::span<const RunLog> runs, std::
       greedy_sum += r.greedy[g];
       ++pairs;
       const std::size_t cell = g / rollouts;
-      const bool arrived = g >= r.greedy_arrived.size() || r.greedy_arrived[g];
+      const bool arrived = greedy_walk_arrived(r, g);
       const bool is_optimal = arrived && cell < optimal.size() && r.greedy[g] == optimal[cell];
       optimal_pairs += is_optimal;
       if (arrived) ++arrived_pairs, arrived_sum += r.greedy[g];

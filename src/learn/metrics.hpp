@@ -100,6 +100,11 @@ bool near_reference(double value, double reference);
 // reference; none if its last point is not (or it has no curve)
 std::optional<int> run_converged_at(const RunLog& run, double reference, int every);
 
+// whether greedy walk g of a run arrived (a log without arrival flags: every walk did)
+inline bool greedy_walk_arrived(const RunLog& run, std::size_t g) {
+  return g >= run.greedy_arrived.size() || run.greedy_arrived[g] != 0;
+}
+
 // optimal[g]: the optimal makespan for goal cell g, in the order of RunLog::greedy
 // the intervals are drawn from the stream of `bootstrap_seed` (the experiment's seed): the same
 // bytes for the same runs, whatever the thread count; `stop` polled while they are drawn

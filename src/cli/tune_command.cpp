@@ -1,0 +1,67 @@
+// swarmnav tune: a learner's parameters tuned by the Genetic and Firefly algorithms against
+// random search (docs/tuning.md), resumable, with a progress bar
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/lane_option.hpp"
+#include "cli/sweep_progress.hpp"
+#include "experiment/parallel.hpp"
+#include "experiment/tuning.hpp"
+#include "io/results.hpp"
+
+namespace swarmnav::cli {
+
+namespace {
+struct TuneCliOptions {
+  std::string spec, out, simd;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void print_outcome(const TuneSpec& spec, const TuneOutcome& r, const std::string& dir, double seconds, int threads) {
+  std::printf("%s: %zu evaluations (%d now, %d finished before) in %s on %d threads\n", spec.name.c_str(),
+              r.results.trace.evaluations.size(), r.ran, r.skipped, clock_text(seconds).c_str(), threads);
+  std::printf("  %-8s %14s %14s\n", "", "objective", "rescored");
+  for (std::size_t k = 0; k < spec.tuning.methods.size(); ++k)
+    std::printf("  %-8s %14s %14s\n", std::string(tune::method_name(spec.tuning.methods[k])).c_str(),
+                format_number(r.results.best[k].tuned).c_str(), format_number(r.results.best[k].rescored).c_str());
+  std::printf("  %-8s %14s %14s\n", "defaults", format_number(r.results.defaults.tuned).c_str(),
+              format_number(r.results.defaults.rescored).c_str());
+  std::printf("results: %s/tune.json, %s/tune.png\n", dir.c_str(), dir.c_str());
+}
+
+int tune(const TuneCliOptions& o, const SignalStop& stop) {
+  const TuneSpec spec = load_tune(o.spec);
+  const std::string dir = output_path(o.out, "results/" + spec.name);
+  auto bar = std::make_shared<ProgressBar>("tune", "evaluations");
+  TuneOptions options;
+  options.threads = o.threads;
+  options.lanes = lane_options(o.simd);
+  options.stop = stop.flag();
+  if (!o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const TuneOutcome r = run_tune(spec, dir, "--out", options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.stopped)
+    return stop.report(std::to_string(r.ran + r.skipped) + " evaluations finished (" + std::to_string(r.ran) +
+                       " in this start); run the same command again to resume");
+  if (!o.quiet) print_outcome(spec, r, dir, seconds, resolve_threads(o.threads));
+  return kOk;
+}
+}  // namespace
+
+void add_tune(CLI::App& app, Command& command) {
+  auto* cmd = app.add_subcommand("tune", "tune a learner's parameters by GA and Firefly against random search");
+  auto o = std::make_shared<TuneCliOptions>();
+  cmd->add_option("spec", o->spec, "tuning spec (JSON), e.g. experiments/tune-sarsa.json")->check(kPath)->required();
+  cmd->add_option("--out", o->out, "output directory (default results/<tuning name>)")->check(kPath);
+  cmd->add_option("--threads", o->threads, "worker threads, 0 for every core (default 0)")->check(CLI::Range(0, 1024));
+  add_simd_option(cmd, o->simd);
+  cmd->add_flag("--quiet", o->quiet, "print nothing on success (no progress either)");
+  cmd->callback([&command, o] { command = [o](const SignalStop& stop) { return tune(*o, stop); }; });
+}
+
+}  // namespace swarmnav::cli
