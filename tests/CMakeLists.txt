@@ -67,7 +67,8 @@ swarmnav_test(io_tests
   io/curves_csv_test.cpp
   io/atomic_file_test.cpp
   io/output_dir_test.cpp
-  io/claims_json_test.cpp)
+  io/claims_json_test.cpp
+  io/tune_json_test.cpp)
 swarmnav_test(experiment_tests
   experiment/calibration_test.cpp
   experiment/determinism_test.cpp
@@ -137,7 +138,7 @@ endif()
 
 # the MPI sweep (-DSWARMNAV_MPI=ON; scripts/test --mpi): mpirun drives the binary
 if(SWARMNAV_MPI)
-  swarmnav_test(mpi_tests mpi/mpi_sweep_test.cpp)
+  swarmnav_test(mpi_tests mpi/mpi_sweep_test.cpp mpi/mpi_tune_test.cpp)
   add_dependencies(mpi_tests swarmnav)
   target_compile_definitions(mpi_tests PRIVATE SWARMNAV_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

@@ -10,7 +10,11 @@
 #include "cli/sweep_progress.hpp"
 #include "experiment/parallel.hpp"
 #include "experiment/tuning.hpp"
+#include "io/input_error.hpp"
 #include "io/results.hpp"
+#ifdef SWARMNAV_WITH_MPI
+#include "mpi/mpi_tune.hpp"
+#endif
 
 namespace swarmnav::cli {
 
@@ -33,23 +37,50 @@ void print_outcome(const TuneSpec& spec, const TuneOutcome& r, const std::string
   std::printf("results: %s/tune.json, %s/tune.png\n", dir.c_str(), dir.c_str());
 }
 
-int tune(const TuneCliOptions& o, const SignalStop& stop) {
+// `lead`: the process that writes and prints (the only one without MPI)
+int tune_here(const TuneCliOptions& o, const SignalStop& stop, TuneOptions options, bool lead) {
   const TuneSpec spec = load_tune(o.spec);
   const std::string dir = output_path(o.out, "results/" + spec.name);
   auto bar = std::make_shared<ProgressBar>("tune", "evaluations");
-  TuneOptions options;
   options.threads = o.threads;
   options.lanes = lane_options(o.simd);
   options.stop = stop.flag();
-  if (!o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };
+  options.write = lead;
+  if (lead && !o.quiet) options.progress = [bar](const SweepProgress& p) { (*bar)(p); };
   const auto t0 = std::chrono::steady_clock::now();
   const TuneOutcome r = run_tune(spec, dir, "--out", options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (r.stopped)
     return stop.report(std::to_string(r.ran + r.skipped) + " evaluations finished (" + std::to_string(r.ran) +
                        " in this start); run the same command again to resume");
-  if (!o.quiet) print_outcome(spec, r, dir, seconds, resolve_threads(o.threads));
+  if (lead && !o.quiet) print_outcome(spec, r, dir, seconds, resolve_threads(o.threads));
   return kOk;
+}
+
+#ifdef SWARMNAV_WITH_MPI
+// under mpirun or srun: the evaluations spread over the ranks, rank 0 writes and prints
+int tune_over_ranks(const TuneCliOptions& o, const SignalStop& stop) {
+  const mpi::Session session;
+  TuneOptions options;
+  options.spread = mpi::spread_over_ranks(session, o.threads);
+  options.agree = mpi::agree_over_ranks(session);
+  try {
+    return tune_here(o, stop, options, session.rank() == 0);
+  } catch (const InputError&) {
+    if (session.rank() != 0) return kBadInput;  // every rank failed alike: rank 0 alone says so
+    throw;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: rank %d: %s\n", session.rank(), e.what());
+    session.abort(kInternalError);  // the others would wait for this rank for ever
+  }
+}
+#endif
+
+int tune(const TuneCliOptions& o, const SignalStop& stop) {
+#ifdef SWARMNAV_WITH_MPI
+  if (mpi::launched_by_mpi()) return tune_over_ranks(o, stop);
+#endif
+  return tune_here(o, stop, {}, true);
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 
 #include "core/stop.hpp"
 #include "experiment/parallel.hpp"
@@ -64,8 +65,9 @@ std::unique_ptr<OutputDir> claim_tuning(const TuneSpec& spec, const std::string&
   if (fs::exists(record)) {
     if (json_read::read_text(record) != spec.canonical)
       throw InputError(flag, "",
-                       dir + " holds a different tuning (its tune-spec.json differs from this spec): use another "
-                             "--out, or remove it to start over");
+                       dir +
+                           " holds a different tuning (its tune-spec.json differs from this spec): use another "
+                           "--out, or remove it to start over");
   } else {
     write_file_atomic(record, spec.canonical);
   }
@@ -83,7 +85,8 @@ void check_tuning(const TuneSpec& spec) {
       throw InputError(spec.source, "objective",
                        spec.world_files[w] + " has no reference optimum to converge to: use evaluation_area");
     for (const double u : {0.0, 1.0}) {
-      const std::vector<double> end = tune::values_at(spec.tuning.space, std::vector<double>(spec.tuning.space.size(), u));
+      const std::vector<double> end =
+          tune::values_at(spec.tuning.space, std::vector<double>(spec.tuning.space.size(), u));
       const ExperimentParams at = params_at(spec, end);
       ExperimentPlan(spec.worlds[w], spec.world_files[w], at, RunInputs{}, 1);
     }
@@ -119,6 +122,7 @@ tune::BatchEvaluator batch_evaluator(const TuneSpec& spec, const TuneOptions& op
     }
     progress.skipped += static_cast<int>(batch.size() - todo.size());
     progress.done += static_cast<int>(batch.size() - todo.size());
+    const int before = progress.done;
     outcome.skipped += static_cast<int>(batch.size() - todo.size());
     const std::vector<double> computed = spread(todo.size(), [&](std::size_t k) {
       const tune::Evaluation& e = batch[todo[k]];
@@ -127,6 +131,9 @@ tune::BatchEvaluator batch_evaluator(const TuneSpec& spec, const TuneOptions& op
       progress.finished(std::string(tune::method_name(e.method)) + " " + std::to_string(e.index));
       return value;
     });
+    progress.done = before + static_cast<int>(todo.size());  // those of other processes too
+    // what another process computed, recorded by the one that writes
+    for (std::size_t k = 0; k < todo.size(); ++k) journal.record_if_missing(batch[todo[k]], computed[k]);
     outcome.ran += static_cast<int>(todo.size());
     std::vector<double> values;
     for (std::size_t k = 0, next = 0; k < batch.size(); ++k) values.push_back(known[k] ? *known[k] : computed[next++]);
@@ -181,20 +188,33 @@ double evaluate_params(const TuneSpec& spec, const ExperimentParams& params, con
 TuneOutcome run_tune(const TuneSpec& spec, const std::string& dir, const std::string& dir_flag,
                      const TuneOptions& options) {
   check_tuning(spec);
-  std::unique_ptr<OutputDir> claim = options.write ? claim_tuning(spec, dir, dir_flag) : nullptr;
+  std::unique_ptr<OutputDir> claim;
+  std::optional<InputError> refused;
+  try {
+    if (options.write) claim = claim_tuning(spec, dir, dir_flag);
+  } catch (const InputError& e) {
+    if (!options.agree) throw;
+    refused = e;
+  }
+  if (options.agree && !options.agree(!refused)) {
+    if (refused) throw *refused;
+    throw InputError(dir_flag, "", dir + " was refused by the process that writes it");
+  }
   const Spread spread = options.spread ? options.spread : thread_pool(options.threads);
   const TuneJournal journal(dir, options.write);
   Progress progress(options, spec.tuning.budget * static_cast<int>(spec.tuning.methods.size()));
   TuneOutcome outcome;
   try {
-    outcome.results.trace = tune::run_tuning(spec.tuning, batch_evaluator(spec, options, spread, journal, progress, outcome));
+    outcome.results.trace =
+        tune::run_tuning(spec.tuning, batch_evaluator(spec, options, spread, journal, progress, outcome));
     rescore(spec, options, spread, outcome);
   } catch (const Interrupted&) {
     outcome.stopped = true;
     return outcome;
   }
   if (options.write)
-    write_files_atomic({{claim->file("tune.png"), [&] {
+    write_files_atomic({{claim->file("tune.png"),
+                         [&] {
                            const std::vector<std::uint8_t> png = tune_plot(spec, outcome);
                            return std::string(png.begin(), png.end());
                          }()},

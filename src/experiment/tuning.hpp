@@ -39,6 +39,9 @@ struct TuneOptions {
   std::function<void(const SweepProgress&)> progress;  // after every evaluation, from a worker
   Spread spread;                                       // empty: `threads` threads
   bool write = true;                                   // false: another rank writes (MPI)
+  // with several processes: told whether this one claimed DIR (or had nothing to claim),
+  // returns whether all did, so that a refusal on the writer stops every process
+  std::function<bool(bool)> agree;
 };
 
 struct TuneOutcome {

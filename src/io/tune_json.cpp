@@ -29,8 +29,7 @@ bool is_numeric_learning_parameter(std::string_view name) {
   visit_params(p, [&](std::string_view n, auto& field, std::string_view) {
     using T = std::remove_cvref_t<decltype(field)>;
     const char* at = reinterpret_cast<const char*>(&field);
-    if (n == name && (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) && at >= begin &&
-        at < begin + sizeof p.learn)
+    if (n == name && (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)&&at >= begin && at < begin + sizeof p.learn)
       found = true;
   });
   return found;
@@ -63,8 +62,9 @@ std::vector<std::string> read_worlds(Object& o, TuneSpec& spec, const std::strin
 // one searched parameter: its range, each end a value the parameter takes
 tune::ParamRange read_range(const Field& f, const std::string& name, const ParamSet& base) {
   if (!is_numeric_learning_parameter(name))
-    f.fail("not a numeric learning parameter (see swarmnav run --help-params; the run's plan is fixed in "
-           "\"parameters\")");
+    f.fail(
+        "not a numeric learning parameter (see swarmnav run --help-params; the run's plan is fixed in "
+        "\"parameters\")");
   Object o(f);
   tune::ParamRange range{name, number(o.required("min")), number(o.required("max"))};
   range.integer = is_integer_parameter(name);
@@ -146,7 +146,8 @@ void read_rescore(Object& o, TuneSpec& spec) {
   if (r.has("seed")) {
     const Field seed = r.field("seed");
     spec.rescore_seed = unsigned_integer(seed);
-    if (spec.rescore_seed == plan.seed) seed.fail("the tuning's own seed (parameters.seed): re-scoring needs new seeds");
+    if (spec.rescore_seed == plan.seed)
+      seed.fail("the tuning's own seed (parameters.seed): re-scoring needs new seeds");
   }
   if (r.has("runs")) spec.rescore_runs = static_cast<int>(integer(r.field("runs"), 1, kMaxRuns));
   r.finish();
@@ -178,8 +179,7 @@ void read_learner(Object& o, TuneSpec& spec) {
   spec.parameters.apply_setting("algo=" + string(algo), spec.source + ": algorithm");
   if (spec.parameters.params.plan.algo.find(',') != std::string::npos || spec.parameters.params.plan.algo == "all")
     algo.fail("names one learner");
-  if (o.has("agents"))
-    spec.parameters.params.plan.agents = static_cast<int>(integer(o.field("agents"), 1, kMaxAgents));
+  if (o.has("agents")) spec.parameters.params.plan.agents = static_cast<int>(integer(o.field("agents"), 1, kMaxAgents));
   spec.parameters.check();
 }
 
@@ -215,7 +215,6 @@ std::string canonical_record(const TuneSpec& spec, const std::vector<std::string
 }
 }  // namespace
 
-
 TuneJournal::TuneJournal(const std::string& dir, bool write) : dir_(dir + "/evaluations"), write_(write) {
   if (!write_) return;
   std::filesystem::create_directories(dir_);
@@ -227,24 +226,28 @@ std::string TuneJournal::path(const tune::Evaluation& e) const {
 }
 
 std::optional<double> TuneJournal::recorded(const tune::Evaluation& e) const {
-    const std::string file = path(e);
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) return std::nullopt;
-    const json root = parse(read_text(file), file);
-    Object o(Field{root, "", file});
-    const Field point = o.required("values");
-    if (number_list(point.value.get<std::vector<double>>()) != number_list(e.values))
-      point.fail("records another point than this tuning asks for: remove the folder to start over");
-    const double objective = number(o.required("objective"));
-    o.finish();
-    return objective;
-  }
+  const std::string file = path(e);
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return std::nullopt;
+  const json root = parse(read_text(file), file);
+  Object o(Field{root, "", file});
+  const Field point = o.required("values");
+  if (number_list(point.value.get<std::vector<double>>()) != number_list(e.values))
+    point.fail("records another point than this tuning asks for: remove the folder to start over");
+  const double objective = number(o.required("objective"));
+  o.finish();
+  return objective;
+}
+
+void TuneJournal::record_if_missing(const tune::Evaluation& e, double objective) const {
+  std::error_code ec;
+  if (write_ && !std::filesystem::exists(path(e), ec)) record(e, objective);
+}
 
 void TuneJournal::record(const tune::Evaluation& e, double objective) const {
-    if (!write_) return;
-    write_file_atomic(path(e), ordered{{"values", e.values}, {"objective", objective}}.dump() + "\n");
-  }
-
+  if (!write_) return;
+  write_file_atomic(path(e), ordered{{"values", e.values}, {"objective", objective}}.dump() + "\n");
+}
 
 std::vector<double> default_values(const TuneSpec& spec) {
   std::vector<double> values;
@@ -315,8 +318,7 @@ TuneSpec parse_tune(std::string_view text, const std::string& source, const std:
   read_search(o, spec);
   read_objective(o, spec);
   if (o.has("budget")) spec.tuning.budget = static_cast<int>(integer(o.field("budget"), 1, kMaxBudget));
-  if (o.has("population"))
-    spec.tuning.population = static_cast<int>(integer(o.field("population"), 1, kMaxPopulation));
+  if (o.has("population")) spec.tuning.population = static_cast<int>(integer(o.field("population"), 1, kMaxPopulation));
   if (o.has("seed")) spec.tuning.seed = unsigned_integer(o.field("seed"));
   read_optimizers(o, spec);
   read_rescore(o, spec);

@@ -68,7 +68,7 @@ struct TuneResults {
   TuneRescore defaults;
 };
 
-// tune.json (docs/formats.md "Tuning outputs"): the spec, every evaluation, each optimiser's best
+// tune.json (docs/tuning.md "Outputs and resuming"): the spec, every evaluation, each optimiser's best
 // with its curve of the best by evaluation, the defaults
 std::string tune_json(const TuneSpec& spec, const TuneResults& results);
 
@@ -81,6 +81,7 @@ class TuneJournal {
   // when it records another point: the folder was not made by this spec)
   std::optional<double> recorded(const tune::Evaluation& e) const;
   void record(const tune::Evaluation& e, double objective) const;
+  void record_if_missing(const tune::Evaluation& e, double objective) const;
 
  private:
   std::string path(const tune::Evaluation& e) const;

@@ -29,12 +29,12 @@ class Optimizer {
 // Gaussian mutation, the best kept unchanged (and not evaluated again)
 struct GeneticDef {
   int population = 10;
-  int tournament = 2;         // contestants drawn per parent
-  double crossover = 0.9;     // probability that two parents are blended (else the first is copied)
-  double blend = 0.5;         // BLX-alpha: a child's coordinate drawn within the parents' span widened by this share
-  double mutation = -1.0;     // probability per coordinate (negative: 1 / dimension)
+  int tournament = 2;            // contestants drawn per parent
+  double crossover = 0.9;        // probability that two parents are blended (else the first is copied)
+  double blend = 0.5;            // BLX-alpha: a child's coordinate drawn within the parents' span widened by this share
+  double mutation = -1.0;        // probability per coordinate (negative: 1 / dimension)
   double mutation_sigma = 0.05;  // in unit-cube coordinates
-  int elite = 1;              // the best carried into the next generation as they are
+  int elite = 1;                 // the best carried into the next generation as they are
 };
 
 // Yang's firefly algorithm, every firefly of a generation moved from the positions and

@@ -1,4 +1,4 @@
-// the space a tuner searches (docs/tuning.md "The search space"): named parameters, each over a
+// the space a tuner searches (docs/tuning.md "The optimisers"): named parameters, each over a
 // range, on a linear or a logarithmic scale, integers rounded. Optimisers work in the unit cube
 // [0, 1]^d; a point of it maps onto the ranges here, so that every optimiser sees parameters of
 // any magnitude alike

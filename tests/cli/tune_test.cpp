@@ -56,9 +56,9 @@ TEST_F(Tune, AnEvaluationsObjectiveIsTheOneItsRunGives) {
   const json& e = doc["evaluations"][5];
   std::string sets;
   for (const auto& [name, value] : e["point"].items()) sets += " --set " + name + "=" + value.dump();
-  const Outcome r = run("run --world " + world("case-1a") +
-                        " --algo q --runs 4 --attempts 120 --max-steps 400 --seed 5 --quiet" + sets + " --out " +
-                        quoted((dir_ / "run").string()));
+  const Outcome r =
+      run("run --world " + world("case-1a") + " --algo q --runs 4 --attempts 120 --max-steps 400 --seed 5 --quiet" +
+          sets + " --out " + quoted((dir_ / "run").string()));
   ASSERT_EQ(r.status, 0) << r.err;
   double sum = 0.0;
   int points = 0;
@@ -84,12 +84,12 @@ TEST_F(Tune, AResumedTuningEndsWithTheSameBytes) {
   ASSERT_GT(removed, 0);
   const Outcome again = run("tune " + quoted(file.string()) + " --out " + quoted((dir_ / "broken").string()));
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_THAT(again.out, HasSubstr("(" + std::to_string(removed) + " now, " + std::to_string(36 - removed) +
-                                   " finished before)"));
+  EXPECT_THAT(again.out,
+              HasSubstr("(" + std::to_string(removed) + " now, " + std::to_string(36 - removed) + " finished before)"));
   EXPECT_TRUE(same_bytes(result_bytes(dir_ / "broken"), result_bytes(dir_ / "whole")));
   // another spec into the same folder is refused, and the folder left as it was
-  const Outcome other = run("tune " + quoted(spec(R"(, "seed": 9)").string()) + " --out " +
-                            quoted((dir_ / "broken").string()));
+  const Outcome other =
+      run("tune " + quoted(spec(R"(, "seed": 9)").string()) + " --out " + quoted((dir_ / "broken").string()));
   EXPECT_EQ(other.status, 2);
   EXPECT_THAT(other.err, HasSubstr("holds a different tuning"));
   EXPECT_TRUE(same_bytes(result_bytes(dir_ / "broken"), result_bytes(dir_ / "whole")));

@@ -3,27 +3,17 @@
 #include <csignal>
 #include <thread>
 
-#include "../cli/cli_fixture.hpp"
+#include "mpi_fixture.hpp"
 
 using namespace cli_test;
 
 namespace {
 
-class MpiSweep : public Cli {
+class MpiSweep : public MpiCli {
  protected:
   fs::path spec(int runs) const { return put("small.json", small_sweep_spec(runs)); }
-  // the command line of `ranks` ranks of one thread each (as root OpenMPI wants its consent;
-  // beyond the 2 cores here, --oversubscribe)
   std::string mpirun(int ranks, const fs::path& spec_file, const fs::path& out) const {
-    return std::string(SWARMNAV_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
-           quoted(bin_) + " sweep " + quoted(spec_file.string()) + " --threads 1 --out " + quoted(out.string());
-  }
-  Outcome shell(const std::string& cmd) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const int raw = std::system(("cd " + quoted(dir_.string()) + " && " + cmd + " >" + quoted(out.string()) + " 2>" +
-                                 quoted(err.string()) + " </dev/null")
-                                    .c_str());
-    return {raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+    return mpirun_command(ranks, "sweep " + quoted(spec_file.string()) + " --threads 1 --out " + quoted(out.string()));
   }
   // the pid of rank `rank` of a sweep writing into `out`, 0 while there is none
   static int rank_pid(int rank, const fs::path& out) {

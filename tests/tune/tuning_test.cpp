@@ -11,9 +11,7 @@ namespace {
 // a sphere shifted off the centre of [-5, 5]^3: its minimum, 0, at kCentre
 constexpr double kCentre[3] = {1.3, -2.1, 0.7};
 
-std::vector<ParamRange> sphere_space() {
-  return {{"x", -5.0, 5.0}, {"y", -5.0, 5.0}, {"z", -5.0, 5.0}};
-}
+std::vector<ParamRange> sphere_space() { return {{"x", -5.0, 5.0}, {"y", -5.0, 5.0}, {"z", -5.0, 5.0}}; }
 
 double shifted_sphere(const std::vector<double>& v) {
   double sum = 0.0;
@@ -125,11 +123,10 @@ TEST(Tuning, RefusesWhatCannotBeTuned) {
   def.space.clear();
   EXPECT_THROW(run_tuning(def, sphere_batch), std::invalid_argument);
   def = sphere_def(1);
-  EXPECT_THROW(run_tuning(def, [](std::span<const Evaluation>) { return std::vector<double>{1.0}; }),
-               std::logic_error);
-  EXPECT_THROW(run_tuning(def,
-                          [](std::span<const Evaluation> b) { return std::vector<double>(b.size(), std::nan("")); }),
-               std::logic_error);
+  EXPECT_THROW(run_tuning(def, [](std::span<const Evaluation>) { return std::vector<double>{1.0}; }), std::logic_error);
+  EXPECT_THROW(
+      run_tuning(def, [](std::span<const Evaluation> b) { return std::vector<double>(b.size(), std::nan("")); }),
+      std::logic_error);
 }
 
 }  // namespace
