@@ -11,7 +11,6 @@
 #include "experiment/parallel.hpp"
 #include "experiment/tuning.hpp"
 #include "io/input_error.hpp"
-#include "io/results.hpp"
 #ifdef SWARMNAV_WITH_MPI
 #include "mpi/mpi_tune.hpp"
 #endif
@@ -25,15 +24,18 @@ struct TuneCliOptions {
   bool quiet = false;
 };
 
+// four significant digits: the objective of a few runs carries no more
+void print_row(const std::string& name, const TuneRescore& r) {
+  std::printf("  %-8s %10.4g %10.4g\n", name.c_str(), r.tuned, r.rescored);
+}
+
 void print_outcome(const TuneSpec& spec, const TuneOutcome& r, const std::string& dir, double seconds, int threads) {
   std::printf("%s: %zu evaluations (%d now, %d finished before) in %s on %d threads\n", spec.name.c_str(),
               r.results.trace.evaluations.size(), r.ran, r.skipped, clock_text(seconds).c_str(), threads);
-  std::printf("  %-8s %14s %14s\n", "", "objective", "rescored");
+  std::printf("  %-8s %10s %10s\n", "", "objective", "rescored");
   for (std::size_t k = 0; k < spec.tuning.methods.size(); ++k)
-    std::printf("  %-8s %14s %14s\n", std::string(tune::method_name(spec.tuning.methods[k])).c_str(),
-                format_number(r.results.best[k].tuned).c_str(), format_number(r.results.best[k].rescored).c_str());
-  std::printf("  %-8s %14s %14s\n", "defaults", format_number(r.results.defaults.tuned).c_str(),
-              format_number(r.results.defaults.rescored).c_str());
+    print_row(std::string(tune::method_name(spec.tuning.methods[k])), r.results.best[k]);
+  print_row("defaults", r.results.defaults);
   std::printf("results: %s/tune.json, %s/tune.png\n", dir.c_str(), dir.c_str());
 }
 
