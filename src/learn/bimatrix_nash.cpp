@@ -1,5 +1,6 @@
 #include "learn/bimatrix_nash.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <optional>
@@ -125,6 +126,38 @@ BimatrixEquilibrium select_equilibrium(std::span<const double> a, std::span<cons
   pure.row_value = a[static_cast<std::size_t>(best)];
   pure.column_value = b[static_cast<std::size_t>(best)];
   return pure;
+}
+
+Maximin maximin_by_enumeration(std::span<const double> a, int rows, int columns) {
+  const auto A = [&](int r, int c) { return a[static_cast<std::size_t>(r * columns + c)]; };
+  // the best pure row first: a guarantee whatever the kernels give
+  Maximin best;
+  for (int r = 0; r < rows; ++r) {
+    double worst = A(r, 0);
+    for (int c = 1; c < columns; ++c) worst = std::min(worst, A(r, c));
+    if (r == 0 || worst > best.value) {
+      best = Maximin{};
+      best.row[static_cast<std::size_t>(r)] = 1.0;
+      best.value = worst;
+    }
+  }
+  for (int size = 2; size <= std::min(rows, columns); ++size)
+    for (unsigned I = 1; I < (1u << rows); ++I) {
+      if (std::popcount(I) != size) continue;
+      for (unsigned J = 1; J < (1u << columns); ++J) {
+        if (std::popcount(J) != size) continue;
+        const auto x = indifference(I, J, [&](int r, int c) { return A(r, c); });
+        if (!x || x->value <= best.value + kSlack) continue;
+        bool guaranteed = true;  // every column pays at least the kernel's value
+        for (int c = 0; c < columns && guaranteed; ++c) {
+          double pays = 0.0;
+          for (int r = 0; r < rows; ++r) pays += x->p[static_cast<std::size_t>(r)] * A(r, c);
+          guaranteed = pays >= x->value - kSlack;
+        }
+        if (guaranteed) best = {x->p, x->value};
+      }
+    }
+  return best;
 }
 
 }  // namespace swarmnav

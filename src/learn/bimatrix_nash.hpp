@@ -30,4 +30,15 @@ std::vector<BimatrixEquilibrium> equal_support_equilibria(std::span<const double
 // can have no such equilibrium), the joint action of the highest sum, played purely
 BimatrixEquilibrium select_equilibrium(std::span<const double> a, std::span<const double> b, int rows, int columns);
 
+// the row player's maximin strategy of the zero-sum game `a` (rows x columns, at most 4 x 4,
+// paid to the row player) and its value, by enumeration (Shapley and Snow: an extreme optimal
+// strategy makes the columns of a square kernel pay the same): of the strategies over equal
+// supports that make their columns pay equally and every column at least that, the highest.
+// The stage game's fallback where the simplex fails (learn/matrix_game.cpp)
+struct Maximin {
+  std::array<double, kMaxGameActions> row{};
+  double value = 0.0;
+};
+Maximin maximin_by_enumeration(std::span<const double> a, int rows, int columns);
+
 }  // namespace swarmnav

@@ -2,17 +2,26 @@
 
 #include <glpk.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "learn/bimatrix_nash.hpp"
 
 namespace swarmnav {
 
 namespace {
 
+// a simplex on a program of at most five columns needs a handful of pivots; GLPK's primal
+// simplex can cycle on a degenerate stage game (seen: Minimax-Q on corridor-headon, for half an
+// hour before GLPK's default limit of 2^31 iterations)
+constexpr int kIterationLimit = 10'000;
+
 // max v s.t. sum_i x_i A(i, j) >= v for all j, sum x = 1, x >= 0, with A given by `at(i, j)`;
-// returns v and x. The column player's problem is the same with A' = -A transposed.
+// returns v and x, or nothing when the simplex fails. The column player's problem is the same
+// with A' = -A transposed.
 template <class At>
-double solve(int n, int m, At at, std::vector<double>& x) {
+std::optional<double> solve(int n, int m, At at, std::vector<double>& x) {
   glp_term_out(GLP_OFF);  // GLPK's own progress lines (the setting is per thread)
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MAX);
@@ -36,16 +45,15 @@ double solve(int n, int m, At at, std::vector<double>& x) {
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
+  parm.it_lim = kIterationLimit;
   // a scaled problem and an advanced starting basis: without them GLPK's primal simplex can
   // declare this (always feasible) program infeasible when payoffs are nearly tied
   glp_scale_prob(lp, GLP_SF_AUTO);
   glp_adv_basis(lp, 0);
   const int rc = glp_simplex(lp, &parm);
   if (rc != 0 || glp_get_status(lp) != GLP_OPT) {
-    const int status = glp_get_status(lp);
     glp_delete_prob(lp);
-    throw std::runtime_error("the stage-game LP found no optimum (glp_simplex " + std::to_string(rc) + ", status " +
-                             std::to_string(status) + ")");
+    return std::nullopt;
   }
   x.resize(n);
   for (int i = 0; i < n; ++i) x[i] = glp_get_col_prim(lp, i + 1);
@@ -56,6 +64,19 @@ double solve(int n, int m, At at, std::vector<double>& x) {
 
 }  // namespace
 
+MatrixGameSolution solve_matrix_game_by_enumeration(std::span<const double> payoff, int rows, int columns) {
+  std::vector<double> mirrored(payoff.size());  // -M transposed: the column player's game
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < columns; ++j) mirrored[j * rows + i] = -payoff[i * columns + j];
+  const Maximin row = maximin_by_enumeration(payoff, rows, columns);
+  const Maximin column = maximin_by_enumeration(mirrored, columns, rows);
+  MatrixGameSolution s;
+  s.value = row.value;
+  s.row.assign(row.row.begin(), row.row.begin() + rows);
+  s.column.assign(column.row.begin(), column.row.begin() + columns);
+  return s;
+}
+
 bool solver_is_thread_safe() { return glp_config("TLS") != nullptr; }
 
 void release_solver_thread_state() { glp_free_env(); }
@@ -64,12 +85,18 @@ MatrixGameSolution solve_matrix_game(std::span<const double> payoff, int rows, i
   if (rows < 1 || columns < 1 || payoff.size() != static_cast<std::size_t>(rows) * columns)
     throw std::invalid_argument("solve_matrix_game: the payoff is not rows × columns");
   MatrixGameSolution s;
-  s.value = solve(
+  const std::optional<double> value = solve(
       rows, columns, [&](int i, int j) { return payoff[i * columns + j]; }, s.row);
   // the column player maximises -M: its variables are the columns, its constraints the rows
-  solve(
+  const std::optional<double> column_value = solve(
       columns, rows, [&](int j, int i) { return -payoff[i * columns + j]; }, s.column);
-  return s;
+  if (value && column_value) {
+    s.value = *value;
+    return s;
+  }
+  if (rows > kMaxGameActions || columns > kMaxGameActions)
+    throw std::runtime_error("the stage-game LP found no optimum, and the game is too large to enumerate");
+  return solve_matrix_game_by_enumeration(payoff, rows, columns);
 }
 
 }  // namespace swarmnav

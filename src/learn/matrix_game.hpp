@@ -15,8 +15,11 @@ struct MatrixGameSolution {
   std::vector<double> column;  // the column player's minimax strategy over the columns
 };
 
-// `payoff` is rows × columns, row-major, paid to the row player (who maximises)
+// `payoff` is rows × columns, row-major, paid to the row player (who maximises); by the simplex,
+// and where it fails (a degenerate game can make it cycle) by enumeration
 MatrixGameSolution solve_matrix_game(std::span<const double> payoff, int rows, int columns);
+// the same by enumeration of square kernels alone (at most 4 x 4: maximin_by_enumeration)
+MatrixGameSolution solve_matrix_game_by_enumeration(std::span<const double> payoff, int rows, int columns);
 
 // GLPK keeps its state per thread only when built with thread-local storage (Debian's 5.0 is);
 // without it, solving from several threads at once would race
