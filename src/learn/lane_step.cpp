@@ -15,6 +15,8 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <limits>
+
 #include "core/action_mask.hpp"
 #include "core/grid_model.hpp"
 #include "learn/lane_data.hpp"
@@ -103,17 +105,17 @@ inline constexpr int kRoom = kAgents > 0 ? kAgents : kMaxAgents;
 // the move as a permute of the deltas, not a cascade of selects). kMovers, kAgents > 0: that
 // many, every loop unrolled at compile time (a loop of two or three turns nested in the
 // candidates' costs more in branches than its work); 0: the model's counts
+inline constexpr std::int64_t kNotACell = std::numeric_limits<std::int64_t>::min();
 template <int kMovers, int kAgents>
 HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
   const I64 sentinel = splat(static_cast<std::int64_t>(m.cells)), goal = load(d.goal, c);
   const M live = mask_of(load(d.live, c));
-  I64 cell[kRoom<kAgents>], mover[kMovers > 0 ? kMovers : kMaxMovers];
-  I64 searching_v[kRoom<kAgents>];
-  for (int i = 0; i < agents; ++i) {
-    cell[i] = load(d.cell[i], c);
-    searching_v[i] = load(d.searching[i], c);
-  }
+  // the cells of the agents still searching, the others' a value no candidate takes: a
+  // blocking test per agent is then one comparison
+  I64 searcher[kRoom<kAgents>], mover[kMovers > 0 ? kMovers : kMaxMovers];
+  for (int i = 0; i < agents; ++i)
+    searcher[i] = select(mask_of(load(d.searching[i], c)), load(d.cell[i], c), splat(kNotACell));
   for (int o = 0; o < movers; ++o) mover[o] = load(d.mover[o], c);
   for (int j = 0; j < movers; ++j) {
     const I64 from = mover[j];
@@ -127,13 +129,15 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
                                   : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
       // the blocking tests as vectors of -1 or 0, OR-ed in vector registers (mask registers
       // would queue the many logic operations on one port)
-      I64 blocked = hn::Or(vector_of(eq(candidate[a], goal)), vector_of(eq(candidate[a], sentinel)));
-      for (int i = 0; i < agents; ++i)
-        blocked = hn::Or(blocked, hn::And(searching_v[i], vector_of(eq(candidate[a], cell[i]))));
+      // (on bit boards a candidate off the region is the move's bit missing from `region`, and
+      // needs no test of its own)
+      I64 blocked = m.bit_boards ? vector_of(eq(candidate[a], goal))
+                                 : hn::Or(vector_of(eq(candidate[a], goal)), vector_of(eq(candidate[a], sentinel)));
+      for (int i = 0; i < agents; ++i) blocked = hn::Or(blocked, vector_of(eq(candidate[a], searcher[i])));
       for (int o = 0; o < movers; ++o)
         if (o != j && o != j - 1) blocked = hn::Or(blocked, vector_of(eq(candidate[a], mover[o])));
       if (j > 0) blocked = hn::Or(blocked, vector_of(eq(candidate[a], mover[j - 1])));
-      open = hn::Or(open, hn::AndNot(blocked, bit));
+      open = hn::Or(open, hn::AndNot(blocked, m.bit_boards ? hn::And(region, bit) : bit));
     }
     // nibble `open` of a table of the bit counts of 0..15
     const I64 count =
