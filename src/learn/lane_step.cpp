@@ -98,6 +98,9 @@ HWY_INLINE I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
 template <int kAgents>
 inline constexpr int kRoom = kAgents > 0 ? kAgents : kMaxAgents;
 
+// a value no cell and no candidate takes
+inline constexpr std::int64_t kNotACell = std::numeric_limits<std::int64_t>::min();
+
 // GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
 // (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays.
 // Each obstacle waits on where the one before it went: that comparison comes last, and the
@@ -105,7 +108,6 @@ inline constexpr int kRoom = kAgents > 0 ? kAgents : kMaxAgents;
 // the move as a permute of the deltas, not a cascade of selects). kMovers, kAgents > 0: that
 // many, every loop unrolled at compile time (a loop of two or three turns nested in the
 // candidates' costs more in branches than its work); 0: the model's counts
-inline constexpr std::int64_t kNotACell = std::numeric_limits<std::int64_t>::min();
 template <int kMovers, int kAgents>
 HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
@@ -128,9 +130,9 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
       candidate[a] = m.bit_boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
                                   : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
       // the blocking tests as vectors of -1 or 0, OR-ed in vector registers (mask registers
-      // would queue the many logic operations on one port)
-      // (on bit boards a candidate off the region is the move's bit missing from `region`, and
-      // needs no test of its own)
+      // would queue the many logic operations on one port; as masked compares they were
+      // slower); on bit boards a move off the region is its bit missing from `region`, and
+      // needs no test of its own
       I64 blocked = m.bit_boards ? vector_of(eq(candidate[a], goal))
                                  : hn::Or(vector_of(eq(candidate[a], goal)), vector_of(eq(candidate[a], sentinel)));
       for (int i = 0; i < agents; ++i) blocked = hn::Or(blocked, vector_of(eq(candidate[a], searcher[i])));
