@@ -47,6 +47,12 @@ def spec(learner, case, agents):
     }
 
 
+def interval(entry):
+    """a re-score with its 95 % interval over runs"""
+    lo, hi = entry["rescored_interval"]
+    return f'{entry["rescored"]:.3f} [{lo:.3f}, {hi:.3f}]'
+
+
 def chosen(doc):
     """the optimiser whose best point is lowest on the tuning's own seeds (the first among equals)"""
     opt = doc["optimizers"]
@@ -78,8 +84,8 @@ def main():
         opt = doc["optimizers"]
         best = chosen(doc)
         point = ", ".join(f"{k} {v:.3g}" for k, v in opt[best]["best_point"].items())
-        cells = [f'{opt[m]["rescored"]:.3f}' for m in ("ga", "firefly", "random")]
-        print(f'| {case} | {agents} | {learner} | {doc["defaults"]["rescored"]:.3f} | {" | ".join(cells)} | '
+        cells = [interval(opt[m]) for m in ("ga", "firefly", "random")]
+        print(f'| {case} | {agents} | {learner} | {interval(doc["defaults"])} | {" | ".join(cells)} | '
               f'{best}: {point} | {seconds:.0f} |')
     print()
     print("| case | agents | ranked at the defaults | ranked tuned (the point chosen, re-scored) |")
@@ -89,9 +95,9 @@ def main():
             mine = [(r[2], r[3]) for r in rows if r[0] == case and r[1] == agents]
             default = sorted(mine, key=lambda x: x[1]["defaults"]["rescored"])
             tuned = sorted(mine, key=lambda x: x[1]["optimizers"][chosen(x[1])]["rescored"])
-            fmt = lambda order, key: " < ".join(f"{n} ({key(d):.3f})" for n, d in order)
-            print(f"| {case} | {agents} | {fmt(default, lambda d: d['defaults']['rescored'])} | "
-                  f"{fmt(tuned, lambda d: d['optimizers'][chosen(d)]['rescored'])} |")
+            fmt = lambda order, key: " < ".join(f"{n} {interval(key(d))}" for n, d in order)
+            print(f"| {case} | {agents} | {fmt(default, lambda d: d['defaults'])} | "
+                  f"{fmt(tuned, lambda d: d['optimizers'][chosen(d)])} |")
 
 
 if __name__ == "__main__":

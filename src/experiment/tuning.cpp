@@ -1,6 +1,8 @@
 #include "experiment/tuning.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -19,39 +21,64 @@ namespace swarmnav {
 
 namespace fs = std::filesystem;
 
-double tuning_objective(std::span<const RunLog> runs, const Yardstick& yardstick, TuneObjective objective,
-                        double failure_penalty) {
-  double base = 0.0, walks = 0.0, failed = 0.0;
+std::vector<double> run_objectives(std::span<const RunLog> runs, const Yardstick& yardstick, TuneObjective objective,
+                                   double failure_penalty) {
+  std::vector<double> values;
   for (const RunLog& r : runs) {
+    double base = 0.0, walks = 0.0, failed = 0.0;
     if (objective == TuneObjective::evaluation_area) {
-      double area = 0.0;
-      for (double v : r.evaluation) area += v;
-      if (!r.evaluation.empty()) base += area / static_cast<double>(r.evaluation.size());
+      for (double v : r.evaluation) base += v;
+      if (!r.evaluation.empty()) base /= static_cast<double>(r.evaluation.size()) * yardstick.length.value_or(1.0);
     } else {
-      base += run_converged_at(r, *yardstick.length, yardstick.every).value_or(yardstick.attempts + 1);
+      base = run_converged_at(r, *yardstick.length, yardstick.every).value_or(yardstick.attempts + 1) /
+             static_cast<double>(yardstick.attempts);
     }
     for (std::size_t g = 0; g < r.greedy.size(); ++g) walks += 1.0, failed += greedy_walk_arrived(r, g) ? 0.0 : 1.0;
+    values.push_back(base + failure_penalty * (walks > 0.0 ? failed / walks : 0.0));
   }
-  base /= static_cast<double>(runs.size());
-  base /= objective == TuneObjective::evaluation_area ? yardstick.length.value_or(1.0) : yardstick.attempts;
-  return base + failure_penalty * (walks > 0.0 ? failed / walks : 0.0);
+  return values;
+}
+
+namespace {
+double mean_of(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+// the mean and its standard error (the sample deviation over sqrt(n); 0 for one value)
+std::vector<double> mean_and_error(const std::vector<double>& values) {
+  const double mean = mean_of(values), n = static_cast<double>(values.size());
+  double squares = 0.0;
+  for (double v : values) squares += (v - mean) * (v - mean);
+  return {mean, values.size() > 1 ? std::sqrt(squares / (n - 1.0) / n) : 0.0};
+}
+}  // namespace
+
+double tuning_objective(std::span<const RunLog> runs, const Yardstick& yardstick, TuneObjective objective,
+                        double failure_penalty) {
+  return mean_of(run_objectives(runs, yardstick, objective, failure_penalty));
 }
 
 namespace {
 
 // the learner's runs on one world, one after another on the calling thread
-double objective_on(const TuneSpec& spec, std::size_t w, const ExperimentParams& params, const TuneOptions& options) {
+std::vector<double> objectives_on(const TuneSpec& spec, std::size_t w, const ExperimentParams& params,
+                                  const TuneOptions& options) {
   const RecordOptions record{0, options.stop, options.lanes};
   const ExperimentPlan plan(spec.worlds[w], spec.world_files[w], params, RunInputs{}, 1, record);
   std::vector<RunLog> logs(plan.slots());
   for (std::size_t k = 0; k < plan.units(); ++k) plan.run_unit(k, logs);
-  return tuning_objective(logs, plan.yardstick(), spec.objective, spec.failure_penalty);
+  return run_objectives(logs, plan.yardstick(), spec.objective, spec.failure_penalty);
 }
 
 Spread thread_pool(int threads) {
-  return [threads](std::size_t count, const std::function<double(std::size_t)>& job) {
-    std::vector<double> values(count);
-    parallel_for(count, threads, [&](std::size_t k) { values[k] = job(k); });
+  return [threads](std::size_t count, std::size_t width, const std::function<std::vector<double>(std::size_t)>& job) {
+    std::vector<double> values(count * width);
+    parallel_for(count, threads, [&](std::size_t k) {
+      const std::vector<double> mine = job(k);
+      std::copy(mine.begin(), mine.end(), values.begin() + static_cast<std::ptrdiff_t>(k * width));
+    });
     return values;
   };
 }
@@ -124,12 +151,12 @@ tune::BatchEvaluator batch_evaluator(const TuneSpec& spec, const TuneOptions& op
     progress.done += static_cast<int>(batch.size() - todo.size());
     const int before = progress.done;
     outcome.skipped += static_cast<int>(batch.size() - todo.size());
-    const std::vector<double> computed = spread(todo.size(), [&](std::size_t k) {
+    const std::vector<double> computed = spread(todo.size(), 1, [&](std::size_t k) {
       const tune::Evaluation& e = batch[todo[k]];
       const double value = evaluate_params(spec, params_at(spec, e.values), options);
       journal.record(e, value);
       progress.finished(std::string(tune::method_name(e.method)) + " " + std::to_string(e.index));
-      return value;
+      return std::vector<double>{value};
     });
     progress.done = before + static_cast<int>(todo.size());  // those of other processes too
     // what another process computed, recorded by the one that writes
@@ -151,15 +178,19 @@ void rescore(const TuneSpec& spec, const TuneOptions& options, const Spread& spr
     tuned.push_back(best->objective);
   }
   points.push_back(default_values(spec));
-  // the defaults on the tuning's seeds, and every point on the new ones
+  // every point on the new seeds (its mean and the standard error of the mean over runs), and
+  // the defaults on the tuning's own
   const std::size_t n = points.size();
-  const std::vector<double> values = spread(n + 1, [&](std::size_t k) {
+  const std::vector<double> values = spread(n + 1, 2, [&](std::size_t k) {
     ExperimentParams p = params_at(spec, points[std::min(k, n - 1)]);
     if (k < n) p.plan.seed = spec.rescore_seed, p.plan.runs = spec.rescore_runs;
-    return evaluate_params(spec, p, options);
+    return mean_and_error(run_objectives_at(spec, p, options));
   });
-  for (std::size_t k = 0; k + 1 < n; ++k) outcome.results.best.push_back({tuned[k], values[k]});
-  outcome.results.defaults = {values[n], values[n - 1]};
+  const auto rescored = [&](std::size_t k, double tuned_value) {
+    return TuneRescore{tuned_value, values[2 * k], values[2 * k + 1]};
+  };
+  for (std::size_t k = 0; k + 1 < n; ++k) outcome.results.best.push_back(rescored(k, tuned[k]));
+  outcome.results.defaults = rescored(n - 1, values[2 * n]);
 }
 
 std::vector<std::uint8_t> tune_plot(const TuneSpec& spec, const TuneOutcome& outcome) {
@@ -179,10 +210,19 @@ std::vector<std::uint8_t> tune_plot(const TuneSpec& spec, const TuneOutcome& out
 
 }  // namespace
 
+std::vector<double> run_objectives_at(const TuneSpec& spec, const ExperimentParams& params,
+                                      const TuneOptions& options) {
+  std::vector<double> sum(static_cast<std::size_t>(params.plan.runs), 0.0);
+  for (std::size_t w = 0; w < spec.worlds.size(); ++w) {
+    const std::vector<double> on = objectives_on(spec, w, params, options);
+    for (std::size_t r = 0; r < sum.size(); ++r) sum[r] += on[r];
+  }
+  for (double& v : sum) v /= static_cast<double>(spec.worlds.size());
+  return sum;
+}
+
 double evaluate_params(const TuneSpec& spec, const ExperimentParams& params, const TuneOptions& options) {
-  double sum = 0.0;
-  for (std::size_t w = 0; w < spec.worlds.size(); ++w) sum += objective_on(spec, w, params, options);
-  return sum / static_cast<double>(spec.worlds.size());
+  return mean_of(run_objectives_at(spec, params, options));
 }
 
 TuneOutcome run_tune(const TuneSpec& spec, const std::string& dir, const std::string& dir_flag,

@@ -20,17 +20,22 @@
 
 namespace swarmnav {
 
-// the objective of one learner's runs, lower being better (docs/tuning.md "Objectives"):
-// evaluation_area, the mean over runs and evaluations of the greedy makespan (the cap where a
-// walk does not arrive) over the yardstick's length; attempts_to_converge, the mean attempt at
-// which a run converged (attempts + 1 where it never did) over the attempts; each plus
-// failure_penalty times the share of greedy walks after training that do not arrive
+// the objective of each of one learner's runs, lower being better (docs/tuning.md
+// "Objectives"): evaluation_area, the mean over the run's evaluations of the greedy makespan (the
+// cap where a walk does not arrive) over the yardstick's length; attempts_to_converge, the attempt
+// at which the run converged (attempts + 1 where it never did) over the attempts; each plus
+// failure_penalty times the share of the run's greedy walks after training that do not arrive
+std::vector<double> run_objectives(std::span<const RunLog> runs, const Yardstick& yardstick, TuneObjective objective,
+                                   double failure_penalty);
+// their mean: the objective of the runs
 double tuning_objective(std::span<const RunLog> runs, const Yardstick& yardstick, TuneObjective objective,
                         double failure_penalty);
 
-// spreads `count` objective computations over the workers and returns their values in order
-// (the thread pool's by default; the MPI build's over ranks)
-using Spread = std::function<std::vector<double>(std::size_t count, const std::function<double(std::size_t)>& job)>;
+// spreads `count` computations of `width` values each over the workers and returns them in
+// order, job k's at [k * width, (k + 1) * width) (the thread pool's by default; the MPI build's
+// over ranks)
+using Spread = std::function<std::vector<double>(std::size_t count, std::size_t width,
+                                                 const std::function<std::vector<double>(std::size_t)>& job)>;
 
 struct TuneOptions {
   int threads = 0;  // 0: every core
@@ -50,8 +55,9 @@ struct TuneOutcome {
   bool stopped = false;
 };
 
-// the mean objective of the learner at `params` over the spec's worlds (InputError where a world
-// refuses the parameters)
+// the objective of each run of the learner at `params`, the mean over the spec's worlds of run
+// r's (InputError where a world refuses the parameters), and their mean
+std::vector<double> run_objectives_at(const TuneSpec& spec, const ExperimentParams& params, const TuneOptions& options);
 double evaluate_params(const TuneSpec& spec, const ExperimentParams& params, const TuneOptions& options);
 
 // claims DIR (refusing one that holds another tuning, InputError naming `dir_flag`), runs the

@@ -262,6 +262,11 @@ std::vector<double> default_values(const TuneSpec& spec) {
 }
 
 namespace {
+// the re-score's 95 % interval of the mean over runs (mean +- 1.96 standard errors)
+ordered interval(const TuneRescore& r) {
+  return ordered::array({r.rescored - 1.96 * r.rescored_se, r.rescored + 1.96 * r.rescored_se});
+}
+
 ordered point_json(const TuneSpec& spec, const std::vector<double>& values) {
   ordered point = ordered::object();
   for (std::size_t k = 0; k < values.size(); ++k) point[spec.tuning.space[k].name] = values[k];
@@ -285,11 +290,13 @@ std::string tune_json(const TuneSpec& spec, const TuneResults& results) {
                                                {"best_evaluation", best->index},
                                                {"objective", results.best[k].tuned},
                                                {"rescored", results.best[k].rescored},
+                                               {"rescored_interval", interval(results.best[k])},
                                                {"best_by_evaluation", tune::best_so_far(results.trace, m)}};
   }
   doc["defaults"] = {{"point", point_json(spec, default_values(spec))},
                      {"objective", results.defaults.tuned},
-                     {"rescored", results.defaults.rescored}};
+                     {"rescored", results.defaults.rescored},
+                     {"rescored_interval", interval(results.defaults)}};
   return doc.dump(1) + "\n";
 }
 

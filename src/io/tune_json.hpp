@@ -58,6 +58,7 @@ std::string_view objective_name(TuneObjective objective);
 struct TuneRescore {
   double tuned = 0.0;
   double rescored = 0.0;
+  double rescored_se = 0.0;  // the standard error of the re-score's mean over its runs
 };
 
 // what a tuning found: every evaluation, each optimiser's best point (in the spec's order of

@@ -2,21 +2,26 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+
 #include "core/stop.hpp"
 #include "experiment/parallel.hpp"
 
 namespace swarmnav::mpi {
 
 Spread spread_over_ranks(const Session& session, int threads) {
-  return [rank = session.rank(), size = session.size(), threads](std::size_t count,
-                                                                 const std::function<double(std::size_t)>& job) {
+  return [rank = session.rank(), size = session.size(), threads](
+             std::size_t count, std::size_t width, const std::function<std::vector<double>(std::size_t)>& job) {
     // the values, and one more entry: how many ranks were interrupted
-    std::vector<double> values(count + 1, 0.0);
+    std::vector<double> values(count * width + 1, 0.0);
     std::vector<std::size_t> mine;
     for (std::size_t k = static_cast<std::size_t>(rank); k < count; k += static_cast<std::size_t>(size))
       mine.push_back(k);
     try {
-      parallel_for(mine.size(), threads, [&](std::size_t i) { values[mine[i]] = job(mine[i]); });
+      parallel_for(mine.size(), threads, [&](std::size_t i) {
+        const std::vector<double> v = job(mine[i]);
+        std::copy(v.begin(), v.end(), values.begin() + static_cast<std::ptrdiff_t>(mine[i] * width));
+      });
     } catch (const Interrupted&) {
       values.back() = 1.0;
     }
