@@ -69,6 +69,14 @@ HWY_INLINE M gt(F64 a, F64 b) { return hn::RebindMask(di, a > b); }
 HWY_INLINE M eq(F64 a, F64 b) { return hn::RebindMask(di, a == b); }
 HWY_INLINE M eq(U64 a, U64 b) { return hn::RebindMask(di, a == b); }
 HWY_INLINE M both(M a, M b) { return hn::And(a, b); }
+// within & (a != b): on AVX-512 one compare under the mask `within`
+HWY_INLINE M ne_within(M within, I64 a, I64 b) {
+#if HWY_TARGET == HWY_AVX3
+  return M{_mm512_mask_cmpneq_epi64_mask(within.raw, a.raw, b.raw)};
+#else
+  return hn::And(within, ne(a, b));
+#endif
+}
 HWY_INLINE M either(M a, M b) { return hn::Or(a, b); }
 HWY_INLINE M and_not(M not_this, M of) { return hn::AndNot(not_this, of); }  // ~not_this & of
 

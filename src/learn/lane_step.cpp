@@ -129,17 +129,16 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
       const I64 bit = splat(std::int64_t{1} << a);
       candidate[a] = m.bit_boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
                                   : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
-      // the blocking tests as vectors of -1 or 0, OR-ed in vector registers (mask registers
-      // would queue the many logic operations on one port; as masked compares they were
-      // slower); on bit boards a move off the region is its bit missing from `region`, and
-      // needs no test of its own
-      I64 blocked = m.bit_boards ? vector_of(eq(candidate[a], goal))
-                                 : hn::Or(vector_of(eq(candidate[a], goal)), vector_of(eq(candidate[a], sentinel)));
-      for (int i = 0; i < agents; ++i) blocked = hn::Or(blocked, vector_of(eq(candidate[a], searcher[i])));
+      // free while it differs from everything that blocks it: each test a compare under the
+      // mask of the ones before (on AVX-512 one instruction, no mask logic to queue on its one
+      // port); on bit boards a move off the region is its bit missing from `region`, and needs
+      // no test of its own
+      M free = m.bit_boards ? ne(candidate[a], goal) : ne_within(ne(candidate[a], goal), candidate[a], sentinel);
+      for (int i = 0; i < agents; ++i) free = ne_within(free, candidate[a], searcher[i]);
       for (int o = 0; o < movers; ++o)
-        if (o != j && o != j - 1) blocked = hn::Or(blocked, vector_of(eq(candidate[a], mover[o])));
-      if (j > 0) blocked = hn::Or(blocked, vector_of(eq(candidate[a], mover[j - 1])));
-      open = hn::Or(open, hn::AndNot(blocked, m.bit_boards ? hn::And(region, bit) : bit));
+        if (o != j && o != j - 1) free = ne_within(free, candidate[a], mover[o]);
+      if (j > 0) free = ne_within(free, candidate[a], mover[j - 1]);
+      open = hn::Or(open, hn::IfThenElseZero(free, m.bit_boards ? hn::And(region, bit) : bit));
     }
     // nibble `open` of a table of the bit counts of 0..15
     const I64 count =
