@@ -28,9 +28,10 @@ bool is_numeric_learning_parameter(std::string_view name) {
   const char* const begin = reinterpret_cast<const char*>(&p.learn);
   visit_params(p, [&](std::string_view n, auto& field, std::string_view) {
     using T = std::remove_cvref_t<decltype(field)>;
+    constexpr bool numeric = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
     const char* at = reinterpret_cast<const char*>(&field);
-    if (n == name && (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)&&at >= begin && at < begin + sizeof p.learn)
-      found = true;
+    const bool learning = at >= begin && at < begin + sizeof p.learn;
+    if (n == name && numeric && learning) found = true;
   });
   return found;
 }
