@@ -38,12 +38,16 @@ class Tune : public Cli {
 
 }  // namespace
 
-TEST_F(Tune, OneAndTwoThreadsWriteTheSameTuneJsonAndPlot) {
+TEST_F(Tune, OneAndTwoThreadsAndNoLanesWriteTheSameTuneJsonAndPlot) {
   const fs::path file = spec();
   ASSERT_EQ(tune(file, dir_ / "one", 1).status, 0);
   ASSERT_EQ(tune(file, dir_ / "two", 2).status, 0);
+  // and with the runs one at a time, not in SIMD lanes
+  ASSERT_EQ(
+      run("tune " + quoted(file.string()) + " --quiet --simd off --out " + quoted((dir_ / "off").string())).status, 0);
   EXPECT_EQ(read_file(dir_ / "one" / "tune.json"), read_file(dir_ / "two" / "tune.json"));
   EXPECT_EQ(read_file(dir_ / "one" / "tune.png"), read_file(dir_ / "two" / "tune.png"));
+  EXPECT_EQ(read_file(dir_ / "one" / "tune.json"), read_file(dir_ / "off" / "tune.json"));
   const json doc = json::parse(read_file(dir_ / "one" / "tune.json"));
   ASSERT_EQ(doc["evaluations"].size(), 36u);
   // each optimiser's best is the least of its own evaluations, its curve falling to it
