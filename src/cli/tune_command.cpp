@@ -24,15 +24,17 @@ struct TuneCliOptions {
   bool quiet = false;
 };
 
-// four significant digits: the objective of a few runs carries no more
+// four significant digits: the objective of a few runs carries no more; the re-score with its
+// 95 % interval over runs
 void print_row(const std::string& name, const TuneRescore& r) {
-  std::printf("  %-8s %10.4g %10.4g\n", name.c_str(), r.tuned, r.rescored);
+  std::printf("  %-8s %10.4g %10.4g  [%.4g, %.4g]\n", name.c_str(), r.tuned, r.rescored,
+              r.rescored - 1.96 * r.rescored_se, r.rescored + 1.96 * r.rescored_se);
 }
 
 void print_outcome(const TuneSpec& spec, const TuneOutcome& r, const std::string& dir, double seconds, int threads) {
   std::printf("%s: %zu evaluations (%d now, %d finished before) in %s on %d threads\n", spec.name.c_str(),
               r.results.trace.evaluations.size(), r.ran, r.skipped, clock_text(seconds).c_str(), threads);
-  std::printf("  %-8s %10s %10s\n", "", "objective", "rescored");
+  std::printf("  %-8s %10s %10s %s\n", "", "objective", "rescored", "[95 % interval]");
   for (std::size_t k = 0; k < spec.tuning.methods.size(); ++k)
     print_row(std::string(tune::method_name(spec.tuning.methods[k])), r.results.best[k]);
   print_row("defaults", r.results.defaults);
