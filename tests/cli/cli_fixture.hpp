@@ -156,6 +156,18 @@ class Cli : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out)) << "bad input created " << out;
   }
 
+  // `swarmnav <command> SPEC --threads 2 --out OUT` killed with `signal` after `seconds`; its exit
+  // status (its stderr in killed.err)
+  int killed(const std::string& command, const fs::path& spec_file, const fs::path& out, const char* signal,
+             double seconds) const {
+    const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout --preserve-status -s " + signal + " " +
+                            std::to_string(seconds) + " " + quoted(bin_) + " " + command + " " +
+                            quoted(spec_file.string()) + " --threads 2 --out " + quoted(out.string()) +
+                            " >/dev/null 2>" + quoted((dir_ / "killed.err").string());
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+
   fs::path put(const std::string& name, const std::string& text) const {
     const fs::path p = dir_ / name;
     write_file(p, text);

@@ -17,15 +17,6 @@ namespace {
 class Sweep : public Cli {
  protected:
   fs::path spec(int runs = 6) const { return put("small.json", small_sweep_spec(runs)); }
-  // the sweep killed with `signal` after `seconds`; its exit status
-  int killed(const fs::path& spec_file, const fs::path& out, const char* signal, double seconds) const {
-    const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout --preserve-status -s " + signal + " " +
-                            std::to_string(seconds) + " " + quoted(bin_) + " sweep " + quoted(spec_file.string()) +
-                            " --threads 2 --out " + quoted(out.string()) + " >/dev/null 2>" +
-                            quoted((dir_ / "killed.err").string());
-    const int raw = std::system(cmd.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  }
 };
 
 }  // namespace
@@ -57,15 +48,16 @@ TEST_F(Sweep, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
   const fs::path file = spec(150), whole = dir_ / "whole", broken = dir_ / "broken";
   ASSERT_EQ(run("sweep " + quoted(file.string()) + " --threads 2 --quiet --out " + quoted(whole.string())).status, 0);
   // SIGKILL at growing times (each start resumes the last), then SIGINT, then to the end
-  killed(file, broken, "KILL", 0.4);
+  killed("sweep", file, broken, "KILL", 0.4);
   std::size_t finished = 0;
   // (a slow start, under a sanitizer say, may be killed before it made its folder: also a kill point)
   if (fs::exists(broken / "jobs"))
     for (const auto& e : fs::directory_iterator(broken / "jobs"))
       finished += !e.path().filename().string().starts_with(".");
   EXPECT_LT(finished, 12u) << "the first kill came after the end: the sweep is too short for this test";
-  for (double t : {0.5, 0.7}) killed(file, broken, "KILL", t);
-  const int interrupted = killed(file, broken, "INT", 1.0);  // after the handler is set, even under a sanitizer
+  for (double t : {0.5, 0.7}) killed("sweep", file, broken, "KILL", t);
+  const int interrupted =
+      killed("sweep", file, broken, "INT", 1.0);  // after the handler is set, even under a sanitizer
   if (interrupted != 0) {  // it may have finished in time; otherwise it stops and says how to resume
     EXPECT_EQ(interrupted, 130);
     EXPECT_THAT(read_file(dir_ / "killed.err"), HasSubstr("run the same command again to resume"));

@@ -21,15 +21,6 @@ class Tune : public Cli {
            extra + "}";
   }
   fs::path spec(const std::string& extra = "") const { return put("tune.json", spec_text(extra)); }
-  // the tuning killed with `signal` after `seconds`; its exit status (stderr in killed.err)
-  int killed(const fs::path& file, const fs::path& out, const char* signal, double seconds) const {
-    const std::string cmd = "cd " + quoted(dir_.string()) + " && timeout --preserve-status -s " + signal + " " +
-                            std::to_string(seconds) + " " + quoted(bin_) + " tune " + quoted(file.string()) +
-                            " --threads 2 --out " + quoted(out.string()) + " >/dev/null 2>" +
-                            quoted((dir_ / "killed.err").string());
-    const int raw = std::system(cmd.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  }
   Outcome tune(const fs::path& file, const fs::path& out, int threads) const {
     return run("tune " + quoted(file.string()) + " --quiet --threads " + std::to_string(threads) + " --out " +
                quoted(out.string()));
@@ -115,10 +106,10 @@ TEST_F(Tune, KilledAtSeveralPointsAndResumedGivesTheSameBytes) {
       "seed": 2}, "search": {"alpha": {"min": 0.02, "max": 1, "scale": "log"}, "epsilon": {"min": 0.01, "max": 0.5}},
       "budget": 16, "population": 4})");
   ASSERT_EQ(tune(file, dir_ / "whole", 2).status, 0);
-  killed(file, dir_ / "broken", "KILL", 0.4);
+  killed("tune", file, dir_ / "broken", "KILL", 0.4);
   EXPECT_FALSE(fs::exists(dir_ / "broken" / "tune.json")) << "the first kill came after the end: too short a tuning";
-  killed(file, dir_ / "broken", "KILL", 0.8);
-  const int interrupted = killed(file, dir_ / "broken", "INT", 1.0);
+  killed("tune", file, dir_ / "broken", "KILL", 0.8);
+  const int interrupted = killed("tune", file, dir_ / "broken", "INT", 1.0);
   if (interrupted != 0) {  // it may have finished in time; otherwise it stops and says how to resume
     EXPECT_EQ(interrupted, 130);
     EXPECT_THAT(read_file(dir_ / "killed.err"), HasSubstr("run the same command again to resume"));
