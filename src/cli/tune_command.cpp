@@ -1,5 +1,6 @@
 // swarmnav tune: a learner's parameters tuned by the Genetic and Firefly algorithms against
 // random search (docs/tuning.md), resumable, with a progress bar
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -27,8 +28,8 @@ struct TuneCliOptions {
 // four significant digits: the objective of a few runs carries no more; the re-score with its
 // 95 % interval over runs
 void print_row(const std::string& name, const TuneRescore& r) {
-  std::printf("  %-8s %10.4g %10.4g  [%.4g, %.4g]\n", name.c_str(), r.tuned, r.rescored,
-              r.rescored - 1.96 * r.rescored_se, r.rescored + 1.96 * r.rescored_se);
+  const std::array<double, 2> interval = rescored_interval(r);
+  std::printf("  %-8s %10.4g %10.4g  [%.4g, %.4g]\n", name.c_str(), r.tuned, r.rescored, interval[0], interval[1]);
 }
 
 void print_outcome(const TuneSpec& spec, const TuneOutcome& r, const std::string& dir, double seconds, int threads) {

@@ -139,7 +139,7 @@ struct Progress {
 
 // the batch evaluator of run_tuning: the journal's values, the rest computed and recorded
 tune::BatchEvaluator batch_evaluator(const TuneSpec& spec, const TuneOptions& options, const Spread& spread,
-                                     const TuneJournal& journal, Progress& progress, TuneOutcome& outcome) {
+                                     const TuneJournal& journal, Progress& progress) {
   return [&](std::span<const tune::Evaluation> batch) {
     std::vector<std::optional<double>> known;
     std::vector<std::size_t> todo;
@@ -150,7 +150,6 @@ tune::BatchEvaluator batch_evaluator(const TuneSpec& spec, const TuneOptions& op
     progress.skipped += static_cast<int>(batch.size() - todo.size());
     progress.done += static_cast<int>(batch.size() - todo.size());
     const int before = progress.done;
-    outcome.skipped += static_cast<int>(batch.size() - todo.size());
     const std::vector<double> computed = spread(todo.size(), 1, [&](std::size_t k) {
       const tune::Evaluation& e = batch[todo[k]];
       const double value = evaluate_params(spec, params_at(spec, e.values), options);
@@ -161,7 +160,6 @@ tune::BatchEvaluator batch_evaluator(const TuneSpec& spec, const TuneOptions& op
     progress.done = before + static_cast<int>(todo.size());  // those of other processes too
     // what another process computed, recorded by the one that writes
     for (std::size_t k = 0; k < todo.size(); ++k) journal.record_if_missing(batch[todo[k]], computed[k]);
-    outcome.ran += static_cast<int>(todo.size());
     std::vector<double> values;
     for (std::size_t k = 0, next = 0; k < batch.size(); ++k) values.push_back(known[k] ? *known[k] : computed[next++]);
     return values;
@@ -245,13 +243,15 @@ TuneOutcome run_tune(const TuneSpec& spec, const std::string& dir, const std::st
   Progress progress(options, spec.tuning.budget * static_cast<int>(spec.tuning.methods.size()));
   TuneOutcome outcome;
   try {
-    outcome.results.trace =
-        tune::run_tuning(spec.tuning, batch_evaluator(spec, options, spread, journal, progress, outcome));
+    outcome.results.trace = tune::run_tuning(spec.tuning, batch_evaluator(spec, options, spread, journal, progress));
     rescore(spec, options, spread, outcome);
   } catch (const Interrupted&) {
     outcome.stopped = true;
-    return outcome;
   }
+  // what ran and what an earlier start had finished: the progress counted both
+  outcome.skipped = progress.skipped;
+  outcome.ran = progress.done - progress.skipped;
+  if (outcome.stopped) return outcome;
   if (options.write)
     write_files_atomic({{claim->file("tune.png"),
                          [&] {

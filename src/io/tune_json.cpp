@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <type_traits>
 
 #include "core/file_name.hpp"
@@ -20,27 +22,19 @@ using ordered = nlohmann::ordered_json;
 constexpr int kMaxWorlds = 100, kMaxBudget = 100'000, kMaxPopulation = 10'000, kMaxSearched = 64;
 constexpr std::uint64_t kRescoreOffset = 1'000'003;
 
-// whether `name` is a learning parameter held as a number (a run's plan — its runs, attempts,
-// seed — is the spec's to fix, and a choice among names is no range)
-bool is_numeric_learning_parameter(std::string_view name) {
+// what a searched name must be: a learning parameter held as a number (a run's plan — its runs,
+// attempts, seed — is the spec's to fix, and a choice among names is no range); nothing when it
+// is not one, else whether it is an integer
+std::optional<bool> searchable_integer(std::string_view name) {
   ExperimentParams p;
-  bool found = false;
+  std::optional<bool> integer;
   const char* const begin = reinterpret_cast<const char*>(&p.learn);
   visit_params(p, [&](std::string_view n, auto& field, std::string_view) {
     using T = std::remove_cvref_t<decltype(field)>;
     constexpr bool numeric = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
     const char* at = reinterpret_cast<const char*>(&field);
     const bool learning = at >= begin && at < begin + sizeof p.learn;
-    if (n == name && numeric && learning) found = true;
-  });
-  return found;
-}
-
-bool is_integer_parameter(std::string_view name) {
-  ExperimentParams p;
-  bool integer = false;
-  visit_params(p, [&](std::string_view n, auto& field, std::string_view) {
-    if (n == name) integer = std::is_integral_v<std::remove_cvref_t<decltype(field)>>;
+    if (n == name && numeric && learning) integer = std::is_integral_v<T>;
   });
   return integer;
 }
@@ -62,13 +56,14 @@ std::vector<std::string> read_worlds(Object& o, TuneSpec& spec, const std::strin
 
 // one searched parameter: its range, each end a value the parameter takes
 tune::ParamRange read_range(const Field& f, const std::string& name, const ParamSet& base) {
-  if (!is_numeric_learning_parameter(name))
+  const std::optional<bool> integer = searchable_integer(name);
+  if (!integer)
     f.fail(
         "not a numeric learning parameter (see swarmnav run --help-params; the run's plan is fixed in "
         "\"parameters\")");
   Object o(f);
   tune::ParamRange range{name, number(o.required("min")), number(o.required("max"))};
-  range.integer = is_integer_parameter(name);
+  range.integer = *integer;
   if (o.has("scale")) {
     const Field scale = o.field("scale");
     const std::string s = string(scale);
@@ -263,9 +258,9 @@ std::vector<double> default_values(const TuneSpec& spec) {
 }
 
 namespace {
-// the re-score's 95 % interval of the mean over runs (mean +- 1.96 standard errors)
 ordered interval(const TuneRescore& r) {
-  return ordered::array({r.rescored - 1.96 * r.rescored_se, r.rescored + 1.96 * r.rescored_se});
+  const std::array<double, 2> i = rescored_interval(r);
+  return ordered::array({i[0], i[1]});
 }
 
 ordered point_json(const TuneSpec& spec, const std::vector<double>& values) {
@@ -299,6 +294,10 @@ std::string tune_json(const TuneSpec& spec, const TuneResults& results) {
                      {"rescored", results.defaults.rescored},
                      {"rescored_interval", interval(results.defaults)}};
   return doc.dump(1) + "\n";
+}
+
+std::array<double, 2> rescored_interval(const TuneRescore& r) {
+  return {r.rescored - 1.96 * r.rescored_se, r.rescored + 1.96 * r.rescored_se};
 }
 
 std::string_view objective_name(TuneObjective objective) {

@@ -17,6 +17,7 @@
 // Errors name the file and the field; the worlds are read when the spec is.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -60,6 +61,9 @@ struct TuneRescore {
   double rescored = 0.0;
   double rescored_se = 0.0;  // the standard error of the re-score's mean over its runs
 };
+
+// the re-score's 95 % interval of the mean over runs (mean +- 1.96 standard errors)
+std::array<double, 2> rescored_interval(const TuneRescore& r);
 
 // what a tuning found: every evaluation, each optimiser's best point (in the spec's order of
 // optimisers) and the defaults, re-scored

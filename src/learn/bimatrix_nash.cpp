@@ -57,6 +57,18 @@ std::optional<Indifference> indifference(unsigned support, unsigned other, Pay p
   return out;
 }
 
+// visit(I, J) for every pair of supports of one size, rows I and columns J as bits, from size
+// `smallest` up, then by I, then by J
+template <class Visit>
+void for_equal_supports(int rows, int columns, int smallest, Visit visit) {
+  for (int size = smallest; size <= std::min(rows, columns); ++size)
+    for (unsigned I = 1; I < (1u << rows); ++I) {
+      if (std::popcount(I) != size) continue;
+      for (unsigned J = 1; J < (1u << columns); ++J)
+        if (std::popcount(J) == size) visit(I, J);
+    }
+}
+
 bool same(const BimatrixEquilibrium& x, const BimatrixEquilibrium& y) {
   for (int j = 0; j < kMax; ++j)
     if (std::abs(x.row[j] - y.row[j]) > kSlack || std::abs(x.column[j] - y.column[j]) > kSlack) return false;
@@ -69,41 +81,36 @@ std::vector<BimatrixEquilibrium> equal_support_equilibria(std::span<const double
   const auto A = [&](int r, int c) { return a[static_cast<std::size_t>(r * columns + c)]; };
   const auto B = [&](int r, int c) { return b[static_cast<std::size_t>(r * columns + c)]; };
   std::vector<BimatrixEquilibrium> found;
-  for (int size = 1; size <= std::min(rows, columns); ++size)
-    for (unsigned I = 1; I < (1u << rows); ++I) {
-      if (std::popcount(I) != size) continue;
-      for (unsigned J = 1; J < (1u << columns); ++J) {
-        if (std::popcount(J) != size) continue;
-        // the row player's x makes the column player indifferent over J; the column's y the row over I
-        const auto x = indifference(I, J, [&](int r, int c) { return B(r, c); });
-        const auto y = indifference(J, I, [&](int c, int r) { return A(r, c); });
-        if (!x || !y) continue;
-        BimatrixEquilibrium e;
-        e.row = x->p;
-        e.column = y->p;
-        // no action outside a support pays more than the support's value
-        bool best = true;
-        double row_value = 0.0, column_value = 0.0;
-        for (int r = 0; r < rows; ++r) {
-          double payoff = 0.0;
-          for (int c = 0; c < columns; ++c) payoff += A(r, c) * e.column[c];
-          best = best && payoff <= y->value + kSlack;
-          row_value += e.row[r] * payoff;
-        }
-        for (int c = 0; c < columns; ++c) {
-          double payoff = 0.0;
-          for (int r = 0; r < rows; ++r) payoff += B(r, c) * e.row[r];
-          best = best && payoff <= x->value + kSlack;
-          column_value += e.column[c] * payoff;
-        }
-        if (!best) continue;
-        e.row_value = row_value;
-        e.column_value = column_value;
-        bool seen = false;
-        for (const BimatrixEquilibrium& f : found) seen = seen || same(f, e);
-        if (!seen) found.push_back(e);
-      }
+  for_equal_supports(rows, columns, 1, [&](unsigned I, unsigned J) {
+    // the row player's x makes the column player indifferent over J; the column's y the row over I
+    const auto x = indifference(I, J, [&](int r, int c) { return B(r, c); });
+    const auto y = indifference(J, I, [&](int c, int r) { return A(r, c); });
+    if (!x || !y) return;
+    BimatrixEquilibrium e;
+    e.row = x->p;
+    e.column = y->p;
+    // no action outside a support pays more than the support's value
+    bool best = true;
+    double row_value = 0.0, column_value = 0.0;
+    for (int r = 0; r < rows; ++r) {
+      double payoff = 0.0;
+      for (int c = 0; c < columns; ++c) payoff += A(r, c) * e.column[c];
+      best = best && payoff <= y->value + kSlack;
+      row_value += e.row[r] * payoff;
     }
+    for (int c = 0; c < columns; ++c) {
+      double payoff = 0.0;
+      for (int r = 0; r < rows; ++r) payoff += B(r, c) * e.row[r];
+      best = best && payoff <= x->value + kSlack;
+      column_value += e.column[c] * payoff;
+    }
+    if (!best) return;
+    e.row_value = row_value;
+    e.column_value = column_value;
+    bool seen = false;
+    for (const BimatrixEquilibrium& f : found) seen = seen || same(f, e);
+    if (!seen) found.push_back(e);
+  });
   return found;
 }
 
@@ -141,22 +148,17 @@ Maximin maximin_by_enumeration(std::span<const double> a, int rows, int columns)
       best.value = worst;
     }
   }
-  for (int size = 2; size <= std::min(rows, columns); ++size)
-    for (unsigned I = 1; I < (1u << rows); ++I) {
-      if (std::popcount(I) != size) continue;
-      for (unsigned J = 1; J < (1u << columns); ++J) {
-        if (std::popcount(J) != size) continue;
-        const auto x = indifference(I, J, [&](int r, int c) { return A(r, c); });
-        if (!x || x->value <= best.value + kSlack) continue;
-        bool guaranteed = true;  // every column pays at least the kernel's value
-        for (int c = 0; c < columns && guaranteed; ++c) {
-          double pays = 0.0;
-          for (int r = 0; r < rows; ++r) pays += x->p[static_cast<std::size_t>(r)] * A(r, c);
-          guaranteed = pays >= x->value - kSlack;
-        }
-        if (guaranteed) best = {x->p, x->value};
-      }
+  for_equal_supports(rows, columns, 2, [&](unsigned I, unsigned J) {
+    const auto x = indifference(I, J, [&](int r, int c) { return A(r, c); });
+    if (!x || x->value <= best.value + kSlack) return;
+    bool guaranteed = true;  // every column pays at least the kernel's value
+    for (int c = 0; c < columns && guaranteed; ++c) {
+      double pays = 0.0;
+      for (int r = 0; r < rows; ++r) pays += x->p[static_cast<std::size_t>(r)] * A(r, c);
+      guaranteed = pays >= x->value - kSlack;
     }
+    if (guaranteed) best = {x->p, x->value};
+  });
   return best;
 }
 
