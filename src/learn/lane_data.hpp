@@ -2,6 +2,7 @@
 // its step kernel, compiled once per SIMD target: internal to lane_trainer.cpp and lane_step.cpp
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -57,6 +58,8 @@ struct LaneData {
   RngLanes mover_rng[kMaxMovers];
   Lanes<std::int64_t> goal, steps, live, agent_steps, cohesion_steps;  // live: -1 or 0
   Lanes<double> epsilon, cohesion_sum;
+  // uniform01 of a draw x is below epsilon exactly when x >> 11 is below this (explore_below)
+  Lanes<std::int64_t> explore_below;
   // Phe-*: each agent's LoopFreePath (its start, and its exits' offset into path_exit),
   // every lane's field and the address of its levels, xi, arrivals so far
   std::int64_t start[kMaxAgents] = {};
@@ -72,6 +75,12 @@ struct LaneData {
   std::int64_t bad_state = 0, bad_action = 0;
   double bad_value = 0.0;
 };
+
+// the threshold of Rng::uniform01() < epsilon on the draw's top 53 bits X: X 2^-53 < epsilon
+// exactly when X < ceil(epsilon 2^53) (X an integer, the scaling by 2^53 exact)
+inline std::int64_t explore_below(double epsilon) {
+  return epsilon >= 1.0 ? std::int64_t{1} << 53 : static_cast<std::int64_t>(std::ceil(epsilon * 0x1.0p53));
+}
 
 // steps every live lane until one or more lanes end an attempt (or a Q value goes
 // non-finite); returns the mask of the lanes that ended. `q`: every lane's tables. Every

@@ -211,13 +211,31 @@ HWY_INLINE void load_rows(const double* q, I64 row, F64 (&r)[4]) {
 #endif
 }
 
-// the k-th action of a 4-bit mask (mask_member), from the 64 answers packed two bits each
+// each 4-bit mask's members (mask_member), two bits for each k = 0..3
+struct MembersByMask {
+  alignas(64) std::int64_t word[16] = {};
+  constexpr MembersByMask() {
+    for (unsigned mask = 0; mask < 16; ++mask)
+      for (unsigned k = 0; k < 4; ++k) word[mask] |= std::int64_t{detail::kMaskMembers[mask * 4 + k]} << (2 * k);
+  }
+};
+inline constexpr MembersByMask kMembersByMask;
+
+// table[index] from a table of sixteen: a permute of two vectors where a vector holds eight
+// lanes, loads else
+HWY_INLINE I64 lookup16(const std::int64_t (&table)[16], I64 index) {
+#if HWY_TARGET == HWY_AVX3
+  return I64{_mm512_permutex2var_epi64(hn::Load(di, table).raw, index.raw, hn::Load(di, table + 8).raw)};
+#else
+  return load_at(di, table, index);
+#endif
+}
+
+// the k-th action of a 4-bit mask (mask_member): the mask's word looked up while k is drawn
 HWY_INLINE I64 member(I64 mask, I64 k) {
-  const I64 at = hn::ShiftLeft<2>(mask) + hn::And(k, splat(std::int64_t{3}));
-  const I64 word =
-      select(lt(at, splat(std::int64_t{32})), splat(detail::kMaskMemberBits[0]), splat(detail::kMaskMemberBits[1]));
-  const I64 by = hn::ShiftLeft<1>(hn::And(at, splat(std::int64_t{31})));
-  return hn::And(hn::BitCast(di, shift_right(hn::BitCast(du, word), by)), splat(std::int64_t{3}));
+  const U64 word = hn::BitCast(du, lookup16(kMembersByMask.word, mask));
+  return hn::And(hn::BitCast(di, shift_right(word, hn::ShiftLeft<1>(hn::And(k, splat(std::int64_t{3}))))),
+                 splat(std::int64_t{3}));
 }
 
 // Rng::next on every lane of a copy of the state (x * 5 and x * 9 as shifts and adds)
@@ -234,9 +252,6 @@ HWY_INLINE U64 next(U64 (&s)[4]) {
   s[3] = hn::RotateRight<64 - 45>(s[3]);
   return result;
 }
-
-// Rng::uniform01 of a draw
-HWY_INLINE F64 uniform01(U64 x) { return to_double(hn::BitCast(di, hn::ShiftRight<11>(x))) * splat(0x1.0p-53); }
 
 // Rng::below(n) of a draw for n in 0..4, without the rejection loop: `reject` marks the lanes
 // whose draw Lemire's method rejects (n = 3 and a low word of 0, once in 2^32 draws), which

@@ -26,6 +26,12 @@ HWY_BEFORE_NAMESPACE();
 namespace swarmnav::lanes::HWY_NAMESPACE {
 namespace {
 
+// mask_size of a 4-bit mask: its nibble of a table of the bit counts of 0..15
+HWY_INLINE I64 size_of(I64 mask) {
+  return hn::And(hn::BitCast(di, shift_right(hn::Set(du, std::uint64_t{0x4332322132212110}), hn::ShiftLeft<2>(mask))),
+                 splat(std::int64_t{15}));
+}
+
 // r[a] of each lane: one of four values (a row's, or the candidate cells of the four moves),
 // chosen without a load
 template <class V>
@@ -53,13 +59,13 @@ HWY_INLINE I64 select_action(LaneData& d, int agent, std::size_t c, const F64 (&
   const U64 first = next(s);  // the epsilon draw
   const U64 once[4] = {s[0], s[1], s[2], s[3]};
   const U64 second = next(s);  // the action or tie draw, kept only where one was needed
-  const M explore = lt(uniform01(first), load(d.epsilon, c));
+  const M explore = lt(hn::BitCast(di, hn::ShiftRight<11>(first)), load(d.explore_below, c));  // uniform01 < epsilon
   const F64 best = max_value(r);
-  const M t0 = eq(r[0], best), t1 = eq(r[1], best), t2 = eq(r[2], best), t3 = eq(r[3], best);
-  const I64 ties =
-      hn::Or(hn::Or(hn::IfThenElseZero(t0, splat(std::int64_t{1})), hn::IfThenElseZero(t1, splat(std::int64_t{2}))),
-             hn::Or(hn::IfThenElseZero(t2, splat(std::int64_t{4})), hn::IfThenElseZero(t3, splat(std::int64_t{8}))));
-  const I64 count = to_int(t0) + to_int(t1) + to_int(t2) + to_int(t3);
+  const I64 ties = hn::Or(hn::Or(hn::IfThenElseZero(eq(r[0], best), splat(std::int64_t{1})),
+                                 hn::IfThenElseZero(eq(r[1], best), splat(std::int64_t{2}))),
+                          hn::Or(hn::IfThenElseZero(eq(r[2], best), splat(std::int64_t{4})),
+                                 hn::IfThenElseZero(eq(r[3], best), splat(std::int64_t{8}))));
+  const I64 count = size_of(ties);
   // exploring: below(4); greedy: the only tie, or below(count) among several
   const M drawn = either(explore, gt(count, splat(std::int64_t{1})));
   const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
@@ -111,6 +117,7 @@ inline constexpr std::int64_t kNotACell = std::numeric_limits<std::int64_t>::min
 template <int kMovers, int kAgents>
 HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
+  const bool boards = kMovers > 0 || m.bit_boards;
   const I64 sentinel = splat(static_cast<std::int64_t>(m.cells)), goal = load(d.goal, c);
   const M live = mask_of(load(d.live, c));
   // the cells of the agents still searching, the others' a value no candidate takes: a
@@ -119,37 +126,35 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
   for (int i = 0; i < agents; ++i)
     searcher[i] = select(mask_of(load(d.searching[i], c)), load(d.cell[i], c), splat(kNotACell));
   for (int o = 0; o < movers; ++o) mover[o] = load(d.mover[o], c);
+#pragma GCC unroll 8
   for (int j = 0; j < movers; ++j) {
     const I64 from = mover[j];
     const I64 moves = hn::ShiftLeft<2>(from + splat(static_cast<std::int64_t>(j) * m.cells));
     I64 candidate[4], open = none();
-    const I64 region = m.bit_boards ? board_bits(m.mover_board[j], from) : none();
+    const I64 region = boards ? board_bits(m.mover_board[j], from) : none();
 #pragma GCC unroll 4
     for (int a = 0; a < 4; ++a) {
       const I64 bit = splat(std::int64_t{1} << a);
-      candidate[a] = m.bit_boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
-                                  : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
+      candidate[a] = boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
+                            : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
       // free while it differs from everything that blocks it: each test a compare under the
       // mask of the ones before (on AVX-512 one instruction, no mask logic to queue on its one
       // port); on bit boards a move off the region is its bit missing from `region`, and needs
       // no test of its own
-      M free = m.bit_boards ? ne(candidate[a], goal) : ne_within(ne(candidate[a], goal), candidate[a], sentinel);
+      M free = boards ? ne(candidate[a], goal) : ne_within(ne(candidate[a], goal), candidate[a], sentinel);
       for (int i = 0; i < agents; ++i) free = ne_within(free, candidate[a], searcher[i]);
       for (int o = 0; o < movers; ++o)
         if (o != j && o != j - 1) free = ne_within(free, candidate[a], mover[o]);
       if (j > 0) free = ne_within(free, candidate[a], mover[j - 1]);
-      open = hn::Or(open, hn::IfThenElseZero(free, m.bit_boards ? hn::And(region, bit) : bit));
+      open = hn::Or(open, hn::IfThenElseZero(free, boards ? hn::And(region, bit) : bit));
     }
-    // nibble `open` of a table of the bit counts of 0..15
-    const I64 count =
-        hn::And(hn::BitCast(di, shift_right(hn::Set(du, std::uint64_t{0x4332322132212110}), hn::ShiftLeft<2>(open))),
-                splat(std::int64_t{15}));
+    const I64 count = size_of(open);
     const M on = both(live, gt(count, none()));
     RngLanes& rng = d.mover_rng[j];
     U64 s[4] = {load(rng.s[0], c), load(rng.s[1], c), load(rng.s[2], c), load(rng.s[3], c)};
     const Below k = below(next(s), count);
     const I64 a = member(open, k.value);
-    const I64 to = m.bit_boards ? from + delta_of(m, a) : value_of_action(candidate, a);
+    const I64 to = boards ? from + delta_of(m, a) : value_of_action(candidate, a);
     const M commit = and_not(k.reject, on);
     mover[j] = select(commit, to, from);
     for (int w = 0; w < 4; ++w) store(select(commit, s[w], load(rng.s[w], c)), rng.s[w], c);
@@ -166,7 +171,7 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
 }
 HWY_INLINE void move_obstacles(const LaneModel& m, LaneData& d, std::size_t c) {
   // the thesis's worlds: two or three obstacles moving, one, two or four agents
-  switch (m.movers * 16 + m.agents) {
+  switch (m.bit_boards ? m.movers * 16 + m.agents : 0) {
     case 2 * 16 + 1: return move_obstacles_of<2, 1>(m, d, c);
     case 2 * 16 + 2: return move_obstacles_of<2, 2>(m, d, c);
     case 2 * 16 + 4: return move_obstacles_of<2, 4>(m, d, c);
@@ -177,24 +182,28 @@ HWY_INLINE void move_obstacles(const LaneModel& m, LaneData& d, std::size_t c) {
   }
 }
 
-// a cell's column and row: y = floor((cell + 1/2) / n), exact (the quotient is at least 1/(2n)
-// from an integer, far beyond rounding), x = cell - y n
+// a cell's column and row in doubles (exact: small integers): y = floor((cell + 1/2) / n),
+// exact (the quotient is at least 1/(2n) from an integer, far beyond rounding), x = cell - y n
 struct Xy {
-  I64 x, y;
+  F64 x, y;
 };
 HWY_INLINE Xy cell_xy(const LaneModel& m, I64 cell) {
-  const I64 y = hn::ConvertTo(di, (to_double(cell) + splat(0.5)) * splat(1.0 / static_cast<double>(m.n)));
-  return {cell - mul_small(y, splat(m.n)), y};
+  const F64 at = to_double(cell);
+  const F64 y = hn::Floor((at + splat(0.5)) * splat(1.0 / static_cast<double>(m.n)));
+  return {at - y * splat(static_cast<double>(m.n)), y};
 }
 
 // CohesionMeter::add: the mean pairwise Manhattan distance of the searching agents, on the
 // lanes where two or more search (kAgents > 0: that many agents, the loops unrolled at
-// compile time; 0: the model's count)
+// compile time; 0: the model's count). The distances are summed in doubles, exactly (integers
+// far below 2^53), as CohesionMeter sums them in integers: no conversion back and forth
 template <int kAgents>
 HWY_INLINE void measure_cohesion_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int n = kAgents > 0 ? kAgents : m.agents;
-  // (the searching flags as vectors of -1 or 0: the pairs' tests stay off the mask registers)
-  I64 x[kRoom<kAgents>], y[kRoom<kAgents>], on[kRoom<kAgents>], searching = none(), distance = none();
+  // (the searching flags as vectors of -1 or 0, the pairs' tests bitwise ands: off the mask
+  // registers)
+  F64 x[kRoom<kAgents>], y[kRoom<kAgents>], distance = hn::Zero(df);
+  I64 on[kRoom<kAgents>], searching = none();
   for (int i = 0; i < n; ++i) {
     const Xy at = cell_xy(m, load(d.cell[i], c));
     x[i] = at.x;
@@ -204,12 +213,13 @@ HWY_INLINE void measure_cohesion_of(const LaneModel& m, LaneData& d, std::size_t
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      distance = distance + hn::And(hn::And(on[i], on[j]), magnitude(x[i] - x[j]) + magnitude(y[i] - y[j]));
+      distance =
+          distance + hn::And(hn::BitCast(df, hn::And(on[i], on[j])), hn::Abs(x[i] - x[j]) + hn::Abs(y[i] - y[j]));
   const M counted = both(mask_of(load(d.live, c)), ge(searching, splat(std::int64_t{2})));
   // searching (searching - 1) / 2 pairs, exact in doubles
   const F64 pairs = to_double(searching) * (to_double(searching) - splat(1.0)) * splat(0.5);
   const F64 sum = load(d.cohesion_sum, c);
-  store(select(counted, sum + to_double(distance) / pairs, sum), d.cohesion_sum, c);
+  store(select(counted, sum + distance / pairs, sum), d.cohesion_sum, c);
   store(load(d.cohesion_steps, c) + to_int(counted), d.cohesion_steps, c);
 }
 HWY_INLINE void measure_cohesion(const LaneModel& m, LaneData& d, std::size_t c) {
@@ -431,7 +441,7 @@ unsigned step_until_an_attempt_ends(const LaneModel& m, LaneData& d, double* q) 
   switch (m.agents) {
     case 1: return step_chunks_until_an_attempt_ends<1>(m, d, q);
     case 2: return step_chunks_until_an_attempt_ends<2>(m, d, q);
-    case 4: return step_chunks_until_an_attempt_ends<0>(m, d, q);  // unrolled, four agents spill
+    case 4: return step_chunks_until_an_attempt_ends<4>(m, d, q);
     default: return step_chunks_until_an_attempt_ends<0>(m, d, q);
   }
 }

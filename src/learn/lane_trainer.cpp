@@ -320,6 +320,7 @@ class LaneDriver {
     throw_if_stopped(stop_);
     LaneData& d = *data_;
     d.epsilon[l] = Explorer::at_attempt(params_, attempt_[l]).epsilon;
+    d.explore_below[l] = explore_below(d.epsilon[l]);
     d.steps[l] = 0;
     for (int j = 0; j < model_.movers; ++j) d.mover[j][l] = grid_.mover_starts[j];
     const auto& band = grid_.goal_cells;

@@ -7,6 +7,8 @@
 #include <numeric>
 
 #include "../core/test_worlds.hpp"
+#include "core/rng.hpp"
+#include "learn/lane_data.hpp"
 #include "learn/trainer.hpp"
 
 using namespace swarmnav;
@@ -161,6 +163,24 @@ TEST_P(LaneTrainerOn, SpreadStartsAreTrainersToo) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryTarget, LaneTrainerOn, ::testing::ValuesIn(simd_targets_here()), target_name);
+
+// the lanes test exploration on the draw's integer bits: the same answer as uniform01() <
+// epsilon for every draw, checked at the threshold's edges and on random draws
+TEST(LaneTrainer, ExplorationThresholdDecidesAsUniform01) {
+  Rng pick(11);
+  std::vector<double> epsilons = {0.0, -0.0, 1.0, 0.5, 0.1, 0.05, 1e-300, 0x1.0p-53, 0x1.8p-53, 0.999999999, 1.5};
+  for (int k = 0; k < 200; ++k) epsilons.push_back(pick.uniform01());
+  constexpr std::int64_t kTop = std::int64_t{1} << 53;  // X = draw >> 11 is below this
+  for (double eps : epsilons) {
+    const std::int64_t t = lanes::explore_below(eps);
+    std::vector<std::int64_t> xs = {0, 1, kTop - 1, t - 2, t - 1, t, t + 1};
+    for (int k = 0; k < 50; ++k) xs.push_back(static_cast<std::int64_t>(pick.next() >> 11));
+    for (std::int64_t x : xs) {
+      if (x < 0 || x >= kTop) continue;
+      EXPECT_EQ(static_cast<double>(x) * 0x1.0p-53 < eps, x < t) << "epsilon " << eps << ", X " << x;
+    }
+  }
+}
 
 TEST(LaneTrainer, EveryTargetThisCpuRunsIsTested) {
   // the portable target always, last; `best` is the first
