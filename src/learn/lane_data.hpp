@@ -31,6 +31,9 @@ struct LaneModel {
   // set where the move leads to cell + delta[a] (else a wall, a fixed obstacle, off the region)
   bool bit_boards = false;
   alignas(64) std::int64_t delta[8] = {};  // up, down, left, right: +n, -n, -1, +1
+  // by 4-bit mask of open moves: delta[a] + n of its k-th member a in bits 16 k (one lookup
+  // gives an obstacle's four possible steps before its draw picks one)
+  alignas(64) std::int64_t steps_by_open[16] = {};
   alignas(64) std::int64_t agent_board[8] = {};
   alignas(64) std::int64_t mover_board[kMaxMovers][8] = {};
   std::int64_t n = 10;  // the grid's side

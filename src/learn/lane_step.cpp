@@ -90,6 +90,11 @@ HWY_INLINE I64 board_bits(const std::int64_t (&board)[8], I64 cell) {
   return hn::And(hn::BitCast(di, shift_right(word, by)), splat(std::int64_t{15}));
 }
 HWY_INLINE I64 delta_of(const LaneModel& m, I64 a) { return lookup8(m.delta, a); }
+// field k of a word of LaneModel::steps_by_open
+HWY_INLINE I64 step_of(I64 steps, I64 k) {
+  return hn::And(hn::BitCast(di, shift_right(hn::BitCast(du, steps), hn::ShiftLeft<4>(k))),
+                 splat(std::int64_t{0xffff}));
+}
 
 // GridModel::next[cell * 4 + a] (kNoCell for a wall or a fixed obstacle)
 HWY_INLINE I64 next_cell(const LaneModel& m, I64 cell, I64 a) {
@@ -111,7 +116,7 @@ inline constexpr std::int64_t kNotACell = std::numeric_limits<std::int64_t>::min
 // (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays.
 // Each obstacle waits on where the one before it went: that comparison comes last, and the
 // chain from it to the next position is kept short (the count of open moves from a table,
-// the move as a permute of the deltas, not a cascade of selects). kMovers, kAgents > 0: that
+// the step looked up by the open moves while the draw is made, not a cascade of selects). kMovers, kAgents > 0: that
 // many, every loop unrolled at compile time (a loop of two or three turns nested in the
 // candidates' costs more in branches than its work); 0: the model's counts
 template <int kMovers, int kAgents>
@@ -128,19 +133,19 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
   for (int o = 0; o < movers; ++o) mover[o] = load(d.mover[o], c);
 #pragma GCC unroll 8
   for (int j = 0; j < movers; ++j) {
-    const I64 from = mover[j];
+    const I64 from = mover[j], from_less_n = from - splat(m.n);
     const I64 moves = hn::ShiftLeft<2>(from + splat(static_cast<std::int64_t>(j) * m.cells));
     I64 candidate[4], open = none();
     const I64 region = boards ? board_bits(m.mover_board[j], from) : none();
 #pragma GCC unroll 4
     for (int a = 0; a < 4; ++a) {
       const I64 bit = splat(std::int64_t{1} << a);
-      candidate[a] = boards ? select(ne(hn::And(region, bit), none()), from + splat(m.delta[a]), sentinel)
-                            : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
+      // (on bit boards a move off the region is its bit missing from `region`: its candidate
+      // cell, whatever it is, never opens)
+      candidate[a] = boards ? from + splat(m.delta[a]) : gather(m.mover_next.data(), moves + splat(std::int64_t{a}));
       // free while it differs from everything that blocks it: each test a compare under the
       // mask of the ones before (on AVX-512 one instruction, no mask logic to queue on its one
-      // port); on bit boards a move off the region is its bit missing from `region`, and needs
-      // no test of its own
+      // port)
       M free = boards ? ne(candidate[a], goal) : ne_within(ne(candidate[a], goal), candidate[a], sentinel);
       for (int i = 0; i < agents; ++i) free = ne_within(free, candidate[a], searcher[i]);
       for (int o = 0; o < movers; ++o)
@@ -153,8 +158,8 @@ HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c
     RngLanes& rng = d.mover_rng[j];
     U64 s[4] = {load(rng.s[0], c), load(rng.s[1], c), load(rng.s[2], c), load(rng.s[3], c)};
     const Below k = below(next(s), count);
-    const I64 a = member(open, k.value);
-    const I64 to = boards ? from + delta_of(m, a) : value_of_action(candidate, a);
+    const I64 to = boards ? from_less_n + step_of(lookup16(m.steps_by_open, open), k.value)
+                          : value_of_action(candidate, member(open, k.value));
     const M commit = and_not(k.reject, on);
     mover[j] = select(commit, to, from);
     for (int w = 0; w < 4; ++w) store(select(commit, s[w], load(rng.s[w], c)), rng.s[w], c);
@@ -309,20 +314,23 @@ HWY_INLINE void select_actions(const LaneModel& m, LaneData& d, const double* q,
 }
 
 // GridEnv::move_agents_shared: every searching agent moves against the obstacles as the step
-// found them; a refused move stays and costs a collision; the goal ends its search
-template <int kAgents>
-HWY_INLINE void move_agents_shared(const LaneModel& m, LaneData& d, std::size_t c, M live, I64 steps,
-                                   AgentsStep<kAgents>& a) {
-  const int n = kAgents > 0 ? kAgents : m.agents;
+// found them; a refused move stays and costs a collision; the goal ends its search (kMovers > 0:
+// that many obstacles moving, their tests unrolled; 0: the model's count)
+template <int kAgents, int kMovers>
+HWY_INLINE void move_agents_shared_of(const LaneModel& m, LaneData& d, std::size_t c, M live, I64 steps,
+                                      AgentsStep<kAgents>& a) {
+  const int n = kAgents > 0 ? kAgents : m.agents, movers = kMovers > 0 ? kMovers : m.movers;
   const I64 goal = load(d.goal, c);
   I64 arrivals = load(d.arrivals, c);
+  I64 mover[kMovers > 0 ? kMovers : kMaxMovers];
+  for (int j = 0; j < movers; ++j) mover[j] = load(d.mover[j], c);
   for (int i = 0; i < n; ++i) {
     const M searching = mask_of(load(d.searching[i], c));
     const M on = both(live, searching);
     const I64 from = load(d.cell[i], c);
     const I64 to = next_cell(m, from, a.action[i]);
     M refused = lt(to, none());
-    for (int j = 0; j < m.movers; ++j) refused = either(refused, eq(to, load(d.mover[j], c)));
+    for (int j = 0; j < movers; ++j) refused = either(refused, eq(to, mover[j]));
     a.cell[i] = select(refused, from, to);
     const M arrived = both(on, eq(to, goal));
     a.arrived[i] = vector_of(arrived);
@@ -335,6 +343,16 @@ HWY_INLINE void move_agents_shared(const LaneModel& m, LaneData& d, std::size_t 
     arrivals = arrivals + to_int(arrived);
   }
   store(arrivals, d.arrivals, c);
+}
+template <int kAgents>
+HWY_INLINE void move_agents_shared(const LaneModel& m, LaneData& d, std::size_t c, M live, I64 steps,
+                                   AgentsStep<kAgents>& a) {
+  // the thesis's worlds: two or three obstacles moving, or none
+  switch (m.movers) {
+    case 2: return move_agents_shared_of<kAgents, 2>(m, d, c, live, steps, a);
+    case 3: return move_agents_shared_of<kAgents, 3>(m, d, c, live, steps, a);
+    default: return move_agents_shared_of<kAgents, 0>(m, d, c, live, steps, a);
+  }
 }
 
 // Trainer's update of every agent that searched: Q(s, a) += alpha (r + gamma boot - Q(s, a)),

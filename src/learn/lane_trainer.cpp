@@ -262,6 +262,9 @@ class LaneDriver {
     if (m.cells * kActionCount > 512) return;
     const std::int64_t delta[kActionCount] = {m.n, -m.n, -1, 1};
     std::copy_n(delta, kActionCount, m.delta);
+    for (unsigned open = 0; open < 16; ++open)
+      for (std::uint32_t k = 0; k < kActionCount; ++k)
+        m.steps_by_open[open] |= (delta[mask_member(open, k)] + m.n) << (16 * k);
     const auto set = [&](std::int64_t* board, int to, int cell, int a, int closed) {
       if (to == closed) return true;
       board[(cell * kActionCount + a) / 64] |= std::int64_t{1} << ((cell * kActionCount + a) % 64);
