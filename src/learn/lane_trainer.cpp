@@ -73,7 +73,7 @@ SimdTarget resolve_simd_target(SimdTarget t) {
 bool lanes_pay_off(SimdTarget target, int agents) {
   switch (resolve_simd_target(target)) {
     case SimdTarget::avx512: return true;
-    case SimdTarget::avx2: return agents <= 2;
+    case SimdTarget::avx2: return agents <= 4;  // the counts measured (1.02-2.0x, bench/RESULTS.md)
     default: return false;
   }
 }

@@ -36,8 +36,8 @@ std::vector<SimdTarget> simd_targets_here();
 SimdTarget resolve_simd_target(SimdTarget t);
 
 // whether lanes on `target` beat one run at a time with `agents` agents (bench/RESULTS.md
-// "Lanes on every target"): AVX-512 always; AVX2 with one or two agents (with four, the lanes'
-// loads by lane outweigh four lanes a vector); SSE4's two lanes and the portable target never
+// "Lanes on every target"): AVX-512 always; AVX2 with up to four agents (the counts measured:
+// 1.02-2.0x, least with four); SSE4's two lanes and the portable target never
 bool lanes_pay_off(SimdTarget target, int agents);
 
 // the runs of one algorithm in lanes go in as few units as keep `threads` busy, each a whole

@@ -20,9 +20,9 @@ constexpr int kEvaluateEvery = 10;  // every run's evaluation curve, a point eve
 
 // Trainer<GridEnv>'s log and tables of one run: what a lane must reproduce byte for byte
 LaneRun scalar_run(const GridModel& m, const AlgorithmDef& algo, const LearnParams& p, int agents, int run,
-                   int attempts, int max_steps) {
-  GridEnv env(m, agents, 7, static_cast<std::uint64_t>(run)), probe = env;
-  Trainer<GridEnv> t(algo, p, agents, m, 7, static_cast<std::uint64_t>(run));
+                   int attempts, int max_steps, std::uint64_t seed) {
+  GridEnv env(m, agents, seed, static_cast<std::uint64_t>(run)), probe = env;
+  Trainer<GridEnv> t(algo, p, agents, m, seed, static_cast<std::uint64_t>(run));
   LaneRun out;
   RunLog walked;
   t.train(env, attempts, max_steps, out.log, run == 0 ? kFieldEvery : 0, nullptr, [&](int k) {
@@ -61,14 +61,41 @@ void expect_same(const LaneRun& lane, const LaneRun& scalar, const std::string& 
 
 // every run of `runs` trained in lanes on `target` against the same run trained by Trainer
 void expect_lanes_match(SimdTarget target, const GridModel& m, const char* algo, const LearnParams& p, int agents,
-                        const std::vector<int>& runs, int attempts, int max_steps, const std::string& what) {
+                        const std::vector<int>& runs, int attempts, int max_steps, const std::string& what,
+                        std::uint64_t seed = 7) {
   const AlgorithmDef& def = *find_algorithm(algo);
   const std::vector<LaneRun> lanes =
-      train_in_lanes(m, def, p, agents, 7, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery, target);
+      train_in_lanes(m, def, p, agents, seed, runs, attempts, max_steps, nullptr, kFieldEvery, kEvaluateEvery, target);
   ASSERT_EQ(lanes.size(), runs.size()) << what;
   for (std::size_t r = 0; r < runs.size(); ++r)
-    expect_same(lanes[r], scalar_run(m, def, p, agents, runs[r], attempts, max_steps),
+    expect_same(lanes[r], scalar_run(m, def, p, agents, runs[r], attempts, max_steps, seed),
                 what + " " + algo + ", " + std::to_string(agents) + " agents, run " + std::to_string(runs[r]));
+}
+
+// splitmix64 undone, step by step (each of its steps is a bijection)
+std::uint64_t inverse_of_odd(std::uint64_t a) {
+  std::uint64_t x = a;  // Newton's iteration: each doubles the bits that are right
+  for (int i = 0; i < 6; ++i) x *= 2 - a * x;
+  return x;
+}
+std::uint64_t undo_xorshift(std::uint64_t y, int k) {  // y = x ^ (x >> k)
+  std::uint64_t x = y;
+  for (int bits = k; bits < 64; bits += k) x = y ^ (x >> k);
+  return x;
+}
+std::uint64_t undo_splitmix64(std::uint64_t z) {
+  std::uint64_t x = undo_xorshift(z, 31) * inverse_of_odd(0x94d049bb133111ebULL);
+  x = undo_xorshift(x, 27) * inverse_of_odd(0xbf58476d1ce4e5b9ULL);
+  return undo_xorshift(x, 30) - 0x9e3779b97f4a7c15ULL;
+}
+
+// a seed whose stream `stream_id` of run `run` first draws `draw` (Rng's output is rotl(s1 5,
+// 7) 9 of its second word, s1 = splitmix64(s0), s0 = splitmix64(the stream's seed))
+std::uint64_t seed_drawing_first(std::uint64_t draw, std::uint64_t run, std::uint64_t stream_id) {
+  const std::uint64_t rotated = draw * inverse_of_odd(9);
+  const std::uint64_t s1 = ((rotated >> 7) | (rotated << 57)) * inverse_of_odd(5);
+  const std::uint64_t stream_seed = undo_splitmix64(undo_splitmix64(s1));
+  return undo_splitmix64(undo_splitmix64(undo_splitmix64(stream_seed) ^ stream_id) ^ run);
 }
 
 // each lane test runs once per SIMD target this CPU has (on an AVX-512 machine: all of them)
@@ -121,6 +148,22 @@ TEST_P(LaneTrainerOn, EveryRunIsTrainersRunByteForByte) {
         expect_lanes_match(GetParam(), m, name, {}, agents, runs, 120, 400, world);
       }
   }
+}
+
+// Lemire's method rejects a draw for n = 3 when its top 32 bits are 0 (once in 2^32); the
+// lanes leave such a lane's stream where it was and redo the draw with Rng. A seed made so that
+// run 3's first obstacle draws such a value first, from a start with three moves open
+TEST_P(LaneTrainerOn, AnObstaclesRejectedDrawIsRedoneAsRngDoesIt) {
+  WorldDef world = fixtures::thesis_world("case-4b");
+  world.moving_obstacles[0].start = {5, 1};  // its region's bottom edge, middle: up, left, right open
+  const GridModel m = GridModel::build(world);
+  const std::uint64_t seed = seed_drawing_first(0x12345678u, 3, stream::obstacle(0));
+  Rng probe = stream_rng(seed, 3, stream::obstacle(0));
+  const std::uint64_t first = probe.next();
+  ASSERT_EQ(first, 0x12345678u);
+  ASSERT_EQ(((first >> 32) * 3) & 0xffffffffu, 0u);  // rejected: Rng::below(3) draws again
+  for (const char* name : {"sarsa", "q"})
+    expect_lanes_match(GetParam(), m, name, {}, 1, {0, 1, 2, 3, 4, 5, 6, 7, 8}, 6, 300, "rejected draw", seed);
 }
 
 TEST_P(LaneTrainerOn, FewerRunsThanLanesLeaveTheRestIdle) {
@@ -200,8 +243,8 @@ TEST(LaneTrainer, LanesAreTakenWhereTheyPayOff) {
     for (int agents : {1, 2, 4, 8}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx512, agents)) << agents;
   }
   if (has(SimdTarget::avx2)) {
-    EXPECT_TRUE(lanes_pay_off(SimdTarget::avx2, 2));
-    EXPECT_FALSE(lanes_pay_off(SimdTarget::avx2, 4));
+    for (int agents : {1, 2, 4}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx2, agents)) << agents;
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::avx2, 8));
   }
   for (int agents : {1, 4}) {
     EXPECT_FALSE(lanes_pay_off(SimdTarget::sse4, agents));
