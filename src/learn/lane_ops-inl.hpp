@@ -231,11 +231,21 @@ HWY_INLINE I64 lookup16(const std::int64_t (&table)[16], I64 index) {
 #endif
 }
 
-// the k-th action of a 4-bit mask (mask_member): the mask's word looked up while k is drawn
+// the k-th action of a 4-bit mask (mask_member). Where a vector holds eight lanes, the mask's
+// word is a permute, looked up while k is drawn; else loads by lane would cost more than the
+// shifts that take the answer from the 64 packed two bits each
 HWY_INLINE I64 member(I64 mask, I64 k) {
+  const I64 three = splat(std::int64_t{3});
+#if HWY_TARGET == HWY_AVX3
   const U64 word = hn::BitCast(du, lookup16(kMembersByMask.word, mask));
-  return hn::And(hn::BitCast(di, shift_right(word, hn::ShiftLeft<1>(hn::And(k, splat(std::int64_t{3}))))),
-                 splat(std::int64_t{3}));
+  return hn::And(hn::BitCast(di, shift_right(word, hn::ShiftLeft<1>(hn::And(k, three)))), three);
+#else
+  const I64 at = hn::ShiftLeft<2>(mask) + hn::And(k, three);
+  const I64 word =
+      select(lt(at, splat(std::int64_t{32})), splat(detail::kMaskMemberBits[0]), splat(detail::kMaskMemberBits[1]));
+  const I64 by = hn::ShiftLeft<1>(hn::And(at, splat(std::int64_t{31})));
+  return hn::And(hn::BitCast(di, shift_right(hn::BitCast(du, word), by)), three);
+#endif
 }
 
 // Rng::next on every lane of a copy of the state (x * 5 and x * 9 as shifts and adds)

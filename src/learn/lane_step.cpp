@@ -65,7 +65,7 @@ HWY_INLINE I64 select_action(LaneData& d, int agent, std::size_t c, const F64 (&
                                  hn::IfThenElseZero(eq(r[1], best), splat(std::int64_t{2}))),
                           hn::Or(hn::IfThenElseZero(eq(r[2], best), splat(std::int64_t{4})),
                                  hn::IfThenElseZero(eq(r[3], best), splat(std::int64_t{8}))));
-  const I64 count = size_of(ties);
+  const I64 count = to_int(eq(r[0], best)) + to_int(eq(r[1], best)) + to_int(eq(r[2], best)) + to_int(eq(r[3], best));
   // exploring: below(4); greedy: the only tie, or below(count) among several
   const M drawn = either(explore, gt(count, splat(std::int64_t{1})));
   const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
