@@ -80,8 +80,10 @@ struct LaneData {
 };
 
 // the threshold of Rng::uniform01() < epsilon on the draw's top 53 bits X: X 2^-53 < epsilon
-// exactly when X < ceil(epsilon 2^53) (X an integer, the scaling by 2^53 exact)
+// exactly when X < ceil(epsilon 2^53) (X an integer, the scaling by 2^53 exact); 0 where no X
+// is below (epsilon zero, negative or NaN), 2^53 where every X is
 inline std::int64_t explore_below(double epsilon) {
+  if (!(epsilon > 0.0)) return 0;
   return epsilon >= 1.0 ? std::int64_t{1} << 53 : static_cast<std::int64_t>(std::ceil(epsilon * 0x1.0p53));
 }
 

@@ -61,11 +61,11 @@ HWY_INLINE I64 select_action(LaneData& d, int agent, std::size_t c, const F64 (&
   const U64 second = next(s);  // the action or tie draw, kept only where one was needed
   const M explore = lt(hn::BitCast(di, hn::ShiftRight<11>(first)), load(d.explore_below, c));  // uniform01 < epsilon
   const F64 best = max_value(r);
-  const I64 ties = hn::Or(hn::Or(hn::IfThenElseZero(eq(r[0], best), splat(std::int64_t{1})),
-                                 hn::IfThenElseZero(eq(r[1], best), splat(std::int64_t{2}))),
-                          hn::Or(hn::IfThenElseZero(eq(r[2], best), splat(std::int64_t{4})),
-                                 hn::IfThenElseZero(eq(r[3], best), splat(std::int64_t{8}))));
-  const I64 count = to_int(eq(r[0], best)) + to_int(eq(r[1], best)) + to_int(eq(r[2], best)) + to_int(eq(r[3], best));
+  const M t0 = eq(r[0], best), t1 = eq(r[1], best), t2 = eq(r[2], best), t3 = eq(r[3], best);
+  const I64 ties =
+      hn::Or(hn::Or(hn::IfThenElseZero(t0, splat(std::int64_t{1})), hn::IfThenElseZero(t1, splat(std::int64_t{2}))),
+             hn::Or(hn::IfThenElseZero(t2, splat(std::int64_t{4})), hn::IfThenElseZero(t3, splat(std::int64_t{8}))));
+  const I64 count = to_int(t0) + to_int(t1) + to_int(t2) + to_int(t3);
   // exploring: below(4); greedy: the only tie, or below(count) among several
   const M drawn = either(explore, gt(count, splat(std::int64_t{1})));
   const Below k = below(second, select(explore, splat(std::int64_t{4}), count));
@@ -115,10 +115,11 @@ inline constexpr std::int64_t kNotACell = std::numeric_limits<std::int64_t>::min
 // GridEnv::move_obstacles: obstacle by obstacle, to a random free 4-neighbour of its region
 // (no agent still searching, no goal, no obstacle: the occupancy word's 0), or it stays.
 // Each obstacle waits on where the one before it went: that comparison comes last, and the
-// chain from it to the next position is kept short (the count of open moves from a table,
-// the step looked up by the open moves while the draw is made, not a cascade of selects). kMovers, kAgents > 0: that
-// many, every loop unrolled at compile time (a loop of two or three turns nested in the
-// candidates' costs more in branches than its work); 0: the model's counts
+// chain from it to the next position is kept short (the count of open moves from a table, the
+// step looked up by the open moves while the draw is made, not a cascade of selects).
+// kMovers, kAgents > 0: that many, on bit boards, every loop unrolled at compile time (a loop
+// of two or three turns nested in the candidates' costs more in branches than its work); 0:
+// the model's counts, on bit boards or tables
 template <int kMovers, int kAgents>
 HWY_INLINE void move_obstacles_of(const LaneModel& m, LaneData& d, std::size_t c) {
   const int movers = kMovers > 0 ? kMovers : m.movers, agents = kAgents > 0 ? kAgents : m.agents;
