@@ -212,19 +212,9 @@ INSTANTIATE_TEST_SUITE_P(EveryTarget, LaneTrainerOn, ::testing::ValuesIn(simd_ta
 // epsilon for every draw, checked at the threshold's edges and on random draws
 TEST(LaneTrainer, ExplorationThresholdDecidesAsUniform01) {
   Rng pick(11);
-  std::vector<double> epsilons = {0.0,
-                                  -0.0,
-                                  -0.25,
-                                  1.0,
-                                  0.5,
-                                  0.1,
-                                  0.05,
-                                  1e-300,
-                                  0x1.0p-53,
-                                  0x1.8p-53,
-                                  0.999999999,
-                                  1.5,
-                                  std::numeric_limits<double>::quiet_NaN()};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> epsilons = {0.0,    -0.0,      -0.25,     1.0,         0.5, 0.1, 0.05,
+                                  1e-300, 0x1.0p-53, 0x1.8p-53, 0.999999999, 1.5, nan};
   for (int k = 0; k < 200; ++k) epsilons.push_back(pick.uniform01());
   constexpr std::int64_t kTop = std::int64_t{1} << 53;  // X = draw >> 11 is below this
   for (double eps : epsilons) {
