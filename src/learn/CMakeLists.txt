@@ -10,6 +10,7 @@ add_library(swarmnav_learn
   bootstrap.cpp
   metrics.cpp
   pheromone.cpp
+  pheromone_step.cpp
   swarm.cpp
   params.cpp)
 target_link_libraries(swarmnav_learn PUBLIC swarmnav::core PRIVATE glpk::glpk PkgConfig::HWY swarmnav_warnings)

@@ -3,12 +3,7 @@
 // mask), compiled by Highway for every SIMD target and chosen at run time (step_kernel). Each
 // phase carries the name of the scalar code it mirrors; tests hold the two to the same bytes on
 // every target.
-//
-// The portable target is Highway's baseline: EMU128 (two lanes of plain C++), or HWY_SCALAR (one)
-// where Highway finds EMU128 broken (GCC before 12.3). Not compiled: SSSE3 (SSE4's two lanes serve the same CPUs
-// better), AVX3_DL (AVX3's code, with nothing the kernel uses), and the scalable targets (SVE, RVV), whose vectors
-// cannot be held in the arrays the kernel keeps a step's values in.
-#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_AVX3_DL | HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128 | HWY_RVV)
+#include "learn/hwy_targets.hpp"  // first: the targets compiled
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "learn/lane_step.cpp"
@@ -473,15 +468,10 @@ namespace swarmnav::lanes {
 
 HWY_EXPORT(step_until_an_attempt_ends);
 
-std::int64_t kernel_targets() { return hwy::SupportedTargets() & HWY_TARGETS; }
+std::int64_t kernel_targets() { return simd::targets_here(); }
 
 StepKernel step_kernel(std::int64_t target) {
-  // a chooser of our own over Highway's table, not its process-wide one: the target is the
-  // caller's (ChosenTarget::Update adds the portable fallback)
-  hwy::ChosenTarget chosen;
-  const std::int64_t here = kernel_targets();
-  chosen.Update((target & here) != 0 ? target : here);
-  return HWY_DISPATCH_TABLE(step_until_an_attempt_ends)[chosen.GetIndex()];
+  return HWY_DISPATCH_TABLE(step_until_an_attempt_ends)[simd::dispatch_index(target)];
 }
 
 }  // namespace swarmnav::lanes

@@ -36,12 +36,13 @@ constexpr TargetName kTargets[] = {{SimdTarget::avx512, "avx512", HWY_AVX3},
                                    {SimdTarget::avx2, "avx2", HWY_AVX2},
                                    {SimdTarget::sse4, "sse4", HWY_SSE4},
                                    {SimdTarget::portable, "portable", HWY_BASELINE_SCALAR}};
+}  // namespace
+
 std::int64_t highway_bit(SimdTarget t) {
   for (const TargetName& n : kTargets)
     if (n.target == t) return n.bit;
   return 0;  // best
 }
-}  // namespace
 
 std::string_view simd_target_name(SimdTarget t) {
   for (const TargetName& n : kTargets)

@@ -34,6 +34,8 @@ std::optional<SimdTarget> parse_simd_target(std::string_view name);
 std::vector<SimdTarget> simd_targets_here();
 // the target `t` runs on here: `best` resolved, a target this CPU lacks replaced by the best it has
 SimdTarget resolve_simd_target(SimdTarget t);
+// Highway's bit for `t` (0 for best): what PheromoneField::step_portable takes
+std::int64_t highway_bit(SimdTarget t);
 
 // whether lanes on `target` beat one run at a time with `agents` agents (bench/RESULTS.md
 // "Lanes on every target"): AVX-512 always; AVX2 with up to four agents (the counts measured:

@@ -18,7 +18,8 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
     : grid_(grid),
       width_(grid.n + 1),
       origin_((kBlock - (grid.n + 2) % kBlock) % kBlock),
-      max_(static_cast<float>(p.max)) {
+      max_(static_cast<float>(p.max)),
+      by_loads_(stencil::stencil_step(0)) {
   const double keep = 1.0 - p.evaporation, share = keep * p.diffusion / 4.0;
   // the stencil runs from the first interior cell in whole blocks; the slack past the padded
   // grid holds no pheromone and has both factors 0, like the ring, so it stays empty
@@ -67,23 +68,6 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
 
 void PheromoneField::clear() { std::fill(level_.begin(), level_.end(), 0.0f); }
 
-namespace {
-
-// one block of the stencil: out = min(self * in + gain * (sum of the 4 neighbours), cap);
-// `out` is another array than the others, which __restrict tells the compiler (else it
-// checks for overlap at every block)
-[[gnu::always_inline]] inline void stencil_block(const float* __restrict in, float* __restrict out,
-                                                 const float* __restrict self, const float* __restrict gain, int w,
-                                                 float cap, int count) {
-  for (int l = 0; l < count; ++l) {
-    const float around = in[l - 1] + in[l + 1] + in[l - w] + in[l + w];
-    const float v = self[l] * in[l] + gain[l] * around;
-    out[l] = v < cap ? v : cap;
-  }
-}
-
-}  // namespace
-
 // a 5-point stencil over one contiguous run of the padded grid, from the first interior cell
 // on, in whole blocks: the ring and slack cells inside the run have both factors 0 and stay
 // empty, as do blocked cells, and fixed-size blocks vectorise with no remainder. Both routes
@@ -96,25 +80,12 @@ void PheromoneField::step() {
     step_portable();
 }
 
-// built for AVX-512 and AVX2 too, chosen at load time where the CPU has them: a block is one
-// instruction instead of four (not under ThreadSanitizer: the clone's resolver runs during
-// relocation, before TSan's runtime is up, and its instrumented code crashes the program at load)
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
-#endif
-void PheromoneField::step_portable() {
-  // (members through locals: a store to the field may alias a float member such as max_,
-  // which the compiler would otherwise reload for every block)
-  const int w = width_, first = padded(0), blocks = blocks_;  // first: on a cache line
-  const float cap = max_;
-  const float* in = level_.data() + first;
-  float* out = next_.data() + first;
-  const float* self = self_.data() + first;
-  const float* gain = gain_.data() + first;
-  for (int b = 0; b < blocks; ++b) {
-    const int c = b * kBlock;
-    stencil_block(in + c, out + c, self + c, gain + c, w, cap, kBlock);
-  }
+// by loads, on the SIMD target chosen (pheromone_step.cpp)
+void PheromoneField::step_portable(std::int64_t highway_target) {
+  const stencil::StencilStep by_loads = highway_target == 0 ? by_loads_ : stencil::stencil_step(highway_target);
+  const int first = padded(0);  // on a cache line
+  by_loads(level_.data() + first, next_.data() + first, self_.data() + first, gain_.data() + first, width_,
+           blocks_ * kBlock, max_);
   level_.swap(next_);
 }
 

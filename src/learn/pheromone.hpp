@@ -11,6 +11,7 @@
 #include "core/cell.hpp"
 #include "core/numerical_error.hpp"
 #include "learn/aligned_allocator.hpp"
+#include "learn/pheromone_step.hpp"
 
 namespace swarmnav {
 
@@ -41,8 +42,9 @@ class PheromoneField {
   // pheromone and gets (1 - e) d/4 of each of its k free neighbours'; the result is capped
   void step();
   // step() takes whole blocks in AVX-512 registers where the CPU has them and a padded row
-  // fits a block (n <= 15), else this route, cell by cell; the same bytes either way (tested)
-  void step_portable();
+  // fits a block (n <= 15), else this route, by loads, on the best SIMD target this CPU runs
+  // or on the Highway target named (its HWY_* bit); the same bytes on every route (tested)
+  void step_portable(std::int64_t highway_target = 0);
   bool steps_in_registers() const { return in_registers_; }
 
   // belief B(s, a) = sum of Phi over N_a / (|N_a| Phi_max), N_a = the cell a leads to and its
@@ -88,6 +90,7 @@ class PheromoneField {
   // level in [0, 100] needs no more than float's 7 digits
   float max_;
   bool in_registers_ = false;        // step() takes step_in_registers()
+  stencil::StencilStep by_loads_;    // step_portable()'s, on the best target here
   static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
   // aligned to cache lines: with malloc's 16 bytes a block's loads and stores would straddle
   // lines differently from run to run (the benchmark of one step alone still reads 21 or ~50 ns

@@ -6,8 +6,10 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "core/rng.hpp"
+#include "learn/lane_trainer.hpp"
 
 using namespace swarmnav;
 
@@ -142,33 +144,68 @@ TEST(Pheromone, ANonFiniteDepositIsRefusedAndTheFieldStaysFinite) {
   EXPECT_LE(field.levels()[4], static_cast<float>(PheromoneParams{}.max));
 }
 
-TEST(Pheromone, BothRoutesOfTheStepGiveTheSameBytes) {
-  // step() takes whole blocks in registers where it can (n <= 15 on an AVX-512 CPU); against
-  // the cell-by-cell route on grids of several widths (n = 15: a padded row fills a block;
-  // n = 16: too wide, both routes are the same), with obstacles, random deposits and the cap
-  for (int n : {3, 7, 10, 15, 16}) {
-    const Grid g{n};
-    std::vector<std::uint8_t> blocked = none(g);
-    for (int i = 0; i < g.cell_count(); i += 5) blocked[i] = 1;
-    PheromoneField fast(g, blocked, params(0.01, 0.3)), slow(g, blocked, params(0.01, 0.3));
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-    __builtin_cpu_init();
-    EXPECT_EQ(fast.steps_in_registers(), n <= 15 && __builtin_cpu_supports("avx512f")) << n;
-#endif
-    Rng rng(static_cast<std::uint64_t>(n));
-    for (int t = 0; t < 400; ++t) {
-      for (int k = 0; k < 3; ++k) {
-        const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(g.cell_count())));
-        if (blocked[cell]) continue;
-        const double amount = rng.uniform01() * (t % 50 == 0 ? 150.0 : 10.0);  // now and then past the cap
-        fast.deposit(cell, amount);
-        slow.deposit(cell, amount);
+// one step as docs/semantics.md says it, cell by cell from the levels: a free cell keeps
+// (1 - e)(1 - d k / 4) of its own (k its free neighbours) and gets (1 - e) d / 4 of the sum of
+// its neighbours' (left, right, below, above, added in that order; a wall or an obstacle holds
+// none), in floats, capped
+std::vector<float> stepped_by_hand(const Grid& g, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p,
+                                   const std::vector<float>& level) {
+  const auto at = [&](int x, int y) {
+    return x < 0 || y < 0 || x >= g.n || y >= g.n || blocked[y * g.n + x] ? -1 : y * g.n + x;
+  };
+  const double keep = 1.0 - p.evaporation;
+  std::vector<float> out(level.size(), 0.0f);
+  for (int y = 0; y < g.n; ++y)
+    for (int x = 0; x < g.n; ++x) {
+      if (at(x, y) < 0) continue;
+      const int around[4] = {at(x - 1, y), at(x + 1, y), at(x, y - 1), at(x, y + 1)};
+      float sum = 0.0f;
+      int k = 0;
+      for (int c : around) {
+        sum += c < 0 ? 0.0f : level[c];
+        k += c >= 0;
       }
-      fast.step();
-      slow.step_portable();
-      const std::vector<float> a = fast.levels(), b = slow.levels();
-      ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "n = " << n << ", step " << t;
+      const auto self = static_cast<float>(keep * (1.0 - p.diffusion * k / 4.0));
+      const auto gain = static_cast<float>(keep * p.diffusion / 4.0);
+      const float v = self * level[y * g.n + x] + gain * sum;
+      const auto cap = static_cast<float>(p.max);
+      out[y * g.n + x] = v < cap ? v : cap;
     }
-    EXPECT_GT(fast.total(), 0.0);
-  }
+  return out;
+}
+
+TEST(Pheromone, EveryRouteOfTheStepIsTheFormulaByteForByte) {
+  // step() (in AVX-512 registers where the CPU has them and a padded row fits a 16-float block,
+  // n <= 15) and the route by loads on every SIMD target this CPU runs, on grids of several
+  // widths, with obstacles, random deposits and the cap, against the step worked out cell by cell
+  std::vector<std::pair<std::string, std::int64_t>> routes = {{"step()", -1}};
+  for (SimdTarget t : simd_targets_here()) routes.emplace_back(simd_target_name(t), highway_bit(t));
+  for (const auto& [route, target] : routes)
+    for (int n : {3, 7, 10, 15, 16, 23}) {
+      const Grid g{n};
+      std::vector<std::uint8_t> blocked = none(g);
+      for (int i = 0; i < g.cell_count(); i += 5) blocked[i] = 1;
+      const PheromoneParams p = params(0.01, 0.3);
+      PheromoneField field(g, blocked, p);
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+      __builtin_cpu_init();
+      EXPECT_EQ(field.steps_in_registers(), n <= 15 && __builtin_cpu_supports("avx512f")) << n;
+#endif
+      Rng rng(static_cast<std::uint64_t>(n));
+      const std::string where = route + ", n = " + std::to_string(n);
+      for (int t = 0; t < 200; ++t) {
+        for (int k = 0; k < 3; ++k) {
+          const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(g.cell_count())));
+          if (!blocked[cell]) field.deposit(cell, rng.uniform01() * (t % 50 == 0 ? 150.0 : 10.0));  // past the cap
+        }
+        const std::vector<float> expected = stepped_by_hand(g, blocked, p, field.levels());
+        if (target < 0)
+          field.step();
+        else
+          field.step_portable(target);
+        const std::vector<float> got = field.levels();
+        ASSERT_EQ(std::memcmp(got.data(), expected.data(), got.size() * sizeof(float)), 0) << where << ", step " << t;
+      }
+      EXPECT_GT(field.total(), 0.0) << where;
+    }
 }
