@@ -92,7 +92,7 @@ void PheromoneField::step_portable(std::int64_t highway_target) {
 #if SWARMNAV_WIDE_STENCIL
 // rows of at most 16 cells: a block's four neighbours all lie in the block, the one before
 // or the one after, so each is a two-register permute, and each block of levels is loaded
-// once, whole and aligned, then carried to the next block. The cell-by-cell route loads every
+// once, whole and aligned, then carried to the next block. The route by loads loads every
 // block five times, four of them across cache lines; and when a deposit was just written,
 // those loads wait for it each time (the store cannot be forwarded to a wider load):
 // 10.5 against 16 ns a step on the 10 x 10 grid (AMD EPYC, eight fields stepped in a row)

@@ -39,7 +39,9 @@ namespace swarmnav::stencil {
 
 HWY_EXPORT(step_by_loads);
 
-StencilStep stencil_step(std::int64_t target) { return HWY_DISPATCH_TABLE(step_by_loads)[simd::dispatch_index(target)]; }
+StencilStep stencil_step(std::int64_t target) {
+  return HWY_DISPATCH_TABLE(step_by_loads)[simd::dispatch_index(target)];
+}
 
 }  // namespace swarmnav::stencil
 #endif  // HWY_ONCE
