@@ -45,7 +45,7 @@ bool in_lanes(const GridModel& model, const AlgorithmDef& algo, const Experiment
   const LaneOptions& lanes = record.lanes;
   return lanes.on && params.plan.env == EnvKind::grid &&
          lane_trainer_supports(model, algo, params.learn, params.plan.agents) &&
-         (lanes.target != SimdTarget::best || lanes_pay_off(SimdTarget::best, params.plan.agents));
+         (lanes.target != SimdTarget::best || lanes_pay_off(SimdTarget::best, algo, params.plan.agents));
 }
 }  // namespace
 

@@ -71,10 +71,12 @@ SimdTarget resolve_simd_target(SimdTarget t) {
   return here.front();
 }
 
-bool lanes_pay_off(SimdTarget target, int agents) {
+bool lanes_pay_off(SimdTarget target, const AlgorithmDef& algo, int agents) {
   switch (resolve_simd_target(target)) {
     case SimdTarget::avx512: return true;
-    case SimdTarget::avx2: return agents <= 4;  // the counts measured (1.02-2.0x, bench/RESULTS.md)
+    // the counts measured (bench/RESULTS.md): with four agents the field's step, eight a step
+    // on four-lane vectors, outweighs the lanes (Phe-SARSA 0.90x); the others 1.02-1.10x
+    case SimdTarget::avx2: return agents <= 2 || (agents <= 4 && !algo.pheromone);
     default: return false;
   }
 }
@@ -155,7 +157,8 @@ class LaneDriver {
   LaneDriver(const GridModel& model, const AlgorithmDef& algo, const LearnParams& params, int agents,
              std::uint64_t seed, int attempts, int max_steps, const StopFlag* stop, int field_every, int evaluate_every,
              SimdTarget target)
-      : kernel_(step_kernel(highway_bit(target))),
+      : target_(target),
+        kernel_(step_kernel(highway_bit(target))),
         grid_(model),
         algo_(algo),
         params_(params),
@@ -252,7 +255,7 @@ class LaneDriver {
 
   void new_field(int l) {
     LaneData& d = *data_;
-    fields_[l].emplace(grid_.grid, grid_.fixed_blocked, params_.pheromone);
+    fields_[l].emplace(grid_.grid, grid_.fixed_blocked, params_.pheromone, highway_bit(target_));
     d.field[l] = &*fields_[l];
     d.levels[l] = reinterpret_cast<std::intptr_t>(d.field[l]->level_data());
   }
@@ -432,6 +435,7 @@ class LaneDriver {
                            d.bad_value);
   }
 
+  SimdTarget target_;  // the kernel's and the fields'
   StepKernel kernel_;  // step_until_an_attempt_ends on the chosen target
   const GridModel& grid_;
   const AlgorithmDef& algo_;

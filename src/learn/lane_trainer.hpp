@@ -34,13 +34,13 @@ std::optional<SimdTarget> parse_simd_target(std::string_view name);
 std::vector<SimdTarget> simd_targets_here();
 // the target `t` runs on here: `best` resolved, a target this CPU lacks replaced by the best it has
 SimdTarget resolve_simd_target(SimdTarget t);
-// Highway's bit for `t` (0 for best): what PheromoneField::step_portable takes
+// Highway's bit for `t` (0 for best): what the kernels and PheromoneField take
 std::int64_t highway_bit(SimdTarget t);
 
-// whether lanes on `target` beat one run at a time with `agents` agents (bench/RESULTS.md
-// "Lanes on every target"): AVX-512 always; AVX2 with up to four agents (the counts measured:
-// 1.02-2.0x, least with four); SSE4's two lanes and the portable target never
-bool lanes_pay_off(SimdTarget target, int agents);
+// whether lanes on `target` beat one run at a time for `algo` with `agents` agents
+// (bench/RESULTS.md "Lanes on every target"): AVX-512 always; AVX2 with one or two agents, and
+// with four without a pheromone field; SSE4's two lanes and the portable target never
+bool lanes_pay_off(SimdTarget target, const AlgorithmDef& algo, int agents);
 
 // the runs of one algorithm in lanes go in as few units as keep `threads` busy, each a whole
 // number of lane loads: a lane that ends its run takes the next of its unit, and only the

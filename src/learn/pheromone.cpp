@@ -14,12 +14,13 @@
 
 namespace swarmnav {
 
-PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p)
+PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& p,
+                               std::int64_t highway_target)
     : grid_(grid),
       width_(grid.n + 1),
       origin_((kBlock - (grid.n + 2) % kBlock) % kBlock),
       max_(static_cast<float>(p.max)),
-      by_loads_(stencil::stencil_step(0)) {
+      by_loads_(stencil::stencil_step(highway_target)) {
   const double keep = 1.0 - p.evaporation, share = keep * p.diffusion / 4.0;
   // the stencil runs from the first interior cell in whole blocks; the slack past the padded
   // grid holds no pheromone and has both factors 0, like the ring, so it stays empty
@@ -36,7 +37,8 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
   for (int i = 0; i < grid.cell_count(); ++i) is_free[padded(i)] = !blocked[i];
 #if SWARMNAV_WIDE_STENCIL
   __builtin_cpu_init();
-  in_registers_ = width_ <= kBlock && __builtin_cpu_supports("avx512f");
+  in_registers_ = width_ <= kBlock && __builtin_cpu_supports("avx512f") &&
+                  (highway_target == 0 || highway_target == stencil::avx512_target());
 #endif
   const int offsets[kActionCount] = {width_, -width_, -1, 1};  // up, down, left, right
   for (int i = 0; i < grid.cell_count(); ++i) {
@@ -80,12 +82,11 @@ void PheromoneField::step() {
     step_portable();
 }
 
-// by loads, on the SIMD target chosen (pheromone_step.cpp)
-void PheromoneField::step_portable(std::int64_t highway_target) {
-  const stencil::StencilStep by_loads = highway_target == 0 ? by_loads_ : stencil::stencil_step(highway_target);
+// by loads, on the field's SIMD target (pheromone_step.cpp)
+void PheromoneField::step_portable() {
   const int first = padded(0);  // on a cache line
-  by_loads(level_.data() + first, next_.data() + first, self_.data() + first, gain_.data() + first, width_,
-           blocks_ * kBlock, max_);
+  by_loads_(level_.data() + first, next_.data() + first, self_.data() + first, gain_.data() + first, width_,
+            blocks_ * kBlock, max_);
   level_.swap(next_);
 }
 

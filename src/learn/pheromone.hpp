@@ -26,7 +26,10 @@ struct PheromoneParams {
 class PheromoneField {
  public:
   // blocked[i] != 0: a fixed obstacle, which never holds pheromone
-  PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& params);
+  // `highway_target`: the SIMD target its step runs on, Highway's HWY_* bit (highway_bit in
+  // lane_trainer.hpp), 0 for the best this CPU runs; the same bytes on every one
+  PheromoneField(const Grid& grid, const std::vector<std::uint8_t>& blocked, const PheromoneParams& params,
+                 std::int64_t highway_target = 0);
 
   void clear();
   // aggregation capped at saturation
@@ -41,10 +44,10 @@ class PheromoneField {
   // one step of evaporation and diffusion: a cell keeps (1 - e)(1 - d k/4) of its own
   // pheromone and gets (1 - e) d/4 of each of its k free neighbours'; the result is capped
   void step();
-  // step() takes whole blocks in AVX-512 registers where the CPU has them and a padded row
-  // fits a block (n <= 15), else this route, by loads, on the best SIMD target this CPU runs
-  // or on the Highway target named (its HWY_* bit); the same bytes on every route (tested)
-  void step_portable(std::int64_t highway_target = 0);
+  // step() takes whole blocks in AVX-512 registers where the field's target is AVX-512 (or the
+  // best, on a CPU that has it) and a padded row fits a block (n <= 15), else this route, by
+  // loads, on the field's target; the same bytes on every route (tested)
+  void step_portable();
   bool steps_in_registers() const { return in_registers_; }
 
   // belief B(s, a) = sum of Phi over N_a / (|N_a| Phi_max), N_a = the cell a leads to and its
@@ -90,7 +93,7 @@ class PheromoneField {
   // level in [0, 100] needs no more than float's 7 digits
   float max_;
   bool in_registers_ = false;        // step() takes step_in_registers()
-  stencil::StencilStep by_loads_;    // step_portable()'s, on the best target here
+  stencil::StencilStep by_loads_;    // step_portable()'s, on the field's target
   static constexpr int kBlock = 16;  // one AVX-512 register of floats, two AVX2, four SSE
   // aligned to cache lines: with malloc's 16 bytes a block's loads and stores would straddle
   // lines differently from run to run (the benchmark of one step alone still reads 21 or ~50 ns

@@ -242,16 +242,22 @@ TEST(LaneTrainer, LanesAreTakenWhereTheyPayOff) {
   // the measured choice (bench/RESULTS.md "Lanes on every target"), for a CPU that has the target
   const std::vector<SimdTarget> here = simd_targets_here();
   const auto has = [&](SimdTarget t) { return std::find(here.begin(), here.end(), t) != here.end(); };
+  const AlgorithmDef &sarsa = *find_algorithm("sarsa"), &phe_sarsa = *find_algorithm("phe-sarsa");
   if (has(SimdTarget::avx512)) {
-    for (int agents : {1, 2, 4, 8}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx512, agents)) << agents;
+    for (int agents : {1, 2, 4, 8}) {
+      EXPECT_TRUE(lanes_pay_off(SimdTarget::avx512, sarsa, agents)) << agents;
+      EXPECT_TRUE(lanes_pay_off(SimdTarget::avx512, phe_sarsa, agents)) << agents;
+    }
   }
   if (has(SimdTarget::avx2)) {
-    for (int agents : {1, 2, 4}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx2, agents)) << agents;
-    EXPECT_FALSE(lanes_pay_off(SimdTarget::avx2, 8));
+    for (int agents : {1, 2, 4}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx2, sarsa, agents)) << agents;
+    for (int agents : {1, 2}) EXPECT_TRUE(lanes_pay_off(SimdTarget::avx2, phe_sarsa, agents)) << agents;
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::avx2, phe_sarsa, 4));
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::avx2, sarsa, 8));
   }
   for (int agents : {1, 4}) {
-    EXPECT_FALSE(lanes_pay_off(SimdTarget::sse4, agents));
-    EXPECT_FALSE(lanes_pay_off(SimdTarget::portable, agents));
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::sse4, sarsa, agents));
+    EXPECT_FALSE(lanes_pay_off(SimdTarget::portable, sarsa, agents));
   }
   // lane units: whole loads of eight, as few as keep the threads busy
   EXPECT_EQ(lane_unit_runs(100, 2), 56u);

@@ -175,34 +175,33 @@ std::vector<float> stepped_by_hand(const Grid& g, const std::vector<std::uint8_t
 }
 
 TEST(Pheromone, EveryRouteOfTheStepIsTheFormulaByteForByte) {
-  // step() (in AVX-512 registers where the CPU has them and a padded row fits a 16-float block,
-  // n <= 15) and the route by loads on every SIMD target this CPU runs, on grids of several
-  // widths, with obstacles, random deposits and the cap, against the step worked out cell by cell
-  std::vector<std::pair<std::string, std::int64_t>> routes = {{"step()", -1}};
-  for (SimdTarget t : simd_targets_here()) routes.emplace_back(simd_target_name(t), highway_bit(t));
-  for (const auto& [route, target] : routes)
+  // a field on every SIMD target this CPU runs, and on the best: in AVX-512 registers where the
+  // target is AVX-512 and a padded row fits a 16-float block (n <= 15), else by loads; on grids
+  // of several widths, with obstacles, random deposits and the cap, against the step worked out
+  // cell by cell
+  std::vector<std::pair<std::string, std::int64_t>> targets = {{"best", 0}};
+  for (SimdTarget t : simd_targets_here()) targets.emplace_back(simd_target_name(t), highway_bit(t));
+  for (const auto& [name, target] : targets)
     for (int n : {3, 7, 10, 15, 16, 23}) {
       const Grid g{n};
       std::vector<std::uint8_t> blocked = none(g);
       for (int i = 0; i < g.cell_count(); i += 5) blocked[i] = 1;
       const PheromoneParams p = params(0.01, 0.3);
-      PheromoneField field(g, blocked, p);
+      PheromoneField field(g, blocked, p, target);
+      const std::string where = name + ", n = " + std::to_string(n);
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
       __builtin_cpu_init();
-      EXPECT_EQ(field.steps_in_registers(), n <= 15 && __builtin_cpu_supports("avx512f")) << n;
+      const bool avx512 = target == 0 || target == highway_bit(SimdTarget::avx512);
+      EXPECT_EQ(field.steps_in_registers(), n <= 15 && avx512 && __builtin_cpu_supports("avx512f")) << where;
 #endif
       Rng rng(static_cast<std::uint64_t>(n));
-      const std::string where = route + ", n = " + std::to_string(n);
       for (int t = 0; t < 200; ++t) {
         for (int k = 0; k < 3; ++k) {
           const int cell = static_cast<int>(rng.below(static_cast<std::uint32_t>(g.cell_count())));
           if (!blocked[cell]) field.deposit(cell, rng.uniform01() * (t % 50 == 0 ? 150.0 : 10.0));  // past the cap
         }
         const std::vector<float> expected = stepped_by_hand(g, blocked, p, field.levels());
-        if (target < 0)
-          field.step();
-        else
-          field.step_portable(target);
+        field.step();
         const std::vector<float> got = field.levels();
         ASSERT_EQ(std::memcmp(got.data(), expected.data(), got.size() * sizeof(float)), 0) << where << ", step " << t;
       }
