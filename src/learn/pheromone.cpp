@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "learn/hwy_targets.hpp"  // HWY_AVX3: the register route's target
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SWARMNAV_WIDE_STENCIL 1
 // GCC 12 warns inside the intrinsics' own headers (as in lanes.hpp)
@@ -37,8 +39,8 @@ PheromoneField::PheromoneField(const Grid& grid, const std::vector<std::uint8_t>
   for (int i = 0; i < grid.cell_count(); ++i) is_free[padded(i)] = !blocked[i];
 #if SWARMNAV_WIDE_STENCIL
   __builtin_cpu_init();
-  in_registers_ = width_ <= kBlock && __builtin_cpu_supports("avx512f") &&
-                  (highway_target == 0 || highway_target == stencil::avx512_target());
+  in_registers_ =
+      width_ <= kBlock && __builtin_cpu_supports("avx512f") && (highway_target == 0 || highway_target == HWY_AVX3);
 #endif
   const int offsets[kActionCount] = {width_, -width_, -1, 1};  // up, down, left, right
   for (int i = 0; i < grid.cell_count(); ++i) {

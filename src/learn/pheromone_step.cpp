@@ -43,7 +43,5 @@ StencilStep stencil_step(std::int64_t target) {
   return HWY_DISPATCH_TABLE(step_by_loads)[simd::dispatch_index(target)];
 }
 
-std::int64_t avx512_target() { return HWY_AVX3; }
-
 }  // namespace swarmnav::stencil
 #endif  // HWY_ONCE

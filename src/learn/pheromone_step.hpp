@@ -14,7 +14,5 @@ using StencilStep = void (*)(const float* in, float* out, const float* self, con
 // the stencil compiled for a Highway target (its HWY_* bit), or the best this CPU runs for 0 or
 // a target it cannot run
 StencilStep stencil_step(std::int64_t target);
-// Highway's bit of its AVX-512 target (HWY_AVX3), where PheromoneField's register route runs
-std::int64_t avx512_target();
 
 }  // namespace swarmnav::stencil
